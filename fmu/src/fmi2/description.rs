@@ -1,0 +1,264 @@
+//! The model description (`modelDescription.xml`) and the FMU's HTML
+//! documentation, both generated from the model's variable table so that
+//! they can never disagree with the code.
+
+use std::fmt::Write;
+
+use super::{Access, Category, Causality, Model, Variable};
+
+/// Attribute-safe text.
+fn escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for ch in text.chars() {
+        match ch {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            _ => out.push(ch),
+        }
+    }
+    out
+}
+
+fn causality_name(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    }
+}
+
+fn variability_name(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "fixed",
+        Causality::Input | Causality::Output => "continuous",
+    }
+}
+
+fn type_name<M>(v: &Variable<M>) -> &'static str {
+    match v.access {
+        Access::Real { .. } => "Real",
+        Access::Integer { .. } => "Integer",
+    }
+}
+
+/// The start value of a variable: what a fresh model holds. Outputs have
+/// none (initial = "calculated").
+pub fn start_value<M: Model>(v: &Variable<M>, fresh: &M) -> Option<String> {
+    (v.causality != Causality::Output).then(|| match v.access {
+        Access::Real { get, .. } => format!("{}", get(fresh)),
+        Access::Integer { get, .. } => format!("{}", get(fresh)),
+    })
+}
+
+/// The instantiation token: a name-based UUID of the model description
+/// itself, so it changes whenever the interface does.
+pub fn guid<M: Model>() -> String {
+    let body = xml_with_guid::<M>("");
+    let id = uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, body.as_bytes());
+    format!("{{{id}}}")
+}
+
+/// The complete `modelDescription.xml`.
+pub fn model_description<M: Model>() -> String {
+    xml_with_guid::<M>(&guid::<M>())
+}
+
+fn xml_with_guid<M: Model>(guid: &str) -> String {
+    let info = &M::INFO;
+    let fresh = M::default();
+    let mut x = String::new();
+    let w = &mut x;
+    // Writing to a String cannot fail.
+    let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    let _ = writeln!(
+        w,
+        r#"<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="{}"
+  guid="{}"
+  description="{}"
+  version="{}"
+  generationTool="{} {}"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">"#,
+        escape(info.model_name),
+        escape(guid),
+        escape(info.description),
+        escape(info.version),
+        escape(info.model_identifier),
+        escape(info.version),
+    );
+    let _ = writeln!(
+        w,
+        r#"  <CoSimulation
+    modelIdentifier="{}"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>"#,
+        escape(info.model_identifier)
+    );
+    let _ = writeln!(w, "  <UnitDefinitions>");
+    for unit in info.units {
+        let base: String = unit
+            .base
+            .iter()
+            .map(|(name, exp)| format!(r#" {name}="{exp}""#))
+            .collect();
+        if base.is_empty() {
+            let _ = writeln!(w, r#"    <Unit name="{}"/>"#, escape(unit.name));
+        } else {
+            let _ = writeln!(
+                w,
+                r#"    <Unit name="{}"><BaseUnit{base}/></Unit>"#,
+                escape(unit.name)
+            );
+        }
+    }
+    let _ = writeln!(w, "  </UnitDefinitions>");
+    let _ = writeln!(w, "  <LogCategories>");
+    for c in Category::ALL {
+        let _ = writeln!(
+            w,
+            r#"    <Category name="{}" description="{}"/>"#,
+            c.name(),
+            escape(c.description())
+        );
+    }
+    let _ = writeln!(w, "  </LogCategories>");
+    let (start, stop, step) = info.default_experiment;
+    let _ = writeln!(
+        w,
+        r#"  <DefaultExperiment startTime="{start}" stopTime="{stop}" stepSize="{step}"/>"#
+    );
+    let _ = writeln!(w, "  <ModelVariables>");
+    for (i, v) in M::variables().iter().enumerate() {
+        let initial = match v.causality {
+            Causality::Parameter => r#" initial="exact""#,
+            Causality::Input => "",
+            Causality::Output => r#" initial="calculated""#,
+        };
+        let _ = writeln!(w, "    <!-- index {} -->", i + 1);
+        let _ = writeln!(
+            w,
+            r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{initial}>"#,
+            escape(v.name),
+            v.vr,
+            escape(v.description),
+            causality_name(v.causality),
+            variability_name(v.causality),
+        );
+        let mut attrs = String::new();
+        if !v.unit.is_empty() {
+            let _ = write!(attrs, r#" unit="{}""#, escape(v.unit));
+        }
+        if let Some(start) = start_value(v, &fresh) {
+            let _ = write!(attrs, r#" start="{start}""#);
+        }
+        if let Some(min) = v.min {
+            let _ = write!(attrs, r#" min="{min}""#);
+        }
+        if let Some(max) = v.max {
+            let _ = write!(attrs, r#" max="{max}""#);
+        }
+        let _ = writeln!(w, "      <{}{attrs}/>", type_name(v));
+        let _ = writeln!(w, "    </ScalarVariable>");
+    }
+    let _ = writeln!(w, "  </ModelVariables>");
+    let outputs: Vec<usize> = M::variables()
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, _)| i + 1)
+        .collect();
+    let _ = writeln!(w, "  <ModelStructure>");
+    for section in ["Outputs", "InitialUnknowns"] {
+        let _ = writeln!(w, "    <{section}>");
+        for index in &outputs {
+            let _ = writeln!(w, r#"      <Unknown index="{index}"/>"#);
+        }
+        let _ = writeln!(w, "    </{section}>");
+    }
+    let _ = writeln!(w, "  </ModelStructure>");
+    let _ = writeln!(w, "</fmiModelDescription>");
+    x
+}
+
+/// `documentation/index.html`: every variable with its unit and meaning.
+pub fn documentation_html<M: Model>() -> String {
+    let info = &M::INFO;
+    let fresh = M::default();
+    let mut h = String::new();
+    let w = &mut h;
+    let _ = writeln!(
+        w,
+        r#"<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>{name} FMU</title>
+<style>
+body {{ font-family: sans-serif; max-width: 70em; margin: 2em auto; }}
+table {{ border-collapse: collapse; }}
+th, td {{ border: 1px solid #bbb; padding: 0.2em 0.6em; text-align: left; }}
+th {{ background: #eee; }}
+</style>
+</head>
+<body>
+<h1>{name}</h1>
+<p>{description}</p>
+<p>FMI 2.0 Co-Simulation, model identifier <code>{id}</code>, version {version}, GUID <code>{guid}</code>.</p>"#,
+        name = escape(info.model_name),
+        description = escape(info.description),
+        id = escape(info.model_identifier),
+        version = escape(info.version),
+        guid = escape(&guid::<M>()),
+    );
+    for (title, causality) in [
+        ("Parameters", Causality::Parameter),
+        ("Inputs", Causality::Input),
+        ("Outputs", Causality::Output),
+    ] {
+        let _ = writeln!(w, "<h2>{title}</h2>");
+        let _ = writeln!(
+            w,
+            "<table>\n<tr><th>Name</th><th>Value reference</th><th>Type</th><th>Unit</th><th>Start</th><th>Range</th><th>Meaning</th></tr>"
+        );
+        for v in M::variables().iter().filter(|v| v.causality == causality) {
+            let range = match (v.min, v.max) {
+                (None, None) => String::new(),
+                (min, max) => format!(
+                    "{} .. {}",
+                    min.map_or("-inf".into(), |m| m.to_string()),
+                    max.map_or("inf".into(), |m| m.to_string())
+                ),
+            };
+            let _ = writeln!(
+                w,
+                "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                escape(v.name),
+                v.vr,
+                type_name(v),
+                escape(v.unit),
+                start_value(v, &fresh).unwrap_or_default(),
+                range,
+                escape(v.description)
+            );
+        }
+        let _ = writeln!(w, "</table>");
+    }
+    let _ = writeln!(w, "<h2>Log categories</h2>\n<ul>");
+    for c in Category::ALL {
+        let _ = writeln!(w, "<li><code>{}</code>: {}</li>", c.name(), escape(c.description()));
+    }
+    let _ = writeln!(w, "</ul>\n</body>\n</html>");
+    h
+}

@@ -1,0 +1,156 @@
+//! FMI 2.0 Co-Simulation, written once for any model that implements
+//! [`Model`]. Nothing here knows about cars: a model hands over a variable
+//! table and a way to step; this module provides the state machine, the
+//! checks, FMU states, the model description and (in `ffi`) the C symbols.
+
+pub mod description;
+pub(crate) mod ffi;
+mod slave;
+
+pub use slave::{Category, Fail, LogRecord, Mode, Slave, Snapshot};
+
+/// What an FMI variable is to the importer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    /// Fixed before the run (variability `fixed`, initial `exact`).
+    Parameter,
+    /// Continuous input, held over a communication step.
+    Input,
+    /// Continuous output, calculated from the model.
+    Output,
+}
+
+/// How to read and write a variable of model `M`.
+pub enum Access<M> {
+    Real {
+        get: fn(&M) -> f64,
+        set: Option<fn(&mut M, f64)>,
+    },
+    Integer {
+        get: fn(&M) -> i32,
+        set: Option<fn(&mut M, i32)>,
+    },
+}
+
+/// One row of a model's variable table: the single source of truth for the
+/// name, value reference, unit, range and (through the getter of a fresh
+/// model) the start value.
+pub struct Variable<M> {
+    pub name: &'static str,
+    pub vr: u32,
+    pub causality: Causality,
+    /// Unit name from [`ModelInfo::units`]; empty for Integer variables.
+    pub unit: &'static str,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: &'static str,
+    pub access: Access<M>,
+}
+
+impl<M> Variable<M> {
+    pub const fn real(
+        name: &'static str,
+        vr: u32,
+        causality: Causality,
+        unit: &'static str,
+        description: &'static str,
+        get: fn(&M) -> f64,
+        set: Option<fn(&mut M, f64)>,
+    ) -> Self {
+        Variable {
+            name,
+            vr,
+            causality,
+            unit,
+            min: None,
+            max: None,
+            description,
+            access: Access::Real { get, set },
+        }
+    }
+
+    pub const fn integer(
+        name: &'static str,
+        vr: u32,
+        causality: Causality,
+        description: &'static str,
+        get: fn(&M) -> i32,
+        set: Option<fn(&mut M, i32)>,
+    ) -> Self {
+        Variable {
+            name,
+            vr,
+            causality,
+            unit: "",
+            min: None,
+            max: None,
+            description,
+            access: Access::Integer { get, set },
+        }
+    }
+
+    /// The range the importer may set; checked on every set.
+    pub const fn range(mut self, min: Option<f64>, max: Option<f64>) -> Self {
+        self.min = min;
+        self.max = max;
+        self
+    }
+
+    pub fn is_settable(&self) -> bool {
+        match self.access {
+            Access::Real { set, .. } => set.is_some(),
+            Access::Integer { set, .. } => set.is_some(),
+        }
+    }
+
+    /// The value as a number, whatever its type.
+    pub fn get_f64(&self, model: &M) -> f64 {
+        match self.access {
+            Access::Real { get, .. } => get(model),
+            Access::Integer { get, .. } => get(model) as f64,
+        }
+    }
+}
+
+/// An SI unit and its exponents of the base units (`kg`, `m`, `s`, `rad`...).
+pub struct Unit {
+    pub name: &'static str,
+    pub base: &'static [(&'static str, i32)],
+}
+
+/// What the model description says about the model as a whole.
+pub struct ModelInfo {
+    pub model_name: &'static str,
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub version: &'static str,
+    pub units: &'static [Unit],
+    /// Start, stop and step of the default experiment, s.
+    pub default_experiment: (f64, f64, f64),
+}
+
+/// A model that can be exported as an FMI 2.0 Co-Simulation FMU.
+pub trait Model: Clone + Default + Send + 'static {
+    const INFO: ModelInfo;
+
+    /// The variable table.
+    fn variables() -> &'static [Variable<Self>];
+
+    /// Sets the time the run starts from (fmi2EnterInitializationMode).
+    fn set_start_time(&mut self, time: f64);
+
+    /// Checks the parameters before the run (fmi2ExitInitializationMode).
+    fn validate(&self) -> Result<(), String>;
+
+    /// The model's current time.
+    fn time(&self) -> f64;
+
+    /// Advances by `h`; `event` is told of every time event passed.
+    fn do_step(&mut self, h: f64, event: &mut dyn FnMut(String)) -> Result<(), String>;
+
+    /// The state that no variable exposes (time, integrator states), so
+    /// that an FMU state can be serialized as variables plus this.
+    fn hidden_state(&self) -> Vec<f64>;
+
+    fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String>;
+}

@@ -1,0 +1,571 @@
+//! The FMI 2.0 Co-Simulation state machine in safe Rust. Each method is one
+//! FMI function; a refused call changes nothing, so the instance stays usable,
+//! while a failure inside the model moves it to the error state, from which
+//! only fmi2Reset, fmi2SetFMUstate, the getters and fmi2FreeInstance lead on.
+
+use super::{Access, Causality, Model, Variable, description};
+
+/// The standard's states of a Co-Simulation slave.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    Instantiated,
+    Initialization,
+    StepComplete,
+    Terminated,
+    Error,
+}
+
+/// Why a call returned fmi2Error.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Fail {
+    /// The call was not carried out; the instance is as it was.
+    Refused(String),
+    /// The model failed; the instance is now in [`Mode::Error`].
+    Broken(String),
+}
+
+impl Fail {
+    pub fn message(&self) -> &str {
+        match self {
+            Fail::Refused(m) | Fail::Broken(m) => m,
+        }
+    }
+}
+
+/// The log categories of the model description.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Category {
+    /// Time events: fault applied, road steps reached.
+    Events,
+    /// Every call that returned fmi2Error, with the reason.
+    StatusError,
+    /// Every FMI function call.
+    Calls,
+}
+
+impl Category {
+    pub const ALL: [Category; 3] = [Category::Events, Category::StatusError, Category::Calls];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Category::Events => "logEvents",
+            Category::StatusError => "logStatusError",
+            Category::Calls => "logCalls",
+        }
+    }
+
+    pub fn description(self) -> &'static str {
+        match self {
+            Category::Events => "Time events: the fault appears, a wheel reaches the road step",
+            Category::StatusError => "Why a call returned fmi2Error",
+            Category::Calls => "Every FMI function call",
+        }
+    }
+
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// A message waiting to be sent through the importer's logger.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LogRecord {
+    pub error: bool,
+    pub category: Category,
+    pub message: String,
+}
+
+/// A saved FMU state (fmi2GetFMUstate): everything but the log settings.
+#[derive(Clone, Debug)]
+pub struct Snapshot<M> {
+    model: M,
+    mode: Mode,
+    start_time: f64,
+    stop_time: Option<f64>,
+}
+
+/// One FMU instance.
+pub struct Slave<M: Model> {
+    model: M,
+    mode: Mode,
+    start_time: f64,
+    stop_time: Option<f64>,
+    /// Position in the variable table of each value reference.
+    by_vr: Vec<Option<u16>>,
+    logging: [bool; Category::ALL.len()],
+    log: Vec<LogRecord>,
+}
+
+const SNAPSHOT_MAGIC: &[u8; 8] = b"FMI2SNAP";
+
+fn mode_name(mode: Mode) -> &'static str {
+    match mode {
+        Mode::Instantiated => "Instantiated",
+        Mode::Initialization => "Initialization Mode",
+        Mode::StepComplete => "Step Mode",
+        Mode::Terminated => "Terminated",
+        Mode::Error => "Error",
+    }
+}
+
+impl<M: Model> Slave<M> {
+    pub fn new(logging_on: bool) -> Self {
+        let vars = M::variables();
+        let max_vr = vars.iter().map(|v| v.vr as usize).max().unwrap_or(0);
+        let mut by_vr = vec![None; max_vr + 1];
+        for (i, v) in vars.iter().enumerate() {
+            by_vr[v.vr as usize] = Some(i as u16);
+        }
+        let mut logging = [logging_on; Category::ALL.len()];
+        logging[Category::StatusError.index()] = true;
+        Slave {
+            model: M::default(),
+            mode: Mode::Instantiated,
+            start_time: 0.0,
+            stop_time: None,
+            by_vr,
+            logging,
+            log: Vec::new(),
+        }
+    }
+
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    /// Takes the messages logged since the last call, enabled categories only.
+    pub fn drain_log(&mut self) -> Vec<LogRecord> {
+        std::mem::take(&mut self.log)
+    }
+
+    pub fn is_logging(&self, category: Category) -> bool {
+        self.logging[category.index()]
+    }
+
+    /// Logs `message` if its category is enabled.
+    pub fn note(&mut self, category: Category, error: bool, message: String) {
+        if self.is_logging(category) {
+            self.log.push(LogRecord {
+                error,
+                category,
+                message,
+            });
+        }
+    }
+
+    /// Turns a result into a status: logs the reason of a failure and, for a
+    /// model failure, enters the error state.
+    pub fn finish<T>(&mut self, function: &str, result: Result<T, Fail>) -> Result<T, ()> {
+        match result {
+            Ok(v) => Ok(v),
+            Err(fail) => {
+                if let Fail::Broken(_) = fail {
+                    self.mode = Mode::Error;
+                }
+                self.note(Category::StatusError, true, format!("{function}: {}", fail.message()));
+                Err(())
+            }
+        }
+    }
+
+    fn require(&self, allowed: &[Mode]) -> Result<(), Fail> {
+        if allowed.contains(&self.mode) {
+            Ok(())
+        } else {
+            Err(Fail::Refused(format!("not allowed in {}", mode_name(self.mode))))
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Fail> {
+        if categories.is_empty() {
+            self.logging = [on; Category::ALL.len()];
+            return Ok(());
+        }
+        let mut chosen = Vec::with_capacity(categories.len());
+        for name in categories {
+            match Category::ALL.iter().find(|c| c.name() == *name) {
+                Some(c) => chosen.push(*c),
+                None => {
+                    let known: Vec<_> = Category::ALL.iter().map(|c| c.name()).collect();
+                    return Err(Fail::Refused(format!(
+                        "unknown log category '{name}' (known: {})",
+                        known.join(", ")
+                    )));
+                }
+            }
+        }
+        for c in chosen {
+            self.logging[c.index()] = on;
+        }
+        Ok(())
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Fail> {
+        self.require(&[Mode::Instantiated])?;
+        if !start.is_finite() {
+            return Err(Fail::Refused(format!("startTime must be finite, got {start}")));
+        }
+        if let Some(stop) = stop
+            && !(stop >= start)
+        {
+            return Err(Fail::Refused(format!(
+                "stopTime {stop} must not be before startTime {start}"
+            )));
+        }
+        self.start_time = start;
+        self.stop_time = stop;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<(), Fail> {
+        self.require(&[Mode::Instantiated])?;
+        self.model.set_start_time(self.start_time);
+        self.mode = Mode::Initialization;
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<(), Fail> {
+        self.require(&[Mode::Initialization])?;
+        self.model
+            .validate()
+            .map_err(|e| Fail::Refused(format!("invalid parameters: {e}")))?;
+        self.mode = Mode::StepComplete;
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Result<(), Fail> {
+        self.require(&[Mode::StepComplete])?;
+        self.mode = Mode::Terminated;
+        Ok(())
+    }
+
+    /// Back to the state right after fmi2Instantiate; log settings stay.
+    pub fn reset(&mut self) {
+        self.model = M::default();
+        self.mode = Mode::Instantiated;
+        self.start_time = 0.0;
+        self.stop_time = None;
+    }
+
+    fn lookup(&self, vr: u32) -> Result<&'static Variable<M>, Fail> {
+        self.by_vr
+            .get(vr as usize)
+            .copied()
+            .flatten()
+            .map(|i| &M::variables()[i as usize])
+            .ok_or_else(|| Fail::Refused(format!("unknown value reference {vr}")))
+    }
+
+    const READABLE: [Mode; 4] = [
+        Mode::Initialization,
+        Mode::StepComplete,
+        Mode::Terminated,
+        Mode::Error,
+    ];
+
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Fail> {
+        self.require(&Self::READABLE)?;
+        for (vr, value) in vrs.iter().zip(values.iter_mut()) {
+            match self.lookup(*vr)?.access {
+                Access::Real { get, .. } => *value = get(&self.model),
+                Access::Integer { .. } => return Err(wrong_type(*vr, "Integer", "Real")),
+            }
+        }
+        Ok(())
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Fail> {
+        self.require(&Self::READABLE)?;
+        for (vr, value) in vrs.iter().zip(values.iter_mut()) {
+            match self.lookup(*vr)?.access {
+                Access::Integer { get, .. } => *value = get(&self.model),
+                Access::Real { .. } => return Err(wrong_type(*vr, "Real", "Integer")),
+            }
+        }
+        Ok(())
+    }
+
+    /// The model has no Boolean or String variables: any reference is unknown.
+    pub fn no_such_variables(&self, vrs: &[u32]) -> Result<(), Fail> {
+        self.require(&[
+                Mode::Instantiated,
+                Mode::Initialization,
+                Mode::StepComplete,
+                Mode::Terminated,
+                Mode::Error,
+            ],
+        )?;
+        match vrs.first() {
+            Some(vr) => Err(Fail::Refused(format!("unknown value reference {vr}"))),
+            None => Ok(()),
+        }
+    }
+
+    /// Checks that `var` may be set now to `value`.
+    fn check_set(&self, var: &Variable<M>, value: f64) -> Result<(), Fail> {
+        let name = var.name;
+        let allowed = match var.causality {
+            Causality::Output => {
+                return Err(Fail::Refused(format!("{name} is an output and cannot be set")));
+            }
+            Causality::Parameter => &[Mode::Instantiated, Mode::Initialization][..],
+            Causality::Input => &[Mode::Instantiated, Mode::Initialization, Mode::StepComplete][..],
+        };
+        if !allowed.contains(&self.mode) {
+            return Err(Fail::Refused(match var.causality {
+                Causality::Parameter => format!(
+                    "{name} is a fixed parameter: set it before fmi2ExitInitializationMode (now in {})",
+                    mode_name(self.mode)
+                ),
+                _ => format!("{name} cannot be set in {}", mode_name(self.mode)),
+            }));
+        }
+        if !value.is_finite() {
+            return Err(Fail::Refused(format!("{name} must be finite, got {value}")));
+        }
+        if let Some(min) = var.min
+            && value < min
+        {
+            return Err(Fail::Refused(format!("{name} = {value} is below its minimum {min}")));
+        }
+        if let Some(max) = var.max
+            && value > max
+        {
+            return Err(Fail::Refused(format!("{name} = {value} is above its maximum {max}")));
+        }
+        Ok(())
+    }
+
+    /// Sets all values or, if any is refused, none.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Fail> {
+        self.require(&[Mode::Instantiated, Mode::Initialization, Mode::StepComplete],
+        )?;
+        let mut setters = Vec::with_capacity(vrs.len());
+        for (vr, value) in vrs.iter().zip(values) {
+            let var = self.lookup(*vr)?;
+            let Access::Real { set, .. } = var.access else {
+                return Err(wrong_type(*vr, "Integer", "Real"));
+            };
+            self.check_set(var, *value)?;
+            setters.push((set.expect("settable causality has a setter"), *value));
+        }
+        for (set, value) in setters {
+            set(&mut self.model, value);
+        }
+        Ok(())
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Fail> {
+        self.require(&[Mode::Instantiated, Mode::Initialization, Mode::StepComplete],
+        )?;
+        let mut setters = Vec::with_capacity(vrs.len());
+        for (vr, value) in vrs.iter().zip(values) {
+            let var = self.lookup(*vr)?;
+            let Access::Integer { set, .. } = var.access else {
+                return Err(wrong_type(*vr, "Real", "Integer"));
+            };
+            self.check_set(var, *value as f64)?;
+            setters.push((set.expect("settable causality has a setter"), *value));
+        }
+        for (set, value) in setters {
+            set(&mut self.model, value);
+        }
+        Ok(())
+    }
+
+    pub fn do_step(&mut self, communication_point: f64, h: f64) -> Result<(), Fail> {
+        self.require(&[Mode::StepComplete])?;
+        if !(h > 0.0) || !h.is_finite() {
+            return Err(Fail::Refused(format!(
+                "communicationStepSize must be finite and > 0, got {h}"
+            )));
+        }
+        let now = self.model.time();
+        let tolerance = 1e-9 * now.abs().max(1.0);
+        if !((communication_point - now).abs() <= tolerance) {
+            return Err(Fail::Refused(format!(
+                "currentCommunicationPoint {communication_point} is not the FMU's time {now}"
+            )));
+        }
+        if let Some(stop) = self.stop_time
+            && communication_point + h > stop + tolerance
+        {
+            return Err(Fail::Refused(format!(
+                "a step to {} would pass stopTime {stop}",
+                communication_point + h
+            )));
+        }
+        let mut events = Vec::new();
+        let result = self.model.do_step(h, &mut |e| events.push(e));
+        for e in events {
+            self.note(Category::Events, false, e);
+        }
+        result.map_err(Fail::Broken)
+    }
+
+    pub fn last_successful_time(&self) -> Result<f64, Fail> {
+        self.require(&[Mode::StepComplete, Mode::Terminated, Mode::Error],
+        )?;
+        Ok(self.model.time())
+    }
+
+    pub fn get_state(&self) -> Result<Snapshot<M>, Fail> {
+        self.require(&[
+                Mode::Instantiated,
+                Mode::Initialization,
+                Mode::StepComplete,
+                Mode::Terminated,
+                Mode::Error,
+            ],
+        )?;
+        Ok(Snapshot {
+            model: self.model.clone(),
+            mode: self.mode,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+        })
+    }
+
+    pub fn set_state(&mut self, snapshot: &Snapshot<M>) -> Result<(), Fail> {
+        self.require(&[
+                Mode::Instantiated,
+                Mode::Initialization,
+                Mode::StepComplete,
+                Mode::Terminated,
+                Mode::Error,
+            ],
+        )?;
+        self.model = snapshot.model.clone();
+        self.mode = snapshot.mode;
+        self.start_time = snapshot.start_time;
+        self.stop_time = snapshot.stop_time;
+        Ok(())
+    }
+}
+
+fn wrong_type(vr: u32, is: &str, asked: &str) -> Fail {
+    Fail::Refused(format!("value reference {vr} is {is}, not {asked}"))
+}
+
+impl<M: Model> Snapshot<M> {
+    /// Bytes that restore this state bit for bit: a header naming the model
+    /// (its GUID), then every settable variable in table order, then the
+    /// model's hidden state, all little-endian.
+    pub fn serialize(&self) -> Vec<u8> {
+        let guid = description::guid::<M>();
+        let vars: Vec<f64> = M::variables()
+            .iter()
+            .filter(|v| v.is_settable())
+            .map(|v| v.get_f64(&self.model))
+            .collect();
+        let hidden = self.model.hidden_state();
+        let mut out = Vec::with_capacity(64 + 8 * (vars.len() + hidden.len()));
+        out.extend_from_slice(SNAPSHOT_MAGIC);
+        out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
+        out.extend_from_slice(guid.as_bytes());
+        out.push(mode_code(self.mode));
+        out.extend_from_slice(&self.start_time.to_le_bytes());
+        out.extend_from_slice(&self.stop_time.unwrap_or(f64::NAN).to_le_bytes());
+        for list in [&vars, &hidden] {
+            out.extend_from_slice(&(list.len() as u32).to_le_bytes());
+            for v in list.iter() {
+                out.extend_from_slice(&v.to_le_bytes());
+            }
+        }
+        out
+    }
+
+    /// The inverse of [`Snapshot::serialize`]; refuses bytes of another
+    /// model, another model version or a truncated buffer.
+    pub fn deserialize(bytes: &[u8]) -> Result<Self, Fail> {
+        let bad = |why: &str| Fail::Refused(format!("not a serialized FMU state of this model: {why}"));
+        let mut r = Reader { bytes, at: 0 };
+        if r.take(8).ok_or_else(|| bad("too short"))? != SNAPSHOT_MAGIC {
+            return Err(bad("wrong header"));
+        }
+        let guid_len = r.u32().ok_or_else(|| bad("truncated"))? as usize;
+        let guid = r.take(guid_len).ok_or_else(|| bad("truncated"))?;
+        if guid != description::guid::<M>().as_bytes() {
+            return Err(bad("it was saved by a different model version (GUID differs)"));
+        }
+        let mode = r
+            .take(1)
+            .and_then(|b| mode_from_code(b[0]))
+            .ok_or_else(|| bad("unknown mode"))?;
+        let start_time = r.f64().ok_or_else(|| bad("truncated"))?;
+        let stop = r.f64().ok_or_else(|| bad("truncated"))?;
+        let vars = r.f64_list().ok_or_else(|| bad("truncated"))?;
+        let hidden = r.f64_list().ok_or_else(|| bad("truncated"))?;
+        if r.at != bytes.len() {
+            return Err(bad("trailing bytes"));
+        }
+        let settable: Vec<_> = M::variables().iter().filter(|v| v.is_settable()).collect();
+        if vars.len() != settable.len() {
+            return Err(bad("wrong number of variables"));
+        }
+        let mut model = M::default();
+        for (var, value) in settable.into_iter().zip(vars) {
+            match var.access {
+                Access::Real { set: Some(set), .. } => set(&mut model, value),
+                Access::Integer { set: Some(set), .. } => set(&mut model, value as i32),
+                _ => unreachable!("filtered to settable variables"),
+            }
+        }
+        model.set_hidden_state(&hidden).map_err(|e| bad(&e))?;
+        Ok(Snapshot {
+            model,
+            mode,
+            start_time,
+            stop_time: (!stop.is_nan()).then_some(stop),
+        })
+    }
+}
+
+fn mode_code(mode: Mode) -> u8 {
+    mode as u8
+}
+
+fn mode_from_code(code: u8) -> Option<Mode> {
+    [
+        Mode::Instantiated,
+        Mode::Initialization,
+        Mode::StepComplete,
+        Mode::Terminated,
+        Mode::Error,
+    ]
+    .into_iter()
+    .find(|m| *m as u8 == code)
+}
+
+struct Reader<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize) -> Option<&'a [u8]> {
+        let slice = self.bytes.get(self.at..self.at.checked_add(n)?)?;
+        self.at += n;
+        Some(slice)
+    }
+
+    fn u32(&mut self) -> Option<u32> {
+        Some(u32::from_le_bytes(self.take(4)?.try_into().ok()?))
+    }
+
+    fn f64(&mut self) -> Option<f64> {
+        Some(f64::from_le_bytes(self.take(8)?.try_into().ok()?))
+    }
+
+    fn f64_list(&mut self) -> Option<Vec<f64>> {
+        let n = self.u32()? as usize;
+        if n > self.bytes.len() / 8 {
+            return None;
+        }
+        (0..n).map(|_| self.f64()).collect()
+    }
+}

@@ -1,0 +1,436 @@
+//! The paper's nonlinear 7-DOF full-car model (Section 2.2, Eq. 1-9, Table 1),
+//! with the sign and unit conventions of issue #2. Pure physics: nothing here
+//! knows about FMI.
+//!
+//! Corners are 1 front-left, 2 front-right, 3 rear-left, 4 rear-right (index
+//! 0..4 here). Heights are measured from static equilibrium, so gravity drops
+//! out, as in the paper.
+
+use std::f64::consts::PI;
+
+/// Number of wheels.
+pub const CORNERS: usize = 4;
+/// Generalised coordinates: body heave z, pitch theta, roll phi, wheels y1..y4.
+pub const DOF: usize = 7;
+/// Continuous states: the coordinates and their velocities.
+pub const STATES: usize = 2 * DOF;
+
+/// Everything that stays fixed during a run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Params {
+    /// Body (sprung) mass M, kg.
+    pub body_mass: f64,
+    /// Unsprung masses m1..m4, kg.
+    pub wheel_mass: [f64; CORNERS],
+    /// Roll inertia Ix, kg m2.
+    pub roll_inertia: f64,
+    /// Pitch inertia Iy, kg m2.
+    pub pitch_inertia: f64,
+    /// Linear spring stiffness k1..k4, N/m.
+    pub k: [f64; CORNERS],
+    /// Cubic spring stiffness kn1..kn4, N/m3.
+    pub kn: [f64; CORNERS],
+    /// Damping in extension (deflection rate > 0), N s/m.
+    pub be: f64,
+    /// Damping in compression, N s/m.
+    pub bc: f64,
+    /// Tyre stiffness kt1..kt4, N/m.
+    pub kt: [f64; CORNERS],
+    /// CG to front axle, m.
+    pub a: f64,
+    /// CG to rear axle, m.
+    pub b: f64,
+    /// CG to left track, m.
+    pub c: f64,
+    /// CG to right track, m.
+    pub d: f64,
+    /// Forward speed V, m/s.
+    pub speed: f64,
+    pub fault: Fault,
+    pub road: Road,
+    /// Fixed internal RK4 step, s.
+    pub solver_step: f64,
+}
+
+/// A weakened spring: from `time` on, k and kn of `corner` are scaled by
+/// `1 - reduction`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fault {
+    /// Corner index 0..4 (FMI's `fault_corner` 1..4 minus one).
+    pub corner: usize,
+    /// Fraction of stiffness lost, 0..1.
+    pub reduction: f64,
+    /// Instant the fault appears, s.
+    pub time: f64,
+}
+
+/// The built-in road at the front wheels: a sine plus a step; the rear wheels
+/// see the same profile (a + b) / V later.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Road {
+    /// Sine amplitude, m.
+    pub amplitude: f64,
+    /// Sine wavelength along the road, m.
+    pub wavelength: f64,
+    /// Height of the step, m.
+    pub step_height: f64,
+    /// Instant the front wheels reach the step, s.
+    pub step_time: f64,
+}
+
+impl Default for Params {
+    /// Table 1 of the paper, the fault and road defaults of issue #2.
+    fn default() -> Self {
+        Params {
+            body_mass: 1000.0,
+            wheel_mass: [25.0, 25.0, 45.0, 45.0],
+            roll_inertia: 550.0,
+            pitch_inertia: 1848.0,
+            k: [15000.0, 15000.0, 17000.0, 17000.0],
+            kn: [15000.0, 15000.0, 17000.0, 17000.0],
+            be: 1500.0,
+            bc: 1000.0,
+            kt: [250_000.0; CORNERS],
+            a: 1.2,
+            b: 1.4,
+            c: 0.7,
+            d: 0.8,
+            speed: 10.0,
+            fault: Fault {
+                corner: 0,
+                reduction: 0.0,
+                time: 20.0,
+            },
+            road: Road {
+                amplitude: 0.005,
+                wavelength: 5.0,
+                step_height: 0.0,
+                step_time: 22.0,
+            },
+            solver_step: 1e-3,
+        }
+    }
+}
+
+impl Params {
+    /// Longitudinal lever arm of each corner (x = a, a, -b, -b).
+    pub fn lever_x(&self) -> [f64; CORNERS] {
+        [self.a, self.a, -self.b, -self.b]
+    }
+
+    /// Lateral lever arm of each corner (l = -c, d, -c, d).
+    pub fn lever_l(&self) -> [f64; CORNERS] {
+        [-self.c, self.d, -self.c, self.d]
+    }
+
+    /// Time the rear wheels take to reach what the front wheels see.
+    pub fn axle_delay(&self) -> f64 {
+        (self.a + self.b) / self.speed
+    }
+
+    /// Checks what a single range cannot: the model is defined for these.
+    pub fn validate(&self) -> Result<(), String> {
+        let positive = [
+            ("M", self.body_mass),
+            ("Ix", self.roll_inertia),
+            ("Iy", self.pitch_inertia),
+            ("V", self.speed),
+            ("road_wavelength", self.road.wavelength),
+            ("solver_step", self.solver_step),
+        ];
+        for (name, value) in positive {
+            if !(value > 0.0) {
+                return Err(format!("{name} must be > 0, got {value}"));
+            }
+        }
+        if let Some(i) = self.wheel_mass.iter().position(|m| !(*m > 0.0)) {
+            return Err(format!("m{} must be > 0, got {}", i + 1, self.wheel_mass[i]));
+        }
+        if self.fault.corner >= CORNERS {
+            return Err(format!("fault_corner must be 1..4, got {}", self.fault.corner + 1));
+        }
+        if !(0.0..=1.0).contains(&self.fault.reduction) {
+            return Err(format!("fault_reduction must be in 0..1, got {}", self.fault.reduction));
+        }
+        Ok(())
+    }
+}
+
+/// Signals from outside, held constant over a communication step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inputs {
+    /// Added to the road height under each wheel, m.
+    pub road_ext: [f64; CORNERS],
+    /// Actuator forces f1..f4, N (positive pushes body up, wheel down).
+    pub force: [f64; CORNERS],
+}
+
+/// Everything the model reports at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    pub z: f64,
+    pub theta: f64,
+    pub phi: f64,
+    pub y: [f64; CORNERS],
+    /// Body heave acceleration z'', m/s2.
+    pub acc_body: f64,
+    /// Sprung-mass acceleration above each wheel, z_bi'', m/s2.
+    pub acc_corner: [f64; CORNERS],
+    /// Unsprung-mass accelerations y_i'', m/s2.
+    pub acc_wheel: [f64; CORNERS],
+    /// Suspension deflection D_i = z_bi - y_i, m.
+    pub defl: [f64; CORNERS],
+    /// Road height under each wheel, inputs included, m.
+    pub road: [f64; CORNERS],
+}
+
+/// The integration failed: the state is no longer a number.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NonFinite {
+    pub time: f64,
+}
+
+impl std::fmt::Display for NonFinite {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "the state became non-finite at t = {} s", self.time)
+    }
+}
+
+/// Which side of each time event an instant lies on. Constant within a
+/// substep, because substeps end exactly at events.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Regime {
+    faulted: bool,
+    front_step: bool,
+    rear_step: bool,
+}
+
+/// The car: parameters, inputs, time and the 14 continuous states
+/// `[z, theta, phi, y1..y4, z', theta', phi', y1'..y4']`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Car {
+    pub params: Params,
+    pub inputs: Inputs,
+    pub time: f64,
+    pub state: [f64; STATES],
+}
+
+impl Default for Car {
+    fn default() -> Self {
+        Car::new(Params::default())
+    }
+}
+
+impl Car {
+    /// At rest in static equilibrium at t = 0.
+    pub fn new(params: Params) -> Self {
+        Car {
+            params,
+            inputs: Inputs::default(),
+            time: 0.0,
+            state: [0.0; STATES],
+        }
+    }
+
+    /// Tolerance within which an instant counts as an event time: absorbs
+    /// the rounding of masters that add up step sizes.
+    fn event_tolerance(&self) -> f64 {
+        1e-6 * self.params.solver_step
+    }
+
+    /// Time events: the fault appears, the front wheels reach the step,
+    /// the rear wheels reach it.
+    pub fn events(&self) -> [f64; 3] {
+        let p = &self.params;
+        [p.fault.time, p.road.step_time, p.road.step_time + p.axle_delay()]
+    }
+
+    /// Whether `t` lies within [`Car::advance`]'s tolerance of event time `e`
+    /// or after it.
+    pub fn reached(&self, t: f64, e: f64) -> bool {
+        t >= e - self.event_tolerance()
+    }
+
+    fn regime_at(&self, t: f64) -> Regime {
+        let [fault, front, rear] = self.events();
+        Regime {
+            faulted: self.reached(t, fault),
+            front_step: self.reached(t, front),
+            rear_step: self.reached(t, rear),
+        }
+    }
+
+    /// Road height under each wheel at `t`, inputs included.
+    fn road_at(&self, t: f64, regime: Regime) -> [f64; CORNERS] {
+        let p = &self.params;
+        let omega = 2.0 * PI * p.speed / p.road.wavelength;
+        let front = p.road.amplitude * (omega * t).sin()
+            + if regime.front_step { p.road.step_height } else { 0.0 };
+        let rear = p.road.amplitude * (omega * (t - p.axle_delay())).sin()
+            + if regime.rear_step { p.road.step_height } else { 0.0 };
+        let ext = self.inputs.road_ext;
+        [front + ext[0], front + ext[1], rear + ext[2], rear + ext[3]]
+    }
+
+    /// The outputs at the current time and state.
+    pub fn outputs(&self) -> Outputs {
+        let regime = self.regime_at(self.time);
+        let road = self.road_at(self.time, regime);
+        let forces = Forces::new(&self.params, &self.inputs, regime);
+        let s = &self.state;
+        let (acc, defl) = forces.accelerations(s, &road);
+        let (sth, cth) = s[1].sin_cos();
+        let (sph, cph) = s[2].sin_cos();
+        let (x, l) = (self.params.lever_x(), self.params.lever_l());
+        let pitch = cth * acc[1] - sth * s[8] * s[8];
+        let roll = cph * acc[2] - sph * s[9] * s[9];
+        Outputs {
+            z: s[0],
+            theta: s[1],
+            phi: s[2],
+            y: [s[3], s[4], s[5], s[6]],
+            acc_body: acc[0],
+            acc_corner: std::array::from_fn(|i| acc[0] + x[i] * pitch + l[i] * roll),
+            acc_wheel: [acc[3], acc[4], acc[5], acc[6]],
+            defl,
+            road,
+        }
+    }
+
+    /// Integrates from `time` to `time + h` by classical RK4: whole substeps of
+    /// `solver_step` plus one shorter last one, each substep ending exactly at
+    /// any time event it would cross.
+    pub fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
+        let dt = self.params.solver_step;
+        let eps = self.event_tolerance();
+        let start = self.time;
+        let end = start + h;
+        let mut t = start;
+        let mut k = 0u64;
+        while t < end - eps {
+            let mut grid = start + (k + 1) as f64 * dt;
+            if grid > end - eps {
+                grid = end;
+            }
+            let event = self
+                .events()
+                .into_iter()
+                .filter(|&e| e > t + eps && e < grid - eps)
+                .fold(f64::INFINITY, f64::min);
+            let target = if event.is_finite() {
+                event
+            } else {
+                k += 1;
+                grid
+            };
+            self.rk4(t, target - t);
+            t = target;
+            if !self.state.iter().all(|v| v.is_finite()) {
+                self.time = t;
+                return Err(NonFinite { time: t });
+            }
+        }
+        self.time = end;
+        Ok(())
+    }
+
+    /// One RK4 step; the caller guarantees no event inside (t0, t0 + h).
+    fn rk4(&mut self, t0: f64, h: f64) {
+        let regime = self.regime_at(t0);
+        let forces = Forces::new(&self.params, &self.inputs, regime);
+        let road0 = self.road_at(t0, regime);
+        let road_mid = self.road_at(t0 + 0.5 * h, regime);
+        let road1 = self.road_at(t0 + h, regime);
+        let s0 = self.state;
+        let f = |s: &[f64; STATES], road: &[f64; CORNERS]| {
+            let (acc, _) = forces.accelerations(s, road);
+            let mut ds = [0.0; STATES];
+            ds[..DOF].copy_from_slice(&s[DOF..]);
+            ds[DOF..].copy_from_slice(&acc);
+            ds
+        };
+        let axpy = |a: f64, k: &[f64; STATES]| std::array::from_fn(|i| s0[i] + a * k[i]);
+        let k1 = f(&s0, &road0);
+        let k2 = f(&axpy(0.5 * h, &k1), &road_mid);
+        let k3 = f(&axpy(0.5 * h, &k2), &road_mid);
+        let k4 = f(&axpy(h, &k3), &road1);
+        self.state = std::array::from_fn(|i| {
+            s0[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i])
+        });
+    }
+}
+
+/// The force laws with the constants of one regime resolved.
+struct Forces {
+    x: [f64; CORNERS],
+    l: [f64; CORNERS],
+    k: [f64; CORNERS],
+    kn: [f64; CORNERS],
+    be: f64,
+    bc: f64,
+    kt: [f64; CORNERS],
+    inv_wheel_mass: [f64; CORNERS],
+    inv_body_mass: f64,
+    inv_pitch_inertia: f64,
+    inv_roll_inertia: f64,
+    force: [f64; CORNERS],
+}
+
+impl Forces {
+    fn new(p: &Params, inputs: &Inputs, regime: Regime) -> Self {
+        let (mut k, mut kn) = (p.k, p.kn);
+        if regime.faulted {
+            let keep = 1.0 - p.fault.reduction;
+            k[p.fault.corner] *= keep;
+            kn[p.fault.corner] *= keep;
+        }
+        Forces {
+            x: p.lever_x(),
+            l: p.lever_l(),
+            k,
+            kn,
+            be: p.be,
+            bc: p.bc,
+            kt: p.kt,
+            inv_wheel_mass: p.wheel_mass.map(|m| 1.0 / m),
+            inv_body_mass: 1.0 / p.body_mass,
+            inv_pitch_inertia: 1.0 / p.pitch_inertia,
+            inv_roll_inertia: 1.0 / p.roll_inertia,
+            force: inputs.force,
+        }
+    }
+
+    /// Generalised accelerations `[z'', theta'', phi'', y1''..y4'']` and the
+    /// suspension deflections, from Eq. 1-9.
+    #[inline]
+    fn accelerations(
+        &self,
+        s: &[f64; STATES],
+        road: &[f64; CORNERS],
+    ) -> ([f64; DOF], [f64; CORNERS]) {
+        let (sth, cth) = s[1].sin_cos();
+        let (sph, cph) = s[2].sin_cos();
+        let mut acc = [0.0; DOF];
+        let mut defl = [0.0; CORNERS];
+        let (mut heave, mut pitch, mut roll) = (0.0, 0.0, 0.0);
+        for i in 0..CORNERS {
+            let body = s[0] + self.x[i] * sth + self.l[i] * sph;
+            let body_rate = s[7] + self.x[i] * cth * s[8] + self.l[i] * cph * s[9];
+            let d = body - s[3 + i];
+            let rate = body_rate - s[10 + i];
+            let spring = self.k[i] * d + self.kn[i] * d * d * d;
+            let damper = if rate > 0.0 { self.be } else { self.bc } * rate;
+            let on_body = self.force[i] - spring - damper;
+            heave += on_body;
+            pitch += self.x[i] * on_body;
+            roll += self.l[i] * on_body;
+            let tyre = self.kt[i] * (s[3 + i] - road[i]);
+            acc[3 + i] = (spring + damper - tyre - self.force[i]) * self.inv_wheel_mass[i];
+            defl[i] = d;
+        }
+        acc[0] = heave * self.inv_body_mass;
+        acc[1] = cth * pitch * self.inv_pitch_inertia;
+        acc[2] = cph * roll * self.inv_roll_inertia;
+        (acc, defl)
+    }
+}

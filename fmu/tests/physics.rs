@@ -1,0 +1,209 @@
+//! Tests that would catch wrong physics in the full-car model.
+
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
+use suspension::model::{Car, DOF, Params};
+
+/// Runs `car` for `duration` at communication step `h`, recording outputs.
+fn run(car: &mut Car, duration: f64, h: f64) -> Vec<suspension::model::Outputs> {
+    let n = (duration / h).round() as usize;
+    let mut out = vec![car.outputs()];
+    for _ in 0..n {
+        car.advance(h).expect("finite");
+        out.push(car.outputs());
+    }
+    out
+}
+
+fn flat_road() -> Params {
+    let mut p = Params::default();
+    p.road.amplitude = 0.0;
+    p.road.step_height = 0.0;
+    p
+}
+
+#[test]
+fn zero_input_stays_at_rest() {
+    let mut car = Car::new(flat_road());
+    car.params.fault.reduction = 0.7;
+    run(&mut car, 40.0, 0.01);
+    assert_eq!(car.state, [0.0; 14], "no road, no force: nothing may move");
+    assert_eq!(car.outputs().acc_corner, [0.0; 4]);
+}
+
+#[test]
+fn actuator_force_moves_the_car() {
+    let mut car = Car::new(flat_road());
+    car.inputs.force = [500.0; 4];
+    run(&mut car, 1.0, 0.01);
+    assert!(car.state[0] > 1e-4, "an upward force on the body must lift it");
+}
+
+#[test]
+fn symmetric_road_and_car_gives_zero_roll() {
+    // Table 1's car is not left/right symmetric (c = 0.7, d = 0.8), so heave
+    // rolls it; with c = d the same road on both sides must give no roll.
+    let mut p = Params::default();
+    p.c = 0.75;
+    p.d = 0.75;
+    p.road.step_height = 0.01;
+    p.road.step_time = 5.0;
+    let mut car = Car::new(p);
+    let out = run(&mut car, 10.0, 0.01);
+    assert!(out.iter().all(|o| o.phi == 0.0), "roll must stay exactly zero");
+    assert!(out.iter().any(|o| o.z.abs() > 1e-3), "the car must move");
+
+    let mut lopsided = Car::new(Params {
+        road: car.params.road.clone(),
+        ..Params::default()
+    });
+    let out = run(&mut lopsided, 10.0, 0.01);
+    assert!(out.iter().any(|o| o.phi.abs() > 1e-5), "with c != d heave couples into roll");
+}
+
+/// Mass and stiffness matrices of the undamped model linearised about rest,
+/// derived here independently from Eq. 1-9: q = (z, theta, phi, y1..y4),
+/// deflection D_i = z + x_i theta + l_i phi - y_i.
+fn linear_model(p: &Params) -> (DVector<f64>, DMatrix<f64>) {
+    let mass = DVector::from_vec(vec![
+        p.body_mass,
+        p.pitch_inertia,
+        p.roll_inertia,
+        p.wheel_mass[0],
+        p.wheel_mass[1],
+        p.wheel_mass[2],
+        p.wheel_mass[3],
+    ]);
+    let (x, l) = (p.lever_x(), p.lever_l());
+    let mut k = DMatrix::zeros(DOF, DOF);
+    for i in 0..4 {
+        let mut g = DVector::zeros(DOF);
+        g[0] = 1.0;
+        g[1] = x[i];
+        g[2] = l[i];
+        g[3 + i] = -1.0;
+        k += p.k[i] * &g * g.transpose();
+        k[(3 + i, 3 + i)] += p.kt[i];
+    }
+    (mass, k)
+}
+
+#[test]
+fn free_response_has_the_natural_frequencies_of_the_linearised_model() {
+    let mut p = flat_road();
+    p.be = 0.0;
+    p.bc = 0.0;
+    let (mass, k) = linear_model(&p);
+    // Mass-normalised: A = M^-1/2 K M^-1/2, eigenvalues omega^2.
+    let inv_sqrt = mass.map(|m| 1.0 / m.sqrt());
+    let a = DMatrix::from_fn(DOF, DOF, |r, c| inv_sqrt[r] * k[(r, c)] * inv_sqrt[c]);
+    let eig = SymmetricEigen::new(a);
+    for mode in 0..DOF {
+        let omega = eig.eigenvalues[mode].sqrt();
+        let shape = eig.eigenvectors.column(mode).component_mul(&inv_sqrt);
+        let shape = &shape / shape.amax();
+        // Start displaced 0.1 mm along the mode shape; it must oscillate
+        // alone at its own frequency.
+        let mut car = Car::new(p.clone());
+        for j in 0..DOF {
+            car.state[j] = 1e-4 * shape[j];
+        }
+        let h = 1e-3;
+        let cycles = 20.0;
+        let duration = cycles * 2.0 * std::f64::consts::PI / omega;
+        let project = |s: &[f64; 14]| (0..DOF).map(|j| s[j] * shape[j] * mass[j]).sum::<f64>();
+        let mut crossings = Vec::new();
+        let (mut t, mut prev) = (0.0, project(&car.state));
+        while t < duration {
+            car.advance(h).unwrap();
+            t += h;
+            let now = project(&car.state);
+            if prev.signum() != now.signum() && now != 0.0 {
+                crossings.push(t - h * now / (now - prev));
+            }
+            prev = now;
+        }
+        let periods = (crossings.len() - 1) as f64 / 2.0;
+        let measured = 2.0 * std::f64::consts::PI * periods / (crossings.last().unwrap() - crossings[0]);
+        let f = omega / (2.0 * std::f64::consts::PI);
+        assert!(
+            (measured / omega - 1.0).abs() < 2e-3,
+            "mode {mode}: linear model {f:.4} Hz, simulated {:.4} Hz",
+            measured / (2.0 * std::f64::consts::PI)
+        );
+    }
+}
+
+#[test]
+fn halving_the_communication_step_changes_nothing_beyond_solver_error() {
+    let mut p = Params::default();
+    p.fault.reduction = 0.5;
+    p.road.step_height = 0.01;
+    let coarse = run(&mut Car::new(p.clone()), 40.0, 0.01);
+    let fine = run(&mut Car::new(p.clone()), 40.0, 0.005);
+    let scale = coarse.iter().map(|o| o.acc_corner[0].abs()).fold(0.0, f64::max);
+    let worst = coarse
+        .iter()
+        .zip(fine.iter().step_by(2))
+        .map(|(a, b)| (a.acc_corner[0] - b.acc_corner[0]).abs())
+        .fold(0.0, f64::max);
+    assert!(worst <= 1e-9 * scale, "same substep grid: only rounding may differ ({worst})");
+
+    // A step that is no multiple of the solver step leaves a shorter last
+    // substep: now the solver's own error shows, and it must be small.
+    let odd = run(&mut Car::new(p), 40.0, 0.0125);
+    // Common instants every 0.05 s.
+    let worst = odd
+        .iter()
+        .step_by(4)
+        .zip(coarse.iter().step_by(5))
+        .map(|(a, b)| (a.acc_corner[0] - b.acc_corner[0]).abs())
+        .fold(0.0, f64::max);
+    assert!(worst <= 1e-4 * scale, "solver error {worst} against signal {scale}");
+}
+
+#[test]
+fn the_fault_takes_effect_exactly_at_fault_time() {
+    let healthy = Params::default();
+    let mut faulty = Params::default();
+    faulty.fault.reduction = 0.6;
+    let a = run(&mut Car::new(healthy), 21.0, 0.01);
+    let b = run(&mut Car::new(faulty), 21.0, 0.01);
+    let at = 2000; // t = 20 s
+    assert!(a[..at].iter().zip(&b[..at]).all(|(a, b)| a == b), "identical before the fault");
+    assert_eq!(a[at].z, b[at].z, "the state is continuous at the fault");
+    assert_ne!(a[at].acc_corner[0], b[at].acc_corner[0], "the force changes at t = fault_time");
+}
+
+#[test]
+fn substeps_end_exactly_at_time_events() {
+    // An event between grid points: if a substep straddled it, the error
+    // would shrink only linearly with the step; hitting it keeps RK4's
+    // fourth order (error / 16 per halving).
+    let mut p = Params::default();
+    p.fault.reduction = 0.9;
+    p.fault.time = 20.000_37;
+    p.road.step_height = 0.01;
+    p.road.step_time = 20.000_61;
+    let at = |dt: f64| {
+        let mut car = Car::new(Params {
+            solver_step: dt,
+            ..p.clone()
+        });
+        car.advance(20.0).unwrap();
+        car.advance(0.5).unwrap();
+        car.state
+    };
+    let (s1, s2, s3) = (at(4e-3), at(2e-3), at(1e-3));
+    let e12 = (s1[10] - s2[10]).abs();
+    let e23 = (s2[10] - s3[10]).abs();
+    assert!(e12 / e23 > 10.0, "convergence ratio {} (fourth order gives 16)", e12 / e23);
+}
+
+#[test]
+fn a_diverging_state_is_an_error_not_a_number() {
+    let mut p = Params::default();
+    p.solver_step = 0.5; // far past RK4's stability limit for the wheel hop
+    let mut car = Car::new(p);
+    let err = (0..1000).find_map(|_| car.advance(0.5).err());
+    assert!(err.is_some(), "the integration must report the blow-up");
+}

@@ -1,0 +1,363 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="suspension"
+  guid="{6870d00b-d6bb-5413-b272-acb8e9caf34e}"
+  description="Nonlinear 7-DOF full-car suspension with a spring fault (Table 1 of the paper)"
+  version="0.1.0"
+  generationTool="suspension 0.1.0"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+  <CoSimulation
+    modelIdentifier="suspension"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1"/>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="N/m3"><BaseUnit kg="1" m="-2" s="-2"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Time events: the fault appears, a wheel reaches the road step"/>
+    <Category name="logStatusError" description="Why a call returned fmi2Error"/>
+    <Category name="logCalls" description="Every FMI function call"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="40" stepSize="0.01"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="M" valueReference="0" description="Body (sprung) mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="1000" min="0.000000000001"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="m1" valueReference="1" description="Unsprung mass, front left" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="25" min="0.000000000001"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="m2" valueReference="2" description="Unsprung mass, front right" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="25" min="0.000000000001"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="m3" valueReference="3" description="Unsprung mass, rear left" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="45" min="0.000000000001"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="m4" valueReference="4" description="Unsprung mass, rear right" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="45" min="0.000000000001"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="Ix" valueReference="5" description="Roll inertia of the body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="550" min="0.000000000001"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="Iy" valueReference="6" description="Pitch inertia of the body" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="1848" min="0.000000000001"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="k1" valueReference="7" description="Linear spring stiffness, front left" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="15000" min="0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="k2" valueReference="8" description="Linear spring stiffness, front right" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="15000" min="0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="k3" valueReference="9" description="Linear spring stiffness, rear left" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="17000" min="0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="k4" valueReference="10" description="Linear spring stiffness, rear right" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="17000" min="0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="kn1" valueReference="11" description="Cubic spring stiffness, front left" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m3" start="15000" min="0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="kn2" valueReference="12" description="Cubic spring stiffness, front right" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m3" start="15000" min="0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="kn3" valueReference="13" description="Cubic spring stiffness, rear left" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m3" start="17000" min="0"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="kn4" valueReference="14" description="Cubic spring stiffness, rear right" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m3" start="17000" min="0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="be" valueReference="15" description="Damping in extension (deflection rate &gt; 0), all corners" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1500" min="0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="bc" valueReference="16" description="Damping in compression (deflection rate &lt;= 0), all corners" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1000" min="0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="kt1" valueReference="17" description="Tyre stiffness, front left" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="250000" min="0"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="kt2" valueReference="18" description="Tyre stiffness, front right" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="250000" min="0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="kt3" valueReference="19" description="Tyre stiffness, rear left" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="250000" min="0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="kt4" valueReference="20" description="Tyre stiffness, rear right" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="250000" min="0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="a" valueReference="21" description="Centre of gravity to front axle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.2" min="0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="b" valueReference="22" description="Centre of gravity to rear axle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.4" min="0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="c" valueReference="23" description="Centre of gravity to left wheels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.7" min="0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="d" valueReference="24" description="Centre of gravity to right wheels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.8" min="0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="V" valueReference="25" description="Forward speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="10" min="0.000000000001"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="fault_corner" valueReference="26" description="Corner whose spring weakens: 1 front left, 2 front right, 3 rear left, 4 rear right" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="4"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="fault_reduction" valueReference="27" description="Fraction of k and kn lost from fault_time on" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="fault_time" valueReference="28" description="Instant the spring fault appears" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="20"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="road_amplitude" valueReference="29" description="Amplitude of the sine road" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.005"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="road_wavelength" valueReference="30" description="Wavelength of the sine road" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="5" min="0.000000000001"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="step_height" valueReference="31" description="Height of the road step (negative: a step down)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="step_time" valueReference="32" description="Instant the front wheels reach the step; the rear ones (a + b) / V later" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="22"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="solver_step" valueReference="33" description="Fixed internal RK4 step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.001" min="0.000000000001" max="1"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="road_ext1" valueReference="100" description="Added to the road height under the front-left wheel" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="road_ext2" valueReference="101" description="Added to the road height under the front-right wheel" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="road_ext3" valueReference="102" description="Added to the road height under the rear-left wheel" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="road_ext4" valueReference="103" description="Added to the road height under the rear-right wheel" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="f1" valueReference="104" description="Actuator force, front left (pushes body up, wheel down)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="f2" valueReference="105" description="Actuator force, front right" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="f3" valueReference="106" description="Actuator force, rear left" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="f4" valueReference="107" description="Actuator force, rear right" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="z" valueReference="200" description="Body heave at the centre of gravity, up positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="theta" valueReference="201" description="Body pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="phi" valueReference="202" description="Body roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="y1" valueReference="203" description="Unsprung height, front left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="y2" valueReference="204" description="Unsprung height, front right" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="y3" valueReference="205" description="Unsprung height, rear left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="y4" valueReference="206" description="Unsprung height, rear right" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="acc_body" valueReference="207" description="Body heave acceleration z''" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="acc_corner1" valueReference="208" description="Sprung-mass acceleration above the front-left wheel (the paper's measured signal)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="acc_corner2" valueReference="209" description="Sprung-mass acceleration above the front-right wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="acc_corner3" valueReference="210" description="Sprung-mass acceleration above the rear-left wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="acc_corner4" valueReference="211" description="Sprung-mass acceleration above the rear-right wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="acc_wheel1" valueReference="212" description="Unsprung-mass acceleration, front left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="acc_wheel2" valueReference="213" description="Unsprung-mass acceleration, front right" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="acc_wheel3" valueReference="214" description="Unsprung-mass acceleration, rear left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="acc_wheel4" valueReference="215" description="Unsprung-mass acceleration, rear right" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="defl1" valueReference="216" description="Suspension deflection D1 = body corner height - wheel height, front left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="defl2" valueReference="217" description="Suspension deflection, front right" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="defl3" valueReference="218" description="Suspension deflection, rear left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="defl4" valueReference="219" description="Suspension deflection, rear right" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="road1" valueReference="220" description="Road height under the front-left wheel, input included" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="road2" valueReference="221" description="Road height under the front-right wheel, input included" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="road3" valueReference="222" description="Road height under the rear-left wheel, input included" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="road4" valueReference="223" description="Road height under the rear-right wheel, input included" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,128 @@
+//! Project tasks, run as `cargo xtask <task>`:
+//!
+//! - `bundle`: build the release library and write `target/fmu/suspension.fmu`;
+//! - `model-description`: rewrite `modelDescription.xml` from the variable table;
+//! - `test`: bundle, then every test: Rust (`cargo test`) and the Python
+//!   clients in `tests/python` (fmpy, libcosimpy, ecospy) from `.venv`.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+use suspension::fmi2::{Model, description};
+
+type Fmu = suspension::Exported;
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives in the workspace")
+        .to_path_buf()
+}
+
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target"))
+}
+
+fn run(cmd: &mut Command) -> Result<(), String> {
+    let status = cmd
+        .current_dir(root())
+        .status()
+        .map_err(|e| format!("cannot start {cmd:?}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{cmd:?} failed ({status})"))
+    }
+}
+
+fn cargo() -> Command {
+    Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
+}
+
+/// The committed model description must be what the code generates.
+fn check_model_description() -> Result<String, String> {
+    let generated = description::model_description::<Fmu>();
+    let path = root().join("modelDescription.xml");
+    let committed = std::fs::read_to_string(&path).unwrap_or_default();
+    if committed != generated {
+        return Err(format!(
+            "{} is out of date with the variable table: run `cargo xtask model-description`",
+            path.display()
+        ));
+    }
+    Ok(generated)
+}
+
+fn bundle() -> Result<PathBuf, String> {
+    let xml = check_model_description()?;
+    run(cargo().args(["build", "--release", "--package", "suspension-fmu", "--lib"]))?;
+    let id = Fmu::INFO.model_identifier;
+    let library = target_dir().join("release").join("libsuspension.so");
+    let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
+    let out_dir = target_dir().join("fmu");
+    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let fmu = out_dir.join(format!("{id}.fmu"));
+    // Written beside and renamed, so a failed bundle never looks complete.
+    let partial = out_dir.join(format!(".{id}.fmu.partial"));
+    let html = description::documentation_html::<Fmu>();
+    let write = || -> zip::result::ZipResult<()> {
+        let file = std::fs::File::create(&partial)?;
+        let mut zip = zip::ZipWriter::new(file);
+        let options = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated);
+        let entries: [(String, &[u8]); 3] = [
+            ("modelDescription.xml".into(), xml.as_bytes()),
+            (format!("binaries/linux64/{id}.so"), &binary),
+            ("documentation/index.html".into(), html.as_bytes()),
+        ];
+        for (name, bytes) in entries {
+            zip.start_file(name, options)?;
+            zip.write_all(bytes)?;
+        }
+        zip.finish()?.sync_all()?;
+        Ok(())
+    };
+    write().map_err(|e| format!("writing {}: {e}", partial.display()))?;
+    std::fs::rename(&partial, &fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    Ok(fmu)
+}
+
+fn test() -> Result<(), String> {
+    let fmu = bundle()?;
+    run(cargo().args(["test", "--workspace"]).env("SUSPENSION_FMU", &fmu))?;
+    let python = root().join(".venv/bin/python");
+    if !python.exists() {
+        return Err(format!(
+            "{} is missing: run `bash .ci/setup` first",
+            python.display()
+        ));
+    }
+    run(Command::new(python)
+        .args(["-m", "pytest", "-q", "tests/python"])
+        .env("SUSPENSION_FMU", &fmu))
+}
+
+fn main() -> ExitCode {
+    let task = std::env::args().nth(1).unwrap_or_default();
+    let result = match task.as_str() {
+        "bundle" => bundle().map(|fmu| println!("wrote {}", fmu.display())),
+        "model-description" => {
+            let path = root().join("modelDescription.xml");
+            std::fs::write(&path, description::model_description::<Fmu>())
+                .map(|()| println!("wrote {}", path.display()))
+                .map_err(|e| format!("{}: {e}", path.display()))
+        }
+        "test" => test(),
+        _ => Err("usage: cargo xtask <bundle | model-description | test>".into()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
