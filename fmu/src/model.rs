@@ -139,21 +139,36 @@ impl Params {
             ("solver_step", self.solver_step),
         ];
         for (name, value) in positive {
-            if !(value > 0.0) {
+            if !is_positive(value) {
                 return Err(format!("{name} must be > 0, got {value}"));
             }
         }
-        if let Some(i) = self.wheel_mass.iter().position(|m| !(*m > 0.0)) {
-            return Err(format!("m{} must be > 0, got {}", i + 1, self.wheel_mass[i]));
+        if let Some(i) = self.wheel_mass.iter().position(|m| !is_positive(*m)) {
+            return Err(format!(
+                "m{} must be > 0, got {}",
+                i + 1,
+                self.wheel_mass[i]
+            ));
         }
         if self.fault.corner >= CORNERS {
-            return Err(format!("fault_corner must be 1..4, got {}", self.fault.corner + 1));
+            return Err(format!(
+                "fault_corner must be 1..4, got {}",
+                self.fault.corner + 1
+            ));
         }
         if !(0.0..=1.0).contains(&self.fault.reduction) {
-            return Err(format!("fault_reduction must be in 0..1, got {}", self.fault.reduction));
+            return Err(format!(
+                "fault_reduction must be in 0..1, got {}",
+                self.fault.reduction
+            ));
         }
         Ok(())
     }
+}
+
+/// False for zero, negative numbers and NaN.
+fn is_positive(value: f64) -> bool {
+    value > 0.0
 }
 
 /// Signals from outside, held constant over a communication step.
@@ -242,7 +257,11 @@ impl Car {
     /// the rear wheels reach it.
     pub fn events(&self) -> [f64; 3] {
         let p = &self.params;
-        [p.fault.time, p.road.step_time, p.road.step_time + p.axle_delay()]
+        [
+            p.fault.time,
+            p.road.step_time,
+            p.road.step_time + p.axle_delay(),
+        ]
     }
 
     /// Whether `t` lies within [`Car::advance`]'s tolerance of event time `e`
@@ -265,9 +284,17 @@ impl Car {
         let p = &self.params;
         let omega = 2.0 * PI * p.speed / p.road.wavelength;
         let front = p.road.amplitude * (omega * t).sin()
-            + if regime.front_step { p.road.step_height } else { 0.0 };
+            + if regime.front_step {
+                p.road.step_height
+            } else {
+                0.0
+            };
         let rear = p.road.amplitude * (omega * (t - p.axle_delay())).sin()
-            + if regime.rear_step { p.road.step_height } else { 0.0 };
+            + if regime.rear_step {
+                p.road.step_height
+            } else {
+                0.0
+            };
         let ext = self.inputs.road_ext;
         [front + ext[0], front + ext[1], rear + ext[2], rear + ext[3]]
     }
@@ -354,9 +381,8 @@ impl Car {
         let k2 = f(&axpy(0.5 * h, &k1), &road_mid);
         let k3 = f(&axpy(0.5 * h, &k2), &road_mid);
         let k4 = f(&axpy(h, &k3), &road1);
-        self.state = std::array::from_fn(|i| {
-            s0[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i])
-        });
+        self.state =
+            std::array::from_fn(|i| s0[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]));
     }
 }
 

@@ -84,30 +84,153 @@ const NONNEGATIVE: Option<f64> = Some(0.0);
 
 static VARIABLES: &[Variable<Suspension>] = &[
     parameter!("M", 0, "kg", "Body (sprung) mass", params.body_mass).range(POSITIVE, None),
-    parameter!("m1", 1, "kg", "Unsprung mass, front left", params.wheel_mass[0]).range(POSITIVE, None),
-    parameter!("m2", 2, "kg", "Unsprung mass, front right", params.wheel_mass[1]).range(POSITIVE, None),
-    parameter!("m3", 3, "kg", "Unsprung mass, rear left", params.wheel_mass[2]).range(POSITIVE, None),
-    parameter!("m4", 4, "kg", "Unsprung mass, rear right", params.wheel_mass[3]).range(POSITIVE, None),
-    parameter!("Ix", 5, "kg.m2", "Roll inertia of the body", params.roll_inertia).range(POSITIVE, None),
-    parameter!("Iy", 6, "kg.m2", "Pitch inertia of the body", params.pitch_inertia).range(POSITIVE, None),
-    parameter!("k1", 7, "N/m", "Linear spring stiffness, front left", params.k[0]).range(NONNEGATIVE, None),
-    parameter!("k2", 8, "N/m", "Linear spring stiffness, front right", params.k[1]).range(NONNEGATIVE, None),
-    parameter!("k3", 9, "N/m", "Linear spring stiffness, rear left", params.k[2]).range(NONNEGATIVE, None),
-    parameter!("k4", 10, "N/m", "Linear spring stiffness, rear right", params.k[3]).range(NONNEGATIVE, None),
-    parameter!("kn1", 11, "N/m3", "Cubic spring stiffness, front left", params.kn[0]).range(NONNEGATIVE, None),
-    parameter!("kn2", 12, "N/m3", "Cubic spring stiffness, front right", params.kn[1]).range(NONNEGATIVE, None),
-    parameter!("kn3", 13, "N/m3", "Cubic spring stiffness, rear left", params.kn[2]).range(NONNEGATIVE, None),
-    parameter!("kn4", 14, "N/m3", "Cubic spring stiffness, rear right", params.kn[3]).range(NONNEGATIVE, None),
-    parameter!("be", 15, "N.s/m", "Damping in extension (deflection rate > 0), all corners", params.be).range(NONNEGATIVE, None),
-    parameter!("bc", 16, "N.s/m", "Damping in compression (deflection rate <= 0), all corners", params.bc).range(NONNEGATIVE, None),
-    parameter!("kt1", 17, "N/m", "Tyre stiffness, front left", params.kt[0]).range(NONNEGATIVE, None),
-    parameter!("kt2", 18, "N/m", "Tyre stiffness, front right", params.kt[1]).range(NONNEGATIVE, None),
-    parameter!("kt3", 19, "N/m", "Tyre stiffness, rear left", params.kt[2]).range(NONNEGATIVE, None),
-    parameter!("kt4", 20, "N/m", "Tyre stiffness, rear right", params.kt[3]).range(NONNEGATIVE, None),
+    parameter!(
+        "m1",
+        1,
+        "kg",
+        "Unsprung mass, front left",
+        params.wheel_mass[0]
+    )
+    .range(POSITIVE, None),
+    parameter!(
+        "m2",
+        2,
+        "kg",
+        "Unsprung mass, front right",
+        params.wheel_mass[1]
+    )
+    .range(POSITIVE, None),
+    parameter!(
+        "m3",
+        3,
+        "kg",
+        "Unsprung mass, rear left",
+        params.wheel_mass[2]
+    )
+    .range(POSITIVE, None),
+    parameter!(
+        "m4",
+        4,
+        "kg",
+        "Unsprung mass, rear right",
+        params.wheel_mass[3]
+    )
+    .range(POSITIVE, None),
+    parameter!(
+        "Ix",
+        5,
+        "kg.m2",
+        "Roll inertia of the body",
+        params.roll_inertia
+    )
+    .range(POSITIVE, None),
+    parameter!(
+        "Iy",
+        6,
+        "kg.m2",
+        "Pitch inertia of the body",
+        params.pitch_inertia
+    )
+    .range(POSITIVE, None),
+    parameter!(
+        "k1",
+        7,
+        "N/m",
+        "Linear spring stiffness, front left",
+        params.k[0]
+    )
+    .range(NONNEGATIVE, None),
+    parameter!(
+        "k2",
+        8,
+        "N/m",
+        "Linear spring stiffness, front right",
+        params.k[1]
+    )
+    .range(NONNEGATIVE, None),
+    parameter!(
+        "k3",
+        9,
+        "N/m",
+        "Linear spring stiffness, rear left",
+        params.k[2]
+    )
+    .range(NONNEGATIVE, None),
+    parameter!(
+        "k4",
+        10,
+        "N/m",
+        "Linear spring stiffness, rear right",
+        params.k[3]
+    )
+    .range(NONNEGATIVE, None),
+    parameter!(
+        "kn1",
+        11,
+        "N/m3",
+        "Cubic spring stiffness, front left",
+        params.kn[0]
+    )
+    .range(NONNEGATIVE, None),
+    parameter!(
+        "kn2",
+        12,
+        "N/m3",
+        "Cubic spring stiffness, front right",
+        params.kn[1]
+    )
+    .range(NONNEGATIVE, None),
+    parameter!(
+        "kn3",
+        13,
+        "N/m3",
+        "Cubic spring stiffness, rear left",
+        params.kn[2]
+    )
+    .range(NONNEGATIVE, None),
+    parameter!(
+        "kn4",
+        14,
+        "N/m3",
+        "Cubic spring stiffness, rear right",
+        params.kn[3]
+    )
+    .range(NONNEGATIVE, None),
+    parameter!(
+        "be",
+        15,
+        "N.s/m",
+        "Damping in extension (deflection rate > 0), all corners",
+        params.be
+    )
+    .range(NONNEGATIVE, None),
+    parameter!(
+        "bc",
+        16,
+        "N.s/m",
+        "Damping in compression (deflection rate <= 0), all corners",
+        params.bc
+    )
+    .range(NONNEGATIVE, None),
+    parameter!("kt1", 17, "N/m", "Tyre stiffness, front left", params.kt[0])
+        .range(NONNEGATIVE, None),
+    parameter!(
+        "kt2",
+        18,
+        "N/m",
+        "Tyre stiffness, front right",
+        params.kt[1]
+    )
+    .range(NONNEGATIVE, None),
+    parameter!("kt3", 19, "N/m", "Tyre stiffness, rear left", params.kt[2])
+        .range(NONNEGATIVE, None),
+    parameter!("kt4", 20, "N/m", "Tyre stiffness, rear right", params.kt[3])
+        .range(NONNEGATIVE, None),
     parameter!("a", 21, "m", "Centre of gravity to front axle", params.a).range(NONNEGATIVE, None),
     parameter!("b", 22, "m", "Centre of gravity to rear axle", params.b).range(NONNEGATIVE, None),
     parameter!("c", 23, "m", "Centre of gravity to left wheels", params.c).range(NONNEGATIVE, None),
-    parameter!("d", 24, "m", "Centre of gravity to right wheels", params.d).range(NONNEGATIVE, None),
+    parameter!("d", 24, "m", "Centre of gravity to right wheels", params.d)
+        .range(NONNEGATIVE, None),
     parameter!("V", 25, "m/s", "Forward speed", params.speed).range(POSITIVE, None),
     Variable::integer(
         "fault_corner",
@@ -121,61 +244,279 @@ static VARIABLES: &[Variable<Suspension>] = &[
         }),
     )
     .range(Some(1.0), Some(4.0)),
-    parameter!("fault_reduction", 27, "1", "Fraction of k and kn lost from fault_time on", params.fault.reduction)
-        .range(Some(0.0), Some(1.0)),
-    parameter!("fault_time", 28, "s", "Instant the spring fault appears", params.fault.time),
-    parameter!("road_amplitude", 29, "m", "Amplitude of the sine road", params.road.amplitude),
-    parameter!("road_wavelength", 30, "m", "Wavelength of the sine road", params.road.wavelength).range(POSITIVE, None),
-    parameter!("step_height", 31, "m", "Height of the road step (negative: a step down)", params.road.step_height),
-    parameter!("step_time", 32, "s", "Instant the front wheels reach the step; the rear ones (a + b) / V later", params.road.step_time),
-    parameter!("solver_step", 33, "s", "Fixed internal RK4 step", params.solver_step).range(POSITIVE, Some(1.0)),
-    input!("road_ext1", 100, "m", "Added to the road height under the front-left wheel", road_ext[0]),
-    input!("road_ext2", 101, "m", "Added to the road height under the front-right wheel", road_ext[1]),
-    input!("road_ext3", 102, "m", "Added to the road height under the rear-left wheel", road_ext[2]),
-    input!("road_ext4", 103, "m", "Added to the road height under the rear-right wheel", road_ext[3]),
-    input!("f1", 104, "N", "Actuator force, front left (pushes body up, wheel down)", force[0]),
+    parameter!(
+        "fault_reduction",
+        27,
+        "1",
+        "Fraction of k and kn lost from fault_time on",
+        params.fault.reduction
+    )
+    .range(Some(0.0), Some(1.0)),
+    parameter!(
+        "fault_time",
+        28,
+        "s",
+        "Instant the spring fault appears",
+        params.fault.time
+    ),
+    parameter!(
+        "road_amplitude",
+        29,
+        "m",
+        "Amplitude of the sine road",
+        params.road.amplitude
+    ),
+    parameter!(
+        "road_wavelength",
+        30,
+        "m",
+        "Wavelength of the sine road",
+        params.road.wavelength
+    )
+    .range(POSITIVE, None),
+    parameter!(
+        "step_height",
+        31,
+        "m",
+        "Height of the road step (negative: a step down)",
+        params.road.step_height
+    ),
+    parameter!(
+        "step_time",
+        32,
+        "s",
+        "Instant the front wheels reach the step; the rear ones (a + b) / V later",
+        params.road.step_time
+    ),
+    parameter!(
+        "solver_step",
+        33,
+        "s",
+        "Fixed internal RK4 step",
+        params.solver_step
+    )
+    .range(POSITIVE, Some(1.0)),
+    input!(
+        "road_ext1",
+        100,
+        "m",
+        "Added to the road height under the front-left wheel",
+        road_ext[0]
+    ),
+    input!(
+        "road_ext2",
+        101,
+        "m",
+        "Added to the road height under the front-right wheel",
+        road_ext[1]
+    ),
+    input!(
+        "road_ext3",
+        102,
+        "m",
+        "Added to the road height under the rear-left wheel",
+        road_ext[2]
+    ),
+    input!(
+        "road_ext4",
+        103,
+        "m",
+        "Added to the road height under the rear-right wheel",
+        road_ext[3]
+    ),
+    input!(
+        "f1",
+        104,
+        "N",
+        "Actuator force, front left (pushes body up, wheel down)",
+        force[0]
+    ),
     input!("f2", 105, "N", "Actuator force, front right", force[1]),
     input!("f3", 106, "N", "Actuator force, rear left", force[2]),
     input!("f4", 107, "N", "Actuator force, rear right", force[3]),
-    output!("z", 200, "m", "Body heave at the centre of gravity, up positive", z),
+    output!(
+        "z",
+        200,
+        "m",
+        "Body heave at the centre of gravity, up positive",
+        z
+    ),
     output!("theta", 201, "rad", "Body pitch", theta),
     output!("phi", 202, "rad", "Body roll", phi),
     output!("y1", 203, "m", "Unsprung height, front left", y[0]),
     output!("y2", 204, "m", "Unsprung height, front right", y[1]),
     output!("y3", 205, "m", "Unsprung height, rear left", y[2]),
     output!("y4", 206, "m", "Unsprung height, rear right", y[3]),
-    output!("acc_body", 207, "m/s2", "Body heave acceleration z''", acc_body),
-    output!("acc_corner1", 208, "m/s2", "Sprung-mass acceleration above the front-left wheel (the paper's measured signal)", acc_corner[0]),
-    output!("acc_corner2", 209, "m/s2", "Sprung-mass acceleration above the front-right wheel", acc_corner[1]),
-    output!("acc_corner3", 210, "m/s2", "Sprung-mass acceleration above the rear-left wheel", acc_corner[2]),
-    output!("acc_corner4", 211, "m/s2", "Sprung-mass acceleration above the rear-right wheel", acc_corner[3]),
-    output!("acc_wheel1", 212, "m/s2", "Unsprung-mass acceleration, front left", acc_wheel[0]),
-    output!("acc_wheel2", 213, "m/s2", "Unsprung-mass acceleration, front right", acc_wheel[1]),
-    output!("acc_wheel3", 214, "m/s2", "Unsprung-mass acceleration, rear left", acc_wheel[2]),
-    output!("acc_wheel4", 215, "m/s2", "Unsprung-mass acceleration, rear right", acc_wheel[3]),
-    output!("defl1", 216, "m", "Suspension deflection D1 = body corner height - wheel height, front left", defl[0]),
-    output!("defl2", 217, "m", "Suspension deflection, front right", defl[1]),
-    output!("defl3", 218, "m", "Suspension deflection, rear left", defl[2]),
-    output!("defl4", 219, "m", "Suspension deflection, rear right", defl[3]),
-    output!("road1", 220, "m", "Road height under the front-left wheel, input included", road[0]),
-    output!("road2", 221, "m", "Road height under the front-right wheel, input included", road[1]),
-    output!("road3", 222, "m", "Road height under the rear-left wheel, input included", road[2]),
-    output!("road4", 223, "m", "Road height under the rear-right wheel, input included", road[3]),
+    output!(
+        "acc_body",
+        207,
+        "m/s2",
+        "Body heave acceleration z''",
+        acc_body
+    ),
+    output!(
+        "acc_corner1",
+        208,
+        "m/s2",
+        "Sprung-mass acceleration above the front-left wheel (the paper's measured signal)",
+        acc_corner[0]
+    ),
+    output!(
+        "acc_corner2",
+        209,
+        "m/s2",
+        "Sprung-mass acceleration above the front-right wheel",
+        acc_corner[1]
+    ),
+    output!(
+        "acc_corner3",
+        210,
+        "m/s2",
+        "Sprung-mass acceleration above the rear-left wheel",
+        acc_corner[2]
+    ),
+    output!(
+        "acc_corner4",
+        211,
+        "m/s2",
+        "Sprung-mass acceleration above the rear-right wheel",
+        acc_corner[3]
+    ),
+    output!(
+        "acc_wheel1",
+        212,
+        "m/s2",
+        "Unsprung-mass acceleration, front left",
+        acc_wheel[0]
+    ),
+    output!(
+        "acc_wheel2",
+        213,
+        "m/s2",
+        "Unsprung-mass acceleration, front right",
+        acc_wheel[1]
+    ),
+    output!(
+        "acc_wheel3",
+        214,
+        "m/s2",
+        "Unsprung-mass acceleration, rear left",
+        acc_wheel[2]
+    ),
+    output!(
+        "acc_wheel4",
+        215,
+        "m/s2",
+        "Unsprung-mass acceleration, rear right",
+        acc_wheel[3]
+    ),
+    output!(
+        "defl1",
+        216,
+        "m",
+        "Suspension deflection D1 = body corner height - wheel height, front left",
+        defl[0]
+    ),
+    output!(
+        "defl2",
+        217,
+        "m",
+        "Suspension deflection, front right",
+        defl[1]
+    ),
+    output!(
+        "defl3",
+        218,
+        "m",
+        "Suspension deflection, rear left",
+        defl[2]
+    ),
+    output!(
+        "defl4",
+        219,
+        "m",
+        "Suspension deflection, rear right",
+        defl[3]
+    ),
+    output!(
+        "road1",
+        220,
+        "m",
+        "Road height under the front-left wheel, input included",
+        road[0]
+    ),
+    output!(
+        "road2",
+        221,
+        "m",
+        "Road height under the front-right wheel, input included",
+        road[1]
+    ),
+    output!(
+        "road3",
+        222,
+        "m",
+        "Road height under the rear-left wheel, input included",
+        road[2]
+    ),
+    output!(
+        "road4",
+        223,
+        "m",
+        "Road height under the rear-right wheel, input included",
+        road[3]
+    ),
 ];
 
 static UNITS: &[Unit] = &[
-    Unit { name: "1", base: &[] },
-    Unit { name: "kg", base: &[("kg", 1)] },
-    Unit { name: "kg.m2", base: &[("kg", 1), ("m", 2)] },
-    Unit { name: "m", base: &[("m", 1)] },
-    Unit { name: "m/s", base: &[("m", 1), ("s", -1)] },
-    Unit { name: "m/s2", base: &[("m", 1), ("s", -2)] },
-    Unit { name: "N", base: &[("kg", 1), ("m", 1), ("s", -2)] },
-    Unit { name: "N/m", base: &[("kg", 1), ("s", -2)] },
-    Unit { name: "N/m3", base: &[("kg", 1), ("m", -2), ("s", -2)] },
-    Unit { name: "N.s/m", base: &[("kg", 1), ("s", -1)] },
-    Unit { name: "rad", base: &[("rad", 1)] },
-    Unit { name: "s", base: &[("s", 1)] },
+    Unit {
+        name: "1",
+        base: &[],
+    },
+    Unit {
+        name: "kg",
+        base: &[("kg", 1)],
+    },
+    Unit {
+        name: "kg.m2",
+        base: &[("kg", 1), ("m", 2)],
+    },
+    Unit {
+        name: "m",
+        base: &[("m", 1)],
+    },
+    Unit {
+        name: "m/s",
+        base: &[("m", 1), ("s", -1)],
+    },
+    Unit {
+        name: "m/s2",
+        base: &[("m", 1), ("s", -2)],
+    },
+    Unit {
+        name: "N",
+        base: &[("kg", 1), ("m", 1), ("s", -2)],
+    },
+    Unit {
+        name: "N/m",
+        base: &[("kg", 1), ("s", -2)],
+    },
+    Unit {
+        name: "N/m3",
+        base: &[("kg", 1), ("m", -2), ("s", -2)],
+    },
+    Unit {
+        name: "N.s/m",
+        base: &[("kg", 1), ("s", -1)],
+    },
+    Unit {
+        name: "rad",
+        base: &[("rad", 1)],
+    },
+    Unit {
+        name: "s",
+        base: &[("s", 1)],
+    },
 ];
 
 impl Model for Suspension {
@@ -215,24 +556,32 @@ impl Model for Suspension {
         let passed = |e: f64| !self.car.reached(before, e) && self.car.reached(after, e);
         if p.fault.reduction > 0.0 && passed(fault) {
             event(format!(
-                "t = {fault} s: the spring of corner {} loses {} % of its stiffness",
+                "t = {fault} s: the spring of corner {} weakens (fault_reduction = {})",
                 p.fault.corner + 1,
-                100.0 * p.fault.reduction
+                p.fault.reduction
             ));
         }
         if p.road.step_height != 0.0 {
             if passed(front) {
-                event(format!("t = {front} s: the front wheels reach the {} m road step", p.road.step_height));
+                event(format!(
+                    "t = {front} s: the front wheels reach the {} m road step",
+                    p.road.step_height
+                ));
             }
             if passed(rear) {
-                event(format!("t = {rear} s: the rear wheels reach the {} m road step", p.road.step_height));
+                event(format!(
+                    "t = {rear} s: the rear wheels reach the {} m road step",
+                    p.road.step_height
+                ));
             }
         }
         result
     }
 
     fn hidden_state(&self) -> Vec<f64> {
-        std::iter::once(self.car.time).chain(self.car.state).collect()
+        std::iter::once(self.car.time)
+            .chain(self.car.state)
+            .collect()
     }
 
     fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String> {

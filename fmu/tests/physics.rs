@@ -35,21 +35,29 @@ fn actuator_force_moves_the_car() {
     let mut car = Car::new(flat_road());
     car.inputs.force = [500.0; 4];
     run(&mut car, 1.0, 0.01);
-    assert!(car.state[0] > 1e-4, "an upward force on the body must lift it");
+    assert!(
+        car.state[0] > 1e-4,
+        "an upward force on the body must lift it"
+    );
 }
 
 #[test]
 fn symmetric_road_and_car_gives_zero_roll() {
     // Table 1's car is not left/right symmetric (c = 0.7, d = 0.8), so heave
     // rolls it; with c = d the same road on both sides must give no roll.
-    let mut p = Params::default();
-    p.c = 0.75;
-    p.d = 0.75;
+    let mut p = Params {
+        c: 0.75,
+        d: 0.75,
+        ..Params::default()
+    };
     p.road.step_height = 0.01;
     p.road.step_time = 5.0;
     let mut car = Car::new(p);
     let out = run(&mut car, 10.0, 0.01);
-    assert!(out.iter().all(|o| o.phi == 0.0), "roll must stay exactly zero");
+    assert!(
+        out.iter().all(|o| o.phi == 0.0),
+        "roll must stay exactly zero"
+    );
     assert!(out.iter().any(|o| o.z.abs() > 1e-3), "the car must move");
 
     let mut lopsided = Car::new(Params {
@@ -57,7 +65,10 @@ fn symmetric_road_and_car_gives_zero_roll() {
         ..Params::default()
     });
     let out = run(&mut lopsided, 10.0, 0.01);
-    assert!(out.iter().any(|o| o.phi.abs() > 1e-5), "with c != d heave couples into roll");
+    assert!(
+        out.iter().any(|o| o.phi.abs() > 1e-5),
+        "with c != d heave couples into roll"
+    );
 }
 
 /// Mass and stiffness matrices of the undamped model linearised about rest,
@@ -123,7 +134,8 @@ fn free_response_has_the_natural_frequencies_of_the_linearised_model() {
             prev = now;
         }
         let periods = (crossings.len() - 1) as f64 / 2.0;
-        let measured = 2.0 * std::f64::consts::PI * periods / (crossings.last().unwrap() - crossings[0]);
+        let measured =
+            2.0 * std::f64::consts::PI * periods / (crossings.last().unwrap() - crossings[0]);
         let f = omega / (2.0 * std::f64::consts::PI);
         assert!(
             (measured / omega - 1.0).abs() < 2e-3,
@@ -140,13 +152,19 @@ fn halving_the_communication_step_changes_nothing_beyond_solver_error() {
     p.road.step_height = 0.01;
     let coarse = run(&mut Car::new(p.clone()), 40.0, 0.01);
     let fine = run(&mut Car::new(p.clone()), 40.0, 0.005);
-    let scale = coarse.iter().map(|o| o.acc_corner[0].abs()).fold(0.0, f64::max);
+    let scale = coarse
+        .iter()
+        .map(|o| o.acc_corner[0].abs())
+        .fold(0.0, f64::max);
     let worst = coarse
         .iter()
         .zip(fine.iter().step_by(2))
         .map(|(a, b)| (a.acc_corner[0] - b.acc_corner[0]).abs())
         .fold(0.0, f64::max);
-    assert!(worst <= 1e-9 * scale, "same substep grid: only rounding may differ ({worst})");
+    assert!(
+        worst <= 1e-9 * scale,
+        "same substep grid: only rounding may differ ({worst})"
+    );
 
     // A step that is no multiple of the solver step leaves a shorter last
     // substep: now the solver's own error shows, and it must be small.
@@ -158,7 +176,10 @@ fn halving_the_communication_step_changes_nothing_beyond_solver_error() {
         .zip(coarse.iter().step_by(5))
         .map(|(a, b)| (a.acc_corner[0] - b.acc_corner[0]).abs())
         .fold(0.0, f64::max);
-    assert!(worst <= 1e-4 * scale, "solver error {worst} against signal {scale}");
+    assert!(
+        worst <= 1e-4 * scale,
+        "solver error {worst} against signal {scale}"
+    );
 }
 
 #[test]
@@ -169,9 +190,15 @@ fn the_fault_takes_effect_exactly_at_fault_time() {
     let a = run(&mut Car::new(healthy), 21.0, 0.01);
     let b = run(&mut Car::new(faulty), 21.0, 0.01);
     let at = 2000; // t = 20 s
-    assert!(a[..at].iter().zip(&b[..at]).all(|(a, b)| a == b), "identical before the fault");
+    assert!(
+        a[..at].iter().zip(&b[..at]).all(|(a, b)| a == b),
+        "identical before the fault"
+    );
     assert_eq!(a[at].z, b[at].z, "the state is continuous at the fault");
-    assert_ne!(a[at].acc_corner[0], b[at].acc_corner[0], "the force changes at t = fault_time");
+    assert_ne!(
+        a[at].acc_corner[0], b[at].acc_corner[0],
+        "the force changes at t = fault_time"
+    );
 }
 
 #[test]
@@ -196,13 +223,20 @@ fn substeps_end_exactly_at_time_events() {
     let (s1, s2, s3) = (at(4e-3), at(2e-3), at(1e-3));
     let e12 = (s1[10] - s2[10]).abs();
     let e23 = (s2[10] - s3[10]).abs();
-    assert!(e12 / e23 > 10.0, "convergence ratio {} (fourth order gives 16)", e12 / e23);
+    assert!(
+        e12 / e23 > 10.0,
+        "convergence ratio {} (fourth order gives 16)",
+        e12 / e23
+    );
 }
 
 #[test]
 fn a_diverging_state_is_an_error_not_a_number() {
-    let mut p = Params::default();
-    p.solver_step = 0.5; // far past RK4's stability limit for the wheel hop
+    // Far past RK4's stability limit for the wheel hop.
+    let p = Params {
+        solver_step: 0.5,
+        ..Params::default()
+    };
     let mut car = Car::new(p);
     let err = (0..1000).find_map(|_| car.advance(0.5).err());
     assert!(err.is_some(), "the integration must report the blow-up");

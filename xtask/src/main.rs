@@ -2,8 +2,9 @@
 //!
 //! - `bundle`: build the release library and write `target/fmu/suspension.fmu`;
 //! - `model-description`: rewrite `modelDescription.xml` from the variable table;
-//! - `test`: bundle, then every test: Rust (`cargo test`) and the Python
-//!   clients in `tests/python` (fmpy, libcosimpy, ecospy) from `.venv`.
+//! - `test`: format and lint checks, bundle, then every test: Rust
+//!   (`cargo test`) and the Python clients in `tests/python` (fmpy,
+//!   libcosimpy, ecospy) from the `.venv` that `.ci/setup` makes.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -91,8 +92,20 @@ fn bundle() -> Result<PathBuf, String> {
 }
 
 fn test() -> Result<(), String> {
+    run(cargo().args(["fmt", "--all", "--check"]))?;
+    run(cargo().args([
+        "clippy",
+        "--workspace",
+        "--all-targets",
+        "--quiet",
+        "--",
+        "-D",
+        "warnings",
+    ]))?;
     let fmu = bundle()?;
-    run(cargo().args(["test", "--workspace"]).env("SUSPENSION_FMU", &fmu))?;
+    run(cargo()
+        .args(["test", "--workspace"])
+        .env("SUSPENSION_FMU", &fmu))?;
     let python = root().join(".venv/bin/python");
     if !python.exists() {
         return Err(format!(

@@ -257,7 +257,12 @@ th {{ background: #eee; }}
     }
     let _ = writeln!(w, "<h2>Log categories</h2>\n<ul>");
     for c in Category::ALL {
-        let _ = writeln!(w, "<li><code>{}</code>: {}</li>", c.name(), escape(c.description()));
+        let _ = writeln!(
+            w,
+            "<li><code>{}</code>: {}</li>",
+            c.name(),
+            escape(c.description())
+        );
     }
     let _ = writeln!(w, "</ul>\n</body>\n</html>");
     h

@@ -37,18 +37,24 @@ fn send(
 ) {
     let Some(logger) = logger else { return };
     let category = CString::new(category).unwrap_or_default();
-    let message = CString::new(message.replace('\0', " ")).unwrap_or_default();
-    let status = if error { fmi2Status_fmi2Error } else { fmi2Status_fmi2OK };
+    // The text goes as the format string with no arguments, as the Reference
+    // FMUs do, so that loggers that do not format (fmpy's) read it too;
+    // '%' is escaped for those that do.
+    let message = CString::new(message.replace('\0', " ").replace('%', "%%")).unwrap_or_default();
+    let status = if error {
+        fmi2Status_fmi2Error
+    } else {
+        fmi2Status_fmi2OK
+    };
     // SAFETY: `logger` is the importer's callback (FMI 2.0, 2.1.5), valid as
     // long as the instance; every string is NUL-terminated and outlives the
-    // call; the format "%s" consumes exactly the one string passed.
+    // call; the format has no conversions, so no variadic argument is read.
     unsafe {
         logger(
             environment,
             name.as_ptr(),
             status,
             category.as_ptr(),
-            c"%s".as_ptr(),
             message.as_ptr(),
         )
     };
@@ -100,10 +106,12 @@ fn call(
     }));
     let status = match outcome {
         Ok(Ok(())) => fmi2Status_fmi2OK,
-        Ok(Err(())) => fmi2Status_fmi2Error,
+        Ok(Err(_)) => fmi2Status_fmi2Error,
         Err(panic) => {
             let message = format!("internal error: {}", panic_message(&*panic));
-            let _ = component.slave.finish::<()>(function, Err(Fail::Broken(message)));
+            let _ = component
+                .slave
+                .finish::<()>(function, Err(Fail::Broken(message)));
             fmi2Status_fmi2Error
         }
     };
@@ -185,7 +193,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let name = CString::new(name).unwrap_or_default();
         let fail = |message: String| {
             let message = format!("fmi2Instantiate: {message}");
-            send(callbacks.logger, callbacks.componentEnvironment, &name, true, "logStatusError", &message);
+            send(
+                callbacks.logger,
+                callbacks.componentEnvironment,
+                &name,
+                true,
+                "logStatusError",
+                &message,
+            );
             std::ptr::null_mut()
         };
         if instanceName.is_null() {
@@ -238,7 +253,10 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         let mut names = Vec::with_capacity(pointers.len());
         for p in pointers {
             // SAFETY: each is a NUL-terminated string by the contract.
-            names.push(unsafe { text(*p) }.ok_or_else(|| Fail::Refused("null or non-UTF-8 category".into()))?);
+            names.push(
+                unsafe { text(*p) }
+                    .ok_or_else(|| Fail::Refused("null or non-UTF-8 category".into()))?,
+            );
         }
         s.set_debug_logging(loggingOn != 0, &names)
     })
@@ -254,17 +272,23 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTime: fmi2Real,
 ) -> fmi2Status {
     let stop = (stopTimeDefined != 0).then_some(stopTime);
-    call(c, "fmi2SetupExperiment", |s| s.setup_experiment(startTime, stop))
+    call(c, "fmi2SetupExperiment", |s| {
+        s.setup_experiment(startTime, stop)
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2EnterInitializationMode", |s| s.enter_initialization_mode())
+    call(c, "fmi2EnterInitializationMode", |s| {
+        s.enter_initialization_mode()
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2ExitInitializationMode", |s| s.exit_initialization_mode())
+    call(c, "fmi2ExitInitializationMode", |s| {
+        s.exit_initialization_mode()
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -316,7 +340,9 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     _value: *mut fmi2Boolean,
 ) -> fmi2Status {
     // SAFETY: `vr` holds `nvr` elements by the contract.
-    call(c, "fmi2GetBoolean", |s| s.no_such_variables(unsafe { array(vr, nvr) }?))
+    call(c, "fmi2GetBoolean", |s| {
+        s.no_such_variables(unsafe { array(vr, nvr) }?)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -327,7 +353,9 @@ pub unsafe extern "C" fn fmi2GetString(
     _value: *mut fmi2String,
 ) -> fmi2Status {
     // SAFETY: `vr` holds `nvr` elements by the contract.
-    call(c, "fmi2GetString", |s| s.no_such_variables(unsafe { array(vr, nvr) }?))
+    call(c, "fmi2GetString", |s| {
+        s.no_such_variables(unsafe { array(vr, nvr) }?)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -366,7 +394,9 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     _value: *const fmi2Boolean,
 ) -> fmi2Status {
     // SAFETY: `vr` holds `nvr` elements by the contract.
-    call(c, "fmi2SetBoolean", |s| s.no_such_variables(unsafe { array(vr, nvr) }?))
+    call(c, "fmi2SetBoolean", |s| {
+        s.no_such_variables(unsafe { array(vr, nvr) }?)
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -377,7 +407,9 @@ pub unsafe extern "C" fn fmi2SetString(
     _value: *const fmi2String,
 ) -> fmi2Status {
     // SAFETY: `vr` holds `nvr` elements by the contract.
-    call(c, "fmi2SetString", |s| s.no_such_variables(unsafe { array(vr, nvr) }?))
+    call(c, "fmi2SetString", |s| {
+        s.no_such_variables(unsafe { array(vr, nvr) }?)
+    })
 }
 
 /// Stores `snapshot` in `*slot`, reusing the state already there if any.
@@ -411,7 +443,10 @@ unsafe fn snapshot<'a>(state: fmi2FMUstate) -> Result<&'a Snapshot<M>, Fail> {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     call(c, "fmi2GetFMUstate", |s| {
         let snap = s.get_state()?;
         // SAFETY: the importer passes a writable slot holding null or a state of ours.
@@ -422,11 +457,16 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     // SAFETY: the importer passes a state it got from this FMU.
-    call(c, "fmi2SetFMUstate", |s| s.set_state(unsafe { snapshot(FMUstate) }?))
+    call(c, "fmi2SetFMUstate", |s| {
+        s.set_state(unsafe { snapshot(FMUstate) }?)
+    })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     call(c, "fmi2FreeFMUstate", |_| {
         if FMUstate.is_null() {
             return refuse("null FMUstate pointer");
@@ -598,7 +638,9 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     _s: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    call(c, "fmi2GetIntegerStatus", |_| refuse("there is no Integer status"))
+    call(c, "fmi2GetIntegerStatus", |_| {
+        refuse("there is no Integer status")
+    })
 }
 
 #[unsafe(no_mangle)]

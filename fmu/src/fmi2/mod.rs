@@ -7,7 +7,7 @@ pub mod description;
 pub(crate) mod ffi;
 mod slave;
 
-pub use slave::{Category, Fail, LogRecord, Mode, Slave, Snapshot};
+pub use slave::{Category, Fail, Failed, LogRecord, Mode, Slave, Snapshot};
 
 /// What an FMI variable is to the importer.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

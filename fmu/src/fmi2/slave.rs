@@ -32,6 +32,10 @@ impl Fail {
     }
 }
 
+/// The call returned fmi2Error; its reason went to the log.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Failed;
+
 /// The log categories of the model description.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Category {
@@ -159,15 +163,19 @@ impl<M: Model> Slave<M> {
 
     /// Turns a result into a status: logs the reason of a failure and, for a
     /// model failure, enters the error state.
-    pub fn finish<T>(&mut self, function: &str, result: Result<T, Fail>) -> Result<T, ()> {
+    pub fn finish<T>(&mut self, function: &str, result: Result<T, Fail>) -> Result<T, Failed> {
         match result {
             Ok(v) => Ok(v),
             Err(fail) => {
                 if let Fail::Broken(_) = fail {
                     self.mode = Mode::Error;
                 }
-                self.note(Category::StatusError, true, format!("{function}: {}", fail.message()));
-                Err(())
+                self.note(
+                    Category::StatusError,
+                    true,
+                    format!("{function}: {}", fail.message()),
+                );
+                Err(Failed)
             }
         }
     }
@@ -176,7 +184,10 @@ impl<M: Model> Slave<M> {
         if allowed.contains(&self.mode) {
             Ok(())
         } else {
-            Err(Fail::Refused(format!("not allowed in {}", mode_name(self.mode))))
+            Err(Fail::Refused(format!(
+                "not allowed in {}",
+                mode_name(self.mode)
+            )))
         }
     }
 
@@ -207,10 +218,12 @@ impl<M: Model> Slave<M> {
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Fail> {
         self.require(&[Mode::Instantiated])?;
         if !start.is_finite() {
-            return Err(Fail::Refused(format!("startTime must be finite, got {start}")));
+            return Err(Fail::Refused(format!(
+                "startTime must be finite, got {start}"
+            )));
         }
         if let Some(stop) = stop
-            && !(stop >= start)
+            && (stop.is_nan() || stop < start)
         {
             return Err(Fail::Refused(format!(
                 "stopTime {stop} must not be before startTime {start}"
@@ -292,13 +305,12 @@ impl<M: Model> Slave<M> {
     /// The model has no Boolean or String variables: any reference is unknown.
     pub fn no_such_variables(&self, vrs: &[u32]) -> Result<(), Fail> {
         self.require(&[
-                Mode::Instantiated,
-                Mode::Initialization,
-                Mode::StepComplete,
-                Mode::Terminated,
-                Mode::Error,
-            ],
-        )?;
+            Mode::Instantiated,
+            Mode::Initialization,
+            Mode::StepComplete,
+            Mode::Terminated,
+            Mode::Error,
+        ])?;
         match vrs.first() {
             Some(vr) => Err(Fail::Refused(format!("unknown value reference {vr}"))),
             None => Ok(()),
@@ -310,7 +322,9 @@ impl<M: Model> Slave<M> {
         let name = var.name;
         let allowed = match var.causality {
             Causality::Output => {
-                return Err(Fail::Refused(format!("{name} is an output and cannot be set")));
+                return Err(Fail::Refused(format!(
+                    "{name} is an output and cannot be set"
+                )));
             }
             Causality::Parameter => &[Mode::Instantiated, Mode::Initialization][..],
             Causality::Input => &[Mode::Instantiated, Mode::Initialization, Mode::StepComplete][..],
@@ -330,20 +344,23 @@ impl<M: Model> Slave<M> {
         if let Some(min) = var.min
             && value < min
         {
-            return Err(Fail::Refused(format!("{name} = {value} is below its minimum {min}")));
+            return Err(Fail::Refused(format!(
+                "{name} = {value} is below its minimum {min}"
+            )));
         }
         if let Some(max) = var.max
             && value > max
         {
-            return Err(Fail::Refused(format!("{name} = {value} is above its maximum {max}")));
+            return Err(Fail::Refused(format!(
+                "{name} = {value} is above its maximum {max}"
+            )));
         }
         Ok(())
     }
 
     /// Sets all values or, if any is refused, none.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Fail> {
-        self.require(&[Mode::Instantiated, Mode::Initialization, Mode::StepComplete],
-        )?;
+        self.require(&[Mode::Instantiated, Mode::Initialization, Mode::StepComplete])?;
         let mut setters = Vec::with_capacity(vrs.len());
         for (vr, value) in vrs.iter().zip(values) {
             let var = self.lookup(*vr)?;
@@ -360,8 +377,7 @@ impl<M: Model> Slave<M> {
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Fail> {
-        self.require(&[Mode::Instantiated, Mode::Initialization, Mode::StepComplete],
-        )?;
+        self.require(&[Mode::Instantiated, Mode::Initialization, Mode::StepComplete])?;
         let mut setters = Vec::with_capacity(vrs.len());
         for (vr, value) in vrs.iter().zip(values) {
             let var = self.lookup(*vr)?;
@@ -379,14 +395,15 @@ impl<M: Model> Slave<M> {
 
     pub fn do_step(&mut self, communication_point: f64, h: f64) -> Result<(), Fail> {
         self.require(&[Mode::StepComplete])?;
-        if !(h > 0.0) || !h.is_finite() {
+        if !h.is_finite() || h <= 0.0 {
             return Err(Fail::Refused(format!(
                 "communicationStepSize must be finite and > 0, got {h}"
             )));
         }
         let now = self.model.time();
         let tolerance = 1e-9 * now.abs().max(1.0);
-        if !((communication_point - now).abs() <= tolerance) {
+        let gap = (communication_point - now).abs();
+        if gap.is_nan() || gap > tolerance {
             return Err(Fail::Refused(format!(
                 "currentCommunicationPoint {communication_point} is not the FMU's time {now}"
             )));
@@ -408,20 +425,18 @@ impl<M: Model> Slave<M> {
     }
 
     pub fn last_successful_time(&self) -> Result<f64, Fail> {
-        self.require(&[Mode::StepComplete, Mode::Terminated, Mode::Error],
-        )?;
+        self.require(&[Mode::StepComplete, Mode::Terminated, Mode::Error])?;
         Ok(self.model.time())
     }
 
     pub fn get_state(&self) -> Result<Snapshot<M>, Fail> {
         self.require(&[
-                Mode::Instantiated,
-                Mode::Initialization,
-                Mode::StepComplete,
-                Mode::Terminated,
-                Mode::Error,
-            ],
-        )?;
+            Mode::Instantiated,
+            Mode::Initialization,
+            Mode::StepComplete,
+            Mode::Terminated,
+            Mode::Error,
+        ])?;
         Ok(Snapshot {
             model: self.model.clone(),
             mode: self.mode,
@@ -432,13 +447,12 @@ impl<M: Model> Slave<M> {
 
     pub fn set_state(&mut self, snapshot: &Snapshot<M>) -> Result<(), Fail> {
         self.require(&[
-                Mode::Instantiated,
-                Mode::Initialization,
-                Mode::StepComplete,
-                Mode::Terminated,
-                Mode::Error,
-            ],
-        )?;
+            Mode::Instantiated,
+            Mode::Initialization,
+            Mode::StepComplete,
+            Mode::Terminated,
+            Mode::Error,
+        ])?;
         self.model = snapshot.model.clone();
         self.mode = snapshot.mode;
         self.start_time = snapshot.start_time;
@@ -482,7 +496,8 @@ impl<M: Model> Snapshot<M> {
     /// The inverse of [`Snapshot::serialize`]; refuses bytes of another
     /// model, another model version or a truncated buffer.
     pub fn deserialize(bytes: &[u8]) -> Result<Self, Fail> {
-        let bad = |why: &str| Fail::Refused(format!("not a serialized FMU state of this model: {why}"));
+        let bad =
+            |why: &str| Fail::Refused(format!("not a serialized FMU state of this model: {why}"));
         let mut r = Reader { bytes, at: 0 };
         if r.take(8).ok_or_else(|| bad("too short"))? != SNAPSHOT_MAGIC {
             return Err(bad("wrong header"));
@@ -490,7 +505,9 @@ impl<M: Model> Snapshot<M> {
         let guid_len = r.u32().ok_or_else(|| bad("truncated"))? as usize;
         let guid = r.take(guid_len).ok_or_else(|| bad("truncated"))?;
         if guid != description::guid::<M>().as_bytes() {
-            return Err(bad("it was saved by a different model version (GUID differs)"));
+            return Err(bad(
+                "it was saved by a different model version (GUID differs)",
+            ));
         }
         let mode = r
             .take(1)

@@ -1,0 +1,308 @@
+//! The FMI interface as the safe slave sees it: the variable table, the
+//! committed model description, the state machine and FMU states.
+
+use suspension::Exported as Fmu;
+use suspension::fmi2::{Causality, Fail, Mode, Model, Slave, Snapshot, description};
+
+fn vr(name: &str) -> u32 {
+    Fmu::variables()
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .vr
+}
+
+fn running() -> Slave<Fmu> {
+    let mut s = Slave::new(true);
+    s.setup_experiment(0.0, None).unwrap();
+    s.enter_initialization_mode().unwrap();
+    s.exit_initialization_mode().unwrap();
+    s
+}
+
+fn get(s: &mut Slave<Fmu>, name: &str) -> f64 {
+    let mut v = [0.0];
+    s.get_real(&[vr(name)], &mut v).unwrap();
+    v[0]
+}
+
+#[test]
+fn committed_model_description_is_the_generated_one() {
+    let committed = include_str!("../../modelDescription.xml");
+    assert!(
+        committed == description::model_description::<Fmu>(),
+        "modelDescription.xml is out of date: run `cargo xtask model-description`"
+    );
+}
+
+#[test]
+fn variable_table_is_consistent() {
+    let vars = Fmu::variables();
+    let mut names: Vec<_> = vars.iter().map(|v| v.name).collect();
+    let mut vrs: Vec<_> = vars.iter().map(|v| v.vr).collect();
+    names.sort();
+    names.dedup();
+    vrs.sort();
+    vrs.dedup();
+    assert_eq!(names.len(), vars.len(), "names are unique");
+    assert_eq!(vrs.len(), vars.len(), "value references are unique");
+    for v in vars {
+        assert_eq!(
+            v.is_settable(),
+            v.causality != Causality::Output,
+            "{}",
+            v.name
+        );
+        assert!(
+            v.unit.is_empty() || Fmu::INFO.units.iter().any(|u| u.name == v.unit),
+            "unit {} of {} is defined",
+            v.unit,
+            v.name
+        );
+    }
+    for name in [
+        "M",
+        "m1",
+        "m4",
+        "Ix",
+        "Iy",
+        "k1",
+        "kn4",
+        "be",
+        "bc",
+        "kt3",
+        "a",
+        "b",
+        "c",
+        "d",
+        "V",
+        "fault_corner",
+        "fault_reduction",
+        "fault_time",
+        "road_amplitude",
+        "road_wavelength",
+        "step_height",
+        "step_time",
+        "solver_step",
+        "road_ext1",
+        "f4",
+        "z",
+        "theta",
+        "phi",
+        "y1",
+        "acc_body",
+        "acc_corner1",
+        "acc_wheel4",
+        "defl2",
+        "road3",
+    ] {
+        vr(name);
+    }
+}
+
+#[test]
+fn start_values_are_table_1() {
+    let s = running();
+    let fresh = s.model();
+    let start = |name: &str| {
+        let v = Fmu::variables().iter().find(|v| v.name == name).unwrap();
+        description::start_value(v, fresh).unwrap()
+    };
+    assert_eq!(start("M"), "1000");
+    assert_eq!(start("m3"), "45");
+    assert_eq!(start("Iy"), "1848");
+    assert_eq!(start("Ix"), "550");
+    assert_eq!(start("kn3"), "17000");
+    assert_eq!(start("kt2"), "250000");
+    assert_eq!(start("fault_corner"), "1");
+    assert_eq!(start("fault_time"), "20");
+    assert_eq!(start("solver_step"), "0.001");
+}
+
+#[test]
+fn illegal_calls_are_refused_and_leave_the_instance_usable() {
+    let mut s = Slave::<Fmu>::new(false);
+    assert!(
+        matches!(s.do_step(0.0, 0.01), Err(Fail::Refused(_))),
+        "doStep before init"
+    );
+    let mut out = [0.0];
+    assert!(
+        s.get_real(&[vr("z")], &mut out).is_err(),
+        "getReal before init"
+    );
+    s.setup_experiment(0.0, Some(1.0)).unwrap();
+    s.enter_initialization_mode().unwrap();
+    s.exit_initialization_mode().unwrap();
+
+    let refused = |r: Result<(), Fail>, what: &str| match r {
+        Err(Fail::Refused(m)) => m,
+        other => panic!("{what}: expected a refusal, got {other:?}"),
+    };
+    let m = refused(
+        s.set_real(&[vr("k1")], &[1.0]),
+        "fixed parameter after init",
+    );
+    assert!(m.contains("k1") && m.contains("fixed"), "{m}");
+    refused(s.set_real(&[vr("z")], &[1.0]), "output");
+    refused(s.get_real(&[9999], &mut out), "unknown value reference");
+    refused(s.get_integer(&[vr("z")], &mut [0]), "Real read as Integer");
+    refused(s.do_step(0.5, 0.01), "wrong communication point");
+    refused(s.do_step(0.0, -0.01), "negative step");
+    refused(s.do_step(0.0, f64::NAN), "NaN step");
+    refused(s.do_step(0.99, 0.1), "past stop time");
+    refused(s.set_real(&[vr("road_ext1")], &[f64::NAN]), "NaN input");
+    refused(
+        s.set_real(&[vr("f1"), vr("f2")], &[5.0, f64::INFINITY]),
+        "infinite input",
+    );
+    assert_eq!(
+        get(&mut s, "f1"),
+        0.0,
+        "a refused set changes nothing, not even its valid part"
+    );
+    assert_eq!(s.mode(), Mode::StepComplete);
+    s.do_step(0.0, 0.01).expect("still usable");
+    s.set_real(&[vr("road_ext1")], &[0.001])
+        .expect("inputs may be set while stepping");
+    s.do_step(0.01, 0.01).unwrap();
+    assert!(get(&mut s, "road1") > 0.0009);
+}
+
+#[test]
+fn parameters_are_range_checked_and_validated() {
+    let mut s = Slave::<Fmu>::new(false);
+    assert!(s.set_integer(&[vr("fault_corner")], &[5]).is_err());
+    assert!(s.set_real(&[vr("fault_reduction")], &[1.5]).is_err());
+    assert!(s.set_real(&[vr("M")], &[0.0]).is_err());
+    s.set_integer(&[vr("fault_corner")], &[3]).unwrap();
+    s.setup_experiment(0.0, None).unwrap();
+    s.enter_initialization_mode().unwrap();
+    s.exit_initialization_mode().unwrap();
+    let mut corner = [0];
+    s.get_integer(&[vr("fault_corner")], &mut corner).unwrap();
+    assert_eq!(corner, [3]);
+}
+
+#[test]
+fn a_non_finite_state_is_an_error_state() {
+    let mut s = Slave::<Fmu>::new(false);
+    s.set_real(&[vr("solver_step")], &[0.5]).unwrap();
+    s.setup_experiment(0.0, None).unwrap();
+    s.enter_initialization_mode().unwrap();
+    s.exit_initialization_mode().unwrap();
+    let mut t = 0.0;
+    let fail = loop {
+        match s.do_step(t, 0.5) {
+            Ok(()) => t += 0.5,
+            Err(f) => break f,
+        }
+        assert!(t < 1e4, "must blow up");
+    };
+    let Fail::Broken(message) = fail else {
+        panic!("expected Broken, got {fail:?}")
+    };
+    assert!(message.contains("non-finite"), "{message}");
+    let _ = s.finish::<()>("fmi2DoStep", Err(Fail::Broken(message)));
+    assert_eq!(s.mode(), Mode::Error);
+    assert!(s.do_step(t, 0.5).is_err(), "no stepping in the error state");
+    s.reset();
+    assert_eq!(s.mode(), Mode::Instantiated);
+}
+
+#[test]
+fn debug_logging_honours_categories() {
+    let mut s = Slave::<Fmu>::new(false);
+    s.set_real(&[vr("fault_reduction")], &[0.5]).unwrap();
+    s.set_real(&[vr("fault_time")], &[0.05]).unwrap();
+    s.setup_experiment(0.0, None).unwrap();
+    s.enter_initialization_mode().unwrap();
+    s.exit_initialization_mode().unwrap();
+    for t in 0..10 {
+        s.do_step(t as f64 * 0.01, 0.01).unwrap();
+    }
+    assert!(s.drain_log().is_empty(), "logging off: no events");
+    assert!(s.set_debug_logging(true, &["logNoSuchThing"]).is_err());
+    s.set_debug_logging(true, &["logEvents"]).unwrap();
+    s.reset();
+    s.set_real(&[vr("fault_reduction")], &[0.5]).unwrap();
+    s.set_real(&[vr("fault_time")], &[0.05]).unwrap();
+    s.setup_experiment(0.0, None).unwrap();
+    s.enter_initialization_mode().unwrap();
+    s.exit_initialization_mode().unwrap();
+    for t in 0..10 {
+        s.do_step(t as f64 * 0.01, 0.01).unwrap();
+    }
+    let log = s.drain_log();
+    assert_eq!(log.len(), 1, "{log:?}");
+    assert!(
+        log[0].message.contains("t = 0.05 s") && log[0].message.contains("fault_reduction = 0.5")
+    );
+    s.set_debug_logging(false, &[]).unwrap();
+    let r = s.do_step(0.0, 0.01);
+    let _ = s.finish("fmi2DoStep", r);
+    assert!(s.drain_log().is_empty(), "all categories off, errors too");
+}
+
+#[test]
+fn serialized_state_replays_the_run_bit_for_bit() {
+    let mut s = running();
+    s.set_real(&[vr("road_ext2")], &[0.002]).unwrap();
+    for i in 0..150 {
+        s.do_step(i as f64 * 0.01, 0.01).unwrap();
+    }
+    let bytes = s.get_state().unwrap().serialize();
+    let trace = |s: &mut Slave<Fmu>| {
+        (150..400)
+            .map(|i| {
+                s.do_step(i as f64 * 0.01, 0.01).unwrap();
+                get(s, "acc_corner1")
+            })
+            .collect::<Vec<_>>()
+    };
+    let first = trace(&mut s);
+    let mut other = Slave::<Fmu>::new(false);
+    other
+        .set_state(&Snapshot::deserialize(&bytes).unwrap())
+        .unwrap();
+    let second = trace(&mut other);
+    assert!(
+        first
+            .iter()
+            .zip(&second)
+            .all(|(a, b)| a.to_bits() == b.to_bits())
+    );
+
+    for broken in [
+        &bytes[..bytes.len() - 1],
+        &bytes[1..],
+        b"FMI2SNAP".as_slice(),
+    ] {
+        assert!(Snapshot::<Fmu>::deserialize(broken).is_err());
+    }
+}
+
+#[test]
+fn instances_on_threads_match_one_alone() {
+    let trace = |reduction: f64| {
+        let mut s = Slave::<Fmu>::new(false);
+        s.set_real(&[vr("fault_reduction")], &[reduction]).unwrap();
+        s.setup_experiment(0.0, None).unwrap();
+        s.enter_initialization_mode().unwrap();
+        s.exit_initialization_mode().unwrap();
+        (0..3000)
+            .map(|i| {
+                s.do_step(i as f64 * 0.01, 0.01).unwrap();
+                get(&mut s, "acc_corner1")
+            })
+            .collect::<Vec<_>>()
+    };
+    let alone: Vec<_> = [0.1, 0.5, 0.9].map(trace).into();
+    let threads: Vec<_> = [0.1, 0.5, 0.9]
+        .map(|r| std::thread::spawn(move || trace(r)))
+        .into_iter()
+        .map(|h| h.join().unwrap())
+        .collect();
+    assert_eq!(alone, threads);
+    assert_ne!(alone[0], alone[2]);
+}

@@ -1,0 +1,65 @@
+//! A 40 s run at 100 Hz (4000 communication steps, acc_corner1 read after
+//! each), natively and through the bundled FMU's C API via the `fmi`
+//! importer. Real-time factor = 40 s / the time per run.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::traits::FmiImport;
+use suspension::model::{Car, Params};
+
+const H: f64 = 0.01;
+const STEPS: usize = 4000;
+
+fn native() -> f64 {
+    let mut params = Params::default();
+    params.fault.reduction = 0.5;
+    let mut car = Car::new(params);
+    let mut sum = 0.0;
+    for _ in 0..STEPS {
+        car.advance(H).unwrap();
+        sum += car.outputs().acc_corner[0];
+    }
+    sum
+}
+
+fn through_fmu(import: &Fmi2Import, vrs: [u32; 2]) -> f64 {
+    let mut fmu = import.instantiate_cs("bench", false, false).unwrap();
+    fmu.set_real(&[vrs[0]], &[0.5]).unwrap();
+    fmu.setup_experiment(None, 0.0, None).unwrap();
+    fmu.enter_initialization_mode().unwrap();
+    fmu.exit_initialization_mode().unwrap();
+    let mut sum = 0.0;
+    let mut value = [0.0];
+    for i in 0..STEPS {
+        fmu.do_step(i as f64 * H, H, true).unwrap();
+        fmu.get_real(&[vrs[1]], &mut value).unwrap();
+        sum += value[0];
+    }
+    sum
+}
+
+fn realtime(c: &mut Criterion) {
+    let import: Fmi2Import = fmi::import::from_path(interop::fmu_path()).unwrap();
+    let vr = |name: &str| {
+        import
+            .model_description()
+            .model_variable_by_name(name)
+            .unwrap()
+            .value_reference
+    };
+    let vrs = [vr("fault_reduction"), vr("acc_corner1")];
+    assert_eq!(
+        native(),
+        through_fmu(&import, vrs),
+        "both paths compute the same run"
+    );
+    let mut group = c.benchmark_group("40 s run at 100 Hz");
+    group.sample_size(30);
+    group.bench_function("native", |b| b.iter(native));
+    group.bench_function("FMU C API", |b| b.iter(|| through_fmu(&import, vrs)));
+    group.finish();
+}
+
+criterion_group!(benches, realtime);
+criterion_main!(benches);

@@ -1,0 +1,121 @@
+//! The bundled FMU driven by the Rust `fmi` crate's FMI 2.0 importer, a
+//! client no one here wrote, compared against the model run natively.
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::traits::{FmiImport, FmiStatus};
+use suspension::model::{Car, Params};
+
+fn import() -> Fmi2Import {
+    fmi::import::from_path(interop::fmu_path()).expect("the FMU imports")
+}
+
+fn vr(import: &Fmi2Import, name: &str) -> u32 {
+    import
+        .model_description()
+        .model_variable_by_name(name)
+        .unwrap_or_else(|_| panic!("{name} is declared"))
+        .value_reference
+}
+
+fn start(instance: &mut InstanceCS) {
+    instance.setup_experiment(None, 0.0, None).unwrap();
+    instance.enter_initialization_mode().unwrap();
+    instance.exit_initialization_mode().unwrap();
+}
+
+#[test]
+fn importer_run_equals_the_native_model() {
+    let import = import();
+    assert_eq!(import.model_description().fmi_version, "2.0");
+    let mut fmu = import.instantiate_cs("car", false, true).unwrap();
+    fmu.set_real(&[vr(&import, "fault_reduction")], &[0.4])
+        .unwrap();
+    fmu.set_integer(&[vr(&import, "fault_corner")], &[2])
+        .unwrap();
+    start(&mut fmu);
+
+    let mut params = Params::default();
+    params.fault.reduction = 0.4;
+    params.fault.corner = 1;
+    let mut car = Car::new(params);
+    let acc = [vr(&import, "acc_corner1"), vr(&import, "acc_corner2")];
+    let h = 0.01;
+    for i in 0..4000 {
+        fmu.do_step(i as f64 * h, h, true).unwrap();
+        car.advance(h).unwrap();
+        let mut got = [0.0; 2];
+        fmu.get_real(&acc, &mut got).unwrap();
+        let want = car.outputs().acc_corner;
+        assert_eq!(got, [want[0], want[1]], "step {i}");
+    }
+    fmu.terminate().unwrap();
+}
+
+#[test]
+fn importer_sees_refusals_and_the_instance_survives() {
+    let import = import();
+    let mut fmu = import.instantiate_cs("car", false, false).unwrap();
+    assert!(
+        fmu.do_step(0.0, 0.01, true).is_err(),
+        "doStep before initialization"
+    );
+    start(&mut fmu);
+    assert!(
+        fmu.set_real(&[vr(&import, "k1")], &[1.0]).is_err(),
+        "fixed parameter"
+    );
+    assert!(
+        fmu.get_real(&[424242], &mut [0.0]).is_err(),
+        "unknown value reference"
+    );
+    assert!(
+        fmu.do_step(1.0, 0.01, true).is_err(),
+        "wrong communication point"
+    );
+    assert!(fmu.do_step(0.0, -0.01, true).is_err(), "negative step");
+    assert!(
+        fmu.set_real(&[vr(&import, "f1")], &[f64::NAN]).is_err(),
+        "NaN input"
+    );
+    fmu.do_step(0.0, 0.01, true)
+        .expect("the refusals left it usable");
+}
+
+#[test]
+fn importer_state_round_trip_replays_exactly() {
+    let import = import();
+    let mut fmu = import.instantiate_cs("car", false, false).unwrap();
+    fmu.set_real(&[vr(&import, "fault_reduction")], &[0.8])
+        .unwrap();
+    start(&mut fmu);
+    let h = 0.01;
+    for i in 0..1990 {
+        fmu.do_step(i as f64 * h, h, false).unwrap();
+    }
+    let saved = fmu.get_fmu_state().unwrap();
+    let bytes = fmu.serialize_fmu_state(&saved).unwrap();
+    let acc = [vr(&import, "acc_corner1")];
+    let trace = |fmu: &mut InstanceCS| {
+        (1990..2100)
+            .map(|i| {
+                fmu.do_step(i as f64 * h, h, false).unwrap();
+                let mut v = [0.0];
+                fmu.get_real(&acc, &mut v).unwrap();
+                v[0].to_bits()
+            })
+            .collect::<Vec<_>>()
+    };
+    let first = trace(&mut fmu);
+    fmu.set_fmu_state(&saved).ok().unwrap();
+    assert_eq!(trace(&mut fmu), first, "set FMU state replays");
+
+    let mut other = import.instantiate_cs("other", false, false).unwrap();
+    let restored = other.deserialize_fmu_state(&bytes).unwrap();
+    other.set_fmu_state(&restored).ok().unwrap();
+    assert_eq!(
+        trace(&mut other),
+        first,
+        "deserialized state replays in another instance"
+    );
+}

@@ -1,0 +1,209 @@
+"""The FMU as fmpy sees it: validation, simulation and the low-level API."""
+
+import concurrent.futures
+import math
+import pathlib
+import shutil
+import subprocess
+import sys
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy import extract, simulate_fmu
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+from fmpy.validation import validate_fmu
+
+from conftest import reference_run
+
+
+def test_fmpy_validate_finds_no_problem(fmu):
+    assert validate_fmu(fmu) == []
+    cli = subprocess.run(
+        [str(pathlib.Path(sys.executable).parent / "fmpy"), "validate", fmu],
+        capture_output=True,
+        text=True,
+    )
+    assert cli.returncode == 0, cli.stdout + cli.stderr
+    assert "No problems found" in cli.stdout
+
+
+def test_bundle_layout_and_documentation(fmu, model):
+    with zipfile.ZipFile(fmu) as z:
+        names = set(z.namelist())
+        assert {
+            "modelDescription.xml",
+            "binaries/linux64/suspension.so",
+            "documentation/index.html",
+        } <= names
+        html = z.read("documentation/index.html").decode()
+    assert model.coSimulation.modelIdentifier == "suspension"
+    for v in model.modelVariables:
+        assert f"<code>{v.name}</code>" in html
+        if v.unit:
+            assert v.unit in html
+
+
+def test_only_fmi2_symbols_are_exported(fmu, tmp_path):
+    if shutil.which("nm") is None:
+        pytest.fail("nm (binutils) is needed to list the exported symbols")
+    with zipfile.ZipFile(fmu) as z:
+        z.extract("binaries/linux64/suspension.so", tmp_path)
+    out = subprocess.run(
+        ["nm", "-D", "--defined-only", str(tmp_path / "binaries/linux64/suspension.so")],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
+    symbols = {line.split()[-1] for line in out.splitlines() if line.strip()}
+    assert symbols and all(s.startswith("fmi2") for s in symbols), sorted(symbols)
+    assert len(symbols) == 34  # the whole FMI 2.0 common and Co-Simulation API
+
+
+def test_simulate_with_start_values_and_an_input_signal(fmu):
+    h = 0.01
+    t = np.arange(0, 10 + h / 2, h)
+    signal = np.zeros(len(t), dtype=[("time", np.float64), ("road_ext1", np.float64)])
+    signal["time"] = t
+    signal["road_ext1"] = 0.002 * np.sin(2 * np.pi * 1.3 * t)
+    result = simulate_fmu(
+        fmu,
+        fmi_type="CoSimulation",
+        stop_time=10,
+        output_interval=h,
+        start_values={"road_amplitude": 0.0, "fault_reduction": 0.3, "fault_time": 5.0},
+        input=signal,
+        output=["road1", "road2", "road3", "phi", "acc_corner1"],
+    )
+    assert len(result) == len(t)
+    # The input is held over each step: the road under wheel 1 at the end of
+    # a step is the input at its start; the other wheels see none of it.
+    np.testing.assert_allclose(result["road1"][1:], signal["road_ext1"][:-1], atol=1e-15)
+    assert np.all(result["road2"] == 0) and np.all(result["road3"] == 0)
+    assert np.max(np.abs(result["phi"])) > 1e-5, "a one-sided bump rolls the car"
+    assert np.max(np.abs(result["acc_corner1"])) > 0.01
+
+
+def make_logger(messages):
+    def log(env, name, status, category, message):
+        messages.append((status, category.decode(), message.decode()))
+
+    callback = fmi2CallbackLoggerTYPE(log)
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = callback
+    return callbacks, callback
+
+
+def slave(fmu, model, name="car", guid=None):
+    directory = extract(fmu)
+    return FMU2Slave(
+        guid=guid or model.guid,
+        unzipDirectory=directory,
+        modelIdentifier=model.coSimulation.modelIdentifier,
+        instanceName=name,
+    )
+
+
+def start(s, stop=None):
+    s.setupExperiment(startTime=0.0, stopTime=stop)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+
+
+def run(s, vr, t0, t1, h=0.01):
+    out = []
+    for i in range(round((t1 - t0) / h)):
+        s.doStep(currentCommunicationPoint=t0 + i * h, communicationStepSize=h)
+        out.append(s.getReal([vr["acc_corner1"]])[0])
+    return out
+
+
+def test_state_api_replays_a_run_exactly(fmu, model, vr):
+    s = slave(fmu, model)
+    s.instantiate()
+    s.setReal([vr["fault_reduction"]], [0.7])
+    start(s)
+    run(s, vr, 0.0, 19.9)
+    state = s.getFMUstate()
+    serialized = s.serializeFMUstate(state)
+    first = run(s, vr, 19.9, 25.0)
+
+    s.setFMUstate(state)
+    assert run(s, vr, 19.9, 25.0) == first, "fmi2SetFMUstate replays bit for bit"
+    s.freeFMUstate(state)
+
+    other = slave(fmu, model, "other")
+    other.instantiate()
+    restored = other.deSerializeFMUstate(serialized)
+    other.setFMUstate(restored)
+    assert run(other, vr, 19.9, 25.0) == first, "a deserialized state replays bit for bit"
+    other.freeFMUstate(restored)
+    for x in (s, other):
+        x.terminate()
+        x.freeInstance()
+
+
+def test_illegal_calls_are_errors_with_a_logged_reason(fmu, model, vr):
+    messages = []
+    callbacks, keep = make_logger(messages)
+    s = slave(fmu, model)
+    s.instantiate(callbacks=callbacks)
+
+    def refused(call, words):
+        messages.clear()
+        with pytest.raises(Exception, match="status 3"):
+            call()
+        text = " ".join(m for _, _, m in messages)
+        assert all(w in text for w in words), (words, messages)
+        assert messages[-1][0] == 3 and messages[-1][1] == "logStatusError"
+
+    refused(lambda: s.doStep(0.0, 0.01), ["fmi2DoStep", "Instantiated"])
+    start(s, stop=5.0)
+    refused(lambda: s.setReal([vr["k1"]], [1.0]), ["k1", "fixed"])
+    refused(lambda: s.getReal([4242]), ["unknown value reference 4242"])
+    refused(lambda: s.doStep(1.0, 0.01), ["currentCommunicationPoint"])
+    refused(lambda: s.doStep(0.0, -0.01), ["communicationStepSize"])
+    refused(lambda: s.doStep(0.0, 6.0), ["stopTime"])
+    refused(lambda: s.setReal([vr["road_ext1"]], [math.nan]), ["road_ext1", "finite"])
+    refused(lambda: s.setDebugLogging(True, ["logNoSuchThing"]), ["logNoSuchThing"])
+    # None of that touched the instance: it steps on.
+    assert len(run(s, vr, 0.0, 1.0)) == 100
+    s.terminate()
+    s.freeInstance()
+    del keep
+
+
+def test_a_wrong_guid_is_refused(fmu, model):
+    messages = []
+    callbacks, keep = make_logger(messages)
+    s = slave(fmu, model, guid="{00000000-0000-0000-0000-000000000000}")
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        s.instantiate(callbacks=callbacks)
+    assert any("GUID" in m for _, _, m in messages), messages
+    del keep
+
+
+def test_debug_logging_reports_events_by_category(fmu, model, vr):
+    messages = []
+    callbacks, keep = make_logger(messages)
+    s = slave(fmu, model)
+    s.instantiate(callbacks=callbacks, loggingOn=False)
+    s.setDebugLogging(True, ["logEvents"])
+    s.setReal([vr["fault_reduction"], vr["fault_time"]], [0.5, 0.5])
+    start(s)
+    run(s, vr, 0.0, 1.0)
+    assert [c for _, c, _ in messages] == ["logEvents"], messages
+    assert "t = 0.5 s" in messages[0][2]
+    s.terminate()
+    s.freeInstance()
+    del keep
+
+
+def test_instances_on_threads_match_sequential_runs(fmu):
+    reductions = [0.1, 0.4, 0.7, 1.0]
+    sequential = [reference_run(fmu, r, 2500)[1] for r in reductions]
+    with concurrent.futures.ThreadPoolExecutor(4) as pool:
+        parallel = list(pool.map(lambda r: reference_run(fmu, r, 2500)[1], reductions))
+    for a, b in zip(sequential, parallel):
+        assert np.array_equal(a, b)
+    assert not np.array_equal(sequential[0], sequential[-1])
