@@ -588,6 +588,9 @@ impl Model for Suspension {
         let [time, state @ ..] = values else {
             return Err("empty hidden state".into());
         };
+        if !values.iter().all(|v| v.is_finite()) {
+            return Err("non-finite time or state".into());
+        }
         self.car.state = state
             .try_into()
             .map_err(|_| format!("expected {STATES} states, got {}", state.len()))?;

@@ -280,6 +280,27 @@ fn serialized_state_replays_the_run_bit_for_bit() {
     ] {
         assert!(Snapshot::<Fmu>::deserialize(broken).is_err());
     }
+    // A crafted state with fault_corner = 99 is refused, not a panic later.
+    let settable: Vec<_> = Fmu::variables()
+        .iter()
+        .filter(|v| v.is_settable())
+        .collect();
+    let position = settable
+        .iter()
+        .position(|v| v.name == "fault_corner")
+        .unwrap();
+    let hidden = 1 + 14;
+    let at = bytes.len() - 8 * (hidden + settable.len() - position) - 4;
+    assert_eq!(
+        f64::from_le_bytes(bytes[at..at + 8].try_into().unwrap()),
+        1.0
+    );
+    let mut crafted = bytes.clone();
+    crafted[at..at + 8].copy_from_slice(&99.0f64.to_le_bytes());
+    let Err(err) = Snapshot::<Fmu>::deserialize(&crafted) else {
+        panic!("a fault_corner of 99 must be refused");
+    };
+    assert!(err.message().contains("fault_corner"), "{err:?}");
 }
 
 #[test]

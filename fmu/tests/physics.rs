@@ -241,3 +241,21 @@ fn a_diverging_state_is_an_error_not_a_number() {
     let err = (0..1000).find_map(|_| car.advance(0.5).err());
     assert!(err.is_some(), "the integration must report the blow-up");
 }
+
+#[test]
+fn a_variable_communication_step_gives_the_fixed_step_result() {
+    let mut p = Params::default();
+    p.fault.reduction = 0.5;
+    let fixed = run(&mut Car::new(p.clone()), 30.0, 0.01);
+    let mut car = Car::new(p);
+    let scale = fixed
+        .iter()
+        .map(|o| o.acc_corner[0].abs())
+        .fold(0.0, f64::max);
+    for reference in &fixed[1..] {
+        car.advance(0.0035).unwrap();
+        car.advance(0.0065).unwrap();
+        let err = (car.outputs().acc_corner[0] - reference.acc_corner[0]).abs();
+        assert!(err <= 1e-4 * scale, "at t = {}: {err}", car.time);
+    }
+}

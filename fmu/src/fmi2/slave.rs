@@ -338,24 +338,7 @@ impl<M: Model> Slave<M> {
                 _ => format!("{name} cannot be set in {}", mode_name(self.mode)),
             }));
         }
-        if !value.is_finite() {
-            return Err(Fail::Refused(format!("{name} must be finite, got {value}")));
-        }
-        if let Some(min) = var.min
-            && value < min
-        {
-            return Err(Fail::Refused(format!(
-                "{name} = {value} is below its minimum {min}"
-            )));
-        }
-        if let Some(max) = var.max
-            && value > max
-        {
-            return Err(Fail::Refused(format!(
-                "{name} = {value} is above its maximum {max}"
-            )));
-        }
-        Ok(())
+        check_value(var, value)
     }
 
     /// Sets all values or, if any is refused, none.
@@ -461,6 +444,29 @@ impl<M: Model> Slave<M> {
     }
 }
 
+/// A value fits a variable: finite and within its range.
+fn check_value<M>(var: &Variable<M>, value: f64) -> Result<(), Fail> {
+    let name = var.name;
+    if !value.is_finite() {
+        return Err(Fail::Refused(format!("{name} must be finite, got {value}")));
+    }
+    if let Some(min) = var.min
+        && value < min
+    {
+        return Err(Fail::Refused(format!(
+            "{name} = {value} is below its minimum {min}"
+        )));
+    }
+    if let Some(max) = var.max
+        && value > max
+    {
+        return Err(Fail::Refused(format!(
+            "{name} = {value} is above its maximum {max}"
+        )));
+    }
+    Ok(())
+}
+
 fn wrong_type(vr: u32, is: &str, asked: &str) -> Fail {
     Fail::Refused(format!("value reference {vr} is {is}, not {asked}"))
 }
@@ -526,6 +532,8 @@ impl<M: Model> Snapshot<M> {
         }
         let mut model = M::default();
         for (var, value) in settable.into_iter().zip(vars) {
+            // The bytes may come from anywhere: the same checks as fmi2Set*.
+            check_value(var, value).map_err(|f| bad(f.message()))?;
             match var.access {
                 Access::Real { set: Some(set), .. } => set(&mut model, value),
                 Access::Integer { set: Some(set), .. } => set(&mut model, value as i32),
