@@ -210,9 +210,8 @@ fn a_non_finite_state_is_an_error_state() {
     assert_eq!(s.mode(), Mode::Instantiated);
 }
 
-#[test]
-fn debug_logging_honours_categories() {
-    let mut s = Slave::<Fmu>::new(false);
+/// 0.1 s with a fault at 0.05 s: one event.
+fn run_through_fault(s: &mut Slave<Fmu>) {
     s.set_real(&[vr("fault_reduction")], &[0.5]).unwrap();
     s.set_real(&[vr("fault_time")], &[0.05]).unwrap();
     s.setup_experiment(0.0, None).unwrap();
@@ -221,18 +220,17 @@ fn debug_logging_honours_categories() {
     for t in 0..10 {
         s.do_step(t as f64 * 0.01, 0.01).unwrap();
     }
+}
+
+#[test]
+fn debug_logging_honours_categories() {
+    let mut s = Slave::<Fmu>::new(false);
+    run_through_fault(&mut s);
     assert!(s.drain_log().is_empty(), "logging off: no events");
     assert!(s.set_debug_logging(true, &["logNoSuchThing"]).is_err());
     s.set_debug_logging(true, &["logEvents"]).unwrap();
     s.reset();
-    s.set_real(&[vr("fault_reduction")], &[0.5]).unwrap();
-    s.set_real(&[vr("fault_time")], &[0.05]).unwrap();
-    s.setup_experiment(0.0, None).unwrap();
-    s.enter_initialization_mode().unwrap();
-    s.exit_initialization_mode().unwrap();
-    for t in 0..10 {
-        s.do_step(t as f64 * 0.01, 0.01).unwrap();
-    }
+    run_through_fault(&mut s);
     let log = s.drain_log();
     assert_eq!(log.len(), 1, "{log:?}");
     assert!(

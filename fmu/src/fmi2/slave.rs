@@ -15,6 +15,16 @@ pub enum Mode {
     Error,
 }
 
+impl Mode {
+    pub const ALL: [Mode; 5] = [
+        Mode::Instantiated,
+        Mode::Initialization,
+        Mode::StepComplete,
+        Mode::Terminated,
+        Mode::Error,
+    ];
+}
+
 /// Why a call returned fmi2Error.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Fail {
@@ -304,13 +314,7 @@ impl<M: Model> Slave<M> {
 
     /// The model has no Boolean or String variables: any reference is unknown.
     pub fn no_such_variables(&self, vrs: &[u32]) -> Result<(), Fail> {
-        self.require(&[
-            Mode::Instantiated,
-            Mode::Initialization,
-            Mode::StepComplete,
-            Mode::Terminated,
-            Mode::Error,
-        ])?;
+        self.require(&Mode::ALL)?;
         match vrs.first() {
             Some(vr) => Err(Fail::Refused(format!("unknown value reference {vr}"))),
             None => Ok(()),
@@ -413,13 +417,7 @@ impl<M: Model> Slave<M> {
     }
 
     pub fn get_state(&self) -> Result<Snapshot<M>, Fail> {
-        self.require(&[
-            Mode::Instantiated,
-            Mode::Initialization,
-            Mode::StepComplete,
-            Mode::Terminated,
-            Mode::Error,
-        ])?;
+        self.require(&Mode::ALL)?;
         Ok(Snapshot {
             model: self.model.clone(),
             mode: self.mode,
@@ -429,13 +427,7 @@ impl<M: Model> Slave<M> {
     }
 
     pub fn set_state(&mut self, snapshot: &Snapshot<M>) -> Result<(), Fail> {
-        self.require(&[
-            Mode::Instantiated,
-            Mode::Initialization,
-            Mode::StepComplete,
-            Mode::Terminated,
-            Mode::Error,
-        ])?;
+        self.require(&Mode::ALL)?;
         self.model = snapshot.model.clone();
         self.mode = snapshot.mode;
         self.start_time = snapshot.start_time;
@@ -555,15 +547,7 @@ fn mode_code(mode: Mode) -> u8 {
 }
 
 fn mode_from_code(code: u8) -> Option<Mode> {
-    [
-        Mode::Instantiated,
-        Mode::Initialization,
-        Mode::StepComplete,
-        Mode::Terminated,
-        Mode::Error,
-    ]
-    .into_iter()
-    .find(|m| *m as u8 == code)
+    Mode::ALL.into_iter().find(|m| *m as u8 == code)
 }
 
 struct Reader<'a> {
