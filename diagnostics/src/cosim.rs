@@ -1,0 +1,120 @@
+//! A co-simulation master for any FMI 2.0 Co-Simulation FMU, through the
+//! Rust `fmi` importer: set start values by name, step, record channels.
+
+use std::path::Path;
+
+use anyhow::{Context, Result, bail};
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::fmi2::schema::ScalarVariableElement;
+use fmi::traits::FmiImport;
+
+use crate::series::TimeSeries;
+
+/// One run: start values, length and the channels to record.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunSpec {
+    pub start_values: Vec<(String, f64)>,
+    pub stop_time: f64,
+    pub step: f64,
+    pub channels: Vec<String>,
+}
+
+/// An imported FMU; runs can go in parallel, one instance each.
+pub struct Fmu {
+    import: Fmi2Import,
+}
+
+enum Kind {
+    Real,
+    Integer,
+    Boolean,
+}
+
+impl Fmu {
+    pub fn open(path: &Path) -> Result<Self> {
+        let import: Fmi2Import = fmi::import::from_path(path)
+            .with_context(|| format!("cannot import the FMU {}", path.display()))?;
+        if import.model_description().co_simulation.is_none() {
+            bail!("{} is not a Co-Simulation FMU", path.display());
+        }
+        Ok(Fmu { import })
+    }
+
+    pub fn guid(&self) -> &str {
+        &self.import.model_description().guid
+    }
+
+    fn variable(&self, name: &str) -> Result<(u32, Kind)> {
+        let var = self
+            .import
+            .model_description()
+            .model_variable_by_name(name)
+            .map_err(|_| anyhow::anyhow!("the FMU has no variable '{name}'"))?;
+        let kind = match var.elem {
+            ScalarVariableElement::Real(_) => Kind::Real,
+            ScalarVariableElement::Integer(_) | ScalarVariableElement::Enumeration => Kind::Integer,
+            ScalarVariableElement::Boolean(_) => Kind::Boolean,
+            ScalarVariableElement::String => bail!("'{name}' is a String variable"),
+        };
+        Ok((var.value_reference, kind))
+    }
+
+    pub fn simulate(&self, spec: &RunSpec, instance_name: &str) -> Result<TimeSeries> {
+        let fmi_err = |what: &str| {
+            let what = what.to_string();
+            move |e: fmi::fmi2::Fmi2Error| anyhow::anyhow!("{what}: {e}")
+        };
+        let mut fmu = self
+            .import
+            .instantiate_cs(instance_name, false, false)
+            .context("fmi2Instantiate failed")?;
+        for (name, value) in &spec.start_values {
+            let (vr, kind) = self.variable(name)?;
+            let set = match kind {
+                Kind::Real => fmu.set_real(&[vr], &[*value]),
+                Kind::Integer => fmu.set_integer(&[vr], &[*value as i32]),
+                Kind::Boolean => fmu.set_boolean(&[vr], &[(*value != 0.0) as i32]),
+            };
+            set.map_err(fmi_err(&format!("setting {name} = {value}")))?;
+        }
+        let mut vrs = Vec::with_capacity(spec.channels.len());
+        for name in &spec.channels {
+            match self.variable(name)? {
+                (vr, Kind::Real) => vrs.push(vr),
+                _ => bail!("channel '{name}' is not a Real variable"),
+            }
+        }
+        fmu.setup_experiment(None, 0.0, Some(spec.stop_time))
+            .map_err(fmi_err("fmi2SetupExperiment"))?;
+        fmu.enter_initialization_mode()
+            .map_err(fmi_err("fmi2EnterInitializationMode"))?;
+        fmu.exit_initialization_mode()
+            .map_err(fmi_err("fmi2ExitInitializationMode"))?;
+        let steps = (spec.stop_time / spec.step).round() as usize;
+        let mut series = TimeSeries {
+            time: Vec::with_capacity(steps + 1),
+            channels: spec
+                .channels
+                .iter()
+                .map(|n| (n.clone(), Vec::with_capacity(steps + 1)))
+                .collect(),
+        };
+        let mut values = vec![0.0; vrs.len()];
+        for i in 0..=steps {
+            let t = i as f64 * spec.step;
+            if i > 0 {
+                let t0 = (i - 1) as f64 * spec.step;
+                fmu.do_step(t0, t - t0, true)
+                    .map_err(fmi_err(&format!("fmi2DoStep at t = {t0} s")))?;
+            }
+            fmu.get_real(&vrs, &mut values).map_err(fmi_err("fmi2GetReal"))?;
+            series.time.push(t);
+            for (channel, v) in series.channels.iter_mut().zip(&values) {
+                channel.1.push(*v);
+            }
+        }
+        fmu.terminate().map_err(fmi_err("fmi2Terminate"))?;
+        Ok(series)
+    }
+}

@@ -1,0 +1,270 @@
+//! The classifier of Section 5.4: hidden layers of 20 and 10 ReLU units, a
+//! softmax output and cross-entropy loss; Glorot-uniform weights and zero
+//! biases; trained by L-BFGS (argmin) for at most 1000 iterations.
+
+use anyhow::{Context, Result, bail};
+use argmin::core::{CostFunction, Executor, Gradient, State};
+use argmin::solver::linesearch::MoreThuenteLineSearch;
+use argmin::solver::quasinewton::LBFGS;
+use nalgebra::DMatrix;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MlpParams {
+    pub hidden: Vec<usize>,
+    pub max_iter: u64,
+    /// L-BFGS history length (scipy's default).
+    pub memory: usize,
+    pub seed: u64,
+}
+
+impl Default for MlpParams {
+    fn default() -> Self {
+        MlpParams {
+            hidden: vec![20, 10],
+            max_iter: 1000,
+            memory: 10,
+            seed: 7,
+        }
+    }
+}
+
+/// A trained network: `sizes` are the layer widths, input first; `weights`
+/// hold, layer by layer, the row-major matrix (out x in) then the biases.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Mlp {
+    pub sizes: Vec<usize>,
+    pub weights: Vec<f64>,
+    /// Training: L-BFGS iterations run and the final loss.
+    pub iterations: u64,
+    pub loss: f64,
+}
+
+/// Number of parameters of a network with these layer widths.
+pub fn parameter_count(sizes: &[usize]) -> usize {
+    sizes.windows(2).map(|w| w[1] * w[0] + w[1]).sum()
+}
+
+/// The network's layers as matrices borrowed from a flat parameter vector.
+fn layers<'a>(sizes: &'a [usize], p: &'a [f64]) -> impl Iterator<Item = (DMatrix<f64>, &'a [f64])> + 'a {
+    let mut offset = 0;
+    sizes.windows(2).map(move |w| {
+        let (n_in, n_out) = (w[0], w[1]);
+        let weights = DMatrix::from_row_slice(n_out, n_in, &p[offset..offset + n_out * n_in]);
+        offset += n_out * n_in;
+        let bias = &p[offset..offset + n_out];
+        offset += n_out;
+        (weights, bias)
+    })
+}
+
+/// Pre-activations of every layer for a batch (rows = samples).
+fn forward(sizes: &[usize], p: &[f64], x: &DMatrix<f64>) -> Vec<DMatrix<f64>> {
+    let mut zs: Vec<DMatrix<f64>> = Vec::with_capacity(sizes.len() - 1);
+    let mut a = x.clone();
+    let last = sizes.len() - 2;
+    for (l, (w, b)) in layers(sizes, p).enumerate() {
+        let mut z = &a * w.transpose();
+        for mut row in z.row_iter_mut() {
+            row.iter_mut().zip(b).for_each(|(v, bias)| *v += bias);
+        }
+        if l < last {
+            a = z.map(|v| v.max(0.0));
+        }
+        zs.push(z);
+    }
+    zs
+}
+
+/// Row-wise softmax, stable.
+fn softmax(z: &DMatrix<f64>) -> DMatrix<f64> {
+    let mut p = z.clone();
+    for mut row in p.row_iter_mut() {
+        let max = row.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        row.iter_mut().for_each(|v| *v = (*v - max).exp());
+        let sum = row.sum();
+        row.iter_mut().for_each(|v| *v /= sum);
+    }
+    p
+}
+
+/// Mean cross-entropy of the labels and its gradient by backpropagation.
+pub fn loss_and_gradient(sizes: &[usize], p: &[f64], x: &DMatrix<f64>, y: &[usize]) -> (f64, Vec<f64>) {
+    let n = x.nrows() as f64;
+    let zs = forward(sizes, p, x);
+    let probs = softmax(zs.last().expect("at least one layer"));
+    let loss = -y
+        .iter()
+        .enumerate()
+        .map(|(i, &c)| probs[(i, c)].max(1e-300).ln())
+        .sum::<f64>()
+        / n;
+    let mut delta = probs;
+    for (i, &c) in y.iter().enumerate() {
+        delta[(i, c)] -= 1.0;
+    }
+    delta /= n;
+    let ws: Vec<(DMatrix<f64>, &[f64])> = layers(sizes, p).collect();
+    let mut grads: Vec<(DMatrix<f64>, Vec<f64>)> = Vec::with_capacity(ws.len());
+    for l in (0..ws.len()).rev() {
+        let input = if l == 0 { x.clone() } else { zs[l - 1].map(|v| v.max(0.0)) };
+        let gw = delta.transpose() * &input;
+        let gb: Vec<f64> = delta.column_iter().map(|c| c.sum()).collect();
+        grads.push((gw, gb));
+        if l > 0 {
+            let mut back = &delta * &ws[l].0;
+            back.zip_apply(&zs[l - 1], |d, z| {
+                if z <= 0.0 {
+                    *d = 0.0
+                }
+            });
+            delta = back;
+        }
+    }
+    let mut flat = Vec::with_capacity(p.len());
+    for (gw, gb) in grads.into_iter().rev() {
+        flat.extend(gw.transpose().iter().copied()); // row-major
+        flat.extend(gb);
+    }
+    (loss, flat)
+}
+
+struct Objective<'a> {
+    sizes: &'a [usize],
+    x: &'a DMatrix<f64>,
+    y: &'a [usize],
+}
+
+impl CostFunction for Objective<'_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, p: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        Ok(loss_and_gradient(self.sizes, p, self.x, self.y).0)
+    }
+}
+
+impl Gradient for Objective<'_> {
+    type Param = Vec<f64>;
+    type Gradient = Vec<f64>;
+    fn gradient(&self, p: &Vec<f64>) -> Result<Vec<f64>, argmin::core::Error> {
+        Ok(loss_and_gradient(self.sizes, p, self.x, self.y).1)
+    }
+}
+
+impl MlpParams {
+    /// Glorot-uniform weights (limit sqrt(6 / (fan_in + fan_out))), zero biases.
+    pub fn initial_weights(&self, sizes: &[usize]) -> Vec<f64> {
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        let mut p = Vec::with_capacity(parameter_count(sizes));
+        for w in sizes.windows(2) {
+            let limit = (6.0 / (w[0] + w[1]) as f64).sqrt();
+            p.extend((0..w[0] * w[1]).map(|_| rng.random_range(-limit..limit)));
+            p.extend(std::iter::repeat_n(0.0, w[1]));
+        }
+        p
+    }
+
+    /// Trains on `x` with labels `y` in `0..classes`.
+    pub fn fit(&self, x: &DMatrix<f64>, y: &[usize], classes: usize) -> Result<Mlp> {
+        if x.nrows() != y.len() || x.nrows() == 0 {
+            bail!("MLP: {} samples but {} labels", x.nrows(), y.len());
+        }
+        if let Some(bad) = y.iter().find(|&&c| c >= classes) {
+            bail!("MLP: label {bad} is not below {classes}");
+        }
+        let mut sizes = vec![x.ncols()];
+        sizes.extend(&self.hidden);
+        sizes.push(classes);
+        let objective = Objective { sizes: &sizes, x, y };
+        let solver = LBFGS::new(MoreThuenteLineSearch::new(), self.memory);
+        let init = self.initial_weights(&sizes);
+        let result = Executor::new(objective, solver)
+            .configure(|state| state.param(init).max_iters(self.max_iter))
+            .run()
+            .context("L-BFGS failed")?;
+        let state = result.state();
+        let weights = state
+            .get_best_param()
+            .context("L-BFGS returned no parameters")?
+            .clone();
+        Ok(Mlp {
+            loss: state.get_best_cost(),
+            iterations: state.get_iter(),
+            sizes,
+            weights,
+        })
+    }
+}
+
+impl Mlp {
+    /// Class probabilities, one row per sample.
+    pub fn predict_proba(&self, x: &DMatrix<f64>) -> DMatrix<f64> {
+        softmax(forward(&self.sizes, &self.weights, x).last().expect("layers"))
+    }
+
+    pub fn predict(&self, x: &DMatrix<f64>) -> Vec<usize> {
+        self.predict_proba(x)
+            .row_iter()
+            .map(|r| r.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)).map_or(0, |m| m.0))
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn toy() -> (DMatrix<f64>, Vec<usize>) {
+        // Three classes by angle around the origin.
+        let mut data = Vec::new();
+        let mut y = Vec::new();
+        for i in 0..60 {
+            let a = i as f64 / 60.0 * std::f64::consts::TAU;
+            let r = 1.0 + 0.3 * ((i * 7) % 5) as f64 / 5.0;
+            data.extend([r * a.cos(), r * a.sin(), 0.1 * (i % 3) as f64]);
+            y.push(i * 3 / 60);
+        }
+        (DMatrix::from_row_slice(60, 3, &data), y)
+    }
+
+    #[test]
+    fn gradient_matches_finite_differences() {
+        let (x, y) = toy();
+        let sizes = [3, 5, 4, 3];
+        let p = MlpParams::default().initial_weights(&sizes);
+        // Biases away from zero so that every path is exercised.
+        let p: Vec<f64> = p.iter().enumerate().map(|(i, v)| v + 0.01 * (i % 7) as f64).collect();
+        let (_, g) = loss_and_gradient(&sizes, &p, &x, &y);
+        assert_eq!(g.len(), parameter_count(&sizes));
+        let h = 1e-6;
+        for i in 0..p.len() {
+            let mut up = p.clone();
+            let mut down = p.clone();
+            up[i] += h;
+            down[i] -= h;
+            let fd = (loss_and_gradient(&sizes, &up, &x, &y).0 - loss_and_gradient(&sizes, &down, &x, &y).0) / (2.0 * h);
+            assert!((fd - g[i]).abs() < 1e-6 * (1.0 + fd.abs()), "parameter {i}: analytic {} vs numeric {fd}", g[i]);
+        }
+    }
+
+    #[test]
+    fn initial_weights_are_glorot_with_zero_biases() {
+        let sizes = [15, 20, 10, 4];
+        let p = MlpParams::default().initial_weights(&sizes);
+        assert_eq!(p.len(), 15 * 20 + 20 + 20 * 10 + 10 + 10 * 4 + 4);
+        let limit = (6.0f64 / 35.0).sqrt();
+        assert!(p[..300].iter().all(|w| w.abs() < limit));
+        assert!(p[300..320].iter().all(|b| *b == 0.0));
+    }
+
+    #[test]
+    fn learns_a_separable_problem() {
+        let (x, y) = toy();
+        let mlp = MlpParams::default().fit(&x, &y, 3).unwrap();
+        let right = mlp.predict(&x).iter().zip(&y).filter(|(a, b)| a == b).count();
+        assert!(right >= 57, "{right} of 60 right");
+        assert!(mlp.loss < 0.2 && mlp.iterations <= 1000);
+    }
+}

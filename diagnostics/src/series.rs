@@ -1,0 +1,100 @@
+//! Time series as FMUs produce them and as `fmpy simulate --output-file`
+//! writes them: a `time` column plus named channels.
+
+use std::path::Path;
+
+use anyhow::{Context, Result, bail};
+
+/// Sampled channels on a common time axis.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TimeSeries {
+    pub time: Vec<f64>,
+    pub channels: Vec<(String, Vec<f64>)>,
+}
+
+impl TimeSeries {
+    /// The samples of `name`, or an error naming the channels there are.
+    pub fn channel(&self, name: &str) -> Result<&[f64]> {
+        match self.channels.iter().find(|(n, _)| n == name) {
+            Some((_, values)) => Ok(values),
+            None => {
+                let names: Vec<_> = self.channels.iter().map(|(n, _)| n.as_str()).collect();
+                bail!("no channel '{name}' (there are: {})", names.join(", "))
+            }
+        }
+    }
+
+    /// Samples from the first instant at or after `t` on, `n` of them.
+    pub fn window(&self, name: &str, t: f64, n: usize) -> Result<&[f64]> {
+        let values = self.channel(name)?;
+        let start = self.time.iter().position(|&x| x >= t - 1e-9).with_context(|| {
+            format!("the series ends before t = {t} s")
+        })?;
+        values.get(start..start + n).with_context(|| {
+            format!(
+                "'{name}' has {} samples from t = {t} s, {n} are needed",
+                values.len() - start
+            )
+        })
+    }
+
+    pub fn read_csv(path: &Path) -> Result<Self> {
+        let mut reader = csv::Reader::from_path(path)
+            .with_context(|| format!("cannot read {}", path.display()))?;
+        let headers: Vec<String> = reader
+            .headers()
+            .with_context(|| format!("{}: no header", path.display()))?
+            .iter()
+            .map(|h| h.trim().to_string())
+            .collect();
+        let time_col = headers
+            .iter()
+            .position(|h| h == "time")
+            .with_context(|| format!("{}: no 'time' column", path.display()))?;
+        let mut series = TimeSeries {
+            time: Vec::new(),
+            channels: headers
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| *i != time_col)
+                .map(|(_, h)| (h.clone(), Vec::new()))
+                .collect(),
+        };
+        for (line, record) in reader.records().enumerate() {
+            let record = record.with_context(|| format!("{}: row {}", path.display(), line + 2))?;
+            let mut k = 0;
+            for (i, field) in record.iter().enumerate() {
+                let value: f64 = field.trim().parse().with_context(|| {
+                    format!("{}: row {}, column '{}': '{field}' is not a number", path.display(), line + 2, headers[i])
+                })?;
+                if i == time_col {
+                    series.time.push(value);
+                } else {
+                    series.channels[k].1.push(value);
+                    k += 1;
+                }
+            }
+        }
+        if series.time.is_empty() {
+            bail!("{}: no samples", path.display());
+        }
+        Ok(series)
+    }
+
+    /// Writes beside `path` and renames, so a failed write never looks complete.
+    pub fn write_csv(&self, path: &Path) -> Result<()> {
+        crate::write_atomically(path, |file| {
+            let mut w = csv::Writer::from_writer(file);
+            let mut header = vec!["time".to_string()];
+            header.extend(self.channels.iter().map(|(n, _)| n.clone()));
+            w.write_record(&header)?;
+            for (i, t) in self.time.iter().enumerate() {
+                let mut row = vec![t.to_string()];
+                row.extend(self.channels.iter().map(|(_, v)| v[i].to_string()));
+                w.write_record(&row)?;
+            }
+            w.flush()?;
+            Ok(())
+        })
+    }
+}
