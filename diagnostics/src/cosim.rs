@@ -11,6 +11,37 @@ use fmi::traits::FmiImport;
 
 use crate::series::TimeSeries;
 
+/// The FMU's own words: the `fmi` importer hands each message an FMU logs
+/// to the `log` facade, with the instance name as target. The last error of
+/// each instance is kept, so that a failed call can say why it failed.
+struct FmuMessages(std::sync::Mutex<Vec<(String, String)>>);
+
+static MESSAGES: FmuMessages = FmuMessages(std::sync::Mutex::new(Vec::new()));
+
+impl log::Log for FmuMessages {
+    fn enabled(&self, metadata: &log::Metadata) -> bool {
+        metadata.level() <= log::Level::Warn
+    }
+
+    fn log(&self, record: &log::Record) {
+        if self.enabled(record.metadata())
+            && let Ok(mut messages) = self.0.lock()
+        {
+            messages.retain(|(target, _)| target != record.target());
+            messages.push((record.target().to_string(), record.args().to_string()));
+        }
+    }
+
+    fn flush(&self) {}
+}
+
+/// The last error the FMU instance `name` logged, if any.
+fn last_message(name: &str) -> Option<String> {
+    let mut messages = MESSAGES.0.lock().ok()?;
+    let at = messages.iter().position(|(target, _)| target == name)?;
+    Some(messages.remove(at).1)
+}
+
 /// One run: start values, length and the channels to record.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunSpec {
@@ -33,6 +64,10 @@ enum Kind {
 
 impl Fmu {
     pub fn open(path: &Path) -> Result<Self> {
+        // Fails harmlessly when the program has a logger of its own.
+        if log::set_logger(&MESSAGES).is_ok() {
+            log::set_max_level(log::LevelFilter::Warn);
+        }
         let import: Fmi2Import = fmi::import::from_path(path)
             .with_context(|| format!("cannot import the FMU {}", path.display()))?;
         if import.model_description().co_simulation.is_none() {
@@ -63,7 +98,10 @@ impl Fmu {
     pub fn simulate(&self, spec: &RunSpec, instance_name: &str) -> Result<TimeSeries> {
         let fmi_err = |what: &str| {
             let what = what.to_string();
-            move |e: fmi::fmi2::Fmi2Error| anyhow::anyhow!("{what}: {e}")
+            move |e: fmi::fmi2::Fmi2Error| match last_message(instance_name) {
+                Some(why) => anyhow::anyhow!("{what}: {why}"),
+                None => anyhow::anyhow!("{what}: {e}"),
+            }
         };
         let mut fmu = self
             .import
@@ -108,7 +146,8 @@ impl Fmu {
                 fmu.do_step(t0, t - t0, true)
                     .map_err(fmi_err(&format!("fmi2DoStep at t = {t0} s")))?;
             }
-            fmu.get_real(&vrs, &mut values).map_err(fmi_err("fmi2GetReal"))?;
+            fmu.get_real(&vrs, &mut values)
+                .map_err(fmi_err("fmi2GetReal"))?;
             series.time.push(t);
             for (channel, v) in series.channels.iter_mut().zip(&values) {
                 channel.1.push(*v);

@@ -39,19 +39,31 @@ impl Default for FeatureParams {
 }
 
 const TIME_FEATURES: [&str; 8] = [
-    "mean", "std", "rms", "peak", "peak_to_peak", "crest_factor", "skewness", "kurtosis",
+    "mean",
+    "std",
+    "rms",
+    "peak",
+    "peak_to_peak",
+    "crest_factor",
+    "skewness",
+    "kurtosis",
 ];
 
 impl FeatureParams {
     pub fn names(&self) -> Vec<String> {
         let mut names: Vec<String> = TIME_FEATURES.iter().map(|s| s.to_string()).collect();
-        names.extend(self.bands.iter().map(|[lo, hi]| format!("band_{lo}_{hi}_hz")));
+        names.extend(
+            self.bands
+                .iter()
+                .map(|[lo, hi]| format!("band_{lo}_{hi}_hz")),
+        );
         names.push("dominant_hz".into());
         names
     }
 
     pub fn check(&self) -> Result<()> {
-        if self.window < 4 || self.hop == 0 || !(self.sample_rate > 0.0) {
+        if self.window < 4 || self.hop == 0 || self.sample_rate.is_nan() || self.sample_rate <= 0.0
+        {
             bail!("features: window must be >= 4, hop >= 1 and sample_rate > 0");
         }
         Ok(())
@@ -59,7 +71,11 @@ impl FeatureParams {
 
     /// Number of windows in `n` samples.
     pub fn windows(&self, n: usize) -> usize {
-        if n < self.window { 0 } else { (n - self.window) / self.hop + 1 }
+        if n < self.window {
+            0
+        } else {
+            (n - self.window) / self.hop + 1
+        }
     }
 
     /// One feature row per window.
@@ -67,7 +83,11 @@ impl FeatureParams {
         self.check()?;
         let count = self.windows(signal.len());
         if count == 0 {
-            bail!("{} samples are fewer than one window of {}", signal.len(), self.window);
+            bail!(
+                "{} samples are fewer than one window of {}",
+                signal.len(),
+                self.window
+            );
         }
         let mut planner = RealFftPlanner::<f64>::new();
         let fft = planner.plan_fft_forward(self.window);
@@ -169,7 +189,10 @@ mod tests {
         assert!((get("peak") - 2.0).abs() < 1e-3);
         assert!((get("crest_factor") - 2f64.sqrt()).abs() < 1e-3);
         assert!(get("skewness").abs() < 1e-9);
-        assert!((get("kurtosis") - 1.5).abs() < 1e-9, "a sine's kurtosis is 3/2");
+        assert!(
+            (get("kurtosis") - 1.5).abs() < 1e-9,
+            "a sine's kurtosis is 3/2"
+        );
         assert_eq!(get("dominant_hz"), 3.0);
         // All the power is in the 2.5-5 Hz band (Parseval).
         assert!((get("band_2.5_5_hz") - 2f64.sqrt()).abs() < 1e-12);
@@ -183,7 +206,11 @@ mod tests {
         let x: Vec<f64> = (0..2000).map(|i| i as f64).collect();
         let rows = p.extract(&x).unwrap();
         assert_eq!(rows.len(), 19);
-        assert_eq!(rows[1][0], rows[0][0] + 100.0, "second window starts 100 samples later");
+        assert_eq!(
+            rows[1][0],
+            rows[0][0] + 100.0,
+            "second window starts 100 samples later"
+        );
         assert!(p.extract(&x[..100]).is_err());
     }
 }

@@ -3,8 +3,13 @@
 //! classify, and say when a prediction cannot be trusted.
 
 pub mod cosim;
+pub mod dataset;
+pub mod evaluate;
 pub mod features;
+pub mod labels;
 pub mod ml;
+pub mod pipeline;
+pub mod report;
 pub mod scenario;
 pub mod series;
 

@@ -1,1 +1,301 @@
-fn main() {}
+//! `diagnostics`: the paper's fault-diagnosis pipeline on the command line.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Context, Result, bail};
+use clap::{Parser, Subcommand};
+use diagnostics::cosim::{Fmu, RunSpec};
+use diagnostics::dataset::{Dataset, measure_runs};
+use diagnostics::labels::LabelTable;
+use diagnostics::pipeline::{DiagnosisModel, Provenance, TrainParams, holdout_mask};
+use diagnostics::report;
+use diagnostics::scenario::{Scenario, add_noise};
+use diagnostics::series::TimeSeries;
+
+#[derive(Parser)]
+#[command(
+    version,
+    about = "Suspension fault diagnosis through an FMI 2.0 Co-Simulation FMU"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Simulate one run of an FMU and write its channels to CSV.
+    Simulate {
+        #[arg(long)]
+        fmu: PathBuf,
+        /// Start value, NAME=VALUE (repeatable).
+        #[arg(long = "set", value_parser = parse_assignment)]
+        set: Vec<(String, f64)>,
+        #[arg(long, default_value_t = 40.0)]
+        stop_time: f64,
+        #[arg(long, default_value_t = 0.01)]
+        step: f64,
+        /// Channels to record (repeatable).
+        #[arg(long = "channel", default_values_t = ["acc_corner1".to_string()])]
+        channels: Vec<String>,
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Simulate a scenario's training sweep and write the feature dataset.
+    Sweep {
+        #[arg(long)]
+        fmu: PathBuf,
+        /// TOML scenario; the paper's when absent.
+        #[arg(long)]
+        scenario: Option<PathBuf>,
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Train a model on a dataset and write the model file.
+    Train {
+        #[arg(long)]
+        dataset: PathBuf,
+        /// The scenario the dataset was made with (features, channel).
+        #[arg(long)]
+        scenario: Option<PathBuf>,
+        /// K-means starts; the paper uses one.
+        #[arg(long, default_value_t = 1)]
+        kmeans_replicates: usize,
+        /// Seed of the K-means starts.
+        #[arg(long)]
+        kmeans_seed: Option<u64>,
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Diagnose a run from a CSV file or a fresh FMU run.
+    Diagnose {
+        #[arg(long)]
+        model: PathBuf,
+        #[arg(long, conflicts_with = "fmu")]
+        csv: Option<PathBuf>,
+        #[arg(long)]
+        fmu: Option<PathBuf>,
+        /// Start value for the FMU run, NAME=VALUE (repeatable).
+        #[arg(long = "set", value_parser = parse_assignment, requires = "fmu")]
+        set: Vec<(String, f64)>,
+        /// Add the model scenario's sensor noise with this seed.
+        #[arg(long)]
+        noise_seed: Option<u64>,
+        /// Print the verdict as JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The whole paper: sweep, train, validate, Tables 3-5.
+    Paper {
+        #[arg(long)]
+        fmu: PathBuf,
+        #[arg(long)]
+        scenario: Option<PathBuf>,
+        /// K-means starts; the paper uses one.
+        #[arg(long, default_value_t = 1)]
+        kmeans_replicates: usize,
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+fn parse_assignment(text: &str) -> Result<(String, f64), String> {
+    let (name, value) = text
+        .split_once('=')
+        .ok_or_else(|| format!("'{text}' is not NAME=VALUE"))?;
+    let value: f64 = value
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{value}' is not a number"))?;
+    Ok((name.trim().to_string(), value))
+}
+
+fn scenario(path: &Option<PathBuf>) -> Result<Scenario> {
+    let scenario = match path {
+        Some(p) => Scenario::read(p)?,
+        None => Scenario::default(),
+    };
+    scenario.features.check()?;
+    Ok(scenario)
+}
+
+fn train_params(kmeans_replicates: usize) -> TrainParams {
+    let mut params = TrainParams::default();
+    params.kmeans.replicates = kmeans_replicates.max(1);
+    params
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("diagnostics: error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Simulate {
+            fmu,
+            set,
+            stop_time,
+            step,
+            channels,
+            out,
+        } => {
+            let spec = RunSpec {
+                start_values: set,
+                stop_time,
+                step,
+                channels,
+            };
+            Fmu::open(&fmu)?
+                .simulate(&spec, "simulate")?
+                .write_csv(&out)?;
+            println!("wrote {}", out.display());
+        }
+        Command::Sweep {
+            fmu,
+            scenario: s,
+            out,
+        } => {
+            let s = scenario(&s)?;
+            let fmu = Fmu::open(&fmu)?;
+            let runs = s.training_runs();
+            let signals = measure_runs(&fmu, &s, &runs, "sweep")?;
+            let data = Dataset::from_signals(&s, &runs, &signals)?;
+            let table = LabelTable::default();
+            let labels: Vec<String> = data
+                .rows
+                .iter()
+                .map(|r| {
+                    table
+                        .label(r.reduction)
+                        .map_or(String::new(), |c| table.name(c).to_string())
+                })
+                .collect();
+            let holdout = holdout_mask(&data, &table, &TrainParams::default());
+            data.write_csv(&out, &labels, &holdout)?;
+            println!(
+                "wrote {} ({} windows of {} runs)",
+                out.display(),
+                data.rows.len(),
+                runs.len()
+            );
+        }
+        Command::Train {
+            dataset,
+            scenario: s,
+            kmeans_replicates,
+            kmeans_seed,
+            out,
+        } => {
+            let s = scenario(&s)?;
+            let data = Dataset::read_csv(&dataset)?;
+            let mut params = train_params(kmeans_replicates);
+            if let Some(seed) = kmeans_seed {
+                params.kmeans.seed = seed;
+            }
+            let (model, validation) = DiagnosisModel::fit(
+                &data,
+                &LabelTable::default(),
+                s.measurement(),
+                s.features.clone(),
+                &params,
+                Provenance {
+                    fmu_guid: None,
+                    scenario: Some(s),
+                    dataset: Some(dataset.display().to_string()),
+                    train: params.clone(),
+                    tool: format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
+                },
+            )?;
+            model.save(&out)?;
+            println!(
+                "wrote {}: hold-out accuracy {:.1} %, whole runs held out {:.1} %, {}-fold {:.1} %",
+                out.display(),
+                100.0 * validation.holdout.accuracy,
+                100.0 * validation.run_held_out.score.accuracy,
+                validation.k_fold.folds,
+                100.0 * validation.k_fold.score.accuracy
+            );
+        }
+        Command::Diagnose {
+            model,
+            csv,
+            fmu,
+            set,
+            noise_seed,
+            json,
+        } => {
+            let model = DiagnosisModel::load(&model)?;
+            let m = &model.measurement;
+            let mut signal = match (csv, fmu) {
+                (Some(csv), None) => m
+                    .analysed(&TimeSeries::read_csv(&csv)?)
+                    .with_context(|| format!("{}", csv.display()))?
+                    .to_vec(),
+                (None, Some(fmu)) => {
+                    let s = model.provenance.scenario.clone().unwrap_or_default();
+                    let spec = RunSpec {
+                        start_values: set,
+                        stop_time: s.stop_time,
+                        step: s.step,
+                        channels: vec![m.channel.clone()],
+                    };
+                    m.analysed(&Fmu::open(&fmu)?.simulate(&spec, "diagnose")?)?
+                        .to_vec()
+                }
+                _ => bail!("give --csv FILE or --fmu FILE"),
+            };
+            if let Some(seed) = noise_seed {
+                let rms = model
+                    .provenance
+                    .scenario
+                    .as_ref()
+                    .map_or(0.0, |s| s.noise.rms);
+                signal = add_noise(&signal, rms, seed);
+            }
+            let verdict = model.diagnose(&signal)?;
+            if json {
+                println!("{}", serde_json::to_string_pretty(&verdict)?);
+            } else {
+                println!(
+                    "class: {} (confidence {:.1} %)",
+                    verdict.class,
+                    100.0 * verdict.confidence
+                );
+                if verdict.unknown_pattern {
+                    println!(
+                        "UNKNOWN PATTERN: {} of {} windows lie outside every cluster; do not trust the class",
+                        verdict.outlier_windows, verdict.windows
+                    );
+                } else {
+                    println!("within the known clusters: the class can be trusted");
+                }
+                for c in &verdict.clusters {
+                    println!(
+                        "cluster {}: distance {:.4}, boundary {:.4}",
+                        c.cluster, c.distance, c.boundary
+                    );
+                }
+            }
+        }
+        Command::Paper {
+            fmu,
+            scenario: s,
+            kmeans_replicates,
+            out,
+        } => {
+            let s = scenario(&s)?;
+            let params = train_params(kmeans_replicates);
+            let paper = report::run(&fmu, &s, &params)?;
+            paper.write(&out, &params)?;
+            println!("report: {}", out.join("report.md").display());
+        }
+    }
+    Ok(())
+}

@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::cosim::RunSpec;
 use crate::features::FeatureParams;
+use crate::series::{Measurement, TimeSeries};
 
 /// Fault reductions in percent: `from`, `from + step`, ... up to `to`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -113,6 +114,9 @@ pub struct Scenario {
     pub fault_time: f64,
     /// Samples analysed from `fault_time` on.
     pub analysis_samples: usize,
+    /// Of those, the first ones left out of the features (the fault's
+    /// transient; 1 s by default).
+    pub settle_samples: usize,
     pub reductions: Sweep,
     /// When the test sets' road steps happen (inside the analysis window).
     pub step_time: f64,
@@ -135,6 +139,7 @@ impl Default for Scenario {
             fault_corner: 1,
             fault_time: 20.0,
             analysis_samples: 2000,
+            settle_samples: 100,
             reductions: Sweep {
                 from: 10.0,
                 to: 100.0,
@@ -226,9 +231,18 @@ impl Scenario {
         }
     }
 
-    /// The analysed samples of `signal` with this run's noise added.
-    pub fn measure(&self, series: &crate::series::TimeSeries, noise_seed: u64) -> Result<Vec<f64>> {
-        let clean = series.window(&self.channel, self.fault_time, self.analysis_samples)?;
+    pub fn measurement(&self) -> Measurement {
+        Measurement {
+            channel: self.channel.clone(),
+            fault_time: self.fault_time,
+            analysis_samples: self.analysis_samples,
+            settle_samples: self.settle_samples,
+        }
+    }
+
+    /// The analysed samples of `series` with this run's noise added.
+    pub fn measure(&self, series: &TimeSeries, noise_seed: u64) -> Result<Vec<f64>> {
+        let clean = self.measurement().analysed(series)?;
         Ok(add_noise(clean, self.noise.rms, noise_seed))
     }
 }

@@ -4,6 +4,32 @@
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
+use serde::{Deserialize, Serialize};
+
+/// Which part of a series the diagnosis analyses.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Measurement {
+    pub channel: String,
+    /// The analysis window starts here, s.
+    pub fault_time: f64,
+    pub analysis_samples: usize,
+    /// Samples at the start of the analysis window left out of the
+    /// features: the fault's own transient is an event, not the state that
+    /// is classified.
+    pub settle_samples: usize,
+}
+
+impl Measurement {
+    pub fn analysed<'a>(&self, series: &'a TimeSeries) -> Result<&'a [f64]> {
+        let window = series.window(&self.channel, self.fault_time, self.analysis_samples)?;
+        window.get(self.settle_samples..).with_context(|| {
+            format!(
+                "settle_samples {} exceed the analysis window",
+                self.settle_samples
+            )
+        })
+    }
+}
 
 /// Sampled channels on a common time axis.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -27,9 +53,11 @@ impl TimeSeries {
     /// Samples from the first instant at or after `t` on, `n` of them.
     pub fn window(&self, name: &str, t: f64, n: usize) -> Result<&[f64]> {
         let values = self.channel(name)?;
-        let start = self.time.iter().position(|&x| x >= t - 1e-9).with_context(|| {
-            format!("the series ends before t = {t} s")
-        })?;
+        let start = self
+            .time
+            .iter()
+            .position(|&x| x >= t - 1e-9)
+            .with_context(|| format!("the series ends before t = {t} s"))?;
         values.get(start..start + n).with_context(|| {
             format!(
                 "'{name}' has {} samples from t = {t} s, {n} are needed",
@@ -65,7 +93,12 @@ impl TimeSeries {
             let mut k = 0;
             for (i, field) in record.iter().enumerate() {
                 let value: f64 = field.trim().parse().with_context(|| {
-                    format!("{}: row {}, column '{}': '{field}' is not a number", path.display(), line + 2, headers[i])
+                    format!(
+                        "{}: row {}, column '{}': '{field}' is not a number",
+                        path.display(),
+                        line + 2,
+                        headers[i]
+                    )
                 })?;
                 if i == time_col {
                     series.time.push(value);

@@ -2,6 +2,8 @@
 //!
 //! - `bundle`: build the release library and write `target/fmu/suspension.fmu`;
 //! - `model-description`: rewrite `modelDescription.xml` from the variable table;
+//! - `paper`: bundle, then the whole paper pipeline through the FMU into
+//!   `target/paper` (report, dataset, model);
 //! - `test`: format and lint checks, bundle, then every test: Rust
 //!   (`cargo test`) and the Python clients in `tests/python` (fmpy,
 //!   libcosimpy, ecospy) from the `.venv` that `.ci/setup` makes.
@@ -91,6 +93,20 @@ fn bundle() -> Result<PathBuf, String> {
     Ok(fmu)
 }
 
+/// The paper pipeline through the bundled FMU, into `out`.
+fn paper(fmu: &Path, out: &Path) -> Result<(), String> {
+    run(cargo().args(["build", "--release", "--package", "diagnostics"]))?;
+    run(
+        Command::new(target_dir().join("release/diagnostics")).args([
+            "paper".as_ref(),
+            "--fmu".as_ref(),
+            fmu.as_os_str(),
+            "--out".as_ref(),
+            out.as_os_str(),
+        ]),
+    )
+}
+
 fn test() -> Result<(), String> {
     run(cargo().args(["fmt", "--all", "--check"]))?;
     run(cargo().args([
@@ -113,9 +129,13 @@ fn test() -> Result<(), String> {
             python.display()
         ));
     }
+    let paper_dir = target_dir().join("paper-test");
+    paper(&fmu, &paper_dir)?;
     run(Command::new(python)
         .args(["-m", "pytest", "-q", "tests/python"])
-        .env("SUSPENSION_FMU", &fmu))
+        .env("SUSPENSION_FMU", &fmu)
+        .env("PAPER_DIR", &paper_dir)
+        .env("DIAGNOSTICS", target_dir().join("release/diagnostics")))
 }
 
 fn main() -> ExitCode {
@@ -128,8 +148,9 @@ fn main() -> ExitCode {
                 .map(|()| println!("wrote {}", path.display()))
                 .map_err(|e| format!("{}: {e}", path.display()))
         }
+        "paper" => bundle().and_then(|fmu| paper(&fmu, &target_dir().join("paper"))),
         "test" => test(),
-        _ => Err("usage: cargo xtask <bundle | model-description | test>".into()),
+        _ => Err("usage: cargo xtask <bundle | model-description | paper | test>".into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,5 +1,5 @@
 //! K-means as the paper configures it (Section 5.3): squared Euclidean
-//! distance, k-means++ seeding, `replicates` starts (one by default) keeping
+//! distance, k-means++ seeding (greedy, as scikit-learn's), `replicates` starts (one by default) keeping
 //! the lowest inertia, an empty cluster re-seeded with the point farthest
 //! from its centroid ("singleton"), at most `max_iter` iterations.
 
@@ -46,7 +46,11 @@ impl KMeansParams {
     pub fn fit(&self, x: &DMatrix<f64>) -> Result<KMeans> {
         let points = rows(x);
         if self.k == 0 || points.len() < self.k {
-            bail!("k-means: {} clusters asked of {} points", self.k, points.len());
+            bail!(
+                "k-means: {} clusters asked of {} points",
+                self.k,
+                points.len()
+            );
         }
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         let mut best: Option<KMeans> = None;
@@ -109,28 +113,42 @@ impl KMeansParams {
     }
 }
 
-/// k-means++: each next seed drawn with probability proportional to its
-/// squared distance from the seeds so far.
+/// Greedy k-means++ (as scikit-learn seeds): each next seed is the best of
+/// `2 + ln k` candidates drawn with probability proportional to their
+/// squared distance from the seeds so far, best meaning the lowest total
+/// squared distance once it is added.
 fn plus_plus(points: &[Vec<f64>], k: usize, rng: &mut ChaCha8Rng) -> Vec<Vec<f64>> {
+    let trials = 2 + (k as f64).ln() as usize;
     let mut seeds = vec![points[rng.random_range(0..points.len())].clone()];
     let mut d2: Vec<f64> = points.iter().map(|p| sq_dist(p, &seeds[0])).collect();
     while seeds.len() < k {
         let total: f64 = d2.iter().sum();
-        let next = if total > 0.0 {
-            let mut target = rng.random::<f64>() * total;
-            d2.iter()
-                .position(|&d| {
-                    target -= d;
-                    target < 0.0
-                })
-                .unwrap_or(points.len() - 1)
-        } else {
-            rng.random_range(0..points.len())
-        };
-        seeds.push(points[next].clone());
-        for (d, p) in d2.iter_mut().zip(points) {
-            *d = d.min(sq_dist(p, &seeds[seeds.len() - 1]));
+        let mut best: Option<(f64, usize, Vec<f64>)> = None;
+        for _ in 0..trials {
+            let candidate = if total > 0.0 {
+                let mut target = rng.random::<f64>() * total;
+                d2.iter()
+                    .position(|&d| {
+                        target -= d;
+                        target < 0.0
+                    })
+                    .unwrap_or(points.len() - 1)
+            } else {
+                rng.random_range(0..points.len())
+            };
+            let with: Vec<f64> = d2
+                .iter()
+                .zip(points)
+                .map(|(d, p)| d.min(sq_dist(p, &points[candidate])))
+                .collect();
+            let potential: f64 = with.iter().sum();
+            if best.as_ref().is_none_or(|b| potential < b.0) {
+                best = Some((potential, candidate, with));
+            }
         }
+        let (_, chosen, with) = best.expect("at least one trial");
+        seeds.push(points[chosen].clone());
+        d2 = with;
     }
     seeds
 }
@@ -148,7 +166,13 @@ pub fn nearest(centroids: &[Vec<f64>], p: &[f64]) -> (usize, f64) {
 impl KMeans {
     pub fn predict(&self, x: &DMatrix<f64>) -> Vec<usize> {
         x.row_iter()
-            .map(|r| nearest(&self.centroids, r.iter().copied().collect::<Vec<_>>().as_slice()).0)
+            .map(|r| {
+                nearest(
+                    &self.centroids,
+                    r.iter().copied().collect::<Vec<_>>().as_slice(),
+                )
+                .0
+            })
             .collect()
     }
 }
@@ -199,7 +223,11 @@ mod tests {
             ..Default::default()
         };
         let fit = params.lloyd(&rows(&x), vec![vec![0.0], vec![0.0]]);
-        assert!(fit.centroids.iter().any(|c| c[0] == 9.0), "{:?}", fit.centroids);
+        assert!(
+            fit.centroids.iter().any(|c| c[0] == 9.0),
+            "{:?}",
+            fit.centroids
+        );
         assert_eq!(fit.inertia, 0.0);
     }
 }

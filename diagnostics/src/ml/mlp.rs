@@ -48,7 +48,10 @@ pub fn parameter_count(sizes: &[usize]) -> usize {
 }
 
 /// The network's layers as matrices borrowed from a flat parameter vector.
-fn layers<'a>(sizes: &'a [usize], p: &'a [f64]) -> impl Iterator<Item = (DMatrix<f64>, &'a [f64])> + 'a {
+fn layers<'a>(
+    sizes: &'a [usize],
+    p: &'a [f64],
+) -> impl Iterator<Item = (DMatrix<f64>, &'a [f64])> + 'a {
     let mut offset = 0;
     sizes.windows(2).map(move |w| {
         let (n_in, n_out) = (w[0], w[1]);
@@ -91,7 +94,12 @@ fn softmax(z: &DMatrix<f64>) -> DMatrix<f64> {
 }
 
 /// Mean cross-entropy of the labels and its gradient by backpropagation.
-pub fn loss_and_gradient(sizes: &[usize], p: &[f64], x: &DMatrix<f64>, y: &[usize]) -> (f64, Vec<f64>) {
+pub fn loss_and_gradient(
+    sizes: &[usize],
+    p: &[f64],
+    x: &DMatrix<f64>,
+    y: &[usize],
+) -> (f64, Vec<f64>) {
     let n = x.nrows() as f64;
     let zs = forward(sizes, p, x);
     let probs = softmax(zs.last().expect("at least one layer"));
@@ -109,7 +117,11 @@ pub fn loss_and_gradient(sizes: &[usize], p: &[f64], x: &DMatrix<f64>, y: &[usiz
     let ws: Vec<(DMatrix<f64>, &[f64])> = layers(sizes, p).collect();
     let mut grads: Vec<(DMatrix<f64>, Vec<f64>)> = Vec::with_capacity(ws.len());
     for l in (0..ws.len()).rev() {
-        let input = if l == 0 { x.clone() } else { zs[l - 1].map(|v| v.max(0.0)) };
+        let input = if l == 0 {
+            x.clone()
+        } else {
+            zs[l - 1].map(|v| v.max(0.0))
+        };
         let gw = delta.transpose() * &input;
         let gb: Vec<f64> = delta.column_iter().map(|c| c.sum()).collect();
         grads.push((gw, gb));
@@ -177,7 +189,11 @@ impl MlpParams {
         let mut sizes = vec![x.ncols()];
         sizes.extend(&self.hidden);
         sizes.push(classes);
-        let objective = Objective { sizes: &sizes, x, y };
+        let objective = Objective {
+            sizes: &sizes,
+            x,
+            y,
+        };
         let solver = LBFGS::new(MoreThuenteLineSearch::new(), self.memory);
         let init = self.initial_weights(&sizes);
         let result = Executor::new(objective, solver)
@@ -201,13 +217,22 @@ impl MlpParams {
 impl Mlp {
     /// Class probabilities, one row per sample.
     pub fn predict_proba(&self, x: &DMatrix<f64>) -> DMatrix<f64> {
-        softmax(forward(&self.sizes, &self.weights, x).last().expect("layers"))
+        softmax(
+            forward(&self.sizes, &self.weights, x)
+                .last()
+                .expect("layers"),
+        )
     }
 
     pub fn predict(&self, x: &DMatrix<f64>) -> Vec<usize> {
         self.predict_proba(x)
             .row_iter()
-            .map(|r| r.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)).map_or(0, |m| m.0))
+            .map(|r| {
+                r.iter()
+                    .enumerate()
+                    .max_by(|a, b| a.1.total_cmp(b.1))
+                    .map_or(0, |m| m.0)
+            })
             .collect()
     }
 }
@@ -235,7 +260,11 @@ mod tests {
         let sizes = [3, 5, 4, 3];
         let p = MlpParams::default().initial_weights(&sizes);
         // Biases away from zero so that every path is exercised.
-        let p: Vec<f64> = p.iter().enumerate().map(|(i, v)| v + 0.01 * (i % 7) as f64).collect();
+        let p: Vec<f64> = p
+            .iter()
+            .enumerate()
+            .map(|(i, v)| v + 0.01 * (i % 7) as f64)
+            .collect();
         let (_, g) = loss_and_gradient(&sizes, &p, &x, &y);
         assert_eq!(g.len(), parameter_count(&sizes));
         let h = 1e-6;
@@ -244,8 +273,14 @@ mod tests {
             let mut down = p.clone();
             up[i] += h;
             down[i] -= h;
-            let fd = (loss_and_gradient(&sizes, &up, &x, &y).0 - loss_and_gradient(&sizes, &down, &x, &y).0) / (2.0 * h);
-            assert!((fd - g[i]).abs() < 1e-6 * (1.0 + fd.abs()), "parameter {i}: analytic {} vs numeric {fd}", g[i]);
+            let fd = (loss_and_gradient(&sizes, &up, &x, &y).0
+                - loss_and_gradient(&sizes, &down, &x, &y).0)
+                / (2.0 * h);
+            assert!(
+                (fd - g[i]).abs() < 1e-6 * (1.0 + fd.abs()),
+                "parameter {i}: analytic {} vs numeric {fd}",
+                g[i]
+            );
         }
     }
 
@@ -263,7 +298,12 @@ mod tests {
     fn learns_a_separable_problem() {
         let (x, y) = toy();
         let mlp = MlpParams::default().fit(&x, &y, 3).unwrap();
-        let right = mlp.predict(&x).iter().zip(&y).filter(|(a, b)| a == b).count();
+        let right = mlp
+            .predict(&x)
+            .iter()
+            .zip(&y)
+            .filter(|(a, b)| a == b)
+            .count();
         assert!(right >= 57, "{right} of 60 right");
         assert!(mlp.loss < 0.2 && mlp.iterations <= 1000);
     }

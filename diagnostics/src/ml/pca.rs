@@ -25,7 +25,10 @@ impl PcaParams {
     pub fn fit(&self, x: &DMatrix<f64>) -> Result<Pca> {
         let (n, m) = x.shape();
         if self.components == 0 || self.components > m.min(n) {
-            bail!("PCA: {} components asked of {n} samples x {m} features", self.components);
+            bail!(
+                "PCA: {} components asked of {n} samples x {m} features",
+                self.components
+            );
         }
         let mean: Vec<f64> = x.column_iter().map(|c| c.sum() / n as f64).collect();
         let centred = DMatrix::from_fn(n, m, |r, c| x[(r, c)] - mean[c]);
@@ -39,7 +42,10 @@ impl PcaParams {
         let mut explained_variance_ratio = Vec::new();
         for &k in order.iter().take(self.components) {
             let mut row: Vec<f64> = vt.row(k).iter().copied().collect();
-            let largest = row.iter().copied().fold(0.0f64, |a, v| if v.abs() > a.abs() { v } else { a });
+            let largest = row
+                .iter()
+                .copied()
+                .fold(0.0f64, |a, v| if v.abs() > a.abs() { v } else { a });
             if largest < 0.0 {
                 row.iter_mut().for_each(|v| *v = -*v);
             }

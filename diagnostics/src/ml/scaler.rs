@@ -27,7 +27,9 @@ impl Scaler {
     }
 
     pub fn transform(&self, x: &DMatrix<f64>) -> DMatrix<f64> {
-        DMatrix::from_fn(x.nrows(), x.ncols(), |r, c| (x[(r, c)] - self.mean[c]) / self.scale[c])
+        DMatrix::from_fn(x.nrows(), x.ncols(), |r, c| {
+            (x[(r, c)] - self.mean[c]) / self.scale[c]
+        })
     }
 }
 

@@ -1,0 +1,173 @@
+//! Feature datasets: one row per analysis window, naming its run.
+
+use std::io::IsTerminal;
+use std::path::Path;
+
+use anyhow::{Context, Result, bail};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rayon::prelude::*;
+
+use crate::cosim::Fmu;
+use crate::scenario::{Run, Scenario};
+
+/// One analysis window.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Row {
+    pub run: String,
+    pub road: String,
+    /// Fault reduction, percent.
+    pub reduction: f64,
+    pub window: usize,
+    pub features: Vec<f64>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Dataset {
+    pub feature_names: Vec<String>,
+    pub rows: Vec<Row>,
+}
+
+/// A progress bar on a terminal, nothing elsewhere.
+pub fn progress(len: usize, what: &str) -> ProgressBar {
+    let bar = ProgressBar::with_draw_target(
+        Some(len as u64),
+        if std::io::stderr().is_terminal() {
+            ProgressDrawTarget::stderr()
+        } else {
+            ProgressDrawTarget::hidden()
+        },
+    );
+    bar.set_style(
+        ProgressStyle::with_template("{msg:>12} [{bar:40}] {pos}/{len} {elapsed}")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    bar.set_message(what.to_string());
+    bar
+}
+
+/// The measured, noisy analysis window of each run, simulated in parallel
+/// (one FMU instance per run; the result does not depend on thread count).
+pub fn measure_runs(
+    fmu: &Fmu,
+    scenario: &Scenario,
+    runs: &[Run],
+    what: &str,
+) -> Result<Vec<Vec<f64>>> {
+    let bar = progress(runs.len(), what);
+    let signals = runs
+        .par_iter()
+        .map(|run| {
+            let series = fmu
+                .simulate(&scenario.spec(run), &run.id)
+                .with_context(|| format!("run {}", run.id))?;
+            let signal = scenario.measure(&series, run.noise_seed)?;
+            bar.inc(1);
+            Ok(signal)
+        })
+        .collect::<Result<Vec<_>>>();
+    bar.finish_and_clear();
+    signals
+}
+
+impl Dataset {
+    /// Feature rows of measured runs.
+    pub fn from_signals(scenario: &Scenario, runs: &[Run], signals: &[Vec<f64>]) -> Result<Self> {
+        let mut rows = Vec::new();
+        for (run, signal) in runs.iter().zip(signals) {
+            for (window, features) in scenario.features.extract(signal)?.into_iter().enumerate() {
+                rows.push(Row {
+                    run: run.id.clone(),
+                    road: run.road.name().into(),
+                    reduction: run.reduction,
+                    window,
+                    features,
+                });
+            }
+        }
+        Ok(Dataset {
+            feature_names: scenario.features.names(),
+            rows,
+        })
+    }
+
+    pub fn matrix(&self, rows: &[usize]) -> nalgebra::DMatrix<f64> {
+        let m = self.feature_names.len();
+        nalgebra::DMatrix::from_fn(rows.len(), m, |r, c| self.rows[rows[r]].features[c])
+    }
+
+    /// CSV: the feature columns, `label` (class name, empty in Table 2's
+    /// gaps), `holdout` (the paper's 5 % hold-out), and `run`, `road`,
+    /// `reduction`, `window` naming where the row comes from.
+    pub fn write_csv(&self, path: &Path, labels: &[String], holdout: &[bool]) -> Result<()> {
+        crate::write_atomically(path, |file| {
+            let mut w = csv::Writer::from_writer(file);
+            let mut header = self.feature_names.clone();
+            header.extend(
+                ["label", "holdout", "run", "road", "reduction", "window"].map(String::from),
+            );
+            w.write_record(&header)?;
+            for (i, row) in self.rows.iter().enumerate() {
+                let mut record: Vec<String> = row.features.iter().map(|v| v.to_string()).collect();
+                record.push(labels[i].clone());
+                record.push((holdout[i] as u8).to_string());
+                record.push(row.run.clone());
+                record.push(row.road.clone());
+                record.push(row.reduction.to_string());
+                record.push(row.window.to_string());
+                w.write_record(&record)?;
+            }
+            w.flush()?;
+            Ok(())
+        })
+    }
+
+    /// Reads what [`Dataset::write_csv`] wrote (labels are recomputed from
+    /// the reduction by the label table).
+    pub fn read_csv(path: &Path) -> Result<Self> {
+        let mut reader = csv::Reader::from_path(path)
+            .with_context(|| format!("cannot read {}", path.display()))?;
+        let headers: Vec<String> = reader.headers()?.iter().map(String::from).collect();
+        let col = |name: &str| {
+            headers
+                .iter()
+                .position(|h| h == name)
+                .with_context(|| format!("{}: no '{name}' column", path.display()))
+        };
+        let label = col("label")?;
+        let (run, road, reduction, window) =
+            (col("run")?, col("road")?, col("reduction")?, col("window")?);
+        let feature_names = headers[..label].to_vec();
+        if feature_names.is_empty() {
+            bail!("{}: no feature columns before 'label'", path.display());
+        }
+        let mut rows = Vec::new();
+        for (i, record) in reader.records().enumerate() {
+            let record = record.with_context(|| format!("{}: row {}", path.display(), i + 2))?;
+            let number = |c: usize| -> Result<f64> {
+                record[c].parse().with_context(|| {
+                    format!(
+                        "{}: row {}, '{}' is not a number",
+                        path.display(),
+                        i + 2,
+                        &record[c]
+                    )
+                })
+            };
+            rows.push(Row {
+                run: record[run].to_string(),
+                road: record[road].to_string(),
+                reduction: number(reduction)?,
+                window: number(window)? as usize,
+                features: (0..label).map(number).collect::<Result<_>>()?,
+            });
+        }
+        if rows.is_empty() {
+            bail!("{}: no rows", path.display());
+        }
+        Ok(Dataset {
+            feature_names,
+            rows,
+        })
+    }
+}

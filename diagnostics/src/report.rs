@@ -1,0 +1,370 @@
+//! The paper end to end (Sections 4-6): the training sweep through the FMU,
+//! the model, its validation, and the eight test sets of Tables 4 and 5,
+//! written as `report.md` and `report.json` beside the dataset and model.
+
+use std::fmt::Write;
+use std::path::Path;
+
+use anyhow::{Context, Result};
+use serde::{Deserialize, Serialize};
+
+use crate::cosim::Fmu;
+use crate::dataset::{Dataset, measure_runs};
+use crate::labels::LabelTable;
+use crate::pipeline::{
+    ClusterDistance, DiagnosisModel, Provenance, TrainParams, Validation, Verdict, holdout_mask,
+};
+use crate::scenario::Scenario;
+
+/// The accuracy the paper reports for its network (Section 5.4).
+pub const PAPER_ACCURACY: f64 = 0.971;
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Table3Row {
+    pub cluster: usize,
+    pub reduction_min: Option<f64>,
+    pub reduction_max: Option<f64>,
+    pub window_reduction_min: Option<f64>,
+    pub window_reduction_max: Option<f64>,
+    pub membership: f64,
+    pub centroid: Vec<f64>,
+    pub boundary: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Table4Row {
+    pub set: usize,
+    pub road: String,
+    pub reduction: f64,
+    pub prediction: String,
+    pub confidence: f64,
+    pub outlier: bool,
+    pub outlier_windows: usize,
+    pub windows: usize,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Table5Row {
+    pub set: usize,
+    pub road: String,
+    pub reduction: f64,
+    pub clusters: Vec<ClusterDistance>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PaperReport {
+    pub fmu_guid: String,
+    pub runs: usize,
+    pub windows: usize,
+    pub explained_variance_ratio: Vec<f64>,
+    pub table3: Vec<Table3Row>,
+    pub validation: Validation,
+    pub paper_accuracy: f64,
+    pub boundary_margin: f64,
+    pub table4: Vec<Table4Row>,
+    pub table5: Vec<Table5Row>,
+}
+
+/// Everything the `paper` command computes, with the verdicts kept for
+/// whoever draws them.
+pub struct PaperRun {
+    pub report: PaperReport,
+    pub model: DiagnosisModel,
+    pub dataset: Dataset,
+    pub test_verdicts: Vec<(crate::scenario::Run, Verdict)>,
+}
+
+pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result<PaperRun> {
+    let fmu = Fmu::open(fmu_path)?;
+    let table = LabelTable::default();
+    let runs = scenario.training_runs();
+    let signals = measure_runs(&fmu, scenario, &runs, "sweep")?;
+    let dataset = Dataset::from_signals(scenario, &runs, &signals)?;
+    let provenance = Provenance {
+        fmu_guid: Some(fmu.guid().to_string()),
+        scenario: Some(scenario.clone()),
+        dataset: None,
+        train: params.clone(),
+        tool: format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
+    };
+    let measurement = scenario.measurement();
+    let bar = crate::dataset::progress(1, "training");
+    let (model, validation) = DiagnosisModel::fit(
+        &dataset,
+        &table,
+        measurement,
+        scenario.features.clone(),
+        params,
+        provenance,
+    )?;
+    bar.finish_and_clear();
+
+    let tests = scenario.test_runs();
+    let signals = measure_runs(&fmu, scenario, &tests, "test sets")?;
+    let mut table4 = Vec::new();
+    let mut table5 = Vec::new();
+    let mut test_verdicts = Vec::new();
+    for (i, (run, signal)) in tests.iter().zip(&signals).enumerate() {
+        let verdict = model
+            .diagnose(signal)
+            .with_context(|| format!("test set {}", run.id))?;
+        table4.push(Table4Row {
+            set: i + 1,
+            road: run.road.label().into(),
+            reduction: run.reduction,
+            prediction: verdict.class.clone(),
+            confidence: verdict.confidence,
+            outlier: verdict.unknown_pattern,
+            outlier_windows: verdict.outlier_windows,
+            windows: verdict.windows,
+        });
+        table5.push(Table5Row {
+            set: i + 1,
+            road: run.road.label().into(),
+            reduction: run.reduction,
+            clusters: verdict.clusters.clone(),
+        });
+        test_verdicts.push((run.clone(), verdict));
+    }
+    let report = PaperReport {
+        fmu_guid: fmu.guid().to_string(),
+        runs: runs.len(),
+        windows: dataset.rows.len(),
+        explained_variance_ratio: model.pca.explained_variance_ratio.clone(),
+        table3: model
+            .clusters
+            .iter()
+            .enumerate()
+            .map(|(k, c)| Table3Row {
+                cluster: k + 1,
+                reduction_min: c.reduction_min,
+                reduction_max: c.reduction_max,
+                window_reduction_min: c.window_reduction_min,
+                window_reduction_max: c.window_reduction_max,
+                membership: c.membership,
+                centroid: c.centroid.clone(),
+                boundary: c.boundary,
+            })
+            .collect(),
+        validation,
+        paper_accuracy: PAPER_ACCURACY,
+        boundary_margin: model.boundary_margin,
+        table4,
+        table5,
+    };
+    Ok(PaperRun {
+        report,
+        model,
+        dataset,
+        test_verdicts,
+    })
+}
+
+impl PaperRun {
+    /// `dataset.csv`, `model.json`, `report.md`, then `report.json`: the
+    /// report comes last, so its presence means the run is complete.
+    pub fn write(&self, out: &Path, params: &TrainParams) -> Result<()> {
+        std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+        let _ = std::fs::remove_file(out.join("report.json"));
+        let table = &self.model.labels;
+        let labels: Vec<String> = self
+            .dataset
+            .rows
+            .iter()
+            .map(|r| {
+                table
+                    .label(r.reduction)
+                    .map_or(String::new(), |c| table.name(c).to_string())
+            })
+            .collect();
+        let holdout = holdout_mask(&self.dataset, table, params);
+        self.dataset
+            .write_csv(&out.join("dataset.csv"), &labels, &holdout)?;
+        self.model.save(&out.join("model.json"))?;
+        let md = markdown(&self.report);
+        crate::write_atomically(&out.join("report.md"), |f| {
+            Ok(std::io::Write::write_all(f, md.as_bytes())?)
+        })?;
+        crate::write_atomically(&out.join("report.json"), |f| {
+            serde_json::to_writer_pretty(std::io::BufWriter::new(f), &self.report)?;
+            Ok(())
+        })
+    }
+}
+
+fn pct(x: f64) -> String {
+    format!("{:.1} %", 100.0 * x)
+}
+
+fn confusion(out: &mut String, classes: &[String], m: &[Vec<usize>]) {
+    let _ = writeln!(out, "| true \\ predicted | {} |", classes.join(" | "));
+    let _ = writeln!(out, "|---|{}", "---|".repeat(classes.len()));
+    for (name, row) in classes.iter().zip(m) {
+        let cells: Vec<String> = row.iter().map(|v| v.to_string()).collect();
+        let _ = writeln!(out, "| {name} | {} |", cells.join(" | "));
+    }
+}
+
+/// The report as readable tables.
+pub fn markdown(r: &PaperReport) -> String {
+    let mut s = String::new();
+    let v = &r.validation;
+    let _ = writeln!(
+        s,
+        "# Suspension fault diagnosis: the paper's pipeline through the FMU\n"
+    );
+    let _ = writeln!(
+        s,
+        "FMU `{}`; {} training runs, {} analysis windows. PCA explained variance ratio of the kept components: {}.\n",
+        r.fmu_guid,
+        r.runs,
+        r.windows,
+        r.explained_variance_ratio
+            .iter()
+            .map(|x| format!("{x:.4}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let _ = writeln!(
+        s,
+        "## Table 3: K-means clusters (K = 4) of the training windows\n"
+    );
+    let _ = writeln!(
+        s,
+        "Spring reduction: the runs most of whose windows fall in the cluster; windows: the range of all member windows.\n"
+    );
+    let _ = writeln!(
+        s,
+        "| cluster | spring reduction | windows | membership | centroid (PCA) | boundary |\n|---|---|---|---|---|---|"
+    );
+    let range = |a: Option<f64>, b: Option<f64>| match (a, b) {
+        (Some(a), Some(b)) => format!("{a:.0} %-{b:.0} %"),
+        _ => "no run".to_string(),
+    };
+    for c in &r.table3 {
+        let centroid: Vec<String> = c.centroid.iter().map(|x| format!("{x:.4}")).collect();
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | ({}) | {:.4} |",
+            c.cluster,
+            range(c.reduction_min, c.reduction_max),
+            range(c.window_reduction_min, c.window_reduction_max),
+            pct(c.membership),
+            centroid.join(", "),
+            c.boundary
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\n## Validation of the neural network (20-10 ReLU, L-BFGS)\n"
+    );
+    let _ = writeln!(s, "| split | windows tested | accuracy |\n|---|---|---|");
+    let _ = writeln!(
+        s,
+        "| stratified 5 % hold-out of windows (the paper's) | {} | {} |",
+        v.holdout.samples,
+        pct(v.holdout.accuracy)
+    );
+    let _ = writeln!(
+        s,
+        "| whole runs held out ({}) | {} | {} |",
+        v.run_held_out.held_out_runs.join(", "),
+        v.run_held_out.score.samples,
+        pct(v.run_held_out.score.accuracy)
+    );
+    let _ = writeln!(
+        s,
+        "| {}-fold cross-validation | {} | {} (folds: {}) |",
+        v.k_fold.folds,
+        v.k_fold.score.samples,
+        pct(v.k_fold.score.accuracy),
+        v.k_fold
+            .fold_accuracy
+            .iter()
+            .map(|a| pct(*a))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let _ = writeln!(
+        s,
+        "\nThe paper reports {} on its hold-out.\n",
+        pct(r.paper_accuracy)
+    );
+    let _ = writeln!(s, "Confusion matrix of the hold-out (Fig. 4):\n");
+    confusion(&mut s, &v.classes, &v.holdout.confusion_matrix);
+    let _ = writeln!(s, "\nConfusion matrix with whole runs held out:\n");
+    confusion(&mut s, &v.classes, &v.run_held_out.score.confusion_matrix);
+    if !v.gaps.is_empty() {
+        let _ = writeln!(
+            s,
+            "\nReductions in Table 2's gaps (not trained on), windows per predicted class:\n"
+        );
+        let _ = writeln!(
+            s,
+            "| reduction | {} | prediction |\n|---|{}---|",
+            v.classes.join(" | "),
+            "---|".repeat(v.classes.len())
+        );
+        for g in &v.gaps {
+            let counts: Vec<String> = g.counts.iter().map(|c| c.to_string()).collect();
+            let _ = writeln!(
+                s,
+                "| {:.0} % | {} | {} |",
+                g.reduction,
+                counts.join(" | "),
+                g.prediction
+            );
+        }
+    }
+    let _ = writeln!(
+        s,
+        "\n## Table 4: predictions on the test sets (noise unseen in training)\n"
+    );
+    let _ = writeln!(
+        s,
+        "| set | road | reduction | prediction | confidence | unknown pattern (outlier windows) |\n|---|---|---|---|---|---|"
+    );
+    for t in &r.table4 {
+        let _ = writeln!(
+            s,
+            "| Set-{} | {} | {:.0} % | {} | {} | {} ({}/{}) |",
+            t.set,
+            t.road,
+            t.reduction,
+            t.prediction,
+            pct(t.confidence),
+            if t.outlier {
+                "yes: do not trust the prediction"
+            } else {
+                "no"
+            },
+            t.outlier_windows,
+            t.windows
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\n## Table 5: distance of each set's most anomalous window to each cluster\n"
+    );
+    let _ = writeln!(
+        s,
+        "| set | road | reduction | cluster | boundary | outlier radius | distance | outside |\n|---|---|---|---|---|---|---|---|"
+    );
+    for t in &r.table5 {
+        for c in &t.clusters {
+            let _ = writeln!(
+                s,
+                "| Set-{} | {} | {:.0} % | {} | {:.4} | {:.4} | {:.4} | {} |",
+                t.set,
+                t.road,
+                t.reduction,
+                c.cluster,
+                c.boundary,
+                c.outlier_radius,
+                c.distance,
+                if c.outside { "yes" } else { "no" }
+            );
+        }
+    }
+    s
+}

@@ -1,0 +1,144 @@
+//! The paper's pipeline end to end through the bundled FMU: the outcome the
+//! paper reports must come out of our own simulation and learning.
+
+use diagnostics::pipeline::TrainParams;
+use diagnostics::report::{self, PaperRun};
+use diagnostics::scenario::Scenario;
+
+fn paper(threads: usize) -> PaperRun {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| {
+        report::run(
+            &interop::fmu_path(),
+            &Scenario::default(),
+            &TrainParams::default(),
+        )
+    })
+    .expect("the paper pipeline runs")
+}
+
+#[test]
+fn the_paper_pipeline_gives_the_papers_findings() {
+    let run = paper(2);
+    let r = &run.report;
+    assert_eq!(r.runs, 46, "10 % to 100 % in 2 % steps");
+
+    // Table 3: four clusters over severity-ordered ranges that together
+    // cover the sweep. Neighbouring 2 % steps lie within the sensor noise
+    // of one another, so a run at the edge of two clusters may fall either
+    // way (K-means' local optima differ there): consecutive ranges may share
+    // at most the few runs of that edge.
+    assert_eq!(r.table3.len(), 4);
+    let ranges: Vec<(f64, f64)> = r
+        .table3
+        .iter()
+        .map(|c| {
+            (
+                c.reduction_min.expect("a run"),
+                c.reduction_max.expect("a run"),
+            )
+        })
+        .collect();
+    assert_eq!(ranges[0].0, 10.0);
+    assert_eq!(ranges[3].1, 100.0);
+    for w in ranges.windows(2) {
+        assert!(
+            w[1].0 > w[0].0 && w[1].1 > w[0].1,
+            "severity-ordered: {ranges:?}"
+        );
+        assert!(
+            w[1].0 <= w[0].1 + 2.0,
+            "no run left out between clusters: {ranges:?}"
+        );
+        assert!(
+            w[0].1 - w[1].0 <= 6.0,
+            "overlap only at the edge: {ranges:?}"
+        );
+    }
+    let membership: f64 = r.table3.iter().map(|c| c.membership).sum();
+    assert!((membership - 1.0).abs() < 1e-12);
+
+    // The network is validated three ways, each on windows it never saw.
+    let v = &r.validation;
+    for score in [&v.holdout, &v.run_held_out.score, &v.k_fold.score] {
+        let total: usize = score.confusion_matrix.iter().flatten().sum();
+        assert_eq!(total, score.samples);
+        assert!(
+            score.accuracy > 0.5,
+            "far better than chance: {}",
+            score.accuracy
+        );
+    }
+    assert!(!v.run_held_out.held_out_runs.is_empty());
+    assert_eq!(
+        v.gaps.len(),
+        12,
+        "32-38, 52-58 and 82-88 % are reported apart"
+    );
+
+    // Tables 4 and 5: the usual road is read right and trusted; every
+    // unusual road is an unknown pattern.
+    assert_eq!(r.table4.len(), 8);
+    for t in &r.table4 {
+        if t.road == "5-mm sinusoidal" {
+            let want = if t.reduction == 30.0 {
+                "Good"
+            } else {
+                "Fail high"
+            };
+            assert_eq!(t.prediction, want, "set {}", t.set);
+            assert!(!t.outlier, "set {} is a known pattern", t.set);
+        } else {
+            assert!(t.outlier, "set {} ({}) must be flagged", t.set, t.road);
+        }
+    }
+    for (t4, t5) in r.table4.iter().zip(&r.table5) {
+        let outside_all = t5
+            .clusters
+            .iter()
+            .all(|c| c.outside && c.distance > c.boundary);
+        assert_eq!(
+            outside_all, t4.outlier,
+            "Table 5 agrees with Table 4 for set {}",
+            t4.set
+        );
+    }
+}
+
+#[test]
+fn results_do_not_depend_on_the_thread_count() {
+    let one = paper(1);
+    let two = paper(2);
+    assert_eq!(one.report, two.report);
+    assert_eq!(one.model, two.model);
+}
+
+#[test]
+fn the_usual_road_is_trusted_whatever_the_sensor_noise() {
+    // The verdict on a usual-road run must not hang on one noise draw: 30
+    // fresh noise seeds, each run read right and inside the clusters.
+    let run = paper(2);
+    let scenario = Scenario::default();
+    let fmu = diagnostics::cosim::Fmu::open(&interop::fmu_path()).unwrap();
+    for (reduction, class) in [(30.0, "Good"), (100.0, "Fail high")] {
+        let test = scenario
+            .test_runs()
+            .into_iter()
+            .find(|r| r.road == diagnostics::scenario::Road::Usual && r.reduction == reduction)
+            .unwrap();
+        let series = fmu.simulate(&scenario.spec(&test), "noise").unwrap();
+        for seed in 0..30 {
+            let signal = scenario.measure(&series, 10_000 + seed).unwrap();
+            let verdict = run.model.diagnose(&signal).unwrap();
+            assert_eq!(verdict.class, class, "{reduction} %, seed {seed}");
+            assert!(
+                !verdict.unknown_pattern,
+                "{reduction} %, seed {seed}: {:?}",
+                verdict.clusters
+            );
+        }
+    }
+}

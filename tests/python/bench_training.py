@@ -1,0 +1,80 @@
+"""Times the `paper` run, then our training against scikit-learn's on the
+same feature matrix, and prints the ratio measured in this one run.
+
+    cargo xtask paper && .venv/bin/python tests/python/bench_training.py
+
+Both sides do the same work: z-score, PCA (3), K-means (K = 4, one start),
+and seven 20-10 ReLU networks trained by L-BFGS for at most 1000 iterations
+(the hold-out, the run hold-out and five folds), on the windows of
+`target/paper/dataset.csv`. Ours uses both cores (rayon); scikit-learn's
+numpy uses what its BLAS uses."""
+
+import csv
+import pathlib
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+from sklearn.cluster import KMeans
+from sklearn.decomposition import PCA
+from sklearn.model_selection import StratifiedKFold
+from sklearn.neural_network import MLPClassifier
+from sklearn.preprocessing import StandardScaler
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+BIN = ROOT / "target/release/diagnostics"
+FMU = ROOT / "target/fmu/suspension.fmu"
+DATA = ROOT / "target/paper/dataset.csv"
+
+
+def timed(f):
+    start = time.perf_counter()
+    f()
+    return time.perf_counter() - start
+
+
+def main():
+    if not (BIN.exists() and FMU.exists() and DATA.exists()):
+        sys.exit("run `cargo xtask paper` first")
+    with tempfile.TemporaryDirectory() as tmp:
+        paper = timed(lambda: subprocess.run(
+            [BIN, "paper", "--fmu", FMU, "--out", tmp], check=True, capture_output=True))
+        ours = timed(lambda: subprocess.run(
+            [BIN, "train", "--dataset", DATA, "--out", pathlib.Path(tmp) / "m.json"],
+            check=True, capture_output=True))
+
+    rows = list(csv.DictReader(open(DATA)))
+    columns = list(rows[0])
+    x = np.array([[float(r[c]) for c in columns[: columns.index("label")]] for r in rows])
+    label = np.array([r["label"] for r in rows])
+    holdout = np.array([r["holdout"] == "1" for r in rows])
+    runs = np.array([r["run"] for r in rows])
+
+    def sklearn_training():
+        train = ~holdout
+        z = StandardScaler().fit_transform(x[train])
+        KMeans(4, n_init=1, random_state=0).fit(PCA(3).fit_transform(z))
+        labelled = label != ""
+        held_runs = set(sorted(set(runs[labelled]))[::5])
+        splits = [(train & labelled, holdout), (labelled & ~np.isin(runs, list(held_runs)), None)]
+        idx = np.flatnonzero(labelled)
+        for fit_rows, _ in StratifiedKFold(5, shuffle=True, random_state=0).split(idx, label[idx]):
+            mask = np.zeros(len(x), bool)
+            mask[idx[fit_rows]] = True
+            splits.append((mask, None))
+        for fit_rows, _ in splits:
+            scaler = StandardScaler().fit(x[fit_rows])
+            MLPClassifier(hidden_layer_sizes=(20, 10), solver="lbfgs", alpha=0,
+                          max_iter=1000, random_state=0).fit(scaler.transform(x[fit_rows]), label[fit_rows])
+
+    theirs = timed(sklearn_training)
+    print(f"paper run (46 FMU runs + 8 test sets, training, report): {paper:.2f} s")
+    print(f"training, ours (diagnostics train):  {ours:.2f} s")
+    print(f"training, scikit-learn, same work:   {theirs:.2f} s")
+    print(f"ratio scikit-learn / ours:           {theirs / ours:.2f}")
+
+
+if __name__ == "__main__":
+    main()
