@@ -256,3 +256,43 @@ pub fn add_noise(signal: &[f64], rms: f64, seed: u64) -> Vec<f64> {
     let normal = Normal::new(0.0, rms).expect("a finite, positive r.m.s.");
     signal.iter().map(|x| x + normal.sample(&mut rng)).collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_the_papers_and_a_file_changes_only_what_it_names() {
+        let paper = Scenario::default();
+        assert_eq!(paper.training_runs().len(), 46);
+        assert_eq!(paper.training_runs()[0].reduction, 10.0);
+        assert_eq!(paper.training_runs()[45].reduction, 100.0);
+        assert_eq!(paper.test_runs().len(), 8);
+        let s: Scenario = toml::from_str(
+            "channel = \"acc_corner2\"\n[reductions]\nfrom = 20.0\nto = 60.0\nstep = 10.0\n[noise]\nrms = 0.02\nseed = 3\n",
+        )
+        .unwrap();
+        assert_eq!(s.channel, "acc_corner2");
+        assert_eq!(s.reductions.values(), vec![20.0, 30.0, 40.0, 50.0, 60.0]);
+        assert_eq!(s.fault_time, paper.fault_time);
+        assert!(
+            toml::from_str::<Scenario>("chanel = \"x\"").is_err(),
+            "a typo is an error"
+        );
+    }
+
+    #[test]
+    fn noise_is_reproducible_per_seed_and_has_its_rms() {
+        let zero = vec![0.0; 20_000];
+        let a = add_noise(&zero, 0.01, 5);
+        assert_eq!(a, add_noise(&zero, 0.01, 5));
+        assert_ne!(a, add_noise(&zero, 0.01, 6));
+        let rms = (a.iter().map(|v| v * v).sum::<f64>() / a.len() as f64).sqrt();
+        assert!((rms - 0.01).abs() < 3e-4, "{rms}");
+        let runs = Scenario::default().training_runs();
+        let mut seeds: Vec<u64> = runs.iter().map(|r| r.noise_seed).collect();
+        seeds.sort();
+        seeds.dedup();
+        assert_eq!(seeds.len(), runs.len(), "every run its own noise");
+    }
+}
