@@ -46,14 +46,22 @@ pub fn progress(len: usize, what: &str) -> ProgressBar {
     bar
 }
 
-/// The measured, noisy analysis window of each run, simulated in parallel
-/// (one FMU instance per run; the result does not depend on thread count).
+/// A simulated run: every recorded channel, and the analysed signal with
+/// its sensor noise.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Measured {
+    pub series: crate::series::TimeSeries,
+    pub signal: Vec<f64>,
+}
+
+/// Each run simulated and measured, in parallel (one FMU instance per run;
+/// the result does not depend on the thread count).
 pub fn measure_runs(
     fmu: &Fmu,
     scenario: &Scenario,
     runs: &[Run],
     what: &str,
-) -> Result<Vec<Vec<f64>>> {
+) -> Result<Vec<Measured>> {
     let bar = progress(runs.len(), what);
     let signals = runs
         .par_iter()
@@ -63,7 +71,7 @@ pub fn measure_runs(
                 .with_context(|| format!("run {}", run.id))?;
             let signal = scenario.measure(&series, run.noise_seed)?;
             bar.inc(1);
-            Ok(signal)
+            Ok(Measured { series, signal })
         })
         .collect::<Result<Vec<_>>>();
     bar.finish_and_clear();
@@ -72,10 +80,15 @@ pub fn measure_runs(
 
 impl Dataset {
     /// Feature rows of measured runs.
-    pub fn from_signals(scenario: &Scenario, runs: &[Run], signals: &[Vec<f64>]) -> Result<Self> {
+    pub fn from_runs(scenario: &Scenario, runs: &[Run], measured: &[Measured]) -> Result<Self> {
         let mut rows = Vec::new();
-        for (run, signal) in runs.iter().zip(signals) {
-            for (window, features) in scenario.features.extract(signal)?.into_iter().enumerate() {
+        for (run, m) in runs.iter().zip(measured) {
+            for (window, features) in scenario
+                .features
+                .extract(&m.signal)?
+                .into_iter()
+                .enumerate()
+            {
                 rows.push(Row {
                     run: run.id.clone(),
                     road: run.road.name().into(),

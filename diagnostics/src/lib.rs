@@ -9,6 +9,7 @@ pub mod features;
 pub mod labels;
 pub mod ml;
 pub mod pipeline;
+pub mod recording;
 pub mod report;
 pub mod scenario;
 pub mod series;

@@ -85,6 +85,9 @@ enum Command {
         /// Print the verdict as JSON.
         #[arg(long)]
         json: bool,
+        /// Also write a rerun recording of the diagnosis.
+        #[arg(long)]
+        rrd: Option<PathBuf>,
     },
     /// The whole paper: sweep, train, validate, Tables 3-5.
     Paper {
@@ -165,8 +168,8 @@ fn run(cli: Cli) -> Result<()> {
             let s = scenario(&s)?;
             let fmu = Fmu::open(&fmu)?;
             let runs = s.training_runs();
-            let signals = measure_runs(&fmu, &s, &runs, "sweep")?;
-            let data = Dataset::from_signals(&s, &runs, &signals)?;
+            let measured = measure_runs(&fmu, &s, &runs, "sweep")?;
+            let data = Dataset::from_runs(&s, &runs, &measured)?;
             let table = LabelTable::default();
             let labels: Vec<String> = data
                 .rows
@@ -230,6 +233,7 @@ fn run(cli: Cli) -> Result<()> {
             set,
             noise_seed,
             json,
+            rrd,
         } => {
             let model = DiagnosisModel::load(&model)?;
             let m = &model.measurement;
@@ -260,6 +264,9 @@ fn run(cli: Cli) -> Result<()> {
                 signal = add_noise(&signal, rms, seed);
             }
             let verdict = model.diagnose(&signal)?;
+            if let Some(path) = rrd {
+                diagnostics::recording::write_diagnosis(&path, &model, &signal, &verdict)?;
+            }
             if json {
                 println!("{}", serde_json::to_string_pretty(&verdict)?);
             } else {
@@ -292,7 +299,7 @@ fn run(cli: Cli) -> Result<()> {
         } => {
             let s = scenario(&s)?;
             let params = train_params(kmeans_replicates);
-            let paper = report::run(&fmu, &s, &params)?;
+            let mut paper = report::run(&fmu, &s, &params)?;
             paper.write(&out, &params)?;
             println!("report: {}", out.join("report.md").display());
         }

@@ -1,6 +1,7 @@
 //! The paper end to end (Sections 4-6): the training sweep through the FMU,
 //! the model, its validation, and the eight test sets of Tables 4 and 5,
-//! written as `report.md` and `report.json` beside the dataset and model.
+//! written as `report.md`, `report.json` and `recording.rrd` beside the
+//! dataset and model.
 
 use std::fmt::Write;
 use std::path::Path;
@@ -9,12 +10,12 @@ use anyhow::{Context, Result};
 use serde::{Deserialize, Serialize};
 
 use crate::cosim::Fmu;
-use crate::dataset::{Dataset, measure_runs};
+use crate::dataset::{Dataset, Measured, measure_runs};
 use crate::labels::LabelTable;
 use crate::pipeline::{
     ClusterDistance, DiagnosisModel, Provenance, TrainParams, Validation, Verdict, holdout_mask,
 };
-use crate::scenario::Scenario;
+use crate::scenario::{Run, Scenario};
 
 /// The accuracy the paper reports for its network (Section 5.4).
 pub const PAPER_ACCURACY: f64 = 0.971;
@@ -63,23 +64,27 @@ pub struct PaperReport {
     pub boundary_margin: f64,
     pub table4: Vec<Table4Row>,
     pub table5: Vec<Table5Row>,
+    /// What `recording.rrd` holds, once written.
+    pub recording: Option<crate::recording::RecordingSummary>,
 }
 
-/// Everything the `paper` command computes, with the verdicts kept for
-/// whoever draws them.
+/// Everything the `paper` command computes, with the runs and verdicts
+/// kept for whoever draws them.
 pub struct PaperRun {
     pub report: PaperReport,
     pub model: DiagnosisModel,
     pub dataset: Dataset,
-    pub test_verdicts: Vec<(crate::scenario::Run, Verdict)>,
+    pub scenario: Scenario,
+    pub training: Vec<(Run, Measured)>,
+    pub tests: Vec<(Run, Measured, Verdict)>,
 }
 
 pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result<PaperRun> {
     let fmu = Fmu::open(fmu_path)?;
     let table = LabelTable::default();
     let runs = scenario.training_runs();
-    let signals = measure_runs(&fmu, scenario, &runs, "sweep")?;
-    let dataset = Dataset::from_signals(scenario, &runs, &signals)?;
+    let training = measure_runs(&fmu, scenario, &runs, "sweep")?;
+    let dataset = Dataset::from_runs(scenario, &runs, &training)?;
     let provenance = Provenance {
         fmu_guid: Some(fmu.guid().to_string()),
         scenario: Some(scenario.clone()),
@@ -100,13 +105,13 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
     bar.finish_and_clear();
 
     let tests = scenario.test_runs();
-    let signals = measure_runs(&fmu, scenario, &tests, "test sets")?;
+    let test_runs = measure_runs(&fmu, scenario, &tests, "test sets")?;
     let mut table4 = Vec::new();
     let mut table5 = Vec::new();
     let mut test_verdicts = Vec::new();
-    for (i, (run, signal)) in tests.iter().zip(&signals).enumerate() {
+    for (i, (run, measured)) in tests.iter().zip(&test_runs).enumerate() {
         let verdict = model
-            .diagnose(signal)
+            .diagnose(&measured.signal)
             .with_context(|| format!("test set {}", run.id))?;
         table4.push(Table4Row {
             set: i + 1,
@@ -124,7 +129,7 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
             reduction: run.reduction,
             clusters: verdict.clusters.clone(),
         });
-        test_verdicts.push((run.clone(), verdict));
+        test_verdicts.push((run.clone(), measured.clone(), verdict));
     }
     let report = PaperReport {
         fmu_guid: fmu.guid().to_string(),
@@ -151,19 +156,23 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
         boundary_margin: model.boundary_margin,
         table4,
         table5,
+        recording: None,
     };
     Ok(PaperRun {
         report,
         model,
         dataset,
-        test_verdicts,
+        scenario: scenario.clone(),
+        training: runs.into_iter().zip(training).collect(),
+        tests: test_verdicts,
     })
 }
 
 impl PaperRun {
-    /// `dataset.csv`, `model.json`, `report.md`, then `report.json`: the
-    /// report comes last, so its presence means the run is complete.
-    pub fn write(&self, out: &Path, params: &TrainParams) -> Result<()> {
+    /// `dataset.csv`, `model.json`, `report.md`, `recording.rrd`, then
+    /// `report.json`: the report comes last, so its presence means the run
+    /// is complete.
+    pub fn write(&mut self, out: &Path, params: &TrainParams) -> Result<()> {
         std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
         let _ = std::fs::remove_file(out.join("report.json"));
         let table = &self.model.labels;
@@ -185,6 +194,7 @@ impl PaperRun {
         crate::write_atomically(&out.join("report.md"), |f| {
             Ok(std::io::Write::write_all(f, md.as_bytes())?)
         })?;
+        self.report.recording = Some(crate::recording::write(&out.join("recording.rrd"), self)?);
         crate::write_atomically(&out.join("report.json"), |f| {
             serde_json::to_writer_pretty(std::io::BufWriter::new(f), &self.report)?;
             Ok(())

@@ -124,6 +124,8 @@ pub struct Scenario {
     pub test_reductions: Vec<f64>,
     /// Start values for every run (any FMU variable).
     pub start_values: BTreeMap<String, f64>,
+    /// Channels recorded beside the measured one, for the recording.
+    pub record: Vec<String>,
     pub noise: Noise,
     pub features: FeatureParams,
 }
@@ -148,6 +150,9 @@ impl Default for Scenario {
             step_time: 30.0,
             test_reductions: vec![30.0, 100.0],
             start_values: BTreeMap::new(),
+            record: ["road1", "road2", "road3", "road4", "acc_body", "acc_wheel1"]
+                .map(String::from)
+                .to_vec(),
             noise: Noise {
                 rms: 0.01,
                 seed: 2024,
@@ -227,7 +232,9 @@ impl Scenario {
             start_values,
             stop_time: self.stop_time,
             step: self.step,
-            channels: vec![self.channel.clone()],
+            channels: std::iter::once(self.channel.clone())
+                .chain(self.record.iter().filter(|c| **c != self.channel).cloned())
+                .collect(),
         }
     }
 

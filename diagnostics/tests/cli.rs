@@ -31,7 +31,13 @@ fn paper_then_diagnose_and_the_errors_around_them() {
         String::from_utf8_lossy(&run.stderr)
     );
     assert!(String::from_utf8_lossy(&run.stdout).contains("report.md"));
-    for file in ["report.md", "report.json", "dataset.csv", "model.json"] {
+    for file in [
+        "report.md",
+        "report.json",
+        "dataset.csv",
+        "model.json",
+        "recording.rrd",
+    ] {
         assert!(out.join(file).exists(), "{file}");
     }
     let report: serde_json::Value =
@@ -50,7 +56,9 @@ fn paper_then_diagnose_and_the_errors_around_them() {
     let model = out.join("model.json");
     let model = model.to_str().unwrap();
 
-    // A fresh run on a rough road through the FMU: an unknown pattern.
+    // A fresh run on a rough road through the FMU: an unknown pattern, and
+    // a recording of the diagnosis.
+    let rrd = dir.join("diagnosis.rrd");
     let rough = diagnostics(&[
         "diagnose",
         "--model",
@@ -61,6 +69,8 @@ fn paper_then_diagnose_and_the_errors_around_them() {
         "road_amplitude=0.015",
         "--set",
         "fault_reduction=0.3",
+        "--rrd",
+        rrd.to_str().unwrap(),
     ]);
     assert!(
         rough.status.success(),
@@ -68,6 +78,8 @@ fn paper_then_diagnose_and_the_errors_around_them() {
         String::from_utf8_lossy(&rough.stderr)
     );
     assert!(String::from_utf8_lossy(&rough.stdout).contains("UNKNOWN PATTERN"));
+    assert!(std::fs::metadata(&rrd).unwrap().len() > 1000);
+    assert!(!dir.join("diagnosis.rrd.partial").exists());
 
     // A CSV of a usual run, with the sensor noise the model was trained
     // with (a noise-free signal is not what an accelerometer gives): a

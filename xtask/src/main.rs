@@ -4,6 +4,7 @@
 //! - `model-description`: rewrite `modelDescription.xml` from the variable table;
 //! - `paper`: bundle, then the whole paper pipeline through the FMU into
 //!   `target/paper` (report, dataset, model);
+//! - `screenshot`: `docs/viewer.png`, the rerun viewer on the paper run;
 //! - `test`: format and lint checks, bundle, then every test: Rust
 //!   (`cargo test`) and the Python clients in `tests/python` (fmpy,
 //!   libcosimpy, ecospy) from the `.venv` that `.ci/setup` makes.
@@ -107,6 +108,36 @@ fn paper(fmu: &Path, out: &Path) -> Result<(), String> {
     )
 }
 
+/// `docs/viewer.png`: the native rerun viewer (from `.venv`, software
+/// Vulkan from Debian's mesa-vulkan-drivers) on the paper run, headless.
+fn screenshot() -> Result<(), String> {
+    let fmu = bundle()?;
+    let paper_dir = target_dir().join("paper");
+    paper(&fmu, &paper_dir)?;
+    let rerun = root().join(".venv/bin/rerun");
+    if !rerun.exists() {
+        return Err(format!(
+            "{} is missing: run `bash .ci/setup` first",
+            rerun.display()
+        ));
+    }
+    let png = root().join("docs/viewer.png");
+    std::fs::create_dir_all(root().join("docs")).map_err(|e| e.to_string())?;
+    run(Command::new(rerun)
+        .args([
+            "--bind",
+            "127.0.0.1",
+            "--headless",
+            "--window-size",
+            "1400x900",
+            "--screenshot-to",
+        ])
+        .arg(&png)
+        .arg(paper_dir.join("recording.rrd")))?;
+    println!("wrote {}", png.display());
+    Ok(())
+}
+
 fn test() -> Result<(), String> {
     run(cargo().args(["fmt", "--all", "--check"]))?;
     run(cargo().args([
@@ -149,8 +180,11 @@ fn main() -> ExitCode {
                 .map_err(|e| format!("{}: {e}", path.display()))
         }
         "paper" => bundle().and_then(|fmu| paper(&fmu, &target_dir().join("paper"))),
+        "screenshot" => screenshot(),
         "test" => test(),
-        _ => Err("usage: cargo xtask <bundle | model-description | paper | test>".into()),
+        _ => Err(
+            "usage: cargo xtask <bundle | model-description | paper | screenshot | test>".into(),
+        ),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -3,7 +3,10 @@
 //! biases; trained by L-BFGS (argmin) for at most 1000 iterations.
 
 use anyhow::{Context, Result, bail};
-use argmin::core::{CostFunction, Executor, Gradient, State};
+use std::sync::{Arc, Mutex};
+
+use argmin::core::observers::{Observe, ObserverMode};
+use argmin::core::{CostFunction, Executor, Gradient, IterState, KV, State};
 use argmin::solver::linesearch::MoreThuenteLineSearch;
 use argmin::solver::quasinewton::LBFGS;
 use nalgebra::DMatrix;
@@ -31,6 +34,14 @@ impl Default for MlpParams {
     }
 }
 
+/// One L-BFGS iteration of training.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrainingStep {
+    pub iteration: u64,
+    pub loss: f64,
+    pub gradient_norm: f64,
+}
+
 /// A trained network: `sizes` are the layer widths, input first; `weights`
 /// hold, layer by layer, the row-major matrix (out x in) then the biases.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -40,6 +51,29 @@ pub struct Mlp {
     /// Training: L-BFGS iterations run and the final loss.
     pub iterations: u64,
     pub loss: f64,
+    /// Loss and gradient norm after each iteration.
+    pub history: Vec<TrainingStep>,
+}
+
+type LbfgsState = IterState<Vec<f64>, Vec<f64>, (), (), (), f64>;
+
+/// Collects the training curve as argmin iterates.
+struct History(Arc<Mutex<Vec<TrainingStep>>>);
+
+impl Observe<LbfgsState> for History {
+    fn observe_iter(&mut self, state: &LbfgsState, _kv: &KV) -> Result<(), argmin::core::Error> {
+        let gradient_norm = state
+            .get_gradient()
+            .map_or(f64::NAN, |g| g.iter().map(|v| v * v).sum::<f64>().sqrt());
+        if let Ok(mut steps) = self.0.lock() {
+            steps.push(TrainingStep {
+                iteration: state.get_iter(),
+                loss: state.get_cost(),
+                gradient_norm,
+            });
+        }
+        Ok(())
+    }
 }
 
 /// Number of parameters of a network with these layer widths.
@@ -196,8 +230,10 @@ impl MlpParams {
         };
         let solver = LBFGS::new(MoreThuenteLineSearch::new(), self.memory);
         let init = self.initial_weights(&sizes);
+        let history = Arc::new(Mutex::new(Vec::new()));
         let result = Executor::new(objective, solver)
             .configure(|state| state.param(init).max_iters(self.max_iter))
+            .add_observer(History(history.clone()), ObserverMode::Always)
             .run()
             .context("L-BFGS failed")?;
         let state = result.state();
@@ -205,11 +241,13 @@ impl MlpParams {
             .get_best_param()
             .context("L-BFGS returned no parameters")?
             .clone();
+        let history = history.lock().map(|h| h.clone()).unwrap_or_default();
         Ok(Mlp {
             loss: state.get_best_cost(),
             iterations: state.get_iter(),
             sizes,
             weights,
+            history,
         })
     }
 }
@@ -306,5 +344,11 @@ mod tests {
             .count();
         assert!(right >= 57, "{right} of 60 right");
         assert!(mlp.loss < 0.2 && mlp.iterations <= 1000);
+        assert_eq!(
+            mlp.history.len() as u64,
+            mlp.iterations,
+            "one step per iteration"
+        );
+        assert!(mlp.history.last().unwrap().loss < mlp.history[0].loss);
     }
 }
