@@ -58,7 +58,7 @@ def test_scaler_and_pca_equal_scikit_learn(paper):
 
 def test_kmeans_inertia_is_no_worse_than_scikit_learn(paper, tmp_path):
     starts = 10
-    binary = os.environ.get("DIAGNOSTICS", str(ROOT / "target/release/diagnostics"))
+    binary = os.environ.get("DIAGNOSTICS", str(ROOT / "target/debug/diagnostics"))
     model_path = tmp_path / "model.json"
     subprocess.run(
         [binary, "train", "--dataset", str(paper["dir"] / "dataset.csv"),

@@ -94,18 +94,24 @@ fn bundle() -> Result<PathBuf, String> {
     Ok(fmu)
 }
 
-/// The paper pipeline through the bundled FMU, into `out`.
-fn paper(fmu: &Path, out: &Path) -> Result<(), String> {
-    run(cargo().args(["build", "--release", "--package", "diagnostics"]))?;
-    run(
-        Command::new(target_dir().join("release/diagnostics")).args([
-            "paper".as_ref(),
-            "--fmu".as_ref(),
-            fmu.as_os_str(),
-            "--out".as_ref(),
-            out.as_os_str(),
-        ]),
-    )
+/// The paper pipeline through the bundled FMU, into `out`, by the
+/// `diagnostics` binary of `profile` ("release" or "debug").
+fn paper(fmu: &Path, out: &Path, profile: &str) -> Result<(), String> {
+    let mut build = cargo();
+    if profile == "release" {
+        build.args(["build", "--release", "--package", "diagnostics"]);
+    } else {
+        // The whole workspace, so that features unify as in `cargo test`
+        // and nothing is built twice; the viewer comes with it.
+        build.args(["build", "--workspace"]);
+    }
+    run(&mut build)?;
+    run(Command::new(target_dir().join(profile).join("diagnostics"))
+        .arg("paper")
+        .arg("--fmu")
+        .arg(fmu)
+        .arg("--out")
+        .arg(out))
 }
 
 /// `docs/viewer.png`: the native rerun viewer (from `.venv`, software
@@ -113,7 +119,7 @@ fn paper(fmu: &Path, out: &Path) -> Result<(), String> {
 fn screenshot() -> Result<(), String> {
     let fmu = bundle()?;
     let paper_dir = target_dir().join("paper");
-    paper(&fmu, &paper_dir)?;
+    paper(&fmu, &paper_dir, "release")?;
     let rerun = root().join(".venv/bin/rerun");
     if !rerun.exists() {
         return Err(format!(
@@ -160,13 +166,16 @@ fn test() -> Result<(), String> {
             python.display()
         ));
     }
+    // The debug build the tests made: a release build of rerun would cost
+    // CI another ten minutes.
     let paper_dir = target_dir().join("paper-test");
-    paper(&fmu, &paper_dir)?;
+    paper(&fmu, &paper_dir, "debug")?;
     run(Command::new(python)
         .args(["-m", "pytest", "-q", "tests/python"])
         .env("SUSPENSION_FMU", &fmu)
         .env("PAPER_DIR", &paper_dir)
-        .env("DIAGNOSTICS", target_dir().join("release/diagnostics")))
+        .env("DIAGNOSTICS", target_dir().join("debug/diagnostics"))
+        .env("VIEWER", target_dir().join("debug/viewer")))
 }
 
 fn main() -> ExitCode {
@@ -179,7 +188,7 @@ fn main() -> ExitCode {
                 .map(|()| println!("wrote {}", path.display()))
                 .map_err(|e| format!("{}: {e}", path.display()))
         }
-        "paper" => bundle().and_then(|fmu| paper(&fmu, &target_dir().join("paper"))),
+        "paper" => bundle().and_then(|fmu| paper(&fmu, &target_dir().join("paper"), "release")),
         "screenshot" => screenshot(),
         "test" => test(),
         _ => Err(
