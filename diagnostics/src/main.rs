@@ -301,6 +301,7 @@ fn run(cli: Cli) -> Result<()> {
             let params = train_params(kmeans_replicates);
             let mut paper = report::run(&fmu, &s, &params)?;
             paper.write(&out, &params)?;
+            println!("recording: {}", out.join("recording.rrd").display());
             println!("report: {}", out.join("report.md").display());
         }
     }

@@ -105,7 +105,12 @@ impl Writer {
                 "the front wheels reach the road step".into(),
             ));
         }
-        marks.push((start, "analysis windows start".into()));
+        let f = &run_scenario.features;
+        for k in 0..f.windows(measured.signal.len()) {
+            let t0 = start + (k * f.hop) as f64 * run_scenario.step;
+            let t1 = t0 + f.window as f64 * run_scenario.step;
+            marks.push((t0, format!("analysis window {}: {t0:.2}-{t1:.2} s", k + 1)));
+        }
         for (t, text) in marks {
             self.rec.set_duration_secs("sim_time", t);
             self.rec.log(
@@ -120,6 +125,7 @@ impl Writer {
 
 /// Times that place a run's events.
 struct RunTimes {
+    features: crate::features::FeatureParams,
     fault_time: f64,
     settle: f64,
     step: f64,
@@ -485,6 +491,7 @@ pub fn write(path: &Path, paper: &PaperRun) -> Result<RecordingSummary> {
     };
     let s = &paper.scenario;
     let times = RunTimes {
+        features: s.features.clone(),
         fault_time: s.fault_time,
         settle: s.settle_samples as f64 * s.step,
         step: s.step,
