@@ -8,6 +8,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 
 use crate::cosim::Fmu;
+use crate::labels::LabelTable;
 use crate::scenario::{Run, Scenario};
 
 /// One analysis window.
@@ -112,7 +113,7 @@ impl Dataset {
     /// CSV: the feature columns, `label` (class name, empty in Table 2's
     /// gaps), `holdout` (the paper's 5 % hold-out), and `run`, `road`,
     /// `reduction`, `window` naming where the row comes from.
-    pub fn write_csv(&self, path: &Path, labels: &[String], holdout: &[bool]) -> Result<()> {
+    pub fn write_csv(&self, path: &Path, table: &LabelTable, holdout: &[bool]) -> Result<()> {
         crate::write_atomically(path, |file| {
             let mut w = csv::Writer::from_writer(file);
             let mut header = self.feature_names.clone();
@@ -122,7 +123,11 @@ impl Dataset {
             w.write_record(&header)?;
             for (i, row) in self.rows.iter().enumerate() {
                 let mut record: Vec<String> = row.features.iter().map(|v| v.to_string()).collect();
-                record.push(labels[i].clone());
+                record.push(
+                    table
+                        .label(row.reduction)
+                        .map_or(String::new(), |c| table.name(c).to_string()),
+                );
                 record.push((holdout[i] as u8).to_string());
                 record.push(row.run.clone());
                 record.push(row.road.clone());

@@ -171,17 +171,8 @@ fn run(cli: Cli) -> Result<()> {
             let measured = measure_runs(&fmu, &s, &runs, "sweep")?;
             let data = Dataset::from_runs(&s, &runs, &measured)?;
             let table = LabelTable::default();
-            let labels: Vec<String> = data
-                .rows
-                .iter()
-                .map(|r| {
-                    table
-                        .label(r.reduction)
-                        .map_or(String::new(), |c| table.name(c).to_string())
-                })
-                .collect();
             let holdout = holdout_mask(&data, &table, &TrainParams::default());
-            data.write_csv(&out, &labels, &holdout)?;
+            data.write_csv(&out, &table, &holdout)?;
             println!(
                 "wrote {} ({} windows of {} runs)",
                 out.display(),

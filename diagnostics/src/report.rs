@@ -176,19 +176,9 @@ impl PaperRun {
         std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
         let _ = std::fs::remove_file(out.join("report.json"));
         let table = &self.model.labels;
-        let labels: Vec<String> = self
-            .dataset
-            .rows
-            .iter()
-            .map(|r| {
-                table
-                    .label(r.reduction)
-                    .map_or(String::new(), |c| table.name(c).to_string())
-            })
-            .collect();
         let holdout = holdout_mask(&self.dataset, table, params);
         self.dataset
-            .write_csv(&out.join("dataset.csv"), &labels, &holdout)?;
+            .write_csv(&out.join("dataset.csv"), table, &holdout)?;
         self.model.save(&out.join("model.json"))?;
         let md = markdown(&self.report);
         crate::write_atomically(&out.join("report.md"), |f| {
