@@ -439,7 +439,9 @@ impl DiagnosisModel {
                 .map(|(d, c)| d / self.outlier_radius(c).max(f64::MIN_POSITIVE))
                 .fold(f64::INFINITY, f64::min)
         };
-        let outlier_windows = distances.iter().filter(|d| excess(d) > 1.0).count();
+        let outlier_windows = (0..scores.nrows())
+            .filter(|&i| self.beyond(&row(&scores, i)) > 0.0)
+            .count();
         let worst = (0..distances.len())
             .max_by(|&a, &b| excess(&distances[a]).total_cmp(&excess(&distances[b])))
             .expect("at least one window");
@@ -474,6 +476,15 @@ impl DiagnosisModel {
                 .collect(),
             scores: (0..scores.nrows()).map(|i| row(&scores, i)).collect(),
         })
+    }
+
+    /// How far PCA point `p` lies beyond the nearest cluster's outlier
+    /// radius; positive means outside every cluster: an outlier.
+    pub fn beyond(&self, p: &[f64]) -> f64 {
+        self.clusters
+            .iter()
+            .map(|c| sq_dist(p, &c.centroid).sqrt() - self.outlier_radius(c))
+            .fold(f64::INFINITY, f64::min)
     }
 
     /// Beyond this distance from its centroid a window is outside a cluster.

@@ -15,10 +15,9 @@ use rerun::{RecordingStream, RecordingStreamBuilder, TimeColumn};
 use serde::{Deserialize, Serialize};
 
 use crate::dataset::Measured;
-use crate::ml::sq_dist;
 use crate::pipeline::{DiagnosisModel, Verdict};
-use crate::report::{PaperRun, markdown};
-use crate::scenario::{Road, Run};
+use crate::report::{PaperRun, confusion as confusion_table, markdown};
+use crate::scenario::{Road, Run, Scenario};
 
 /// What was written, so that a reader can check that nothing was lost.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -81,34 +80,35 @@ impl Writer {
         kind: &str,
         run: &Run,
         measured: &Measured,
-        run_scenario: &RunTimes,
+        scenario: &Scenario,
     ) -> Result<()> {
         let base = run_path(kind, run);
         let series = &measured.series;
         for (name, values) in &series.channels {
             self.trace(&format!("{base}/{name}"), &series.time, values)?;
         }
-        let start = run_scenario.fault_time + run_scenario.settle;
+        let step = scenario.step;
+        let start = scenario.fault_time + scenario.settle_samples as f64 * step;
         let time: Vec<f64> = (0..measured.signal.len())
-            .map(|i| start + i as f64 * run_scenario.step)
+            .map(|i| start + i as f64 * step)
             .collect();
         self.trace(&format!("{base}/measured"), &time, &measured.signal)?;
 
         let events = self.entity(&format!("{base}/events"));
         let mut marks = vec![(
-            run_scenario.fault_time,
+            scenario.fault_time,
             format!("fault: corner spring loses {:.0} %", run.reduction),
         )];
         if matches!(run.road, Road::StepUp | Road::StepDown) {
             marks.push((
-                run_scenario.step_time,
+                scenario.step_time,
                 "the front wheels reach the road step".into(),
             ));
         }
-        let f = &run_scenario.features;
+        let f = &scenario.features;
         for k in 0..f.windows(measured.signal.len()) {
-            let t0 = start + (k * f.hop) as f64 * run_scenario.step;
-            let t1 = t0 + f.window as f64 * run_scenario.step;
+            let t0 = start + (k * f.hop) as f64 * step;
+            let t1 = t0 + f.window as f64 * step;
             marks.push((t0, format!("analysis window {}: {t0:.2}-{t1:.2} s", k + 1)));
         }
         for (t, text) in marks {
@@ -121,15 +121,6 @@ impl Writer {
         self.rec.reset_time();
         Ok(())
     }
-}
-
-/// Times that place a run's events.
-struct RunTimes {
-    features: crate::features::FeatureParams,
-    fault_time: f64,
-    settle: f64,
-    step: f64,
-    step_time: f64,
 }
 
 fn circle(center: [f32; 2], radius: f32) -> Vec<[f32; 2]> {
@@ -272,41 +263,28 @@ impl Writer {
         // distance to the nearest outlier radius.
         for (i, (run, verdict)) in tests.iter().enumerate() {
             let set = format!("set{}", i + 1);
-            // How far beyond the nearest outlier radius each window lies
-            // (negative: inside a cluster).
-            let beyond = |p: &[f64]| {
-                model
-                    .clusters
-                    .iter()
-                    .map(|c| sq_dist(p, &c.centroid).sqrt() - model.outlier_radius(c))
-                    .fold(f64::INFINITY, f64::min)
-            };
             let (outside, inside): (Vec<&Vec<f64>>, Vec<&Vec<f64>>) =
-                verdict.scores.iter().partition(|p| beyond(p) > 0.0);
+                verdict.scores.iter().partition(|p| model.beyond(p) > 0.0);
             let title = format!("Set-{} {} {:.0} %", i + 1, run.road.label(), run.reduction);
-            for (dim, points) in [("2d", &inside), ("3d", &inside)] {
-                let path = self.entity(&format!("pca/{dim}/test_sets/{set}"));
-                if dim == "2d" {
-                    self.rec.log_static(
-                        path,
-                        &rerun::Points2D::new(points.iter().map(|p| point2(p)))
-                            .with_class_ids([TEST_CLASS])
-                            .with_radii([0.06])
-                            .with_show_labels(false),
-                    )?;
-                } else {
-                    self.rec.log_static(
-                        path,
-                        &rerun::Points3D::new(points.iter().map(|p| point3(p)))
-                            .with_class_ids([TEST_CLASS])
-                            .with_radii([0.06])
-                            .with_show_labels(false),
-                    )?;
-                }
-            }
+            let path = self.entity(&format!("pca/2d/test_sets/{set}"));
+            self.rec.log_static(
+                path,
+                &rerun::Points2D::new(inside.iter().map(|p| point2(p)))
+                    .with_class_ids([TEST_CLASS])
+                    .with_radii([0.06])
+                    .with_show_labels(false),
+            )?;
+            let path = self.entity(&format!("pca/3d/test_sets/{set}"));
+            self.rec.log_static(
+                path,
+                &rerun::Points3D::new(inside.iter().map(|p| point3(p)))
+                    .with_class_ids([TEST_CLASS])
+                    .with_radii([0.06])
+                    .with_show_labels(false),
+            )?;
             // One label per set, on its farthest window, so that the view
             // stays readable.
-            let gaps: Vec<f64> = outside.iter().map(|p| beyond(p)).collect();
+            let gaps: Vec<f64> = outside.iter().map(|p| model.beyond(p)).collect();
             let farthest = (0..gaps.len()).max_by(|&a, &b| gaps[a].total_cmp(&gaps[b]));
             let labels: Vec<String> = (0..gaps.len())
                 .map(|j| {
@@ -396,15 +374,10 @@ impl Writer {
             &rerun::Image::from_rgb24(rgb, [side as u32, side as u32]),
         )?;
         let mut table = format!(
-            "rows: true class, columns: predicted ({})\n\n| true \\ predicted | {} |\n|---|{}\n",
-            classes.join(", "),
-            classes.join(" | "),
-            "---|".repeat(n)
+            "rows: true class, columns: predicted ({})\n\n",
+            classes.join(", ")
         );
-        for (name, row) in classes.iter().zip(confusion) {
-            let cells: Vec<String> = row.iter().map(|v| v.to_string()).collect();
-            table.push_str(&format!("| {name} | {} |\n", cells.join(" | ")));
-        }
+        confusion_table(&mut table, classes, confusion);
         let path = self.entity("training/confusion_matrix_table");
         self.rec
             .log_static(path, &rerun::TextDocument::from_markdown(table))?;
@@ -489,19 +462,11 @@ pub fn write(path: &Path, paper: &PaperRun) -> Result<RecordingSummary> {
         rec,
         summary: RecordingSummary::default(),
     };
-    let s = &paper.scenario;
-    let times = RunTimes {
-        features: s.features.clone(),
-        fault_time: s.fault_time,
-        settle: s.settle_samples as f64 * s.step,
-        step: s.step,
-        step_time: s.step_time,
-    };
     for (run, measured) in &paper.training {
-        w.run("training", run, measured, &times)?;
+        w.run("training", run, measured, &paper.scenario)?;
     }
     for (run, measured, _) in &paper.tests {
-        w.run("test", run, measured, &times)?;
+        w.run("test", run, measured, &paper.scenario)?;
     }
 
     let model = &paper.model;

@@ -13,7 +13,8 @@ use crate::cosim::Fmu;
 use crate::dataset::{Dataset, Measured, measure_runs};
 use crate::labels::LabelTable;
 use crate::pipeline::{
-    ClusterDistance, DiagnosisModel, Provenance, TrainParams, Validation, Verdict, holdout_mask,
+    Cluster, ClusterDistance, DiagnosisModel, Provenance, TrainParams, Validation, Verdict,
+    holdout_mask,
 };
 use crate::scenario::{Run, Scenario};
 
@@ -22,14 +23,10 @@ pub const PAPER_ACCURACY: f64 = 0.971;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Table3Row {
+    /// 1-based, in severity order.
     pub cluster: usize,
-    pub reduction_min: Option<f64>,
-    pub reduction_max: Option<f64>,
-    pub window_reduction_min: Option<f64>,
-    pub window_reduction_max: Option<f64>,
-    pub membership: f64,
-    pub centroid: Vec<f64>,
-    pub boundary: f64,
+    #[serde(flatten)]
+    pub stats: Cluster,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -142,13 +139,7 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
             .enumerate()
             .map(|(k, c)| Table3Row {
                 cluster: k + 1,
-                reduction_min: c.reduction_min,
-                reduction_max: c.reduction_max,
-                window_reduction_min: c.window_reduction_min,
-                window_reduction_max: c.window_reduction_max,
-                membership: c.membership,
-                centroid: c.centroid.clone(),
-                boundary: c.boundary,
+                stats: c.clone(),
             })
             .collect(),
         validation,
@@ -196,7 +187,8 @@ fn pct(x: f64) -> String {
     format!("{:.1} %", 100.0 * x)
 }
 
-fn confusion(out: &mut String, classes: &[String], m: &[Vec<usize>]) {
+/// A confusion matrix as a markdown table (rows: true class).
+pub fn confusion(out: &mut String, classes: &[String], m: &[Vec<usize>]) {
     let _ = writeln!(out, "| true \\ predicted | {} |", classes.join(" | "));
     let _ = writeln!(out, "|---|{}", "---|".repeat(classes.len()));
     for (name, row) in classes.iter().zip(m) {
@@ -241,12 +233,13 @@ pub fn markdown(r: &PaperReport) -> String {
         (Some(a), Some(b)) => format!("{a:.0} %-{b:.0} %"),
         _ => "no run".to_string(),
     };
-    for c in &r.table3 {
+    for row in &r.table3 {
+        let c = &row.stats;
         let centroid: Vec<String> = c.centroid.iter().map(|x| format!("{x:.4}")).collect();
         let _ = writeln!(
             s,
             "| {} | {} | {} | {} | ({}) | {:.4} |",
-            c.cluster,
+            row.cluster,
             range(c.reduction_min, c.reduction_max),
             range(c.window_reduction_min, c.window_reduction_max),
             pct(c.membership),

@@ -37,8 +37,8 @@ fn the_paper_pipeline_gives_the_papers_findings() {
         .iter()
         .map(|c| {
             (
-                c.reduction_min.expect("a run"),
-                c.reduction_max.expect("a run"),
+                c.stats.reduction_min.expect("a run"),
+                c.stats.reduction_max.expect("a run"),
             )
         })
         .collect();
@@ -58,7 +58,7 @@ fn the_paper_pipeline_gives_the_papers_findings() {
             "overlap only at the edge: {ranges:?}"
         );
     }
-    let membership: f64 = r.table3.iter().map(|c| c.membership).sum();
+    let membership: f64 = r.table3.iter().map(|c| c.stats.membership).sum();
     assert!((membership - 1.0).abs() < 1e-12);
 
     // The network is validated three ways, each on windows it never saw.

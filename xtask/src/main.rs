@@ -42,6 +42,19 @@ fn run(cmd: &mut Command) -> Result<(), String> {
     }
 }
 
+/// A program of the `.venv` that `.ci/setup` makes.
+fn venv(tool: &str) -> Result<PathBuf, String> {
+    let path = root().join(".venv/bin").join(tool);
+    if path.exists() {
+        Ok(path)
+    } else {
+        Err(format!(
+            "{} is missing: run `bash .ci/setup` first",
+            path.display()
+        ))
+    }
+}
+
 fn cargo() -> Command {
     Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
 }
@@ -120,13 +133,7 @@ fn screenshot() -> Result<(), String> {
     let fmu = bundle()?;
     let paper_dir = target_dir().join("paper");
     paper(&fmu, &paper_dir, "release")?;
-    let rerun = root().join(".venv/bin/rerun");
-    if !rerun.exists() {
-        return Err(format!(
-            "{} is missing: run `bash .ci/setup` first",
-            rerun.display()
-        ));
-    }
+    let rerun = venv("rerun")?;
     let png = root().join("docs/viewer.png");
     std::fs::create_dir_all(root().join("docs")).map_err(|e| e.to_string())?;
     run(Command::new(rerun)
@@ -159,13 +166,7 @@ fn test() -> Result<(), String> {
     run(cargo()
         .args(["test", "--workspace"])
         .env("SUSPENSION_FMU", &fmu))?;
-    let python = root().join(".venv/bin/python");
-    if !python.exists() {
-        return Err(format!(
-            "{} is missing: run `bash .ci/setup` first",
-            python.display()
-        ));
-    }
+    let python = venv("python")?;
     // The debug build the tests made: a release build of rerun would cost
     // CI another ten minutes.
     let paper_dir = target_dir().join("paper-test");
