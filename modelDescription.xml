@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="suspension"
-  guid="{6870d00b-d6bb-5413-b272-acb8e9caf34e}"
+  guid="{42f5c8cc-1e72-50a3-924a-95866061395e}"
   description="Nonlinear 7-DOF full-car suspension with a spring fault (Table 1 of the paper)"
   version="0.1.0"
   generationTool="suspension 0.1.0"
@@ -25,6 +25,7 @@
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
     <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="m3"><BaseUnit m="3"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
@@ -178,141 +179,160 @@
       <Real unit="s" start="0.001" min="0.000000000001" max="1"/>
     </ScalarVariable>
     <!-- index 35 -->
+    <ScalarVariable name="road_class" valueReference="34" description="ISO 8608 roughness added to the road: 0 none, 1..8 classes A-H (Gd(n0) = 16e-6 * 4^(class - 1) m3)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="8"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="road_gd0" valueReference="35" description="ISO 8608 roughness by its displacement PSD at n0 = 0.1 cycles/m, used when road_class = 0; 0: none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="road_seed" valueReference="36" description="Seed of the roughness' random phases; the left and right tracks are independent" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="seat_x" valueReference="37" description="Driver's seat ahead of the centre of gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.3"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="seat_y" valueReference="38" description="Driver's seat to the left of the centre of gravity (negative: to the right)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.35"/>
+    </ScalarVariable>
+    <!-- index 40 -->
     <ScalarVariable name="road_ext1" valueReference="100" description="Added to the road height under the front-left wheel" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 41 -->
     <ScalarVariable name="road_ext2" valueReference="101" description="Added to the road height under the front-right wheel" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 42 -->
     <ScalarVariable name="road_ext3" valueReference="102" description="Added to the road height under the rear-left wheel" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 43 -->
     <ScalarVariable name="road_ext4" valueReference="103" description="Added to the road height under the rear-right wheel" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 44 -->
     <ScalarVariable name="f1" valueReference="104" description="Actuator force, front left (pushes body up, wheel down)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 45 -->
     <ScalarVariable name="f2" valueReference="105" description="Actuator force, front right" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 46 -->
     <ScalarVariable name="f3" valueReference="106" description="Actuator force, rear left" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 47 -->
     <ScalarVariable name="f4" valueReference="107" description="Actuator force, rear right" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 48 -->
     <ScalarVariable name="z" valueReference="200" description="Body heave at the centre of gravity, up positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 49 -->
     <ScalarVariable name="theta" valueReference="201" description="Body pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 50 -->
     <ScalarVariable name="phi" valueReference="202" description="Body roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 51 -->
     <ScalarVariable name="y1" valueReference="203" description="Unsprung height, front left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 52 -->
     <ScalarVariable name="y2" valueReference="204" description="Unsprung height, front right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 53 -->
     <ScalarVariable name="y3" valueReference="205" description="Unsprung height, rear left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 54 -->
     <ScalarVariable name="y4" valueReference="206" description="Unsprung height, rear right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 55 -->
     <ScalarVariable name="acc_body" valueReference="207" description="Body heave acceleration z''" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 56 -->
     <ScalarVariable name="acc_corner1" valueReference="208" description="Sprung-mass acceleration above the front-left wheel (the paper's measured signal)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 57 -->
     <ScalarVariable name="acc_corner2" valueReference="209" description="Sprung-mass acceleration above the front-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 58 -->
     <ScalarVariable name="acc_corner3" valueReference="210" description="Sprung-mass acceleration above the rear-left wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 59 -->
     <ScalarVariable name="acc_corner4" valueReference="211" description="Sprung-mass acceleration above the rear-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 60 -->
     <ScalarVariable name="acc_wheel1" valueReference="212" description="Unsprung-mass acceleration, front left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 61 -->
     <ScalarVariable name="acc_wheel2" valueReference="213" description="Unsprung-mass acceleration, front right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 62 -->
     <ScalarVariable name="acc_wheel3" valueReference="214" description="Unsprung-mass acceleration, rear left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 63 -->
     <ScalarVariable name="acc_wheel4" valueReference="215" description="Unsprung-mass acceleration, rear right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 64 -->
     <ScalarVariable name="defl1" valueReference="216" description="Suspension deflection D1 = body corner height - wheel height, front left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 65 -->
     <ScalarVariable name="defl2" valueReference="217" description="Suspension deflection, front right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 66 -->
     <ScalarVariable name="defl3" valueReference="218" description="Suspension deflection, rear left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 67 -->
     <ScalarVariable name="defl4" valueReference="219" description="Suspension deflection, rear right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 68 -->
     <ScalarVariable name="road1" valueReference="220" description="Road height under the front-left wheel, input included" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 69 -->
     <ScalarVariable name="road2" valueReference="221" description="Road height under the front-right wheel, input included" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 70 -->
     <ScalarVariable name="road3" valueReference="222" description="Road height under the rear-left wheel, input included" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 71 -->
     <ScalarVariable name="road4" valueReference="223" description="Road height under the rear-right wheel, input included" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="acc_seat" valueReference="224" description="Vertical body acceleration under the driver's seat (seat_x, seat_y), for ISO 2631-1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
@@ -332,13 +352,14 @@
       <Unknown index="64"/>
       <Unknown index="65"/>
       <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
@@ -358,6 +379,12 @@
       <Unknown index="64"/>
       <Unknown index="65"/>
       <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

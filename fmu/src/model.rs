@@ -8,6 +8,8 @@
 
 use std::f64::consts::PI;
 
+use crate::roughness::{self, Surface};
+
 /// Number of wheels.
 pub const CORNERS: usize = 4;
 /// Generalised coordinates: body heave z, pitch theta, roll phi, wheels y1..y4.
@@ -46,6 +48,10 @@ pub struct Params {
     pub d: f64,
     /// Forward speed V, m/s.
     pub speed: f64,
+    /// The driver's seat: ahead of the centre of gravity, m.
+    pub seat_x: f64,
+    /// The driver's seat: to the left of the centre of gravity, m.
+    pub seat_y: f64,
     pub fault: Fault,
     pub road: Road,
     /// Fixed internal RK4 step, s.
@@ -64,8 +70,9 @@ pub struct Fault {
     pub time: f64,
 }
 
-/// The built-in road at the front wheels: a sine plus a step; the rear wheels
-/// see the same profile (a + b) / V later.
+/// The built-in road at the front wheels: a sine plus a step plus ISO 8608
+/// roughness (independent on the left and the right); the rear wheels see the
+/// same profile (a + b) / V later.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Road {
     /// Sine amplitude, m.
@@ -76,6 +83,19 @@ pub struct Road {
     pub step_height: f64,
     /// Instant the front wheels reach the step, s.
     pub step_time: f64,
+    /// ISO 8608 roughness class 1..=8 (A-H), 0 for none.
+    pub class: i32,
+    /// Gd(n0) set directly, m^3, when `class` is 0; 0 for none.
+    pub gd0: f64,
+    /// Seed of the roughness' random phases.
+    pub seed: u64,
+}
+
+impl Road {
+    /// The roughness' Gd(n0), m^3: from the class, else `gd0` (0: smooth).
+    pub fn roughness_gd0(&self) -> f64 {
+        roughness::class_gd0(self.class).unwrap_or(self.gd0)
+    }
 }
 
 impl Default for Params {
@@ -96,6 +116,8 @@ impl Default for Params {
             c: 0.7,
             d: 0.8,
             speed: 10.0,
+            seat_x: 0.3,
+            seat_y: 0.35,
             fault: Fault {
                 corner: 0,
                 reduction: 0.0,
@@ -106,6 +128,9 @@ impl Default for Params {
                 wavelength: 5.0,
                 step_height: 0.0,
                 step_time: 22.0,
+                class: 0,
+                gd0: 0.0,
+                seed: 0,
             },
             solver_step: 1e-3,
         }
@@ -156,6 +181,21 @@ impl Params {
                 self.fault.corner + 1
             ));
         }
+        if !(0..=8).contains(&self.road.class) {
+            return Err(format!(
+                "road_class must be 0 (none) or 1..8 (ISO 8608 A-H), got {}",
+                self.road.class
+            ));
+        }
+        if !(self.road.gd0 >= 0.0 && self.road.gd0.is_finite()) {
+            return Err(format!("road_gd0 must be >= 0, got {}", self.road.gd0));
+        }
+        if self.road.class != 0 && self.road.gd0 != 0.0 {
+            return Err(format!(
+                "set road_class ({}) or road_gd0 ({}), not both",
+                self.road.class, self.road.gd0
+            ));
+        }
         if !(0.0..=1.0).contains(&self.fault.reduction) {
             return Err(format!(
                 "fault_reduction must be in 0..1, got {}",
@@ -197,6 +237,8 @@ pub struct Outputs {
     pub defl: [f64; CORNERS],
     /// Road height under each wheel, inputs included, m.
     pub road: [f64; CORNERS],
+    /// Body (floor) acceleration under the driver's seat, m/s2.
+    pub acc_seat: f64,
 }
 
 /// The integration failed: the state is no longer a number.
@@ -228,6 +270,9 @@ pub struct Car {
     pub inputs: Inputs,
     pub time: f64,
     pub state: [f64; STATES],
+    /// The roughness made from `params.road`; [`Car::advance`] and
+    /// [`Car::sync_road`] remake it when those parameters change.
+    surface: Surface,
 }
 
 impl Default for Car {
@@ -239,11 +284,24 @@ impl Default for Car {
 impl Car {
     /// At rest in static equilibrium at t = 0.
     pub fn new(params: Params) -> Self {
-        Car {
+        let mut car = Car {
             params,
             inputs: Inputs::default(),
             time: 0.0,
             state: [0.0; STATES],
+            surface: Surface::default(),
+        };
+        car.sync_road();
+        car
+    }
+
+    /// Remakes the roughness if its parameters changed since it was made
+    /// (synthesis takes about a millisecond, so not on every evaluation).
+    pub fn sync_road(&mut self) {
+        let road = &self.params.road;
+        let gd0 = road.roughness_gd0();
+        if !self.surface.is(gd0, road.seed) {
+            self.surface = Surface::new(gd0, road.seed);
         }
     }
 
@@ -282,21 +340,19 @@ impl Car {
     /// Road height under each wheel at `t`, inputs included.
     fn road_at(&self, t: f64, regime: Regime) -> [f64; CORNERS] {
         let p = &self.params;
-        let omega = 2.0 * PI * p.speed / p.road.wavelength;
-        let front = p.road.amplitude * (omega * t).sin()
-            + if regime.front_step {
-                p.road.step_height
-            } else {
-                0.0
-            };
-        let rear = p.road.amplitude * (omega * (t - p.axle_delay())).sin()
-            + if regime.rear_step {
-                p.road.step_height
-            } else {
-                0.0
-            };
+        let step = |reached: bool| if reached { p.road.step_height } else { 0.0 };
+        let k = 2.0 * PI / p.road.wavelength;
+        let (front, rear) = (p.speed * t, p.speed * (t - p.axle_delay()));
+        let front_height = p.road.amplitude * (k * front).sin() + step(regime.front_step);
+        let rear_height = p.road.amplitude * (k * rear).sin() + step(regime.rear_step);
+        let ([fl, fr], [rl, rr]) = (self.surface.at(front), self.surface.at(rear));
         let ext = self.inputs.road_ext;
-        [front + ext[0], front + ext[1], rear + ext[2], rear + ext[3]]
+        [
+            front_height + fl + ext[0],
+            front_height + fr + ext[1],
+            rear_height + rl + ext[2],
+            rear_height + rr + ext[3],
+        ]
     }
 
     /// The outputs at the current time and state.
@@ -309,18 +365,23 @@ impl Car {
         let (sth, cth) = s[1].sin_cos();
         let (sph, cph) = s[2].sin_cos();
         let (x, l) = (self.params.lever_x(), self.params.lever_l());
+        // Vertical acceleration of the body point ahead by x and at lateral
+        // lever l: the second derivative of z + x sin(theta) + l sin(phi).
         let pitch = cth * acc[1] - sth * s[8] * s[8];
         let roll = cph * acc[2] - sph * s[9] * s[9];
+        let point = |x: f64, l: f64| acc[0] + x * pitch + l * roll;
         Outputs {
             z: s[0],
             theta: s[1],
             phi: s[2],
             y: [s[3], s[4], s[5], s[6]],
             acc_body: acc[0],
-            acc_corner: std::array::from_fn(|i| acc[0] + x[i] * pitch + l[i] * roll),
+            acc_corner: std::array::from_fn(|i| point(x[i], l[i])),
             acc_wheel: [acc[3], acc[4], acc[5], acc[6]],
             defl,
             road,
+            // The left is at negative lateral lever, as for the left wheels.
+            acc_seat: point(self.params.seat_x, -self.params.seat_y),
         }
     }
 
@@ -328,6 +389,7 @@ impl Car {
     /// `solver_step` plus one shorter last one, each substep ending exactly at
     /// any time event it would cross.
     pub fn advance(&mut self, h: f64) -> Result<(), NonFinite> {
+        self.sync_road();
         let dt = self.params.solver_step;
         let eps = self.event_tolerance();
         let start = self.time;

@@ -26,8 +26,11 @@ impl Suspension {
         out
     }
 
+    /// Called after anything changes: the outputs are stale, and the road's
+    /// roughness must follow its parameters.
     fn touch(&mut self) {
         self.cache.set(None);
+        self.car.sync_road();
     }
 }
 
@@ -296,6 +299,51 @@ static VARIABLES: &[Variable<Suspension>] = &[
         params.solver_step
     )
     .range(POSITIVE, Some(1.0)),
+    Variable::integer(
+        "road_class",
+        34,
+        Causality::Parameter,
+        "ISO 8608 roughness added to the road: 0 none, 1..8 classes A-H (Gd(n0) = 16e-6 * 4^(class - 1) m3)",
+        |s: &Suspension| s.car.params.road.class,
+        Some(|s: &mut Suspension, v| {
+            s.car.params.road.class = v;
+            s.touch();
+        }),
+    )
+    .range(Some(0.0), Some(8.0)),
+    parameter!(
+        "road_gd0",
+        35,
+        "m3",
+        "ISO 8608 roughness by its displacement PSD at n0 = 0.1 cycles/m, used when road_class = 0; 0: none",
+        params.road.gd0
+    )
+    .range(NONNEGATIVE, None),
+    Variable::integer(
+        "road_seed",
+        36,
+        Causality::Parameter,
+        "Seed of the roughness' random phases; the left and right tracks are independent",
+        |s: &Suspension| s.car.params.road.seed as u32 as i32,
+        Some(|s: &mut Suspension, v| {
+            s.car.params.road.seed = v as u32 as u64;
+            s.touch();
+        }),
+    ),
+    parameter!(
+        "seat_x",
+        37,
+        "m",
+        "Driver's seat ahead of the centre of gravity",
+        params.seat_x
+    ),
+    parameter!(
+        "seat_y",
+        38,
+        "m",
+        "Driver's seat to the left of the centre of gravity (negative: to the right)",
+        params.seat_y
+    ),
     input!(
         "road_ext1",
         100,
@@ -466,6 +514,13 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Road height under the rear-right wheel, input included",
         road[3]
     ),
+    output!(
+        "acc_seat",
+        224,
+        "m/s2",
+        "Vertical body acceleration under the driver's seat (seat_x, seat_y), for ISO 2631-1",
+        acc_seat
+    ),
 ];
 
 static UNITS: &[Unit] = &[
@@ -484,6 +539,10 @@ static UNITS: &[Unit] = &[
     Unit {
         name: "m",
         base: &[("m", 1)],
+    },
+    Unit {
+        name: "m3",
+        base: &[("m", 3)],
     },
     Unit {
         name: "m/s",

@@ -117,6 +117,9 @@ fn start_values_are_table_1() {
     assert_eq!(start("fault_corner"), "1");
     assert_eq!(start("fault_time"), "20");
     assert_eq!(start("solver_step"), "0.001");
+    assert_eq!(start("road_class"), "0");
+    assert_eq!(start("seat_x"), "0.3");
+    assert_eq!(start("seat_y"), "0.35");
 }
 
 #[test]
@@ -182,6 +185,19 @@ fn parameters_are_range_checked_and_validated() {
     let mut corner = [0];
     s.get_integer(&[vr("fault_corner")], &mut corner).unwrap();
     assert_eq!(corner, [3]);
+
+    // Roughness by class or by Gd(n0), not both.
+    let mut s = Slave::<Fmu>::new(false);
+    assert!(s.set_integer(&[vr("road_class")], &[9]).is_err());
+    assert!(s.set_real(&[vr("road_gd0")], &[-1e-4]).is_err());
+    s.set_integer(&[vr("road_class")], &[2]).unwrap();
+    s.set_real(&[vr("road_gd0")], &[1e-4]).unwrap();
+    s.setup_experiment(0.0, None).unwrap();
+    s.enter_initialization_mode().unwrap();
+    let Err(Fail::Refused(message)) = s.exit_initialization_mode() else {
+        panic!("road_class and road_gd0 together must be refused");
+    };
+    assert!(message.contains("not both"), "{message}");
 }
 
 #[test]
@@ -244,7 +260,14 @@ fn debug_logging_honours_categories() {
 
 #[test]
 fn serialized_state_replays_the_run_bit_for_bit() {
-    let mut s = running();
+    // On a rough road, so that the restored instance must remake the same
+    // roughness from the restored parameters.
+    let mut s = Slave::<Fmu>::new(false);
+    s.set_integer(&[vr("road_class")], &[3]).unwrap();
+    s.set_integer(&[vr("road_seed")], &[-7]).unwrap();
+    s.setup_experiment(0.0, None).unwrap();
+    s.enter_initialization_mode().unwrap();
+    s.exit_initialization_mode().unwrap();
     s.set_real(&[vr("road_ext2")], &[0.002]).unwrap();
     for i in 0..150 {
         s.do_step(i as f64 * 0.01, 0.01).unwrap();
@@ -254,7 +277,7 @@ fn serialized_state_replays_the_run_bit_for_bit() {
         (150..400)
             .map(|i| {
                 s.do_step(i as f64 * 0.01, 0.01).unwrap();
-                get(s, "acc_corner1")
+                (get(s, "acc_corner1"), get(s, "acc_seat"))
             })
             .collect::<Vec<_>>()
     };
@@ -268,7 +291,7 @@ fn serialized_state_replays_the_run_bit_for_bit() {
         first
             .iter()
             .zip(&second)
-            .all(|(a, b)| a.to_bits() == b.to_bits())
+            .all(|(a, b)| a.0.to_bits() == b.0.to_bits() && a.1.to_bits() == b.1.to_bits())
     );
 
     for broken in [
