@@ -138,10 +138,14 @@ fn a_seed_fixes_the_road_and_the_tracks_are_independent() {
         track(&Surface::new(gd0, 43), 0),
         "another seed, another road"
     );
-    let right = track(&a, 1);
+    // The n^-2 spectrum puts most of the variance in a few long waves, so
+    // two independent tracks' heights may correlate by chance; their
+    // increments, nearly white, may not.
+    let diff = |x: &[f64]| x.windows(2).map(|w| w[1] - w[0]).collect::<Vec<_>>();
+    let (dl, dr) = (diff(&left), diff(&track(&a, 1)));
     let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(a, b)| a * b).sum::<f64>();
-    let rho = dot(&left, &right) / (dot(&left, &left) * dot(&right, &right)).sqrt();
-    assert!(rho.abs() < 0.2, "left and right correlate: {rho}");
+    let rho = dot(&dl, &dr) / (dot(&dl, &dl) * dot(&dr, &dr)).sqrt();
+    assert!(rho.abs() < 0.05, "left and right correlate: {rho}");
     let threads: Vec<Vec<f64>> = std::thread::scope(|s| {
         let handles: Vec<_> = (0..2)
             .map(|_| s.spawn(|| track(&Surface::new(gd0, 42), 0)))
