@@ -99,6 +99,8 @@ impl Fmu {
         let fmi_err = |what: &str| {
             let what = what.to_string();
             move |e: fmi::fmi2::Fmi2Error| match last_message(instance_name) {
+                // The FMU's own message may already name the call.
+                Some(why) if why.starts_with(&what) => anyhow::anyhow!(why),
                 Some(why) => anyhow::anyhow!("{what}: {why}"),
                 None => anyhow::anyhow!("{what}: {e}"),
             }

@@ -5,7 +5,9 @@
 pub mod cosim;
 pub mod dataset;
 pub mod evaluate;
+pub mod exposure;
 pub mod features;
+pub mod health;
 pub mod labels;
 pub mod ml;
 pub mod pipeline;

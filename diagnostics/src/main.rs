@@ -7,6 +7,7 @@ use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 use diagnostics::cosim::{Fmu, RunSpec};
 use diagnostics::dataset::{Dataset, measure_runs};
+use diagnostics::health::{Exposure, HealthParams, Weighting};
 use diagnostics::labels::LabelTable;
 use diagnostics::pipeline::{DiagnosisModel, Provenance, TrainParams, holdout_mask};
 use diagnostics::report;
@@ -89,7 +90,41 @@ enum Command {
         #[arg(long)]
         rrd: Option<PathBuf>,
     },
-    /// The whole paper: sweep, train, validate, Tables 3-5.
+    /// ISO 2631-1 whole-body vibration of a channel (the driver's seat by
+    /// default), from a CSV file or a fresh FMU run.
+    Health {
+        #[arg(long, conflicts_with = "fmu")]
+        csv: Option<PathBuf>,
+        #[arg(long)]
+        fmu: Option<PathBuf>,
+        /// Start value for the FMU run, NAME=VALUE (repeatable).
+        #[arg(long = "set", value_parser = parse_assignment, requires = "fmu")]
+        set: Vec<(String, f64)>,
+        #[arg(long, default_value_t = 40.0, requires = "fmu")]
+        stop_time: f64,
+        #[arg(long, default_value_t = 0.01, requires = "fmu")]
+        step: f64,
+        #[arg(long, default_value = "acc_seat")]
+        channel: String,
+        /// Judge from this time on, s; the weighting runs from the start.
+        /// The default is the paper's fault at 20 s plus 1 s of settling.
+        #[arg(long, default_value_t = 21.0)]
+        from: f64,
+        /// wk (vertical) or wd (horizontal).
+        #[arg(long, default_value = "wk")]
+        weighting: Weighting,
+        /// Hours a day at the wheel, for A(8) and the daily VDV.
+        #[arg(long, default_value_t = HealthParams::default().daily_hours)]
+        daily_hours: f64,
+        /// Print the figures as JSON.
+        #[arg(long)]
+        json: bool,
+        /// Also write a rerun recording of the signal and its figures.
+        #[arg(long)]
+        rrd: Option<PathBuf>,
+    },
+    /// The whole paper: sweep, train, validate, Tables 3-5, and the driver's
+    /// exposure.
     Paper {
         #[arg(long)]
         fmu: PathBuf,
@@ -280,6 +315,62 @@ fn run(cli: Cli) -> Result<()> {
                         c.cluster, c.distance, c.boundary
                     );
                 }
+            }
+        }
+        Command::Health {
+            csv,
+            fmu,
+            set,
+            stop_time,
+            step,
+            channel,
+            from,
+            weighting,
+            daily_hours,
+            json,
+            rrd,
+        } => {
+            let series = match (csv, fmu) {
+                (Some(csv), None) => TimeSeries::read_csv(&csv)?,
+                (None, Some(fmu)) => {
+                    let spec = RunSpec {
+                        start_values: set,
+                        stop_time,
+                        step,
+                        channels: vec![channel.clone()],
+                    };
+                    Fmu::open(&fmu)?.simulate(&spec, "health")?
+                }
+                _ => bail!("give --csv FILE or --fmu FILE"),
+            };
+            let params = HealthParams {
+                weighting,
+                daily_hours,
+                ..HealthParams::default()
+            };
+            let signal = series.channel(&channel)?;
+            let rate = series.sample_rate()?;
+            let start = series.index_at(from)?;
+            let exposure = Exposure::assess(signal, rate, start, &params)?;
+            if let Some(path) = rrd {
+                diagnostics::recording::write_health(
+                    &path,
+                    &channel,
+                    &series.time,
+                    signal,
+                    start,
+                    &params,
+                    &exposure,
+                )?;
+            }
+            if json {
+                println!("{}", serde_json::to_string_pretty(&exposure)?);
+            } else {
+                print!(
+                    "{channel} from t = {} s: {}",
+                    series.time[start],
+                    exposure.text()
+                );
             }
         }
         Command::Paper {

@@ -1,8 +1,8 @@
 //! The paper run as a rerun recording (`.rrd`): every run's traces on a
 //! `sim_time` timeline, the PCA scores with clusters, boundaries and
 //! outliers in 2-D and 3-D, the training curves on an `iteration`
-//! timeline, the confusion matrix and the tables, and a default blueprint
-//! that lays them out.
+//! timeline, the confusion matrix and the tables, the driver's exposure on a
+//! `reduction_pct` timeline, and a default blueprint that lays them out.
 
 use std::path::Path;
 
@@ -15,6 +15,8 @@ use rerun::{RecordingStream, RecordingStreamBuilder, TimeColumn};
 use serde::{Deserialize, Serialize};
 
 use crate::dataset::Measured;
+use crate::exposure::ExposureRow;
+use crate::health::{CAUTION_AW, Exposure, HealthParams, running_rms, weigh};
 use crate::pipeline::{DiagnosisModel, Verdict};
 use crate::report::{PaperRun, confusion as confusion_table, markdown};
 use crate::scenario::{Road, Run, Scenario};
@@ -28,6 +30,8 @@ pub struct RecordingSummary {
     pub training_samples: usize,
     /// Points logged in the PCA views (2-D and 3-D together).
     pub pca_points: usize,
+    /// Scalar samples logged on the `reduction_pct` timeline.
+    pub exposure_samples: usize,
     /// Every entity path logged to.
     pub entities: Vec<String>,
 }
@@ -119,6 +123,61 @@ impl Writer {
             )?;
         }
         self.rec.reset_time();
+        Ok(())
+    }
+}
+
+/// A figure of the exposure study: its entity name and how to read it.
+type Figure = (&'static str, fn(&Exposure) -> f64);
+
+/// The figures of the exposure study plotted against the fault.
+const EXPOSURE_FIGURES: [Figure; 4] = [
+    ("a8", |e| e.a8),
+    ("a_w", |e| e.a_w),
+    ("vdv", |e| e.vdv),
+    ("caution_hours", |e| e.caution_hours),
+];
+
+impl Writer {
+    /// Each figure of each road against the fault reduction, and A(8)'s
+    /// caution zone edges beside them.
+    fn exposure(&mut self, rows: &[ExposureRow]) -> Result<()> {
+        let mut roads: Vec<&str> = rows.iter().map(|r| r.road.as_str()).collect();
+        roads.dedup();
+        let mut series = Vec::new();
+        for road in roads {
+            let of_road: Vec<&ExposureRow> = rows.iter().filter(|r| r.road == road).collect();
+            let reductions: Vec<i64> = of_road.iter().map(|r| r.reduction.round() as i64).collect();
+            for (figure, get) in EXPOSURE_FIGURES {
+                let values = of_road.iter().map(|r| get(&r.exposure)).collect();
+                series.push((
+                    format!("health/{figure}/{road}"),
+                    reductions.clone(),
+                    values,
+                ));
+            }
+        }
+        let reductions: Vec<i64> = rows.iter().map(|r| r.reduction.round() as i64).collect();
+        let (lo, hi) = (
+            *reductions.iter().min().unwrap_or(&0),
+            *reductions.iter().max().unwrap_or(&0),
+        );
+        for (edge, value) in [("lower", CAUTION_AW.0), ("upper", CAUTION_AW.1)] {
+            series.push((
+                format!("health/a8/caution_zone_{edge}"),
+                vec![lo, hi],
+                vec![value; 2],
+            ));
+        }
+        for (path, reductions, values) in series {
+            let path = self.entity(&path);
+            self.rec.send_columns(
+                path,
+                [TimeColumn::new_sequence("reduction_pct", reductions)],
+                rerun::Scalars::new(values.iter().copied()).columns_of_unit_batches()?,
+            )?;
+            self.summary.exposure_samples += values.len();
+        }
         Ok(())
     }
 }
@@ -417,6 +476,11 @@ fn blueprint() -> Blueprint {
                 .with_origin("training")
                 .with_contents(["+ training/loss", "+ training/gradient_norm"])
                 .into(),
+            TimeSeriesView::new(
+                "driver's A(8) by road against the fault, caution zone edges (reduction_pct timeline)",
+            )
+            .with_origin("health/a8")
+            .into(),
             Spatial2DView::new("confusion matrix")
                 .with_origin("training/confusion_matrix")
                 .into(),
@@ -432,6 +496,9 @@ fn blueprint() -> Blueprint {
                     .into(),
                 TextDocumentView::new("Table 5")
                     .with_origin("tables/table5")
+                    .into(),
+                TextDocumentView::new("driver exposure (ISO 2631-1)")
+                    .with_origin("tables/exposure")
                     .into(),
                 TextDocumentView::new("report")
                     .with_origin("tables/report")
@@ -451,17 +518,48 @@ fn section(md: &str, heading: &str) -> String {
     rest[..end].to_string()
 }
 
+/// Records to `path` through a sibling partial file renamed at the end, so
+/// that a failure never leaves a recording that looks complete.
+fn save(
+    path: &Path,
+    application_id: &'static str,
+    blueprint: Option<Blueprint>,
+    body: impl FnOnce(&mut Writer) -> Result<()>,
+) -> Result<RecordingSummary> {
+    let partial = path.with_extension("rrd.partial");
+    let mut builder = RecordingStreamBuilder::new(application_id);
+    if let Some(blueprint) = blueprint {
+        builder = builder.with_blueprint(blueprint);
+    }
+    let result = (|| {
+        let rec = builder
+            .save(&partial)
+            .with_context(|| format!("cannot write {}", partial.display()))?;
+        let mut w = Writer {
+            rec,
+            summary: RecordingSummary::default(),
+        };
+        body(&mut w)?;
+        w.rec.flush_blocking().context("flushing the recording")?;
+        drop(w.rec);
+        std::fs::rename(&partial, path)
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        Ok(w.summary)
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&partial);
+    }
+    result
+}
+
 /// Writes the recording of a paper run to `path`.
 pub fn write(path: &Path, paper: &PaperRun) -> Result<RecordingSummary> {
-    let partial = path.with_extension("rrd.partial");
-    let rec = RecordingStreamBuilder::new("suspension_diagnostics")
-        .with_blueprint(blueprint())
-        .save(&partial)
-        .with_context(|| format!("cannot write {}", partial.display()))?;
-    let mut w = Writer {
-        rec,
-        summary: RecordingSummary::default(),
-    };
+    save(path, "suspension_diagnostics", Some(blueprint()), |w| {
+        paper_body(w, paper)
+    })
+}
+
+fn paper_body(w: &mut Writer, paper: &PaperRun) -> Result<()> {
     for (run, measured) in &paper.training {
         w.run("training", run, measured, &paper.scenario)?;
     }
@@ -492,12 +590,17 @@ pub fn write(path: &Path, paper: &PaperRun) -> Result<RecordingSummary> {
         &paper.report.validation.holdout.confusion_matrix,
         &paper.report.validation.classes,
     )?;
+    w.exposure(&paper.report.exposure)?;
 
     let md = markdown(&paper.report);
     for (name, heading) in [
         ("tables/table3", "## Table 3"),
         ("tables/table4", "## Table 4"),
         ("tables/table5", "## Table 5"),
+        (
+            "tables/exposure",
+            "## Beyond the paper: the driver's exposure",
+        ),
     ] {
         let entity = w.entity(name);
         w.rec.log_static(
@@ -508,11 +611,7 @@ pub fn write(path: &Path, paper: &PaperRun) -> Result<RecordingSummary> {
     let report = w.entity("tables/report");
     w.rec
         .log_static(report, &rerun::TextDocument::from_markdown(md))?;
-
-    w.rec.flush_blocking().context("flushing the recording")?;
-    drop(w.rec);
-    std::fs::rename(&partial, path).with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(w.summary)
+    Ok(())
 }
 
 /// A recording of one diagnosis (`diagnose --rrd`): the analysed signal,
@@ -523,14 +622,17 @@ pub fn write_diagnosis(
     signal: &[f64],
     verdict: &Verdict,
 ) -> Result<RecordingSummary> {
-    let partial = path.with_extension("rrd.partial");
-    let rec = RecordingStreamBuilder::new("suspension_diagnosis")
-        .save(&partial)
-        .with_context(|| format!("cannot write {}", partial.display()))?;
-    let mut w = Writer {
-        rec,
-        summary: RecordingSummary::default(),
-    };
+    save(path, "suspension_diagnosis", None, |w| {
+        diagnosis_body(w, model, signal, verdict)
+    })
+}
+
+fn diagnosis_body(
+    w: &mut Writer,
+    model: &DiagnosisModel,
+    signal: &[f64],
+    verdict: &Verdict,
+) -> Result<()> {
     let m = &model.measurement;
     let step = 1.0 / model.features.sample_rate;
     let start = m.fault_time + m.settle_samples as f64 * step;
@@ -559,8 +661,42 @@ pub fn write_diagnosis(
     let path_text = w.entity("diagnosis/verdict");
     w.rec
         .log_static(path_text, &rerun::TextDocument::from_markdown(text))?;
-    w.rec.flush_blocking().context("flushing the recording")?;
-    drop(w.rec);
-    std::fs::rename(&partial, path).with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(w.summary)
+    Ok(())
+}
+
+/// A recording of one exposure (`health --rrd`): the signal, its weighted
+/// form and running r.m.s. on `sim_time`, and the figures.
+pub fn write_health(
+    path: &Path,
+    channel: &str,
+    time: &[f64],
+    signal: &[f64],
+    start: usize,
+    params: &HealthParams,
+    exposure: &Exposure,
+) -> Result<RecordingSummary> {
+    save(path, "suspension_health", None, |w| {
+        let rate = 1.0 / (time[1] - time[0]);
+        let weighted = weigh(signal, rate, params.weighting);
+        let name = params.weighting.name();
+        w.trace(&format!("health/{channel}"), time, signal)?;
+        w.trace(&format!("health/{channel}_{name}"), time, &weighted)?;
+        let running = running_rms(&weighted[start..], rate, params.running_tau);
+        let width = time.len() - start - running.len();
+        w.trace(
+            &format!("health/running_rms_{name}"),
+            &time[start + width..],
+            &running,
+        )?;
+        let figures = w.entity("health/figures");
+        w.rec.log_static(
+            figures,
+            &rerun::TextDocument::from_markdown(format!(
+                "# ISO 2631-1 from t = {} s\n\n```\n{}```\n",
+                time[start],
+                exposure.text()
+            )),
+        )?;
+        Ok(())
+    })
 }

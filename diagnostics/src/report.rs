@@ -1,7 +1,8 @@
 //! The paper end to end (Sections 4-6): the training sweep through the FMU,
 //! the model, its validation, and the eight test sets of Tables 4 and 5,
-//! written as `report.md`, `report.json` and `recording.rrd` beside the
-//! dataset and model.
+//! then what the paper's title promises and it leaves out, the driver's
+//! exposure to vibration; written as `report.md`, `report.json` and
+//! `recording.rrd` beside the dataset and model.
 
 use std::fmt::Write;
 use std::path::Path;
@@ -11,6 +12,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::cosim::Fmu;
 use crate::dataset::{Dataset, Measured, measure_runs};
+use crate::exposure::ExposureRow;
+use crate::health::{CAUTION_AW, CAUTION_VDV, hours_text};
 use crate::labels::LabelTable;
 use crate::pipeline::{
     Cluster, ClusterDistance, DiagnosisModel, Provenance, TrainParams, Validation, Verdict,
@@ -61,6 +64,8 @@ pub struct PaperReport {
     pub boundary_margin: f64,
     pub table4: Vec<Table4Row>,
     pub table5: Vec<Table5Row>,
+    /// ISO 2631-1 at the driver's seat, by road and fault severity.
+    pub exposure: Vec<ExposureRow>,
     /// What `recording.rrd` holds, once written.
     pub recording: Option<crate::recording::RecordingSummary>,
 }
@@ -128,6 +133,7 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
         });
         test_verdicts.push((run.clone(), measured.clone(), verdict));
     }
+    let exposure = crate::exposure::study(&fmu, scenario)?;
     let report = PaperReport {
         fmu_guid: fmu.guid().to_string(),
         runs: runs.len(),
@@ -147,6 +153,7 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
         boundary_margin: model.boundary_margin,
         table4,
         table5,
+        exposure,
         recording: None,
     };
     Ok(PaperRun {
@@ -359,5 +366,73 @@ pub fn markdown(r: &PaperReport) -> String {
             );
         }
     }
+    exposure_markdown(&mut s, &r.exposure);
     s
+}
+
+/// The driver's exposure: a summary per road, then every cell.
+fn exposure_markdown(s: &mut String, rows: &[ExposureRow]) {
+    let Some(first) = rows.first() else {
+        return;
+    };
+    let e = &first.exposure;
+    let _ = writeln!(
+        s,
+        "\n## Beyond the paper: the driver's exposure (ISO 2631-1)\n\n\
+         Vertical acceleration of the body under the driver's seat (`acc_seat`), {} weighted in the frequency domain, \
+         over {:.0} s of the faulted run; valid up to {} Hz (half the sampling rate). \
+         A(8) and the daily VDV assume {} h a day at the wheel. \
+         Health guidance caution zone (Annex B): A(8) {}-{} m/s2, daily VDV {}-{} m/s^1.75.\n",
+        e.weighting.name(),
+        e.duration,
+        e.valid_up_to_hz,
+        e.daily_hours,
+        CAUTION_AW.0,
+        CAUTION_AW.1,
+        CAUTION_VDV.0,
+        CAUTION_VDV.1,
+    );
+    let _ = writeln!(
+        s,
+        "| road | a_w healthy | a_w worst fault | change | caution zone after, healthy | after, worst fault |\n|---|---|---|---|---|---|"
+    );
+    let mut roads: Vec<&str> = rows.iter().map(|r| r.label.as_str()).collect();
+    roads.dedup();
+    for road in roads {
+        let of_road: Vec<&ExposureRow> = rows.iter().filter(|r| r.label == road).collect();
+        let (best, worst) = (of_road[0], of_road[of_road.len() - 1]);
+        let _ = writeln!(
+            s,
+            "| {road} | {:.3} m/s2 ({:.0} %) | {:.3} m/s2 ({:.0} %) | {:+.0} % | {} | {} |",
+            best.exposure.a_w,
+            best.reduction,
+            worst.exposure.a_w,
+            worst.reduction,
+            100.0 * (worst.exposure.a_w / best.exposure.a_w - 1.0),
+            hours_text(best.exposure.caution_hours),
+            hours_text(worst.exposure.caution_hours),
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\n| road | reduction | a_w (m/s2) | MTVV (m/s2) | crest factor | VDV (m/s^1.75) | A(8) (m/s2) | zone | caution zone after | comfort |\n|---|---|---|---|---|---|---|---|---|---|"
+    );
+    for r in rows {
+        let e = &r.exposure;
+        let _ = writeln!(
+            s,
+            "| {} | {:.0} % | {:.3} | {:.3} | {:.2}{} | {:.3} | {:.3} | {} | {} | {} |",
+            r.label,
+            r.reduction,
+            e.a_w,
+            e.mtvv,
+            e.crest_factor,
+            if e.basic_method_valid { "" } else { " (> 9)" },
+            e.vdv,
+            e.a8,
+            e.zone.label(),
+            hours_text(e.caution_hours),
+            e.comfort,
+        );
+    }
 }

@@ -11,6 +11,7 @@ use rand_distr::{Distribution, Normal};
 use serde::{Deserialize, Serialize};
 
 use crate::cosim::RunSpec;
+use crate::exposure::ExposureStudy;
 use crate::features::FeatureParams;
 use crate::series::{Measurement, TimeSeries};
 
@@ -128,6 +129,8 @@ pub struct Scenario {
     pub record: Vec<String>,
     pub noise: Noise,
     pub features: FeatureParams,
+    /// The driver's exposure to vibration by road and fault severity.
+    pub exposure: ExposureStudy,
 }
 
 impl Default for Scenario {
@@ -158,6 +161,7 @@ impl Default for Scenario {
                 seed: 2024,
             },
             features: FeatureParams::default(),
+            exposure: ExposureStudy::default(),
         }
     }
 }

@@ -50,14 +50,34 @@ impl TimeSeries {
         }
     }
 
+    /// Samples per second, for a series sampled at a constant interval.
+    pub fn sample_rate(&self) -> Result<f64> {
+        let [first, .., last] = self.time[..] else {
+            bail!("fewer than two samples");
+        };
+        let step = (last - first) / (self.time.len() - 1) as f64;
+        let uneven = self
+            .time
+            .windows(2)
+            .any(|w| ((w[1] - w[0]) - step).abs() > 1e-6 * step);
+        if step.is_nan() || step <= 0.0 || uneven {
+            bail!("the time column is not sampled at a constant interval");
+        }
+        Ok(1.0 / step)
+    }
+
+    /// The first sample at or after `t`.
+    pub fn index_at(&self, t: f64) -> Result<usize> {
+        self.time
+            .iter()
+            .position(|&x| x >= t - 1e-9)
+            .with_context(|| format!("the series ends before t = {t} s"))
+    }
+
     /// Samples from the first instant at or after `t` on, `n` of them.
     pub fn window(&self, name: &str, t: f64, n: usize) -> Result<&[f64]> {
         let values = self.channel(name)?;
-        let start = self
-            .time
-            .iter()
-            .position(|&x| x >= t - 1e-9)
-            .with_context(|| format!("the series ends before t = {t} s"))?;
+        let start = self.index_at(t)?;
         values.get(start..start + n).with_context(|| {
             format!(
                 "'{name}' has {} samples from t = {t} s, {n} are needed",

@@ -194,9 +194,123 @@ fn paper_then_diagnose_and_the_errors_around_them() {
     assert!(!dir.join("y.csv").exists());
 }
 
-/// A fresh folder under the target directory, removed at the next run.
+#[test]
+fn health_of_a_csv_and_of_an_fmu_run_and_its_errors() {
+    let fmu = interop::fmu_path();
+    let fmu = fmu.to_str().unwrap();
+    let dir = tempdir_named("health");
+    let csv = dir.join("rough.csv");
+    let sim = diagnostics(&[
+        "simulate",
+        "--fmu",
+        fmu,
+        "--set",
+        "road_class=3",
+        "--channel",
+        "acc_seat",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(
+        sim.status.success(),
+        "{}",
+        String::from_utf8_lossy(&sim.stderr)
+    );
+    let json = |args: &[&str]| -> serde_json::Value {
+        let out = diagnostics(args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let from_csv = json(&["health", "--csv", csv.to_str().unwrap(), "--json"]);
+    let from_fmu = json(&["health", "--fmu", fmu, "--set", "road_class=3", "--json"]);
+    assert_eq!(from_csv, from_fmu, "the CSV holds the run");
+    assert!(from_csv["a_w"].as_f64().unwrap() > 0.3);
+    assert_eq!(from_csv["valid_up_to_hz"].as_f64(), Some(50.0));
+    let rrd = dir.join("health.rrd");
+    let text = diagnostics(&[
+        "health",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--daily-hours",
+        "8",
+        "--rrd",
+        rrd.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&text.stdout);
+    assert!(text.status.success() && rrd.exists());
+    for words in [
+        "Wk weighting",
+        "valid up to 50 Hz",
+        "A(8)",
+        "caution zone",
+        "MTVV",
+        "VDV",
+    ] {
+        assert!(stdout.contains(words), "{words}: {stdout}");
+    }
+
+    fails_with(
+        &diagnostics(&[
+            "health",
+            "--fmu",
+            fmu,
+            "--set",
+            "road_class=3",
+            "--set",
+            "road_gd0=1e-4",
+        ]),
+        "not both",
+    );
+    fails_with(
+        &diagnostics(&["health", "--fmu", fmu, "--set", "road_class=9"]),
+        "road_class",
+    );
+    fails_with(
+        &diagnostics(&[
+            "health",
+            "--fmu",
+            fmu,
+            "--channel",
+            "acc_corner1",
+            "--from",
+            "50",
+        ]),
+        "ends before t = 50 s",
+    );
+    let other = dir.join("other.csv");
+    std::fs::write(&other, "time,z\n0,0\n0.01,0\n").unwrap();
+    fails_with(
+        &diagnostics(&["health", "--csv", other.to_str().unwrap()]),
+        "no channel 'acc_seat'",
+    );
+    let uneven = dir.join("uneven.csv");
+    std::fs::write(&uneven, "time,acc_seat\n0,0\n0.01,0\n0.03,0\n").unwrap();
+    fails_with(
+        &diagnostics(&["health", "--csv", uneven.to_str().unwrap(), "--from", "0"]),
+        "constant interval",
+    );
+    let bad = diagnostics(&[
+        "health",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--weighting",
+        "wz",
+    ]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("not a weighting"));
+}
+
 fn tempdir() -> std::path::PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli");
+    tempdir_named("cli")
+}
+
+/// A fresh folder under the target directory, removed at the next run.
+fn tempdir_named(name: &str) -> std::path::PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir

@@ -95,6 +95,7 @@ fn the_paper_pipeline_gives_the_papers_findings() {
             assert!(t.outlier, "set {} ({}) must be flagged", t.set, t.road);
         }
     }
+    driver_exposure(&r.exposure);
     for (t4, t5) in r.table4.iter().zip(&r.table5) {
         let outside_all = t5
             .clusters
@@ -141,4 +142,40 @@ fn the_usual_road_is_trusted_whatever_the_sensor_noise() {
             );
         }
     }
+}
+
+/// The exposure study: every road at every severity, judged as ISO 2631-1
+/// says, and physically sound.
+fn driver_exposure(rows: &[diagnostics::exposure::ExposureRow]) {
+    use diagnostics::health::{CAUTION_AW, Zone};
+    assert_eq!(rows.len(), 3 * 11, "sine, class A, class C at 0-100 %");
+    let of = |road: &str| -> Vec<&diagnostics::exposure::ExposureRow> {
+        rows.iter().filter(|r| r.road == road).collect()
+    };
+    let (sine, a, c) = (of("sine"), of("class_a"), of("class_c"));
+    for ((s, a), c) in sine.iter().zip(&a).zip(&c) {
+        assert_eq!((s.reduction, a.reduction), (c.reduction, c.reduction));
+        // Class C has 16 times class A's PSD on the same phases: 4 times its
+        // amplitude; the car is nearly linear at these amplitudes.
+        let ratio = c.exposure.a_w / a.exposure.a_w;
+        assert!(
+            (ratio - 4.0).abs() < 0.04,
+            "{} %: C/A = {ratio}",
+            c.reduction
+        );
+        assert!(
+            a.exposure.a_w > 2.0 * s.exposure.a_w,
+            "roughness dominates the 5 mm sine"
+        );
+        for e in [&s.exposure, &a.exposure, &c.exposure] {
+            assert_eq!(e.valid_up_to_hz, 50.0);
+            assert!((e.duration - 19.0).abs() < 1e-9, "21-40 s: {}", e.duration);
+            assert!((e.a8 - e.a_w * (e.daily_hours / 8.0).sqrt()).abs() < 1e-12);
+            let at_edge = e.a_w * (e.caution_hours / 8.0).sqrt();
+            assert!((at_edge - CAUTION_AW.0).abs() < 1e-9);
+            assert!(e.mtvv >= e.a_w && e.crest_factor > 1.0);
+        }
+    }
+    assert!(c.iter().all(|r| r.exposure.a_w > 0.3), "class C is felt");
+    assert!(sine.iter().all(|r| r.exposure.zone == Zone::Below));
 }

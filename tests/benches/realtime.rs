@@ -1,6 +1,7 @@
 //! A 40 s run at 100 Hz (4000 communication steps, acc_corner1 read after
 //! each), natively and through the bundled FMU's C API via the `fmi`
-//! importer. Real-time factor = 40 s / the time per run.
+//! importer, and natively on an ISO 8608 class C road (roughness synthesis
+//! included). Real-time factor = 40 s / the time per run.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use fmi::fmi2::import::Fmi2Import;
@@ -12,8 +13,13 @@ const H: f64 = 0.01;
 const STEPS: usize = 4000;
 
 fn native() -> f64 {
+    native_on(0)
+}
+
+fn native_on(road_class: i32) -> f64 {
     let mut params = Params::default();
     params.fault.reduction = 0.5;
+    params.road.class = road_class;
     let mut car = Car::new(params);
     let mut sum = 0.0;
     for _ in 0..STEPS {
@@ -58,6 +64,7 @@ fn realtime(c: &mut Criterion) {
     group.sample_size(30);
     group.bench_function("native", |b| b.iter(native));
     group.bench_function("FMU C API", |b| b.iter(|| through_fmu(&import, vrs)));
+    group.bench_function("native, class C road", |b| b.iter(|| native_on(3)));
     group.finish();
 }
 

@@ -63,6 +63,13 @@ def test_every_named_entity_is_there(paper):
         "/tables/table3",
         "/tables/table4",
         "/tables/table5",
+        "/tables/exposure",
+        "/health/a8/sine",
+        "/health/a8/class_c",
+        "/health/a8/caution_zone_lower",
+        "/health/a_w/class_a",
+        "/health/vdv/class_c",
+        "/health/caution_hours/sine",
     ]:
         assert entity in paths, entity
 
@@ -81,6 +88,9 @@ def test_nothing_written_is_lost(paper):
     assert summary["trace_samples"] > 54 * 4001
     assert count_scalars(store, "sim_time", "/runs/**") == summary["trace_samples"]
     assert count_scalars(store, "iteration", "/training/**") == summary["training_samples"]
+    # 4 figures x 3 roads x 11 reductions, and the caution zone's two edges.
+    assert summary["exposure_samples"] == 4 * 3 * 11 + 2 * 2
+    assert count_scalars(store, "reduction_pct", "/health/**") == summary["exposure_samples"]
     table = store.reader(index=None, contents="/pca/**").to_arrow_table()
     points = 0
     for name in table.column_names:
@@ -97,4 +107,24 @@ def test_a_blueprint_comes_with_the_recording(paper):
     out = subprocess.run([rerun_cli(), "rrd", "print", str(path)], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     views = [line for line in out.stdout.splitlines() if "ViewBlueprint:display_name" in line]
-    assert len(views) == 15, len(views)  # 6 time series, 4 spatial, 5 documents
+    assert len(views) == 17, len(views)  # 7 time series, 4 spatial, 6 documents
+
+
+def test_a_health_recording_holds_the_signal_its_weighting_and_figures(fmu, tmp_path):
+    binary = os.environ.get("DIAGNOSTICS", str(ROOT / "target/debug/diagnostics"))
+    path = tmp_path / "health.rrd"
+    out = subprocess.run(
+        [binary, "health", "--fmu", fmu, "--set", "road_class=2", "--rrd", str(path)],
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode == 0, out.stderr
+    verify = subprocess.run([rerun_cli(), "rrd", "verify", str(path)], capture_output=True, text=True)
+    assert verify.returncode == 0, verify.stdout + verify.stderr
+    store = rrx.RrdReader(path).stream().collect()
+    paths = set(store.schema().entity_paths())
+    assert {"/health/acc_seat", "/health/acc_seat_Wk", "/health/running_rms_Wk", "/health/figures"} <= paths
+    # 40 s at 100 Hz twice, and the 1 s running r.m.s. from 21 s on.
+    assert count_scalars(store, "sim_time", "/health/acc_seat") == 4001
+    assert count_scalars(store, "sim_time", "/health/acc_seat_Wk") == 4001
+    assert count_scalars(store, "sim_time", "/health/running_rms_Wk") == 1901 - 100 + 1

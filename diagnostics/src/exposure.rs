@@ -1,0 +1,151 @@
+//! The driver's exposure to vibration, fault by fault and road by road: how
+//! much harm a worn spring does, in ISO 2631-1's terms ([`crate::health`]).
+
+use std::collections::BTreeMap;
+
+use anyhow::{Context, Result};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::cosim::{Fmu, RunSpec};
+use crate::health::{Exposure, HealthParams};
+use crate::scenario::{Scenario, Sweep};
+
+/// A road of the study, as the FMU start values that make it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StudyRoad {
+    pub name: String,
+    pub label: String,
+    #[serde(default)]
+    pub start_values: BTreeMap<String, f64>,
+}
+
+impl StudyRoad {
+    fn new(name: &str, label: &str, start_values: &[(&str, f64)]) -> Self {
+        StudyRoad {
+            name: name.into(),
+            label: label.into(),
+            start_values: start_values
+                .iter()
+                .map(|(k, v)| (k.to_string(), *v))
+                .collect(),
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ExposureStudy {
+    /// The channel judged: the body under the driver's seat.
+    pub channel: String,
+    /// Fault reductions, percent; 0 is the healthy car.
+    pub reductions: Sweep,
+    pub roads: Vec<StudyRoad>,
+    pub health: HealthParams,
+}
+
+impl Default for ExposureStudy {
+    /// The paper's sine road and ISO 8608 classes A (a good motorway) and C
+    /// (an average minor road), 0-100 % in 10 % steps.
+    fn default() -> Self {
+        ExposureStudy {
+            channel: "acc_seat".into(),
+            reductions: Sweep {
+                from: 0.0,
+                to: 100.0,
+                step: 10.0,
+            },
+            roads: vec![
+                StudyRoad::new("sine", "5-mm sinusoidal", &[]),
+                StudyRoad::new(
+                    "class_a",
+                    "ISO 8608 class A",
+                    &[("road_class", 1.0), ("road_amplitude", 0.0)],
+                ),
+                StudyRoad::new(
+                    "class_c",
+                    "ISO 8608 class C",
+                    &[("road_class", 3.0), ("road_amplitude", 0.0)],
+                ),
+            ],
+            health: HealthParams::default(),
+        }
+    }
+}
+
+/// One cell of the study.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ExposureRow {
+    pub road: String,
+    pub label: String,
+    /// Fault reduction, percent.
+    pub reduction: f64,
+    #[serde(flatten)]
+    pub exposure: Exposure,
+}
+
+/// Every road at every reduction through the FMU, each judged over the
+/// samples the diagnosis analyses: the scenario's analysis window less its
+/// settling samples (the fault's own transient is not driving). The
+/// weighting runs from the start of the run.
+pub fn study(fmu: &Fmu, scenario: &Scenario) -> Result<Vec<ExposureRow>> {
+    let s = &scenario.exposure;
+    let cells: Vec<(&StudyRoad, f64)> = s
+        .roads
+        .iter()
+        .flat_map(|road| s.reductions.values().into_iter().map(move |r| (road, r)))
+        .collect();
+    let bar = crate::dataset::progress(cells.len(), "exposure");
+    let from = scenario.fault_time + scenario.settle_samples as f64 * scenario.step;
+    let rows = cells
+        .par_iter()
+        .map(|&(road, reduction)| {
+            let id = format!("{}/r{:03}", road.name, reduction.round() as i64);
+            let mut start_values: Vec<(String, f64)> = scenario
+                .start_values
+                .iter()
+                .chain(&road.start_values)
+                .map(|(k, v)| (k.clone(), *v))
+                .collect();
+            start_values.extend([
+                ("fault_corner".to_string(), scenario.fault_corner as f64),
+                ("fault_reduction".to_string(), reduction / 100.0),
+                ("fault_time".to_string(), scenario.fault_time),
+            ]);
+            let spec = RunSpec {
+                start_values,
+                stop_time: scenario.stop_time,
+                step: scenario.step,
+                channels: vec![s.channel.clone()],
+            };
+            let series = fmu
+                .simulate(&spec, &id)
+                .with_context(|| format!("exposure run {id}"))?;
+            let end = series.index_at(scenario.fault_time)? + scenario.analysis_samples;
+            let signal = series.channel(&s.channel)?;
+            let signal = signal.get(..end).with_context(|| {
+                format!(
+                    "the run ends before its {} analysis samples",
+                    scenario.analysis_samples
+                )
+            })?;
+            let exposure = Exposure::assess(
+                signal,
+                1.0 / scenario.step,
+                series.index_at(from)?,
+                &s.health,
+            )
+            .with_context(|| format!("exposure run {id}"))?;
+            bar.inc(1);
+            Ok(ExposureRow {
+                road: road.name.clone(),
+                label: road.label.clone(),
+                reduction,
+                exposure,
+            })
+        })
+        .collect::<Result<Vec<_>>>();
+    bar.finish_and_clear();
+    rows
+}
