@@ -70,7 +70,7 @@ def main():
                           max_iter=1000, random_state=0).fit(scaler.transform(x[fit_rows]), label[fit_rows])
 
     theirs = timed(sklearn_training)
-    print(f"paper run (46 FMU runs + 8 test sets, training, report): {paper:.2f} s")
+    print(f"paper run (46 FMU runs + 8 test sets + 33 exposure runs, training, report): {paper:.2f} s")
     print(f"training, ours (diagnostics train):  {ours:.2f} s")
     print(f"training, scikit-learn, same work:   {theirs:.2f} s")
     print(f"ratio scikit-learn / ours:           {theirs / ours:.2f}")
