@@ -149,3 +149,35 @@ pub fn study(fmu: &Fmu, scenario: &Scenario) -> Result<Vec<ExposureRow>> {
     bar.finish_and_clear();
     rows
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_scenario_file_may_change_the_study() {
+        let s: Scenario = toml::from_str(
+            r#"
+            [exposure]
+            channel = "acc_corner1"
+            [exposure.health]
+            daily_hours = 8.0
+            weighting = "wd"
+            [[exposure.roads]]
+            name = "sine_a"
+            label = "5-mm sine with class A roughness"
+            start_values = { road_class = 1, road_seed = 3 }
+            "#,
+        )
+        .unwrap();
+        let e = &s.exposure;
+        assert_eq!(e.channel, "acc_corner1");
+        assert_eq!(e.health.daily_hours, 8.0);
+        assert_eq!(e.health.weighting, crate::health::Weighting::Wd);
+        assert_eq!(e.health.running_tau, 1.0, "unnamed fields keep defaults");
+        assert_eq!(e.roads.len(), 1);
+        assert_eq!(e.roads[0].start_values["road_class"], 1.0);
+        assert_eq!(e.reductions, ExposureStudy::default().reductions);
+        assert!(toml::from_str::<Scenario>("[exposure]\nchanel = \"x\"").is_err());
+    }
+}
