@@ -107,8 +107,9 @@ impl Weighting {
 
 /// `signal` (sampled at `rate` Hz) weighted by `weighting`: the mean removed,
 /// zero-padded to twice its length so that the filter does not wrap around,
-/// multiplied by the response in the frequency domain. Like a meter switched
-/// on at the first sample.
+/// multiplied by the response in the frequency domain: like a meter switched
+/// on at the first sample, except that the response, cut at Nyquist, rings
+/// a little before the record's end (1.5 % of a 31.5 Hz sine, tested).
 pub fn weigh(signal: &[f64], rate: f64, weighting: Weighting) -> Vec<f64> {
     let n = signal.len();
     if n == 0 {
