@@ -7,9 +7,10 @@ use anyhow::{Context, Result};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::cosim::{Fmu, RunSpec};
+use crate::cosim::Fmu;
 use crate::health::{Exposure, HealthParams};
 use crate::scenario::{Scenario, Sweep};
+use crate::series::Measurement;
 
 /// A road of the study, as the FMU start values that make it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -97,46 +98,23 @@ pub fn study(fmu: &Fmu, scenario: &Scenario) -> Result<Vec<ExposureRow>> {
         .flat_map(|road| s.reductions.values().into_iter().map(move |r| (road, r)))
         .collect();
     let bar = crate::dataset::progress(cells.len(), "exposure");
-    let from = scenario.fault_time + scenario.settle_samples as f64 * scenario.step;
+    let measurement = Measurement {
+        channel: s.channel.clone(),
+        ..scenario.measurement()
+    };
     let rows = cells
         .par_iter()
         .map(|&(road, reduction)| {
             let id = format!("{}/r{:03}", road.name, reduction.round() as i64);
-            let mut start_values: Vec<(String, f64)> = scenario
-                .start_values
-                .iter()
-                .chain(&road.start_values)
-                .map(|(k, v)| (k.clone(), *v))
-                .collect();
-            start_values.extend([
-                ("fault_corner".to_string(), scenario.fault_corner as f64),
-                ("fault_reduction".to_string(), reduction / 100.0),
-                ("fault_time".to_string(), scenario.fault_time),
-            ]);
-            let spec = RunSpec {
-                start_values,
-                stop_time: scenario.stop_time,
-                step: scenario.step,
-                channels: vec![s.channel.clone()],
-            };
+            let road_values = road.start_values.iter().map(|(k, v)| (k.clone(), *v));
+            let spec = scenario.run_spec(reduction, road_values, vec![s.channel.clone()]);
             let series = fmu
                 .simulate(&spec, &id)
                 .with_context(|| format!("exposure run {id}"))?;
-            let end = series.index_at(scenario.fault_time)? + scenario.analysis_samples;
-            let signal = series.channel(&s.channel)?;
-            let signal = signal.get(..end).with_context(|| {
-                format!(
-                    "the run ends before its {} analysis samples",
-                    scenario.analysis_samples
-                )
-            })?;
-            let exposure = Exposure::assess(
-                signal,
-                1.0 / scenario.step,
-                series.index_at(from)?,
-                &s.health,
-            )
-            .with_context(|| format!("exposure run {id}"))?;
+            let analysed = measurement.range(&series)?;
+            let signal = &series.channel(&s.channel)?[..analysed.end];
+            let exposure = Exposure::assess(signal, 1.0 / scenario.step, analysed.start, &s.health)
+                .with_context(|| format!("exposure run {id}"))?;
             bar.inc(1);
             Ok(ExposureRow {
                 road: road.name.clone(),

@@ -73,13 +73,8 @@ enum Command {
     Diagnose {
         #[arg(long)]
         model: PathBuf,
-        #[arg(long, conflicts_with = "fmu")]
-        csv: Option<PathBuf>,
-        #[arg(long)]
-        fmu: Option<PathBuf>,
-        /// Start value for the FMU run, NAME=VALUE (repeatable).
-        #[arg(long = "set", value_parser = parse_assignment, requires = "fmu")]
-        set: Vec<(String, f64)>,
+        #[command(flatten)]
+        source: Source,
         /// Add the model scenario's sensor noise with this seed.
         #[arg(long)]
         noise_seed: Option<u64>,
@@ -93,13 +88,8 @@ enum Command {
     /// ISO 2631-1 whole-body vibration of a channel (the driver's seat by
     /// default), from a CSV file or a fresh FMU run.
     Health {
-        #[arg(long, conflicts_with = "fmu")]
-        csv: Option<PathBuf>,
-        #[arg(long)]
-        fmu: Option<PathBuf>,
-        /// Start value for the FMU run, NAME=VALUE (repeatable).
-        #[arg(long = "set", value_parser = parse_assignment, requires = "fmu")]
-        set: Vec<(String, f64)>,
+        #[command(flatten)]
+        source: Source,
         #[arg(long, default_value_t = 40.0, requires = "fmu")]
         stop_time: f64,
         #[arg(long, default_value_t = 0.01, requires = "fmu")]
@@ -136,6 +126,44 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+}
+
+/// Where a signal comes from: a CSV file or a fresh run of an FMU.
+#[derive(clap::Args)]
+struct Source {
+    #[arg(long, conflicts_with = "fmu")]
+    csv: Option<PathBuf>,
+    #[arg(long)]
+    fmu: Option<PathBuf>,
+    /// Start value for the FMU run, NAME=VALUE (repeatable).
+    #[arg(long = "set", value_parser = parse_assignment, requires = "fmu")]
+    set: Vec<(String, f64)>,
+}
+
+impl Source {
+    /// The CSV file's series, or `channel` of an FMU run to `stop_time` at
+    /// `step`.
+    fn series(&self, stop_time: f64, step: f64, channel: &str) -> Result<TimeSeries> {
+        match (&self.csv, &self.fmu) {
+            (Some(csv), None) => TimeSeries::read_csv(csv),
+            (None, Some(fmu)) => {
+                let spec = RunSpec {
+                    start_values: self.set.clone(),
+                    stop_time,
+                    step,
+                    channels: vec![channel.to_string()],
+                };
+                Fmu::open(fmu)?.simulate(&spec, "run")
+            }
+            _ => bail!("give --csv FILE or --fmu FILE"),
+        }
+    }
+
+    /// The file the signal comes from, for error messages.
+    fn name(&self) -> String {
+        let path = self.csv.as_ref().or(self.fmu.as_ref());
+        path.map_or_else(String::new, |p| p.display().to_string())
+    }
 }
 
 fn parse_assignment(text: &str) -> Result<(String, f64), String> {
@@ -254,33 +282,16 @@ fn run(cli: Cli) -> Result<()> {
         }
         Command::Diagnose {
             model,
-            csv,
-            fmu,
-            set,
+            source,
             noise_seed,
             json,
             rrd,
         } => {
             let model = DiagnosisModel::load(&model)?;
             let m = &model.measurement;
-            let mut signal = match (csv, fmu) {
-                (Some(csv), None) => m
-                    .analysed(&TimeSeries::read_csv(&csv)?)
-                    .with_context(|| format!("{}", csv.display()))?
-                    .to_vec(),
-                (None, Some(fmu)) => {
-                    let s = model.provenance.scenario.clone().unwrap_or_default();
-                    let spec = RunSpec {
-                        start_values: set,
-                        stop_time: s.stop_time,
-                        step: s.step,
-                        channels: vec![m.channel.clone()],
-                    };
-                    m.analysed(&Fmu::open(&fmu)?.simulate(&spec, "diagnose")?)?
-                        .to_vec()
-                }
-                _ => bail!("give --csv FILE or --fmu FILE"),
-            };
+            let s = model.provenance.scenario.clone().unwrap_or_default();
+            let series = source.series(s.stop_time, s.step, &m.channel)?;
+            let mut signal = m.analysed(&series).with_context(|| source.name())?.to_vec();
             if let Some(seed) = noise_seed {
                 let rms = model
                     .provenance
@@ -318,9 +329,7 @@ fn run(cli: Cli) -> Result<()> {
             }
         }
         Command::Health {
-            csv,
-            fmu,
-            set,
+            source,
             stop_time,
             step,
             channel,
@@ -330,19 +339,7 @@ fn run(cli: Cli) -> Result<()> {
             json,
             rrd,
         } => {
-            let series = match (csv, fmu) {
-                (Some(csv), None) => TimeSeries::read_csv(&csv)?,
-                (None, Some(fmu)) => {
-                    let spec = RunSpec {
-                        start_values: set,
-                        stop_time,
-                        step,
-                        channels: vec![channel.clone()],
-                    };
-                    Fmu::open(&fmu)?.simulate(&spec, "health")?
-                }
-                _ => bail!("give --csv FILE or --fmu FILE"),
-            };
+            let series = source.series(stop_time, step, &channel)?;
             let params = HealthParams {
                 weighting,
                 daily_hours,
@@ -354,13 +351,7 @@ fn run(cli: Cli) -> Result<()> {
             let exposure = Exposure::assess(signal, rate, start, &params)?;
             if let Some(path) = rrd {
                 diagnostics::recording::write_health(
-                    &path,
-                    &channel,
-                    &series.time,
-                    signal,
-                    start,
-                    &params,
-                    &exposure,
+                    &path, &series, &channel, start, &params, &exposure,
                 )?;
             }
             if json {

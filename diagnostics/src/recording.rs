@@ -20,6 +20,7 @@ use crate::health::{CAUTION_AW, Exposure, HealthParams, running_rms, weigh};
 use crate::pipeline::{DiagnosisModel, Verdict};
 use crate::report::{PaperRun, confusion as confusion_table, markdown};
 use crate::scenario::{Road, Run, Scenario};
+use crate::series::TimeSeries;
 
 /// What was written, so that a reader can check that nothing was lost.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -76,6 +77,24 @@ impl Writer {
         )?;
         self.summary.trace_samples += values.len();
         Ok(())
+    }
+
+    /// A whole series at once on the sequence timeline `timeline`; returns
+    /// the number of samples.
+    fn sequence(
+        &mut self,
+        path: &str,
+        timeline: &'static str,
+        indices: &[i64],
+        values: &[f64],
+    ) -> Result<usize> {
+        let path = self.entity(path);
+        self.rec.send_columns(
+            path,
+            [TimeColumn::new_sequence(timeline, indices.iter().copied())],
+            rerun::Scalars::new(values.iter().copied()).columns_of_unit_batches()?,
+        )?;
+        Ok(values.len())
     }
 
     /// The FMU's channels, the measured signal and the events of one run.
@@ -142,41 +161,22 @@ impl Writer {
     /// Each figure of each road against the fault reduction, and A(8)'s
     /// caution zone edges beside them.
     fn exposure(&mut self, rows: &[ExposureRow]) -> Result<()> {
-        let mut roads: Vec<&str> = rows.iter().map(|r| r.road.as_str()).collect();
-        roads.dedup();
-        let mut series = Vec::new();
-        for road in roads {
-            let of_road: Vec<&ExposureRow> = rows.iter().filter(|r| r.road == road).collect();
-            let reductions: Vec<i64> = of_road.iter().map(|r| r.reduction.round() as i64).collect();
+        let percent = |r: &ExposureRow| r.reduction.round() as i64;
+        for of_road in rows.chunk_by(|a, b| a.road == b.road) {
+            let reductions: Vec<i64> = of_road.iter().map(percent).collect();
             for (figure, get) in EXPOSURE_FIGURES {
-                let values = of_road.iter().map(|r| get(&r.exposure)).collect();
-                series.push((
-                    format!("health/{figure}/{road}"),
-                    reductions.clone(),
-                    values,
-                ));
+                let values: Vec<f64> = of_road.iter().map(|r| get(&r.exposure)).collect();
+                let path = format!("health/{figure}/{}", of_road[0].road);
+                self.summary.exposure_samples +=
+                    self.sequence(&path, "reduction_pct", &reductions, &values)?;
             }
         }
-        let reductions: Vec<i64> = rows.iter().map(|r| r.reduction.round() as i64).collect();
-        let (lo, hi) = (
-            *reductions.iter().min().unwrap_or(&0),
-            *reductions.iter().max().unwrap_or(&0),
-        );
+        let lo = rows.iter().map(percent).min().unwrap_or(0);
+        let hi = rows.iter().map(percent).max().unwrap_or(0);
         for (edge, value) in [("lower", CAUTION_AW.0), ("upper", CAUTION_AW.1)] {
-            series.push((
-                format!("health/a8/caution_zone_{edge}"),
-                vec![lo, hi],
-                vec![value; 2],
-            ));
-        }
-        for (path, reductions, values) in series {
-            let path = self.entity(&path);
-            self.rec.send_columns(
-                path,
-                [TimeColumn::new_sequence("reduction_pct", reductions)],
-                rerun::Scalars::new(values.iter().copied()).columns_of_unit_batches()?,
-            )?;
-            self.summary.exposure_samples += values.len();
+            let path = format!("health/a8/caution_zone_{edge}");
+            self.summary.exposure_samples +=
+                self.sequence(&path, "reduction_pct", &[lo, hi], &[value; 2])?;
         }
         Ok(())
     }
@@ -393,16 +393,8 @@ impl Writer {
                 history.iter().map(|h| h.gradient_norm).collect(),
             ),
         ] {
-            let path = self.entity(name);
-            self.rec.send_columns(
-                path,
-                [TimeColumn::new_sequence(
-                    "iteration",
-                    iterations.iter().copied(),
-                )],
-                rerun::Scalars::new(values.iter().copied()).columns_of_unit_batches()?,
-            )?;
-            self.summary.training_samples += values.len();
+            self.summary.training_samples +=
+                self.sequence(name, "iteration", &iterations, &values)?;
         }
 
         // The confusion matrix as a heat map: 40 px cells, white to blue by
@@ -668,15 +660,15 @@ fn diagnosis_body(
 /// form and running r.m.s. on `sim_time`, and the figures.
 pub fn write_health(
     path: &Path,
+    series: &TimeSeries,
     channel: &str,
-    time: &[f64],
-    signal: &[f64],
     start: usize,
     params: &HealthParams,
     exposure: &Exposure,
 ) -> Result<RecordingSummary> {
+    let (time, signal) = (&series.time[..], series.channel(channel)?);
+    let rate = series.sample_rate()?;
     save(path, "suspension_health", None, |w| {
-        let rate = 1.0 / (time[1] - time[0]);
         let weighted = weigh(signal, rate, params.weighting);
         let name = params.weighting.name();
         w.trace(&format!("health/{channel}"), time, signal)?;

@@ -396,14 +396,12 @@ fn exposure_markdown(s: &mut String, rows: &[ExposureRow]) {
         s,
         "| road | a_w healthy | a_w worst fault | change | caution zone after, healthy | after, worst fault |\n|---|---|---|---|---|---|"
     );
-    let mut roads: Vec<&str> = rows.iter().map(|r| r.label.as_str()).collect();
-    roads.dedup();
-    for road in roads {
-        let of_road: Vec<&ExposureRow> = rows.iter().filter(|r| r.label == road).collect();
-        let (best, worst) = (of_road[0], of_road[of_road.len() - 1]);
+    for of_road in rows.chunk_by(|a, b| a.road == b.road) {
+        let (best, worst) = (&of_road[0], &of_road[of_road.len() - 1]);
         let _ = writeln!(
             s,
-            "| {road} | {:.3} m/s2 ({:.0} %) | {:.3} m/s2 ({:.0} %) | {:+.0} % | {} | {} |",
+            "| {} | {:.3} m/s2 ({:.0} %) | {:.3} m/s2 ({:.0} %) | {:+.0} % | {} | {} |",
+            best.label,
             best.exposure.a_w,
             best.reduction,
             worst.exposure.a_w,

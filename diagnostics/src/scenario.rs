@@ -221,6 +221,23 @@ impl Scenario {
 
     /// What the FMU is asked to do for `run`.
     pub fn spec(&self, run: &Run) -> RunSpec {
+        self.run_spec(
+            run.reduction,
+            run.road.start_values(self.step_time),
+            std::iter::once(self.channel.clone())
+                .chain(self.record.iter().filter(|c| **c != self.channel).cloned())
+                .collect(),
+        )
+    }
+
+    /// A run of this scenario's car and fault at `reduction` percent, on the
+    /// road that `road` start values make, recording `channels`.
+    pub fn run_spec(
+        &self,
+        reduction: f64,
+        road: impl IntoIterator<Item = (String, f64)>,
+        channels: Vec<String>,
+    ) -> RunSpec {
         let mut start_values: Vec<(String, f64)> = self
             .start_values
             .iter()
@@ -228,17 +245,15 @@ impl Scenario {
             .collect();
         start_values.extend([
             ("fault_corner".to_string(), self.fault_corner as f64),
-            ("fault_reduction".to_string(), run.reduction / 100.0),
+            ("fault_reduction".to_string(), reduction / 100.0),
             ("fault_time".to_string(), self.fault_time),
         ]);
-        start_values.extend(run.road.start_values(self.step_time));
+        start_values.extend(road);
         RunSpec {
             start_values,
             stop_time: self.stop_time,
             step: self.step,
-            channels: std::iter::once(self.channel.clone())
-                .chain(self.record.iter().filter(|c| **c != self.channel).cloned())
-                .collect(),
+            channels,
         }
     }
 

@@ -1,6 +1,7 @@
 //! Time series as FMUs produce them and as `fmpy simulate --output-file`
 //! writes them: a `time` column plus named channels.
 
+use std::ops::Range;
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
@@ -20,14 +21,30 @@ pub struct Measurement {
 }
 
 impl Measurement {
-    pub fn analysed<'a>(&self, series: &'a TimeSeries) -> Result<&'a [f64]> {
-        let window = series.window(&self.channel, self.fault_time, self.analysis_samples)?;
-        window.get(self.settle_samples..).with_context(|| {
-            format!(
+    /// Where the analysed samples lie in `series`: the analysis window from
+    /// `fault_time` on, less its first `settle_samples`.
+    pub fn range(&self, series: &TimeSeries) -> Result<Range<usize>> {
+        let (name, t, n) = (&self.channel, self.fault_time, self.analysis_samples);
+        let values = series.channel(name)?;
+        let start = series.index_at(t)?;
+        if values.len() < start + n {
+            bail!(
+                "'{name}' has {} samples from t = {t} s, {n} are needed",
+                values.len() - start
+            );
+        }
+        if self.settle_samples > n {
+            bail!(
                 "settle_samples {} exceed the analysis window",
                 self.settle_samples
-            )
-        })
+            );
+        }
+        Ok(start + self.settle_samples..start + n)
+    }
+
+    pub fn analysed<'a>(&self, series: &'a TimeSeries) -> Result<&'a [f64]> {
+        let range = self.range(series)?;
+        Ok(&series.channel(&self.channel)?[range])
     }
 }
 
@@ -72,18 +89,6 @@ impl TimeSeries {
             .iter()
             .position(|&x| x >= t - 1e-9)
             .with_context(|| format!("the series ends before t = {t} s"))
-    }
-
-    /// Samples from the first instant at or after `t` on, `n` of them.
-    pub fn window(&self, name: &str, t: f64, n: usize) -> Result<&[f64]> {
-        let values = self.channel(name)?;
-        let start = self.index_at(t)?;
-        values.get(start..start + n).with_context(|| {
-            format!(
-                "'{name}' has {} samples from t = {t} s, {n} are needed",
-                values.len() - start
-            )
-        })
     }
 
     pub fn read_csv(path: &Path) -> Result<Self> {
