@@ -9,16 +9,19 @@ use suspension::roughness::{BAND, LENGTH, N0, Surface, class_gd0, psd};
 /// Spatial sampling of the tracks in these tests, m.
 const DS: f64 = 0.05;
 
-/// One-sided Welch PSD (Hann, 50 % overlap) of a periodic record: the
-/// segments wrap around, so every sample counts equally. Returns (n, Gd).
-fn welch(x: &[f64], segment: usize) -> Vec<(f64, f64)> {
+/// One-sided Welch PSD (Hann) of a periodic record, with segments that wrap
+/// around and start every `hop` samples. On a sum of lines k / LENGTH, the
+/// cross terms of two lines cancel over the segment starts unless their
+/// distance is a multiple of LENGTH / hop lines; a hop of 1/16 of a 512 m
+/// segment puts those pairs 16 bins apart, far outside the window's main
+/// lobe, so the estimate hardly scatters. Returns (n, Gd).
+fn welch(x: &[f64], segment: usize, hop: usize) -> Vec<(f64, f64)> {
     let mut planner = RealFftPlanner::<f64>::new();
     let fft = planner.plan_fft_forward(segment);
     let window: Vec<f64> = (0..segment)
         .map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / segment as f64).cos())
         .collect();
     let power: f64 = window.iter().map(|w| w * w).sum();
-    let hop = segment / 2;
     let count = x.len() / hop;
     let mut sum = vec![0.0; segment / 2 + 1];
     let mut buffer = fft.make_input_vec();
@@ -45,13 +48,13 @@ fn track(surface: &Surface, side: usize) -> Vec<f64> {
     (0..n).map(|i| surface.at(i as f64 * DS)[side]).collect()
 }
 
-/// Welch bins that neither the band's edges nor the window's leakage from
-/// the steep n^-2 slope (three bins either side) reach.
+/// Welch bins whose window main lobe (two bins either side) lies inside the
+/// band: nearer the edges a bin averages the band with the empty outside.
 fn in_band(estimate: &[(f64, f64)]) -> impl Iterator<Item = &(f64, f64)> {
     let df = estimate[0].0;
     estimate
         .iter()
-        .filter(move |(n, _)| *n - 3.0 * df >= BAND.0 && *n + 3.0 * df <= BAND.1)
+        .filter(move |(n, _)| *n - 2.0 * df >= BAND.0 && *n + 2.0 * df <= BAND.1)
 }
 
 /// Gd(n0) of an estimate as ISO 8608 fits it with the waviness fixed at 2:
@@ -71,17 +74,18 @@ fn classes_a_and_c_have_the_iso_8608_spectrum() {
         for seed in 0..8 {
             let surface = Surface::new(gd0, seed);
             for side in 0..2 {
-                // 64 m segments, 31 of them: 0.0156 cycles/m bins of 16 lines,
-                // judged from 0.06 cycles/m (0.6 Hz at 10 m/s) up. Longer
-                // segments reach lower but average fewer segments, and their
-                // bins scatter by 25-40 %.
-                let estimate = welch(&track(&surface, side), 1280);
+                // 512 m segments every 32 m: 0.002 cycles/m bins centred
+                // from 0.0156 to 2.82 cycles/m, whose main lobes together
+                // span the band.
+                let estimate = welch(&track(&surface, side), 10240, 640);
                 let mut worst: f64 = 0.0;
                 for &(n, g) in in_band(&estimate) {
                     worst = worst.max((g / psd(gd0, n) - 1.0).abs());
                 }
+                // Issue #5 asks for 20 %; the dense overlap leaves only the
+                // window's bias on the n^-2 curve (1.6 % at the lowest bin).
                 assert!(
-                    worst < 0.20,
+                    worst < 0.05,
                     "class {class}, seed {seed}, side {side}: a Welch bin is {:.1} % off Gd(n)",
                     100.0 * worst
                 );
@@ -90,7 +94,7 @@ fn classes_a_and_c_have_the_iso_8608_spectrum() {
         }
         let mean = fits.iter().sum::<f64>() / fits.len() as f64;
         assert!(
-            (mean / gd0 - 1.0).abs() < 0.10,
+            (mean / gd0 - 1.0).abs() < 0.01,
             "class {class}: mean fitted Gd(n0) {mean:e} against {gd0:e}"
         );
     }

@@ -32,12 +32,15 @@ def simulate(fmu, start_values, stop_time, output):
     return result
 
 
-def welch(x, ds, segment):
-    """One-sided Welch PSD (Hann, 50 % overlap) of a periodic record."""
+def welch(x, ds, segment, hop):
+    """One-sided Welch PSD (Hann) of a periodic record, with segments that
+    wrap around and start every `hop` samples. The cross terms of two lines
+    cancel over the starts unless the lines lie a multiple of len(x) / hop
+    apart; a hop of 1/16 segment puts those pairs 16 bins apart, outside the
+    window's main lobe, so the estimate hardly scatters."""
     window = np.hanning(segment + 1)[:-1]
-    hop = segment // 2
-    x = np.concatenate([x, x[:segment]])
-    segments = [x[i : i + segment] * window for i in range(0, len(x) - segment - hop + 1, hop)]
+    starts = range(0, len(x), hop)
+    segments = [np.take(x, np.arange(s, s + segment), mode="wrap") * window for s in starts]
     power = np.mean([np.abs(np.fft.rfft(s)) ** 2 for s in segments], axis=0)
     n = np.fft.rfftfreq(segment, ds)
     return n[1:], 2.0 * power[1:] * ds / np.sum(window**2)
@@ -56,14 +59,18 @@ def test_the_road_under_the_wheels_has_the_class_spectrum(fmu, road_class):
     fits = []
     for channel in ["road1", "road2"]:
         x = result[channel][:steps]
-        n, g = welch(x - x.mean(), V * H, 640)  # 64 m segments
+        # 512 m segments every 32 m; bins whose main lobe (two bins either
+        # side) lies in the band, together spanning it.
+        n, g = welch(x - x.mean(), V * H, 5120, 320)
         df = n[0]
-        band = (n - 3 * df >= 0.011) & (n + 3 * df <= 2.83)
+        band = (n - 2 * df >= 0.011) & (n + 2 * df <= 2.83)
         expected = gd0 * (n[band] / N0) ** -2
         ratio = g[band] / expected
-        assert np.all(np.abs(ratio - 1) < 0.2), f"{channel}: worst {np.max(np.abs(ratio - 1)):.3f}"
+        # Issue #5 asks for 20 %; what is left is the window's bias on the
+        # n^-2 curve, 1.6 % at the lowest bin.
+        assert np.all(np.abs(ratio - 1) < 0.05), f"{channel}: worst {np.max(np.abs(ratio - 1)):.3f}"
         fits.append(np.exp(np.mean(np.log(g[band] * (n[band] / N0) ** 2))))
-    assert abs(np.mean(fits) / gd0 - 1) < 0.1, fits
+    assert abs(np.mean(fits) / gd0 - 1) < 0.01, fits
     # Independent tracks left and right. The n^-2 spectrum puts most of the
     # variance in a few long waves, so the heights of two independent tracks
     # may still correlate by chance; their increments, nearly white, may not.
