@@ -11,10 +11,10 @@ const DS: f64 = 0.05;
 
 /// One-sided Welch PSD (Hann) of a periodic record, with segments that wrap
 /// around and start every `hop` samples. On a sum of lines k / LENGTH, the
-/// cross terms of two lines cancel over the segment starts unless their
-/// distance is a multiple of LENGTH / hop lines; a hop of 1/16 of a 512 m
-/// segment puts those pairs 16 bins apart, far outside the window's main
-/// lobe, so the estimate hardly scatters. Returns (n, Gd).
+/// cross terms of two lines cancel over the segment starts unless the lines
+/// lie a multiple of x.len() / hop apart; a hop of 1/16 of a 512 m segment
+/// puts those pairs 16 bins apart, far outside the window's main lobe, so
+/// the estimate hardly scatters. Returns (n, Gd).
 fn welch(x: &[f64], segment: usize, hop: usize) -> Vec<(f64, f64)> {
     let mut planner = RealFftPlanner::<f64>::new();
     let fft = planner.plan_fft_forward(segment);
