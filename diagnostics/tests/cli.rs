@@ -11,6 +11,17 @@ fn diagnostics(args: &[&str]) -> Output {
         .expect("the binary runs")
 }
 
+/// Runs the binary and insists that it succeeds, showing its stderr if not.
+fn succeeds(args: &[&str]) -> Output {
+    let out = diagnostics(args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
 fn fails_with(out: &Output, words: &str) {
     assert!(!out.status.success(), "must fail, expected: {words}");
     let err = String::from_utf8_lossy(&out.stderr);
@@ -24,12 +35,7 @@ fn paper_then_diagnose_and_the_errors_around_them() {
     let fmu = fmu.to_str().unwrap();
     let dir = tempdir();
     let out = dir.join("paper");
-    let run = diagnostics(&["paper", "--fmu", fmu, "--out", out.to_str().unwrap()]);
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    let run = succeeds(&["paper", "--fmu", fmu, "--out", out.to_str().unwrap()]);
     assert!(String::from_utf8_lossy(&run.stdout).contains("report.md"));
     for file in [
         "report.md",
@@ -59,7 +65,7 @@ fn paper_then_diagnose_and_the_errors_around_them() {
     // A fresh run on a rough road through the FMU: an unknown pattern, and
     // a recording of the diagnosis.
     let rrd = dir.join("diagnosis.rrd");
-    let rough = diagnostics(&[
+    let rough = succeeds(&[
         "diagnose",
         "--model",
         model,
@@ -72,11 +78,6 @@ fn paper_then_diagnose_and_the_errors_around_them() {
         "--rrd",
         rrd.to_str().unwrap(),
     ]);
-    assert!(
-        rough.status.success(),
-        "{}",
-        String::from_utf8_lossy(&rough.stderr)
-    );
     assert!(String::from_utf8_lossy(&rough.stdout).contains("UNKNOWN PATTERN"));
     assert!(std::fs::metadata(&rrd).unwrap().len() > 1000);
     assert!(!dir.join("diagnosis.rrd.partial").exists());
@@ -85,7 +86,7 @@ fn paper_then_diagnose_and_the_errors_around_them() {
     // with (a noise-free signal is not what an accelerometer gives): a
     // trusted verdict.
     let csv = dir.join("run.csv");
-    let sim = diagnostics(&[
+    succeeds(&[
         "simulate",
         "--fmu",
         fmu,
@@ -98,12 +99,7 @@ fn paper_then_diagnose_and_the_errors_around_them() {
         "--out",
         csv.to_str().unwrap(),
     ]);
-    assert!(
-        sim.status.success(),
-        "{}",
-        String::from_utf8_lossy(&sim.stderr)
-    );
-    let verdict = diagnostics(&[
+    let verdict = succeeds(&[
         "diagnose",
         "--model",
         model,
@@ -113,11 +109,6 @@ fn paper_then_diagnose_and_the_errors_around_them() {
         "77",
         "--json",
     ]);
-    assert!(
-        verdict.status.success(),
-        "{}",
-        String::from_utf8_lossy(&verdict.stderr)
-    );
     let v: serde_json::Value = serde_json::from_slice(&verdict.stdout).unwrap();
     assert_eq!(v["class"], "Fail high");
     assert_eq!(v["unknown_pattern"], false);
@@ -200,7 +191,7 @@ fn health_of_a_csv_and_of_an_fmu_run_and_its_errors() {
     let fmu = fmu.to_str().unwrap();
     let dir = tempdir_named("health");
     let csv = dir.join("rough.csv");
-    let sim = diagnostics(&[
+    succeeds(&[
         "simulate",
         "--fmu",
         fmu,
@@ -211,19 +202,8 @@ fn health_of_a_csv_and_of_an_fmu_run_and_its_errors() {
         "--out",
         csv.to_str().unwrap(),
     ]);
-    assert!(
-        sim.status.success(),
-        "{}",
-        String::from_utf8_lossy(&sim.stderr)
-    );
     let json = |args: &[&str]| -> serde_json::Value {
-        let out = diagnostics(args);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        serde_json::from_slice(&out.stdout).unwrap()
+        serde_json::from_slice(&succeeds(args).stdout).unwrap()
     };
     let from_csv = json(&["health", "--csv", csv.to_str().unwrap(), "--json"]);
     let from_fmu = json(&["health", "--fmu", fmu, "--set", "road_class=3", "--json"]);
@@ -231,7 +211,7 @@ fn health_of_a_csv_and_of_an_fmu_run_and_its_errors() {
     assert!(from_csv["a_w"].as_f64().unwrap() > 0.3);
     assert_eq!(from_csv["valid_up_to_hz"].as_f64(), Some(50.0));
     let rrd = dir.join("health.rrd");
-    let text = diagnostics(&[
+    let text = succeeds(&[
         "health",
         "--csv",
         csv.to_str().unwrap(),
@@ -241,7 +221,7 @@ fn health_of_a_csv_and_of_an_fmu_run_and_its_errors() {
         rrd.to_str().unwrap(),
     ]);
     let stdout = String::from_utf8_lossy(&text.stdout);
-    assert!(text.status.success() && rrd.exists());
+    assert!(rrd.exists());
     for words in [
         "Wk weighting",
         "valid up to 50 Hz",
