@@ -80,6 +80,8 @@ impl Default for ExposureStudy {
 pub struct ExposureRow {
     pub road: String,
     pub label: String,
+    /// The FMU output judged.
+    pub channel: String,
     /// Fault reduction, percent.
     pub reduction: f64,
     #[serde(flatten)]
@@ -119,6 +121,7 @@ pub fn study(fmu: &Fmu, scenario: &Scenario) -> Result<Vec<ExposureRow>> {
             Ok(ExposureRow {
                 road: road.name.clone(),
                 label: road.label.clone(),
+                channel: s.channel.clone(),
                 reduction,
                 exposure,
             })

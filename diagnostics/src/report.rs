@@ -376,13 +376,19 @@ fn exposure_markdown(s: &mut String, rows: &[ExposureRow]) {
         return;
     };
     let e = &first.exposure;
+    let seat = if first.channel == "acc_seat" {
+        " (the body's vertical acceleration under the driver's seat)"
+    } else {
+        ""
+    };
     let _ = writeln!(
         s,
         "\n## Beyond the paper: the driver's exposure (ISO 2631-1)\n\n\
-         Vertical acceleration of the body under the driver's seat (`acc_seat`), {} weighted in the frequency domain, \
+         `{}`{seat}, {} weighted in the frequency domain, \
          over {:.0} s of the faulted run; valid up to {} Hz (half the sampling rate). \
          A(8) and the daily VDV assume {} h a day at the wheel. \
          Health guidance caution zone (Annex B): A(8) {}-{} m/s2, daily VDV {}-{} m/s^1.75.\n",
+        first.channel,
         e.weighting.name(),
         e.duration,
         e.valid_up_to_hz,
@@ -432,5 +438,33 @@ fn exposure_markdown(s: &mut String, rows: &[ExposureRow]) {
             hours_text(e.caution_hours),
             e.comfort,
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::health::{Exposure, HealthParams};
+
+    #[test]
+    fn the_exposure_section_names_the_channel_it_judged() {
+        let signal: Vec<f64> = (0..3000).map(|i| (0.05 * i as f64).sin()).collect();
+        let exposure = Exposure::assess(&signal, 100.0, 500, &HealthParams::default()).unwrap();
+        let row = |channel: &str| ExposureRow {
+            road: "sine".into(),
+            label: "5-mm sinusoidal".into(),
+            channel: channel.into(),
+            reduction: 0.0,
+            exposure: exposure.clone(),
+        };
+        let mut seat = String::new();
+        exposure_markdown(&mut seat, &[row("acc_seat")]);
+        assert!(
+            seat.contains("`acc_seat` (the body's vertical acceleration under the driver's seat)")
+        );
+        let mut corner = String::new();
+        exposure_markdown(&mut corner, &[row("acc_corner1")]);
+        assert!(corner.contains("`acc_corner1`, Wk weighted"), "{corner}");
+        assert!(!corner.contains("seat"), "{corner}");
     }
 }

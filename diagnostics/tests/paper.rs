@@ -149,6 +149,10 @@ fn the_usual_road_is_trusted_whatever_the_sensor_noise() {
 fn driver_exposure(rows: &[diagnostics::exposure::ExposureRow]) {
     use diagnostics::health::{CAUTION_AW, Zone};
     assert_eq!(rows.len(), 3 * 11, "sine, class A, class C at 0-100 %");
+    assert!(
+        rows.iter().all(|r| r.channel == "acc_seat"),
+        "the seat by default"
+    );
     let of = |road: &str| -> Vec<&diagnostics::exposure::ExposureRow> {
         rows.iter().filter(|r| r.road == road).collect()
     };
