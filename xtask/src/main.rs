@@ -114,9 +114,11 @@ fn paper(fmu: &Path, out: &Path, profile: &str) -> Result<(), String> {
     if profile == "release" {
         build.args(["build", "--release", "--package", "diagnostics"]);
     } else {
-        // The whole workspace, so that features unify as in `cargo test`
-        // and nothing is built twice; the viewer comes with it.
-        build.args(["build", "--workspace"]);
+        // Every target of the workspace, so that the dev-dependencies'
+        // features unify as in `cargo test` and its builds are reused; the
+        // viewer comes with it. Without `--all-targets`, serde and rerun's
+        // tree were built a second time (90 s in CI).
+        build.args(["build", "--workspace", "--all-targets"]);
     }
     run(&mut build)?;
     run(Command::new(target_dir().join(profile).join("diagnostics"))
