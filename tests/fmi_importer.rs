@@ -1,6 +1,8 @@
 //! The bundled FMU driven by the Rust `fmi` crate's FMI 2.0 importer, a
 //! client no one here wrote, compared against the model run natively.
 
+#![forbid(unsafe_code)]
+
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::{FmiImport, FmiStatus};

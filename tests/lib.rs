@@ -1,5 +1,7 @@
 //! Where the tests find the bundled FMU.
 
+#![forbid(unsafe_code)]
+
 use std::path::PathBuf;
 
 /// `$SUSPENSION_FMU`, or the workspace's `target/fmu/suspension.fmu`.

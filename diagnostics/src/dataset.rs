@@ -1,10 +1,8 @@
 //! Feature datasets: one row per analysis window, naming its run.
 
-use std::io::IsTerminal;
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 
 use crate::cosim::Fmu;
@@ -28,25 +26,6 @@ pub struct Dataset {
     pub rows: Vec<Row>,
 }
 
-/// A progress bar on a terminal, nothing elsewhere.
-pub fn progress(len: usize, what: &str) -> ProgressBar {
-    let bar = ProgressBar::with_draw_target(
-        Some(len as u64),
-        if std::io::stderr().is_terminal() {
-            ProgressDrawTarget::stderr()
-        } else {
-            ProgressDrawTarget::hidden()
-        },
-    );
-    bar.set_style(
-        ProgressStyle::with_template("{msg:>12} [{bar:40}] {pos}/{len} {elapsed}")
-            .expect("a valid template")
-            .progress_chars("=> "),
-    );
-    bar.set_message(what.to_string());
-    bar
-}
-
 /// A simulated run: every recorded channel, and the analysed signal with
 /// its sensor noise.
 #[derive(Clone, Debug, PartialEq)]
@@ -63,7 +42,7 @@ pub fn measure_runs(
     runs: &[Run],
     what: &str,
 ) -> Result<Vec<Measured>> {
-    let bar = progress(runs.len(), what);
+    let bar = crate::progress::bar(runs.len(), what);
     let signals = runs
         .par_iter()
         .map(|run| {
@@ -86,7 +65,7 @@ impl Dataset {
         for (run, m) in runs.iter().zip(measured) {
             for (window, features) in scenario
                 .features
-                .extract(&m.signal)?
+                .extract(&m.signal, 1.0 / scenario.step)?
                 .into_iter()
                 .enumerate()
             {
@@ -114,7 +93,7 @@ impl Dataset {
     /// gaps), `holdout` (the paper's 5 % hold-out), and `run`, `road`,
     /// `reduction`, `window` naming where the row comes from.
     pub fn write_csv(&self, path: &Path, table: &LabelTable, holdout: &[bool]) -> Result<()> {
-        crate::write_atomically(path, |file| {
+        crate::atomic::write_atomically(path, |file| {
             let mut w = csv::Writer::from_writer(file);
             let mut header = self.feature_names.clone();
             header.extend(
@@ -163,14 +142,19 @@ impl Dataset {
         for (i, record) in reader.records().enumerate() {
             let record = record.with_context(|| format!("{}: row {}", path.display(), i + 2))?;
             let number = |c: usize| -> Result<f64> {
-                record[c].parse().with_context(|| {
-                    format!(
-                        "{}: row {}, '{}' is not a number",
-                        path.display(),
-                        i + 2,
-                        &record[c]
-                    )
-                })
+                record[c]
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .with_context(|| {
+                        format!(
+                            "{}: row {}, column '{}': '{}' is not a finite number",
+                            path.display(),
+                            i + 2,
+                            headers[c],
+                            &record[c]
+                        )
+                    })
             };
             rows.push(Row {
                 run: record[run].to_string(),

@@ -12,8 +12,6 @@ pub struct FeatureParams {
     pub window: usize,
     /// Samples between window starts.
     pub hop: usize,
-    /// Sampling rate, Hz.
-    pub sample_rate: f64,
     /// Frequency bands [low, high) in Hz whose r.m.s. is a feature.
     pub bands: Vec<[f64; 2]>,
 }
@@ -25,7 +23,6 @@ impl Default for FeatureParams {
         FeatureParams {
             window: 200,
             hop: 100,
-            sample_rate: 100.0,
             bands: vec![
                 [0.0, 1.0],
                 [1.0, 2.5],
@@ -62,9 +59,18 @@ impl FeatureParams {
     }
 
     pub fn check(&self) -> Result<()> {
-        if self.window < 4 || self.hop == 0 || self.sample_rate.is_nan() || self.sample_rate <= 0.0
-        {
-            bail!("features: window must be >= 4, hop >= 1 and sample_rate > 0");
+        if self.window < 4 || self.hop == 0 {
+            bail!(
+                "features: window = {} must be >= 4 and hop = {} >= 1",
+                self.window,
+                self.hop
+            );
+        }
+        for band in &self.bands {
+            if !(band[0].is_finite() && band[1].is_finite() && 0.0 <= band[0] && band[0] < band[1])
+            {
+                bail!("features: band {band:?} Hz must have 0 <= low < high");
+            }
         }
         Ok(())
     }
@@ -78,8 +84,8 @@ impl FeatureParams {
         }
     }
 
-    /// One feature row per window.
-    pub fn extract(&self, signal: &[f64]) -> Result<Vec<Vec<f64>>> {
+    /// One feature row per window of `signal`, sampled at `rate` Hz.
+    pub fn extract(&self, signal: &[f64], rate: f64) -> Result<Vec<Vec<f64>>> {
         self.check()?;
         let count = self.windows(signal.len());
         if count == 0 {
@@ -100,7 +106,7 @@ impl FeatureParams {
             input.copy_from_slice(x);
             fft.process(&mut input, &mut spectrum)
                 .expect("buffers come from the plan");
-            row.extend(self.spectral_features(&spectrum));
+            row.extend(self.spectral_features(&spectrum, rate));
             rows.push(row);
         }
         Ok(rows)
@@ -108,9 +114,13 @@ impl FeatureParams {
 
     /// Band r.m.s. (Parseval, mean removed) and the frequency of the largest
     /// non-DC spectral line.
-    fn spectral_features(&self, spectrum: &[realfft::num_complex::Complex<f64>]) -> Vec<f64> {
+    fn spectral_features(
+        &self,
+        spectrum: &[realfft::num_complex::Complex<f64>],
+        rate: f64,
+    ) -> Vec<f64> {
         let n = self.window as f64;
-        let df = self.sample_rate / n;
+        let df = rate / n;
         // Power of line k as its share of the mean square; one-sided lines
         // other than DC and Nyquist count twice.
         let power = |k: usize| {
@@ -180,7 +190,7 @@ mod tests {
         let x: Vec<f64> = (0..200)
             .map(|i| 2.0 * (2.0 * std::f64::consts::PI * 3.0 * i as f64 / 100.0).sin())
             .collect();
-        let row = &p.extract(&x).unwrap()[0];
+        let row = &p.extract(&x, 100.0).unwrap()[0];
         let names = p.names();
         let get = |name: &str| row[names.iter().position(|n| n == name).unwrap()];
         assert!(get("mean").abs() < 1e-12);
@@ -204,13 +214,13 @@ mod tests {
         let p = FeatureParams::default();
         assert_eq!(p.windows(2000), 19);
         let x: Vec<f64> = (0..2000).map(|i| i as f64).collect();
-        let rows = p.extract(&x).unwrap();
+        let rows = p.extract(&x, 100.0).unwrap();
         assert_eq!(rows.len(), 19);
         assert_eq!(
             rows[1][0],
             rows[0][0] + 100.0,
             "second window starts 100 samples later"
         );
-        assert!(p.extract(&x[..100]).is_err());
+        assert!(p.extract(&x[..100], 100.0).is_err());
     }
 }

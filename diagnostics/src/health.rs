@@ -239,6 +239,16 @@ fn comfort(a_w: f64) -> String {
         .join(" / ")
 }
 
+/// The signals an [`Exposure`] is computed from.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Traces {
+    /// The whole signal, weighted.
+    pub weighted: Vec<f64>,
+    /// The running r.m.s. of the evaluated part, one value per sample from
+    /// the first full window on.
+    pub running: Vec<f64>,
+}
+
 /// The ISO 2631-1 figures of one measured signal.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Exposure {
@@ -281,12 +291,27 @@ impl Exposure {
     /// of it, the figures over the samples from `from` on (so that the
     /// filter has settled).
     pub fn assess(signal: &[f64], rate: f64, from: usize, params: &HealthParams) -> Result<Self> {
-        let positive = |x: f64| x > 0.0;
+        Ok(Self::assess_traced(signal, rate, from, params)?.0)
+    }
+
+    /// [`Exposure::assess`], with the weighted signal (all of it) and the
+    /// running r.m.s. (from the first full window after `from`) it was
+    /// computed from.
+    pub fn assess_traced(
+        signal: &[f64],
+        rate: f64,
+        from: usize,
+        params: &HealthParams,
+    ) -> Result<(Self, Traces)> {
+        let positive = |x: f64| x.is_finite() && x > 0.0;
         if ![rate, params.daily_hours, params.running_tau]
             .into_iter()
             .all(positive)
         {
-            bail!("the sampling rate, daily hours and running r.m.s. time must be > 0");
+            bail!("the sampling rate, daily hours and running r.m.s. time must be finite and > 0");
+        }
+        if params.daily_hours > 24.0 {
+            bail!("daily hours = {} exceed a day", params.daily_hours);
         }
         let width = (params.running_tau * rate).round() as usize;
         if signal.len() < from + width.max(2) {
@@ -305,15 +330,14 @@ impl Exposure {
         let duration = w.len() as f64 * dt;
         let a_w = (w.iter().map(|x| x * x).sum::<f64>() / w.len() as f64).sqrt();
         let peak = w.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let mtvv = running_rms(w, rate, params.running_tau)
-            .into_iter()
-            .fold(0.0, f64::max);
+        let running = running_rms(w, rate, params.running_tau);
+        let mtvv = running.iter().copied().fold(0.0, f64::max);
         let vdv = (w.iter().map(|x| x.powi(4)).sum::<f64>() * dt).powf(0.25);
         let day = params.daily_hours * 3600.0;
         let a8 = a_w * (params.daily_hours / 8.0).sqrt();
         let vdv_daily = vdv * (day / duration).powf(0.25);
         let crest_factor = peak / a_w;
-        Ok(Exposure {
+        let exposure = Exposure {
             weighting: params.weighting,
             duration,
             valid_up_to_hz: rate / 2.0,
@@ -332,7 +356,8 @@ impl Exposure {
             caution_hours: 8.0 * (CAUTION_AW.0 / a_w).powi(2),
             caution_hours_vdv: duration * (CAUTION_VDV.0 / vdv).powi(4) / 3600.0,
             comfort: comfort(a_w),
-        })
+        };
+        Ok((exposure, Traces { weighted, running }))
     }
 
     /// Clause 6.3.3: the additional methods are advised.

@@ -1,5 +1,7 @@
 //! `diagnostics`: the paper's fault-diagnosis pipeline on the command line.
 
+#![forbid(unsafe_code)]
+
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -9,10 +11,14 @@ use diagnostics::cosim::{Fmu, RunSpec};
 use diagnostics::dataset::{Dataset, measure_runs};
 use diagnostics::health::{Exposure, HealthParams, Weighting};
 use diagnostics::labels::LabelTable;
-use diagnostics::pipeline::{DiagnosisModel, Provenance, TrainParams, holdout_mask};
+use diagnostics::model::paper::{PaperModel, Provenance, TrainParams, holdout_mask};
+use diagnostics::noise::{Noise, add_noise};
+use diagnostics::paper::PaperRun;
+use diagnostics::recording::{self, RecordingSummary};
 use diagnostics::report;
-use diagnostics::scenario::{Scenario, add_noise};
+use diagnostics::scenario::Scenario;
 use diagnostics::series::TimeSeries;
+use serde::Serialize;
 
 #[derive(Parser)]
 #[command(
@@ -75,9 +81,14 @@ enum Command {
         model: PathBuf,
         #[command(flatten)]
         source: Source,
-        /// Add the model scenario's sensor noise with this seed.
+        /// Seed of the sensor noise added to the signal: the model's own
+        /// r.m.s., which it was trained with.
+        #[arg(long, default_value_t = 0, conflicts_with = "no_noise")]
+        noise_seed: u64,
+        /// Diagnose the signal as it is, without the model's sensor noise
+        /// (a clean simulation is not what an accelerometer gives).
         #[arg(long)]
-        noise_seed: Option<u64>,
+        no_noise: bool,
         /// Print the verdict as JSON.
         #[arg(long)]
         json: bool,
@@ -178,12 +189,50 @@ fn parse_assignment(text: &str) -> Result<(String, f64), String> {
 }
 
 fn scenario(path: &Option<PathBuf>) -> Result<Scenario> {
-    let scenario = match path {
-        Some(p) => Scenario::read(p)?,
-        None => Scenario::default(),
-    };
-    scenario.features.check()?;
-    Ok(scenario)
+    match path {
+        Some(p) => Scenario::read(p),
+        None => Ok(Scenario::default()),
+    }
+}
+
+/// `report.json`: the report and what the recording holds.
+#[derive(Serialize)]
+struct ReportFile<'a> {
+    #[serde(flatten)]
+    report: &'a diagnostics::paper::PaperReport,
+    recording: RecordingSummary,
+}
+
+/// `dataset.csv`, `model.json`, `report.md`, `recording.rrd`, then
+/// `report.json`: the report comes last, so its presence means the run is
+/// complete.
+fn write_paper(paper: &PaperRun, out: &std::path::Path, params: &TrainParams) -> Result<()> {
+    use std::io::Write;
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let done = out.join("report.json");
+    if done.exists() {
+        std::fs::remove_file(&done)
+            .with_context(|| format!("cannot replace {}", done.display()))?;
+    }
+    let table = &paper.model.labels;
+    let holdout = holdout_mask(&paper.dataset, table, params);
+    paper
+        .dataset
+        .write_csv(&out.join("dataset.csv"), table, &holdout)?;
+    paper.model.save(&out.join("model.json"))?;
+    let md = report::paper::markdown(&paper.report);
+    diagnostics::atomic::write_atomically(&out.join("report.md"), |f| {
+        Ok(f.write_all(md.as_bytes())?)
+    })?;
+    let recording = recording::paper::write(&out.join("recording.rrd"), paper)?;
+    diagnostics::atomic::write_atomically(&done, |f| {
+        let file = ReportFile {
+            report: &paper.report,
+            recording,
+        };
+        serde_json::to_writer_pretty(f, &file)?;
+        Ok(())
+    })
 }
 
 fn train_params(kmeans_replicates: usize) -> TrainParams {
@@ -256,7 +305,7 @@ fn run(cli: Cli) -> Result<()> {
             if let Some(seed) = kmeans_seed {
                 params.kmeans.seed = seed;
             }
-            let (model, validation) = DiagnosisModel::fit(
+            let (model, validation) = PaperModel::fit(
                 &data,
                 &LabelTable::default(),
                 s.measurement(),
@@ -264,7 +313,7 @@ fn run(cli: Cli) -> Result<()> {
                 &params,
                 Provenance {
                     fmu_guid: None,
-                    scenario: Some(s),
+                    scenario: Some(serde_json::to_value(&s)?),
                     dataset: Some(dataset.display().to_string()),
                     train: params.clone(),
                     tool: format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
@@ -284,41 +333,47 @@ fn run(cli: Cli) -> Result<()> {
             model,
             source,
             noise_seed,
+            no_noise,
             json,
             rrd,
         } => {
-            let model = DiagnosisModel::load(&model)?;
+            let model = PaperModel::load(&model)?;
             let m = &model.measurement;
-            let s = model.provenance.scenario.clone().unwrap_or_default();
-            let series = source.series(s.stop_time, s.step, &m.channel)?;
-            let mut signal = m.analysed(&series).with_context(|| source.name())?.to_vec();
-            if let Some(seed) = noise_seed {
-                let rms = model
-                    .provenance
-                    .scenario
-                    .as_ref()
-                    .map_or(0.0, |s| s.noise.rms);
-                signal = add_noise(&signal, rms, seed);
-            }
+            let series = source.series(m.stop_time(), m.step(), &m.channel)?;
+            let clean = m.analysed(&series).with_context(|| source.name())?;
+            let noise = (!no_noise).then_some(Noise {
+                rms: m.noise_rms,
+                seed: noise_seed,
+            });
+            let signal = match &noise {
+                Some(n) => add_noise(&clean, n.rms, n.seed),
+                None => clean,
+            };
             let verdict = model.diagnose(&signal)?;
             if let Some(path) = rrd {
-                diagnostics::recording::write_diagnosis(&path, &model, &signal, &verdict)?;
+                recording::diagnosis::write(&path, &model, &signal, &verdict)?;
             }
             if json {
-                println!("{}", serde_json::to_string_pretty(&verdict)?);
+                #[derive(Serialize)]
+                struct Out<'a> {
+                    #[serde(flatten)]
+                    verdict: &'a diagnostics::model::paper::Verdict,
+                    /// The sensor noise added, if any.
+                    noise: Option<Noise>,
+                }
+                let out = Out {
+                    verdict: &verdict,
+                    noise,
+                };
+                println!("{}", serde_json::to_string_pretty(&out)?);
             } else {
-                println!(
-                    "class: {} (confidence {:.1} %)",
-                    verdict.class,
-                    100.0 * verdict.confidence
-                );
-                if verdict.unknown_pattern {
-                    println!(
-                        "UNKNOWN PATTERN: {} of {} windows lie outside every cluster; do not trust the class",
-                        verdict.outlier_windows, verdict.windows
-                    );
-                } else {
-                    println!("within the known clusters: the class can be trusted");
+                print!("{}", verdict.text());
+                match noise {
+                    Some(n) => println!(
+                        "sensor noise added: {} r.m.s., seed {} (--no-noise for none)",
+                        n.rms, n.seed
+                    ),
+                    None => println!("no sensor noise added"),
                 }
                 for c in &verdict.clusters {
                     println!(
@@ -348,10 +403,15 @@ fn run(cli: Cli) -> Result<()> {
             let signal = series.channel(&channel)?;
             let rate = series.sample_rate()?;
             let start = series.index_at(from)?;
-            let exposure = Exposure::assess(signal, rate, start, &params)?;
+            let (exposure, traces) = Exposure::assess_traced(signal, rate, start, &params)?;
             if let Some(path) = rrd {
-                diagnostics::recording::write_health(
-                    &path, &series, &channel, start, &params, &exposure,
+                recording::health::write(
+                    &path,
+                    &series.time,
+                    (&channel, signal),
+                    start,
+                    &params,
+                    (&exposure, &traces),
                 )?;
             }
             if json {
@@ -372,8 +432,8 @@ fn run(cli: Cli) -> Result<()> {
         } => {
             let s = scenario(&s)?;
             let params = train_params(kmeans_replicates);
-            let mut paper = report::run(&fmu, &s, &params)?;
-            paper.write(&out, &params)?;
+            let paper = diagnostics::paper::run(&fmu, &s, &params)?;
+            write_paper(&paper, &out, &params)?;
             println!("recording: {}", out.join("recording.rrd").display());
             println!("report: {}", out.join("report.md").display());
         }

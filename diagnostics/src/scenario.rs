@@ -4,16 +4,18 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use anyhow::{Context, Result};
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
-use rand_distr::{Distribution, Normal};
+use anyhow::{Context, Result, bail};
 use serde::{Deserialize, Serialize};
 
 use crate::cosim::RunSpec;
-use crate::exposure::ExposureStudy;
 use crate::features::FeatureParams;
+use crate::health::HealthParams;
+use crate::noise::{Noise, add_noise, seeds};
 use crate::series::{Measurement, TimeSeries};
+
+/// The longest run a scenario may ask for, s: a day of driving. It bounds
+/// the memory of one recorded channel (8.6 M samples at 100 Hz).
+pub const MAX_STOP_TIME: f64 = 86_400.0;
 
 /// Fault reductions in percent: `from`, `from + step`, ... up to `to`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -25,22 +27,24 @@ pub struct Sweep {
 }
 
 impl Sweep {
+    pub fn check(&self, name: &str) -> Result<()> {
+        let Sweep { from, to, step } = *self;
+        if !(from.is_finite() && to.is_finite() && step.is_finite()) {
+            bail!("{name}: from, to and step must be finite numbers");
+        }
+        if !(0.0..=100.0).contains(&from) || !(from..=100.0).contains(&to) || step <= 0.0 {
+            bail!(
+                "{name}: from = {from}, to = {to}, step = {step} must have \
+                 0 <= from <= to <= 100 and step > 0"
+            );
+        }
+        Ok(())
+    }
+
     pub fn values(&self) -> Vec<f64> {
         let n = ((self.to - self.from) / self.step + 1e-9).floor() as usize;
         (0..=n).map(|i| self.from + i as f64 * self.step).collect()
     }
-}
-
-/// Simulated accelerometer noise, added by the diagnostics (not the FMU) so
-/// that every window differs as real measurements do.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Noise {
-    /// White Gaussian noise, r.m.s. in the channel's unit. The default,
-    /// 0.01 m/s2, is the noise floor of an ordinary MEMS accelerometer
-    /// (about 100-300 ug/sqrt(Hz)) over the 50 Hz band of 100 Hz sampling.
-    pub rms: f64,
-    pub seed: u64,
 }
 
 /// The roads of the paper (Section 5.5, Fig. 5).
@@ -133,6 +137,77 @@ pub struct Scenario {
     pub exposure: ExposureStudy,
 }
 
+/// A road of the exposure study, as the FMU start values that make it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StudyRoad {
+    pub name: String,
+    pub label: String,
+    #[serde(default)]
+    pub start_values: BTreeMap<String, f64>,
+}
+
+impl StudyRoad {
+    fn new(name: &str, label: &str, start_values: &[(&str, f64)]) -> Self {
+        StudyRoad {
+            name: name.into(),
+            label: label.into(),
+            start_values: start_values
+                .iter()
+                .map(|(k, v)| (k.to_string(), *v))
+                .collect(),
+        }
+    }
+}
+
+/// The driver's exposure to vibration, judged by ISO 2631-1 for each road
+/// at each fault reduction.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ExposureStudy {
+    /// The channel judged: the body under the driver's seat.
+    pub channel: String,
+    /// Fault reductions, percent; 0 is the healthy car.
+    pub reductions: Sweep,
+    pub roads: Vec<StudyRoad>,
+    pub health: HealthParams,
+}
+
+impl Default for ExposureStudy {
+    /// The paper's sine road and ISO 8608 classes A (a good motorway) and C
+    /// (an average minor road), 0-100 % in 10 % steps.
+    fn default() -> Self {
+        ExposureStudy {
+            channel: "acc_seat".into(),
+            reductions: Sweep {
+                from: 0.0,
+                to: 100.0,
+                step: 10.0,
+            },
+            roads: vec![
+                StudyRoad::new("sine", "5-mm sinusoidal", &[]),
+                StudyRoad::new(
+                    "class_a",
+                    "ISO 8608 class A",
+                    &[("road_class", 1.0), ("road_amplitude", 0.0)],
+                ),
+                StudyRoad::new(
+                    "class_c",
+                    "ISO 8608 class C",
+                    &[("road_class", 3.0), ("road_amplitude", 0.0)],
+                ),
+            ],
+            health: HealthParams::default(),
+        }
+    }
+}
+
+/// Names a run in datasets and recordings: `usual/r030` is the usual road
+/// at a 30 % reduction.
+pub fn run_id(road: &str, reduction: f64) -> String {
+    format!("{road}/r{:03}", reduction.round() as i64)
+}
+
 impl Default for Scenario {
     /// The paper's Section 5: corner 1, fault at 20 s, 10-100 % in 2 % steps,
     /// 100 Hz, the 2000 samples after the fault.
@@ -166,32 +241,74 @@ impl Default for Scenario {
     }
 }
 
-/// splitmix64: independent, reproducible seeds for each run, whatever the
-/// order or thread the runs are computed in.
-fn mix(seed: u64, index: u64) -> u64 {
-    let mut z = seed.wrapping_add(index.wrapping_add(1).wrapping_mul(0x9E37_79B9_7F4A_7C15));
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
-
 /// Added to the noise seed for the test sets, so that their noise is unseen
 /// in training.
 const TEST_SEED_OFFSET: u64 = 1_000_003;
 
 impl Scenario {
+    /// Reads and checks a scenario file; an error names the file and the
+    /// field.
     pub fn read(path: &Path) -> Result<Self> {
         let text = std::fs::read_to_string(path)
             .with_context(|| format!("cannot read {}", path.display()))?;
-        toml::from_str(&text).with_context(|| format!("{} is not a valid scenario", path.display()))
+        let scenario: Scenario = toml::from_str(&text)
+            .with_context(|| format!("{} is not a valid scenario", path.display()))?;
+        scenario
+            .check()
+            .with_context(|| format!("{} is not a valid scenario", path.display()))?;
+        Ok(scenario)
     }
 
-    fn run(&self, road: Road, reduction: f64, seed: u64, index: u64) -> Run {
+    /// Every number within its meaningful range, and the parts consistent.
+    pub fn check(&self) -> Result<()> {
+        if !(self.step.is_finite() && self.step > 0.0 && self.step <= 1.0) {
+            bail!("step = {} s must be in (0, 1]", self.step);
+        }
+        if !(self.stop_time.is_finite() && self.stop_time > 0.0 && self.stop_time <= MAX_STOP_TIME)
+        {
+            bail!(
+                "stop_time = {} s must be in (0, {MAX_STOP_TIME}]",
+                self.stop_time
+            );
+        }
+        if !(1..=4).contains(&self.fault_corner) {
+            bail!("fault_corner = {} must be 1-4", self.fault_corner);
+        }
+        if !(self.step_time.is_finite() && self.step_time >= 0.0) {
+            bail!("step_time = {} s must be finite and >= 0", self.step_time);
+        }
+        self.reductions.check("reductions")?;
+        self.exposure.reductions.check("exposure.reductions")?;
+        if let Some(r) = self
+            .test_reductions
+            .iter()
+            .find(|r| !(0.0..=100.0).contains(*r))
+        {
+            bail!("test_reductions: {r} is not a percentage 0-100");
+        }
+        if let Some((name, v)) = self.start_values.iter().find(|(_, v)| !v.is_finite()) {
+            bail!("start_values: {name} = {v} is not a finite number");
+        }
+        self.noise.check()?;
+        self.features.check()?;
+        let m = self.measurement();
+        m.check()?;
+        if m.stop_time() > self.stop_time + 1e-9 {
+            bail!(
+                "the analysis window ends at {} s, after stop_time = {} s",
+                m.stop_time(),
+                self.stop_time
+            );
+        }
+        Ok(())
+    }
+
+    fn run(road: Road, reduction: f64, noise_seed: u64) -> Run {
         Run {
-            id: format!("{}/r{:03}", road.name(), reduction.round() as i64),
+            id: run_id(road.name(), reduction),
             reduction,
             road,
-            noise_seed: mix(seed, index),
+            noise_seed,
         }
     }
 
@@ -200,23 +317,20 @@ impl Scenario {
         self.reductions
             .values()
             .into_iter()
-            .enumerate()
-            .map(|(i, r)| self.run(Road::Usual, r, self.noise.seed, i as u64))
+            .zip(seeds(self.noise.seed))
+            .map(|(r, seed)| Self::run(Road::Usual, r, seed))
             .collect()
     }
 
     /// The eight sets of Table 4: each road at each test reduction, with
     /// noise seeds never used in training.
     pub fn test_runs(&self) -> Vec<Run> {
-        let seed = self.noise.seed.wrapping_add(TEST_SEED_OFFSET);
-        let mut runs = Vec::new();
-        for road in Road::ALL {
-            for &r in &self.test_reductions {
-                let index = runs.len() as u64;
-                runs.push(self.run(road, r, seed, index));
-            }
-        }
-        runs
+        let sets = Road::ALL
+            .into_iter()
+            .flat_map(|road| self.test_reductions.iter().map(move |&r| (road, r)));
+        sets.zip(seeds(self.noise.seed.wrapping_add(TEST_SEED_OFFSET)))
+            .map(|((road, r), seed)| Self::run(road, r, seed))
+            .collect()
     }
 
     /// What the FMU is asked to do for `run`.
@@ -260,27 +374,19 @@ impl Scenario {
     pub fn measurement(&self) -> Measurement {
         Measurement {
             channel: self.channel.clone(),
+            sample_rate: 1.0 / self.step,
             fault_time: self.fault_time,
             analysis_samples: self.analysis_samples,
             settle_samples: self.settle_samples,
+            noise_rms: self.noise.rms,
         }
     }
 
     /// The analysed samples of `series` with this run's noise added.
     pub fn measure(&self, series: &TimeSeries, noise_seed: u64) -> Result<Vec<f64>> {
         let clean = self.measurement().analysed(series)?;
-        Ok(add_noise(clean, self.noise.rms, noise_seed))
+        Ok(add_noise(&clean, self.noise.rms, noise_seed))
     }
-}
-
-/// `signal` plus white Gaussian noise of r.m.s. `rms`, reproducible by seed.
-pub fn add_noise(signal: &[f64], rms: f64, seed: u64) -> Vec<f64> {
-    if rms == 0.0 {
-        return signal.to_vec();
-    }
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let normal = Normal::new(0.0, rms).expect("a finite, positive r.m.s.");
-    signal.iter().map(|x| x + normal.sample(&mut rng)).collect()
 }
 
 #[cfg(test)]
@@ -308,17 +414,76 @@ mod tests {
     }
 
     #[test]
-    fn noise_is_reproducible_per_seed_and_has_its_rms() {
-        let zero = vec![0.0; 20_000];
-        let a = add_noise(&zero, 0.01, 5);
-        assert_eq!(a, add_noise(&zero, 0.01, 5));
-        assert_ne!(a, add_noise(&zero, 0.01, 6));
-        let rms = (a.iter().map(|v| v * v).sum::<f64>() / a.len() as f64).sqrt();
-        assert!((rms - 0.01).abs() < 3e-4, "{rms}");
-        let runs = Scenario::default().training_runs();
-        let mut seeds: Vec<u64> = runs.iter().map(|r| r.noise_seed).collect();
+    fn every_run_has_its_own_noise() {
+        let s = Scenario::default();
+        let mut seeds: Vec<u64> = s
+            .training_runs()
+            .into_iter()
+            .chain(s.test_runs())
+            .map(|r| r.noise_seed)
+            .collect();
         seeds.sort();
         seeds.dedup();
-        assert_eq!(seeds.len(), runs.len(), "every run its own noise");
+        assert_eq!(seeds.len(), 46 + 8);
+    }
+
+    #[test]
+    fn nonsense_is_refused_with_its_name() {
+        let refused = |toml: &str, words: &str| {
+            let s: Scenario = toml::from_str(toml).unwrap();
+            let err = s.check().unwrap_err().to_string();
+            assert!(err.contains(words), "{toml}: {err}");
+        };
+        refused(
+            "[reductions]\nfrom = 90.0\nto = 10.0\nstep = 2.0",
+            "reductions: from = 90",
+        );
+        refused(
+            "[reductions]\nfrom = 10.0\nto = 90.0\nstep = 0.0",
+            "step = 0",
+        );
+        refused(
+            "[reductions]\nfrom = 10.0\nto = 90.0\nstep = -2.0",
+            "step = -2",
+        );
+        refused("[noise]\nrms = nan\nseed = 1", "noise.rms = NaN");
+        refused("[noise]\nrms = -0.01\nseed = 1", "noise.rms = -0.01");
+        refused("stop_time = inf", "stop_time = inf");
+        refused("stop_time = 1e9", "stop_time = 1000000000");
+        refused("stop_time = 30.0", "after stop_time = 30");
+        refused("step = -0.01", "step = -0.01");
+        refused("fault_corner = 5", "fault_corner = 5");
+        assert!(Scenario::default().check().is_ok());
+        assert!(
+            toml::from_str::<Scenario>("[features]\nsample_rate = 37.0").is_err(),
+            "the rate is the step's, not the features'"
+        );
+    }
+
+    #[test]
+    fn a_scenario_file_may_change_the_study() {
+        let s: Scenario = toml::from_str(
+            r#"
+            [exposure]
+            channel = "acc_corner1"
+            [exposure.health]
+            daily_hours = 8.0
+            weighting = "wd"
+            [[exposure.roads]]
+            name = "sine_a"
+            label = "5-mm sine with class A roughness"
+            start_values = { road_class = 1, road_seed = 3 }
+            "#,
+        )
+        .unwrap();
+        let e = &s.exposure;
+        assert_eq!(e.channel, "acc_corner1");
+        assert_eq!(e.health.daily_hours, 8.0);
+        assert_eq!(e.health.weighting, crate::health::Weighting::Wd);
+        assert_eq!(e.health.running_tau, 1.0, "unnamed fields keep defaults");
+        assert_eq!(e.roads.len(), 1);
+        assert_eq!(e.roads[0].start_values["road_class"], 1.0);
+        assert_eq!(e.reductions, ExposureStudy::default().reductions);
+        assert!(toml::from_str::<Scenario>("[exposure]\nchanel = \"x\"").is_err());
     }
 }

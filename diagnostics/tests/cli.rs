@@ -1,8 +1,11 @@
 //! The command line as a user meets it: outputs, and one clear error line
-//! with a non-zero exit for bad input.
+//! with a non-zero exit for bad input, each case a test of its own.
 
-use std::path::Path;
+#![forbid(unsafe_code)]
+
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+use std::sync::OnceLock;
 
 fn diagnostics(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_diagnostics"))
@@ -29,48 +32,115 @@ fn fails_with(out: &Output, words: &str) {
     assert!(err.contains(words), "{err}");
 }
 
+/// A fresh folder under the target directory, removed at the next run.
+fn tempdir(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Whatever stands in `dir`, hidden partial files included.
+fn files(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+fn fmu() -> String {
+    interop::fmu_path().to_str().unwrap().to_string()
+}
+
+/// One `paper` run, shared by the tests that need its model.
+fn paper_dir() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let out = tempdir("cli-paper");
+        let run = succeeds(&["paper", "--fmu", &fmu(), "--out", out.to_str().unwrap()]);
+        assert!(String::from_utf8_lossy(&run.stdout).contains("report.md"));
+        out
+    })
+}
+
+fn model() -> String {
+    paper_dir().join("model.json").to_str().unwrap().to_string()
+}
+
+/// A run at a 100 % reduction with `acc_corner1` and `z`, sampled every
+/// `step` seconds.
+fn simulated(name: &str, step: &str) -> String {
+    let dir = tempdir(name);
+    let csv = dir.join("run.csv");
+    succeeds(&[
+        "simulate",
+        "--fmu",
+        &fmu(),
+        "--set",
+        "fault_reduction=1.0",
+        "--step",
+        step,
+        "--channel",
+        "acc_corner1",
+        "--channel",
+        "z",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    csv.to_str().unwrap().to_string()
+}
+
+fn verdict(args: &[&str]) -> serde_json::Value {
+    serde_json::from_slice(&succeeds(args).stdout).unwrap()
+}
+
 #[test]
-fn paper_then_diagnose_and_the_errors_around_them() {
-    let fmu = interop::fmu_path();
-    let fmu = fmu.to_str().unwrap();
-    let dir = tempdir();
-    let out = dir.join("paper");
-    let run = succeeds(&["paper", "--fmu", fmu, "--out", out.to_str().unwrap()]);
-    assert!(String::from_utf8_lossy(&run.stdout).contains("report.md"));
-    for file in [
-        "report.md",
-        "report.json",
-        "dataset.csv",
-        "model.json",
-        "recording.rrd",
-    ] {
-        assert!(out.join(file).exists(), "{file}");
-    }
+fn paper_writes_every_file_and_a_complete_report() {
+    let out = paper_dir();
+    assert_eq!(
+        files(out),
+        [
+            "dataset.csv",
+            "model.json",
+            "recording.rrd",
+            "report.json",
+            "report.md"
+        ]
+    );
     let report: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
-    for key in ["table3", "validation", "table4", "table5"] {
+    for key in [
+        "table3",
+        "validation",
+        "table4",
+        "table5",
+        "exposure",
+        "recording",
+    ] {
         assert!(report.get(key).is_some(), "{key}");
     }
-    assert!(
+    assert_eq!(
         report["validation"]["confusion_matrix"]
             .as_array()
             .unwrap()
-            .len()
-            == 4
+            .len(),
+        4
     );
     assert!(report["table3"][0]["membership"].as_f64().unwrap() > 0.0);
-    let model = out.join("model.json");
-    let model = model.to_str().unwrap();
+}
 
-    // A fresh run on a rough road through the FMU: an unknown pattern, and
-    // a recording of the diagnosis.
+#[test]
+fn a_rough_road_is_an_unknown_pattern_with_a_recording() {
+    let dir = tempdir("cli-rough");
     let rrd = dir.join("diagnosis.rrd");
     let rough = succeeds(&[
         "diagnose",
         "--model",
-        model,
+        &model(),
         "--fmu",
-        fmu,
+        &fmu(),
         "--set",
         "road_amplitude=0.015",
         "--set",
@@ -80,57 +150,81 @@ fn paper_then_diagnose_and_the_errors_around_them() {
     ]);
     assert!(String::from_utf8_lossy(&rough.stdout).contains("UNKNOWN PATTERN"));
     assert!(std::fs::metadata(&rrd).unwrap().len() > 1000);
-    assert!(!dir.join("diagnosis.rrd.partial").exists());
+    assert_eq!(files(&dir), ["diagnosis.rrd"]);
+}
 
-    // A CSV of a usual run, with the sensor noise the model was trained
-    // with (a noise-free signal is not what an accelerometer gives): a
-    // trusted verdict.
-    let csv = dir.join("run.csv");
-    succeeds(&[
-        "simulate",
-        "--fmu",
-        fmu,
-        "--set",
-        "fault_reduction=1.0",
-        "--channel",
-        "acc_corner1",
-        "--channel",
-        "z",
-        "--out",
-        csv.to_str().unwrap(),
-    ]);
-    let verdict = succeeds(&[
-        "diagnose",
-        "--model",
-        model,
-        "--csv",
-        csv.to_str().unwrap(),
-        "--noise-seed",
-        "77",
-        "--json",
-    ]);
-    let v: serde_json::Value = serde_json::from_slice(&verdict.stdout).unwrap();
+#[test]
+fn a_fresh_fmu_run_gets_the_models_sensor_noise_by_default() {
+    let run = |extra: &[&str]| {
+        let mut args = vec!["diagnose", "--json", "--fmu"];
+        let (fmu, model) = (fmu(), model());
+        args.push(&fmu);
+        args.extend(["--model", &model, "--set", "fault_reduction=0.3"]);
+        args.extend(extra);
+        verdict(&args)
+    };
+    let noisy = run(&[]);
+    assert_eq!(noisy["class"], "Good", "{noisy}");
+    assert_eq!(noisy["unknown_pattern"], false, "{noisy}");
+    assert_eq!(noisy["noise"]["rms"], 0.01);
+    assert_eq!(noisy["noise"]["seed"], 0);
+    let clean = run(&["--no-noise"]);
+    assert!(clean["noise"].is_null());
+    assert_eq!(
+        clean["unknown_pattern"], true,
+        "a clean signal is not what was learned"
+    );
+}
+
+#[test]
+fn a_csv_of_a_usual_run_is_read_right_and_trusted() {
+    let csv = simulated("cli-csv", "0.01");
+    let v = verdict(&["diagnose", "--model", &model(), "--csv", &csv, "--json"]);
     assert_eq!(v["class"], "Fail high");
     assert_eq!(v["unknown_pattern"], false);
+}
 
-    // Bad input: one line, non-zero exit.
-    let text = std::fs::read_to_string(model).unwrap();
+#[test]
+fn a_csv_sampled_faster_is_resampled_to_the_models_rate() {
+    let fast = simulated("cli-200hz", "0.005");
+    let slow = simulated("cli-100hz", "0.01");
+    let at = |csv: &str| verdict(&["diagnose", "--model", &model(), "--csv", csv, "--json"]);
+    let (fast, slow) = (at(&fast), at(&slow));
+    assert_eq!(fast["class"], "Fail high", "{fast}");
+    assert_eq!(fast["unknown_pattern"], false, "{fast}");
+    assert_eq!(fast["class"], slow["class"]);
+}
+
+#[test]
+fn a_csv_sampled_slower_is_refused() {
+    let csv = simulated("cli-50hz", "0.02");
+    fails_with(
+        &diagnostics(&["diagnose", "--model", &model(), "--csv", &csv]),
+        "sampled at 50 Hz, below the model's 100 Hz",
+    );
+}
+
+#[test]
+fn a_model_of_another_schema_version_is_refused_naming_both() {
+    let dir = tempdir("cli-schema");
+    let text = std::fs::read_to_string(model()).unwrap();
     let old = dir.join("old.json");
     std::fs::write(
         &old,
-        text.replacen("\"schema_version\": 1", "\"schema_version\": 99", 1),
+        text.replacen("\"schema_version\": 2", "\"schema_version\": 1", 1),
     )
     .unwrap();
+    let csv = simulated("cli-schema-csv", "0.01");
     fails_with(
-        &diagnostics(&[
-            "diagnose",
-            "--model",
-            old.to_str().unwrap(),
-            "--csv",
-            csv.to_str().unwrap(),
-        ]),
-        "schema version 99",
+        &diagnostics(&["diagnose", "--model", old.to_str().unwrap(), "--csv", &csv]),
+        "has model schema version 1; this program reads version 2",
     );
+}
+
+#[test]
+fn a_truncated_model_is_refused() {
+    let dir = tempdir("cli-cut");
+    let text = std::fs::read_to_string(model()).unwrap();
     let cut = dir.join("cut.json");
     std::fs::write(&cut, &text[..text.len() / 2]).unwrap();
     fails_with(
@@ -138,90 +232,131 @@ fn paper_then_diagnose_and_the_errors_around_them() {
             "diagnose",
             "--model",
             cut.to_str().unwrap(),
-            "--csv",
-            csv.to_str().unwrap(),
+            "--fmu",
+            &fmu(),
         ]),
         "truncated",
     );
+}
+
+#[test]
+fn a_csv_without_the_channel_is_refused() {
+    let dir = tempdir("cli-channel");
     let other = dir.join("other.csv");
     std::fs::write(&other, "time,z\n0,0\n0.01,0\n").unwrap();
     fails_with(
         &diagnostics(&[
             "diagnose",
             "--model",
-            model,
+            &model(),
             "--csv",
             other.to_str().unwrap(),
         ]),
         "no channel 'acc_corner1'",
     );
+}
+
+#[test]
+fn an_unknown_variable_is_refused_and_leaves_nothing() {
+    let dir = tempdir("cli-unknown");
+    let out = dir.join("x.csv");
     fails_with(
         &diagnostics(&[
             "simulate",
             "--fmu",
-            fmu,
+            &fmu(),
             "--set",
             "no_such=1",
             "--out",
-            dir.join("x.csv").to_str().unwrap(),
+            out.to_str().unwrap(),
         ]),
         "no variable 'no_such'",
     );
-    assert!(!dir.join("x.csv").exists(), "a failed run leaves no output");
+    assert!(files(&dir).is_empty(), "{:?}", files(&dir));
+}
+
+#[test]
+fn a_run_that_diverges_is_refused_and_leaves_nothing() {
+    let dir = tempdir("cli-diverges");
+    let out = dir.join("y.csv");
     fails_with(
         &diagnostics(&[
             "simulate",
             "--fmu",
-            fmu,
+            &fmu(),
             "--set",
             "solver_step=1",
             "--step",
             "1",
             "--out",
-            dir.join("y.csv").to_str().unwrap(),
+            out.to_str().unwrap(),
         ]),
         "non-finite",
     );
-    assert!(!dir.join("y.csv").exists());
+    assert!(files(&dir).is_empty(), "{:?}", files(&dir));
 }
 
 #[test]
-fn health_of_a_csv_and_of_an_fmu_run_and_its_errors() {
-    let fmu = interop::fmu_path();
-    let fmu = fmu.to_str().unwrap();
-    let dir = tempdir_named("health");
-    let csv = dir.join("rough.csv");
-    succeeds(&[
-        "simulate",
-        "--fmu",
-        fmu,
-        "--set",
-        "road_class=3",
-        "--channel",
-        "acc_seat",
-        "--out",
-        csv.to_str().unwrap(),
-    ]);
-    let json = |args: &[&str]| -> serde_json::Value {
-        serde_json::from_slice(&succeeds(args).stdout).unwrap()
-    };
-    let from_csv = json(&["health", "--csv", csv.to_str().unwrap(), "--json"]);
-    let from_fmu = json(&["health", "--fmu", fmu, "--set", "road_class=3", "--json"]);
+fn a_device_is_not_replaced_by_an_output() {
+    fails_with(
+        &diagnostics(&[
+            "simulate",
+            "--fmu",
+            &fmu(),
+            "--stop-time",
+            "1",
+            "--out",
+            "/dev/null",
+        ]),
+        "/dev/null exists and is not a regular file",
+    );
+    assert!(Path::new("/dev/null").exists());
+}
+
+/// A rough road's seat acceleration, written once.
+fn rough_csv() -> &'static str {
+    static CSV: OnceLock<String> = OnceLock::new();
+    CSV.get_or_init(|| {
+        let csv = tempdir("cli-health").join("rough.csv");
+        succeeds(&[
+            "simulate",
+            "--fmu",
+            &fmu(),
+            "--set",
+            "road_class=3",
+            "--channel",
+            "acc_seat",
+            "--out",
+            csv.to_str().unwrap(),
+        ]);
+        csv.to_str().unwrap().to_string()
+    })
+}
+
+#[test]
+fn health_of_a_csv_equals_that_of_the_same_fmu_run() {
+    let from_csv = verdict(&["health", "--csv", rough_csv(), "--json"]);
+    let from_fmu = verdict(&["health", "--fmu", &fmu(), "--set", "road_class=3", "--json"]);
     assert_eq!(from_csv, from_fmu, "the CSV holds the run");
     assert!(from_csv["a_w"].as_f64().unwrap() > 0.3);
     assert_eq!(from_csv["valid_up_to_hz"].as_f64(), Some(50.0));
+}
+
+#[test]
+fn health_prints_its_figures_and_writes_a_recording() {
+    let dir = tempdir("cli-health-rrd");
     let rrd = dir.join("health.rrd");
     let text = succeeds(&[
         "health",
         "--csv",
-        csv.to_str().unwrap(),
+        rough_csv(),
         "--daily-hours",
         "8",
         "--rrd",
         rrd.to_str().unwrap(),
     ]);
     let stdout = String::from_utf8_lossy(&text.stdout);
-    assert!(rrd.exists());
+    assert_eq!(files(&dir), ["health.rrd"]);
     for words in [
         "Wk weighting",
         "valid up to 50 Hz",
@@ -232,66 +367,71 @@ fn health_of_a_csv_and_of_an_fmu_run_and_its_errors() {
     ] {
         assert!(stdout.contains(words), "{words}: {stdout}");
     }
+}
 
-    fails_with(
-        &diagnostics(&[
-            "health",
+/// `health` refuses each bad input with one line naming it.
+fn health_refuses(args: &[&str], words: &str) {
+    let mut all = vec!["health"];
+    all.extend(args);
+    fails_with(&diagnostics(&all), words);
+}
+
+#[test]
+fn health_refuses_a_road_class_and_a_gd0_together() {
+    health_refuses(
+        &[
             "--fmu",
-            fmu,
+            &fmu(),
             "--set",
             "road_class=3",
             "--set",
             "road_gd0=1e-4",
-        ]),
+        ],
         "not both",
     );
-    fails_with(
-        &diagnostics(&["health", "--fmu", fmu, "--set", "road_class=9"]),
-        "road_class",
-    );
-    fails_with(
-        &diagnostics(&[
-            "health",
-            "--fmu",
-            fmu,
-            "--channel",
-            "acc_corner1",
-            "--from",
-            "50",
-        ]),
+}
+
+#[test]
+fn health_refuses_a_road_class_out_of_range() {
+    health_refuses(&["--fmu", &fmu(), "--set", "road_class=9"], "road_class");
+}
+
+#[test]
+fn health_refuses_a_start_past_the_end() {
+    health_refuses(
+        &["--fmu", &fmu(), "--channel", "acc_corner1", "--from", "50"],
         "ends before t = 50 s",
     );
-    let other = dir.join("other.csv");
+}
+
+#[test]
+fn health_refuses_a_csv_without_the_channel() {
+    let other = tempdir("cli-health-channel").join("other.csv");
     std::fs::write(&other, "time,z\n0,0\n0.01,0\n").unwrap();
-    fails_with(
-        &diagnostics(&["health", "--csv", other.to_str().unwrap()]),
-        "no channel 'acc_seat'",
-    );
-    let uneven = dir.join("uneven.csv");
+    health_refuses(&["--csv", other.to_str().unwrap()], "no channel 'acc_seat'");
+}
+
+#[test]
+fn health_refuses_an_uneven_time_axis() {
+    let uneven = tempdir("cli-health-uneven").join("uneven.csv");
     std::fs::write(&uneven, "time,acc_seat\n0,0\n0.01,0\n0.03,0\n").unwrap();
-    fails_with(
-        &diagnostics(&["health", "--csv", uneven.to_str().unwrap(), "--from", "0"]),
+    health_refuses(
+        &["--csv", uneven.to_str().unwrap(), "--from", "0"],
         "constant interval",
     );
-    let bad = diagnostics(&[
-        "health",
-        "--csv",
-        csv.to_str().unwrap(),
-        "--weighting",
-        "wz",
-    ]);
+}
+
+#[test]
+fn health_refuses_more_hours_than_a_day() {
+    health_refuses(
+        &["--csv", rough_csv(), "--daily-hours", "1e6"],
+        "daily hours = 1000000 exceed a day",
+    );
+}
+
+#[test]
+fn health_refuses_an_unknown_weighting() {
+    let bad = diagnostics(&["health", "--csv", rough_csv(), "--weighting", "wz"]);
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("not a weighting"));
-}
-
-fn tempdir() -> std::path::PathBuf {
-    tempdir_named("cli")
-}
-
-/// A fresh folder under the target directory, removed at the next run.
-fn tempdir_named(name: &str) -> std::path::PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
 }

@@ -1,17 +1,21 @@
 //! The paper's pipeline end to end through the bundled FMU: the outcome the
 //! paper reports must come out of our own simulation and learning.
 
-use diagnostics::pipeline::TrainParams;
-use diagnostics::report::{self, PaperRun};
+#![forbid(unsafe_code)]
+
+use std::sync::OnceLock;
+
+use diagnostics::model::paper::TrainParams;
+use diagnostics::paper::{self, PaperRun};
 use diagnostics::scenario::Scenario;
 
-fn paper(threads: usize) -> PaperRun {
+fn paper_on(threads: usize) -> PaperRun {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .unwrap();
     pool.install(|| {
-        report::run(
+        paper::run(
             &interop::fmu_path(),
             &Scenario::default(),
             &TrainParams::default(),
@@ -20,9 +24,15 @@ fn paper(threads: usize) -> PaperRun {
     .expect("the paper pipeline runs")
 }
 
+/// The paper run on two threads, shared by the tests that read it.
+fn paper_run() -> &'static PaperRun {
+    static RUN: OnceLock<PaperRun> = OnceLock::new();
+    RUN.get_or_init(|| paper_on(2))
+}
+
 #[test]
 fn the_paper_pipeline_gives_the_papers_findings() {
-    let run = paper(2);
+    let run = paper_run();
     let r = &run.report;
     assert_eq!(r.runs, 46, "10 % to 100 % in 2 % steps");
 
@@ -111,17 +121,17 @@ fn the_paper_pipeline_gives_the_papers_findings() {
 
 #[test]
 fn results_do_not_depend_on_the_thread_count() {
-    let one = paper(1);
-    let two = paper(2);
-    assert_eq!(one.report, two.report);
-    assert_eq!(one.model, two.model);
+    let one = paper_on(1);
+    let two = paper_run();
+    assert_eq!(&one.report, &two.report);
+    assert_eq!(&one.model, &two.model);
 }
 
 #[test]
 fn the_usual_road_is_trusted_whatever_the_sensor_noise() {
     // The verdict on a usual-road run must not hang on one noise draw: 30
     // fresh noise seeds, each run read right and inside the clusters.
-    let run = paper(2);
+    let run = paper_run();
     let scenario = Scenario::default();
     let fmu = diagnostics::cosim::Fmu::open(&interop::fmu_path()).unwrap();
     for (reduction, class) in [(30.0, "Good"), (100.0, "Fail high")] {
@@ -147,7 +157,7 @@ fn the_usual_road_is_trusted_whatever_the_sensor_noise() {
 /// The exposure study: every road at every severity, judged as ISO 2631-1
 /// says, and physically sound.
 fn driver_exposure(rows: &[diagnostics::exposure::ExposureRow]) {
-    use diagnostics::health::{CAUTION_AW, Zone};
+    use diagnostics::health::Zone;
     assert_eq!(rows.len(), 3 * 11, "sine, class A, class C at 0-100 %");
     assert!(
         rows.iter().all(|r| r.channel == "acc_seat"),
@@ -174,9 +184,14 @@ fn driver_exposure(rows: &[diagnostics::exposure::ExposureRow]) {
         for e in [&s.exposure, &a.exposure, &c.exposure] {
             assert_eq!(e.valid_up_to_hz, 50.0);
             assert!((e.duration - 19.0).abs() < 1e-9, "21-40 s: {}", e.duration);
-            assert!((e.a8 - e.a_w * (e.daily_hours / 8.0).sqrt()).abs() < 1e-12);
-            let at_edge = e.a_w * (e.caution_hours / 8.0).sqrt();
-            assert!((at_edge - CAUTION_AW.0).abs() < 1e-9);
+            // ISO 2631-1 Annex B with the standard's numbers: 2 h a day is
+            // a quarter of 8 h, so A(8) is half of a_w; the caution zone
+            // starts at A(8) = 0.43 m/s2, reached after T hours where
+            // a_w^2 T = 0.43^2 x 8 h = 1.4792 m2/s4 h.
+            assert_eq!(e.daily_hours, 2.0);
+            assert!((e.a8 - 0.5 * e.a_w).abs() < 1e-12, "{} {}", e.a8, e.a_w);
+            let dose = e.a_w * e.a_w * e.caution_hours;
+            assert!((dose - 1.4792).abs() < 1e-9, "{dose}");
             assert!(e.mtvv >= e.a_w && e.crest_factor > 1.0);
         }
     }

@@ -6,6 +6,8 @@
 //! - [`fmi2`]: the FMI 2.0 glue, knowing nothing of the physics;
 //! - [`suspension`]: the variable table that joins the two.
 
+#![deny(unsafe_code)]
+
 pub mod fmi2;
 pub mod model;
 pub mod roughness;

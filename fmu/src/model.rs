@@ -1,6 +1,6 @@
 //! The paper's nonlinear 7-DOF full-car model (Section 2.2, Eq. 1-9, Table 1),
-//! with the sign and unit conventions of issue #2. Pure physics: nothing here
-//! knows about FMI.
+//! with the conventions below (the paper's equations have sign typos). Pure
+//! physics: nothing here knows about FMI.
 //!
 //! Corners are 1 front-left, 2 front-right, 3 rear-left, 4 rear-right (index
 //! 0..4 here). Heights are measured from static equilibrium, so gravity drops
@@ -99,7 +99,8 @@ impl Road {
 }
 
 impl Default for Params {
-    /// Table 1 of the paper, the fault and road defaults of issue #2.
+    /// Table 1 of the paper on a 5 mm, 5 m sine road at 10 m/s; no fault
+    /// until a reduction is set (then at corner 1 from t = 20 s).
     fn default() -> Self {
         Params {
             body_mass: 1000.0,

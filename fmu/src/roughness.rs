@@ -11,6 +11,8 @@
 use std::f64::consts::PI;
 use std::sync::Arc;
 
+use rand_xoshiro::SplitMix64;
+use rand_xoshiro::rand_core::{Rng, SeedableRng};
 use realfft::RealFftPlanner;
 use realfft::num_complex::Complex;
 
@@ -49,7 +51,7 @@ impl Track {
     /// shifted so that the track starts at height 0.
     fn generate(gd0: f64, seed: u64) -> Track {
         let dn = 1.0 / LENGTH;
-        let mut phases = SplitMix64(seed);
+        let mut phases = SplitMix64::seed_from_u64(seed);
         let mut planner = RealFftPlanner::<f64>::new();
         let inverse = planner.plan_fft_inverse(SAMPLES);
         let mut spectrum = inverse.make_input_vec();
@@ -61,7 +63,7 @@ impl Track {
             let amplitude = (2.0 * psd(gd0, n) * dn).sqrt();
             // realfft's inverse sums X[k] e^{+i 2 pi k j / N} over both halves
             // of the spectrum, so X[k] = A/2 e^{i phi} yields A cos(. + phi).
-            let line = Complex::from_polar(0.5 * amplitude, 2.0 * PI * phases.unit());
+            let line = Complex::from_polar(0.5 * amplitude, 2.0 * PI * unit(&mut phases));
             spectrum[k] = line;
             slope_spectrum[k] = line * Complex::new(0.0, 2.0 * PI * n);
         }
@@ -149,29 +151,15 @@ impl std::fmt::Debug for Surface {
     }
 }
 
-/// splitmix64 (Steele, Lea and Flood 2014): a tiny generator whose output is
-/// fixed by the seed alone, so a road is the same in every tool.
-struct SplitMix64(u64);
-
-impl SplitMix64 {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1).
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
+/// Uniform in [0, 1) from splitmix64 (Steele, Lea and Flood 2014), whose
+/// output is fixed by the seed alone, so a road is the same in every tool.
+fn unit(g: &mut SplitMix64) -> f64 {
+    (g.next_u64() >> 11) as f64 / (1u64 << 53) as f64
 }
 
 /// An independent stream seed for track `index` of road `seed`.
 fn mix(seed: u64, index: u64) -> u64 {
-    let mut g = SplitMix64(seed ^ index.wrapping_mul(0xD1B5_4A32_D192_ED03));
-    g.next()
+    SplitMix64::seed_from_u64(seed ^ index.wrapping_mul(0xD1B5_4A32_D192_ED03)).next_u64()
 }
 
 #[cfg(test)]
@@ -193,14 +181,14 @@ mod tests {
         let gd0 = 256e-6;
         let seed = mix(7, 0);
         let track = Track::generate(gd0, seed);
-        let mut phases = SplitMix64(seed);
+        let mut phases = SplitMix64::seed_from_u64(seed);
         let first = (BAND.0 * LENGTH).ceil() as usize;
         let last = (BAND.1 * LENGTH).floor() as usize;
         let lines: Vec<(f64, f64, f64)> = (first..=last)
             .map(|k| {
                 let n = k as f64 / LENGTH;
                 let a = (2.0 * psd(gd0, n) / LENGTH).sqrt();
-                (n, a, 2.0 * PI * phases.unit())
+                (n, a, 2.0 * PI * unit(&mut phases))
             })
             .collect();
         let sum = |s: f64| -> f64 {

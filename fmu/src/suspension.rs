@@ -1,6 +1,6 @@
 //! The car as an FMU: the variable table that joins the physics of
 //! [`crate::model`] to the FMI glue of [`crate::fmi2`]. Names follow Table 1
-//! of the paper and issue #2. Value references: parameters from 0, inputs
+//! of the paper. Value references: parameters from 0, inputs
 //! from 100, outputs from 200.
 
 use std::cell::Cell;

@@ -1,6 +1,8 @@
 //! The FMI interface as the safe slave sees it: the variable table, the
 //! committed model description, the state machine and FMU states.
 
+#![forbid(unsafe_code)]
+
 use suspension::Exported as Fmu;
 use suspension::fmi2::{Causality, Fail, Mode, Model, Slave, Snapshot, description};
 

@@ -1,5 +1,7 @@
 //! Tests that would catch wrong physics in the full-car model.
 
+#![forbid(unsafe_code)]
+
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use suspension::model::{Car, DOF, Params};
 

@@ -1,6 +1,8 @@
 //! ISO 8608 roughness and the driver's seat: the generated road has the
-//! standard's spectrum, is fixed by its seed, and reaches the car as issue #5
-//! says.
+//! standard's spectrum, is fixed by its seed, and reaches all four wheels,
+//! the rear ones (a + b) / V after the front.
+
+#![forbid(unsafe_code)]
 
 use realfft::RealFftPlanner;
 use suspension::model::{Car, Params};

@@ -3,6 +3,8 @@
 //! importer, and natively on an ISO 8608 class C road (roughness synthesis
 //! included). Real-time factor = 40 s / the time per run.
 
+#![forbid(unsafe_code)]
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};

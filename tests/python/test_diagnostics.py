@@ -24,20 +24,22 @@ def diagnose(csv_path, model):
 
 
 @pytest.mark.parametrize(
-    "start, want, unknown",
+    "start, interval, want, unknown",
     [
-        ({"fault_reduction": 0.2}, "Good", False),
-        ({"fault_reduction": 0.7}, "Fail", False),
-        ({"fault_reduction": 0.2, "road_amplitude": 0.015}, None, True),
+        ({"fault_reduction": 0.2}, 0.01, "Good", False),
+        ({"fault_reduction": 0.7}, 0.01, "Fail", False),
+        # Sampled at 200 Hz: resampled to the model's 100 Hz, same verdict.
+        ({"fault_reduction": 0.7}, 0.005, "Fail", False),
+        ({"fault_reduction": 0.2, "road_amplitude": 0.015}, 0.01, None, True),
     ],
 )
-def test_an_fmpy_csv_is_diagnosed(fmu, tmp_path, start, want, unknown):
+def test_an_fmpy_csv_is_diagnosed(fmu, tmp_path, start, interval, want, unknown):
     paper = os.environ.get("PAPER_DIR", str(ROOT / "target/paper-test"))
     model = os.path.join(paper, "model.json")
     if not os.path.exists(model):
         pytest.fail(f"{model} is missing: run `cargo xtask test`")
     result = simulate_fmu(
-        fmu, fmi_type="CoSimulation", stop_time=40, output_interval=0.01,
+        fmu, fmi_type="CoSimulation", stop_time=40, output_interval=interval,
         start_values=start, output=["acc_corner1", "z"],
     )
     path = tmp_path / "fmpy.csv"

@@ -1,5 +1,5 @@
 """The recording read back by the official rerun tools of the same version:
-every entity the issue names is there, and nothing written is lost."""
+every entity the viewer's layout needs is there, and nothing written is lost."""
 
 import json
 import os
@@ -60,6 +60,9 @@ def test_every_named_entity_is_there(paper):
         "/training/gradient_norm",
         "/training/confusion_matrix",
         "/training/confusion_matrix_table",
+        "/training/charts/loss",
+        "/training/charts/gradient_norm",
+        "/health/charts/a8/class_c",
         "/tables/table3",
         "/tables/table4",
         "/tables/table5",
@@ -99,15 +102,56 @@ def test_nothing_written_is_lost(paper):
     assert points == summary["pca_points"]
 
 
-def test_a_blueprint_comes_with_the_recording(paper):
-    path, _, _ = paper
-    (blueprint,) = rrx.RrdReader(path).blueprints()
+def blueprint_of(path):
+    """The blueprint's views as (kind, name, origin), its named containers
+    and the timeline it opens on, read back by rerun's own reader."""
+    reader = rrx.RrdReader(path)
+    (blueprint,) = reader.blueprints()
     assert blueprint.application_id == "suspension_diagnostics"
-    # The blueprint's views, as the rerun CLI prints them.
-    out = subprocess.run([rerun_cli(), "rrd", "print", str(path)], capture_output=True, text=True)
-    assert out.returncode == 0, out.stderr
-    views = [line for line in out.stdout.splitlines() if "ViewBlueprint:display_name" in line]
-    assert len(views) == 17, len(views)  # 7 time series, 4 spatial, 6 documents
+    store = reader.stream(store=blueprint).collect()
+    parts = ["class_identifier", "display_name", "space_origin"]
+    table = store.reader(
+        index="blueprint", contents={"/view/**": [f"ViewBlueprint:{p}" for p in parts]}
+    ).to_arrow_table()
+    views = {}
+    for name in table.column_names:
+        if ":ViewBlueprint:" in name:
+            entity, _, part = name.split(":", 2)
+            value = next(v for v in table.column(name).to_pylist() if v)
+            views.setdefault(entity, {})[part] = value[0]
+    containers = store.reader(
+        index="blueprint", contents={"/container/**": ["ContainerBlueprint:display_name"]}
+    ).to_arrow_table()
+    names = [
+        next(v for v in containers.column(c).to_pylist() if v)[0]
+        for c in containers.column_names
+        if c.endswith("ContainerBlueprint:display_name")
+    ]
+    panel = store.reader(index="blueprint", contents="/time_panel").to_arrow_table()
+    timeline = next(
+        next(v for v in panel.column(c).to_pylist() if v)[0]
+        for c in panel.column_names
+        if c.endswith("TimePanelBlueprint:timeline")
+    )
+    return [tuple(v[p] for p in parts) for v in views.values()], names, timeline
+
+
+def test_the_blueprint_has_a_tab_per_topic_and_every_view_shows_data(paper):
+    path, _, store = paper
+    views, containers, timeline = blueprint_of(path)
+    assert {"Traces", "Clusters and outliers", "Training", "Health", "Tables"} <= set(containers)
+    assert timeline == "sim_time"
+    kinds = sorted(kind for kind, _, _ in views)
+    # 5 time series, 3 spatial 2-D, 1 3-D, 5 bar charts, 6 documents.
+    assert len(views) == 20, views
+    assert kinds.count("TimeSeries") == 5 and kinds.count("BarChart") == 5, kinds
+    paths = set(store.schema().entity_paths())
+    for kind, name, origin in views:
+        under = [p for p in paths if p == origin or p.startswith(origin + "/")]
+        assert under, f"view '{name}' has no data at {origin}"
+        if kind == "TimeSeries":
+            # On the timeline the viewer opens with, so not empty at first.
+            assert count_scalars(store, "sim_time", origin + "/**") > 0, name
 
 
 def test_a_health_recording_holds_the_signal_its_weighting_and_figures(fmu, tmp_path):

@@ -44,8 +44,8 @@ def training_scores(paper):
 def test_scaler_and_pca_equal_scikit_learn(paper):
     model = paper["model"]
     scaler, z = training_scores(paper)
-    np.testing.assert_allclose(model["scaler"]["mean"], scaler.mean_, rtol=1e-12, atol=1e-15)
-    np.testing.assert_allclose(model["scaler"]["scale"], scaler.scale_, rtol=1e-12)
+    np.testing.assert_allclose(model["classifier"]["scaler"]["mean"], scaler.mean_, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(model["classifier"]["scaler"]["scale"], scaler.scale_, rtol=1e-12)
     pca = PCA(n_components=len(model["pca"]["components"])).fit(z)
     np.testing.assert_allclose(model["pca"]["explained_variance"], pca.explained_variance_, rtol=1e-9)
     np.testing.assert_allclose(

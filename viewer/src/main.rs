@@ -2,7 +2,9 @@
 //! and the file on localhost and prints the address to open. `--native`
 //! hands the file to a `rerun` executable on PATH instead.
 
-use std::io::{BufRead, BufReader, Read, Write};
+#![forbid(unsafe_code)]
+
+use std::io::{BufRead, BufReader, Write};
 use std::net::{TcpListener, TcpStream};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -111,7 +113,6 @@ fn answer(mut stream: TcpStream, bytes: &[u8]) -> std::io::Result<()> {
             )?;
         }
     }
-    let _ = std::io::copy(&mut reader.take(0), &mut std::io::sink());
     Ok(())
 }
 

@@ -4,12 +4,16 @@
 //! - `model-description`: rewrite `modelDescription.xml` from the variable table;
 //! - `paper`: bundle, then the whole paper pipeline through the FMU into
 //!   `target/paper` (report, dataset, model);
-//! - `screenshot`: `docs/viewer.png`, the rerun viewer on the paper run;
+//! - `screenshot`: `docs/viewer-traces.png`, the web viewer on the paper
+//!   run in headless Chromium;
 //! - `test`: format and lint checks, bundle, then every test: Rust
 //!   (`cargo test`) and the Python clients in `tests/python` (fmpy,
 //!   libcosimpy, ecospy) from the `.venv` that `.ci/setup` makes.
 
+#![forbid(unsafe_code)]
+
 use std::io::Write;
+use std::os::unix::fs::PermissionsExt;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
@@ -82,12 +86,17 @@ fn bundle() -> Result<PathBuf, String> {
     let out_dir = target_dir().join("fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let fmu = out_dir.join(format!("{id}.fmu"));
-    // Written beside and renamed, so a failed bundle never looks complete.
-    let partial = out_dir.join(format!(".{id}.fmu.partial"));
+    // Written beside and renamed, so a failed bundle never looks complete;
+    // the partial file goes when `partial` drops.
+    let partial = tempfile::Builder::new()
+        .prefix(&format!(".{id}.fmu."))
+        .suffix(".partial")
+        .permissions(std::fs::Permissions::from_mode(0o666))
+        .tempfile_in(&out_dir)
+        .map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let html = description::documentation_html::<Fmu>();
     let write = || -> zip::result::ZipResult<()> {
-        let file = std::fs::File::create(&partial)?;
-        let mut zip = zip::ZipWriter::new(file);
+        let mut zip = zip::ZipWriter::new(partial.as_file());
         let options = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Deflated);
         let entries: [(String, &[u8]); 3] = [
@@ -102,8 +111,10 @@ fn bundle() -> Result<PathBuf, String> {
         zip.finish()?.sync_all()?;
         Ok(())
     };
-    write().map_err(|e| format!("writing {}: {e}", partial.display()))?;
-    std::fs::rename(&partial, &fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    write().map_err(|e| format!("writing {}: {e}", partial.path().display()))?;
+    partial
+        .persist(&fmu)
+        .map_err(|e| format!("{}: {e}", fmu.display()))?;
     Ok(fmu)
 }
 
@@ -129,28 +140,18 @@ fn paper(fmu: &Path, out: &Path, profile: &str) -> Result<(), String> {
         .arg(out))
 }
 
-/// `docs/viewer.png`: the native rerun viewer (from `.venv`, software
-/// Vulkan from Debian's mesa-vulkan-drivers) on the paper run, headless.
+/// `docs/viewer-traces.png`: the web viewer on the paper run as a new user
+/// first sees it, in headless Chromium (Debian's, from `.ci/setup`).
 fn screenshot() -> Result<(), String> {
     let fmu = bundle()?;
     let paper_dir = target_dir().join("paper");
     paper(&fmu, &paper_dir, "release")?;
-    let rerun = venv("rerun")?;
-    let png = root().join("docs/viewer.png");
-    std::fs::create_dir_all(root().join("docs")).map_err(|e| e.to_string())?;
-    run(Command::new(rerun)
-        .args([
-            "--bind",
-            "127.0.0.1",
-            "--headless",
-            "--window-size",
-            "1400x900",
-            "--screenshot-to",
-        ])
-        .arg(&png)
-        .arg(paper_dir.join("recording.rrd")))?;
-    println!("wrote {}", png.display());
-    Ok(())
+    run(cargo().args(["build", "--release", "--package", "viewer"]))?;
+    run(Command::new(venv("python")?)
+        .arg("tests/python/screenshots.py")
+        .arg(target_dir().join("release/viewer"))
+        .arg(paper_dir.join("recording.rrd"))
+        .arg(root().join("docs")))
 }
 
 fn test() -> Result<(), String> {

@@ -4,6 +4,8 @@
 //! checks, FMU states, the model description and (in `ffi`) the C symbols.
 
 pub mod description;
+// The C boundary: the only place in the crate where `unsafe` is allowed.
+#[allow(unsafe_code)]
 pub(crate) mod ffi;
 mod slave;
 

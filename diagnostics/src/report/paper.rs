@@ -1,213 +1,29 @@
-//! The paper end to end (Sections 4-6): the training sweep through the FMU,
-//! the model, its validation, and the eight test sets of Tables 4 and 5,
-//! then what the paper's title promises and it leaves out, the driver's
-//! exposure to vibration; written as `report.md`, `report.json` and
-//! `recording.rrd` beside the dataset and model.
+//! The paper run as markdown, one function per section; `report.md` is
+//! their concatenation, and the recording shows each section on its own.
 
 use std::fmt::Write;
-use std::path::Path;
 
-use anyhow::{Context, Result};
-use serde::{Deserialize, Serialize};
-
-use crate::cosim::Fmu;
-use crate::dataset::{Dataset, Measured, measure_runs};
+use super::{confusion, pct};
 use crate::exposure::ExposureRow;
 use crate::health::{CAUTION_AW, CAUTION_VDV, hours_text};
-use crate::labels::LabelTable;
-use crate::pipeline::{
-    Cluster, ClusterDistance, DiagnosisModel, Provenance, TrainParams, Validation, Verdict,
-    holdout_mask,
-};
-use crate::scenario::{Run, Scenario};
+use crate::paper::PaperReport;
 
-/// The accuracy the paper reports for its network (Section 5.4).
-pub const PAPER_ACCURACY: f64 = 0.971;
-
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Table3Row {
-    /// 1-based, in severity order.
-    pub cluster: usize,
-    #[serde(flatten)]
-    pub stats: Cluster,
-}
-
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Table4Row {
-    pub set: usize,
-    pub road: String,
-    pub reduction: f64,
-    pub prediction: String,
-    pub confidence: f64,
-    pub outlier: bool,
-    pub outlier_windows: usize,
-    pub windows: usize,
-}
-
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Table5Row {
-    pub set: usize,
-    pub road: String,
-    pub reduction: f64,
-    pub clusters: Vec<ClusterDistance>,
-}
-
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct PaperReport {
-    pub fmu_guid: String,
-    pub runs: usize,
-    pub windows: usize,
-    pub explained_variance_ratio: Vec<f64>,
-    pub table3: Vec<Table3Row>,
-    pub validation: Validation,
-    pub paper_accuracy: f64,
-    pub boundary_margin: f64,
-    pub table4: Vec<Table4Row>,
-    pub table5: Vec<Table5Row>,
-    /// ISO 2631-1 at the driver's seat, by road and fault severity.
-    pub exposure: Vec<ExposureRow>,
-    /// What `recording.rrd` holds, once written.
-    pub recording: Option<crate::recording::RecordingSummary>,
-}
-
-/// Everything the `paper` command computes, with the runs and verdicts
-/// kept for whoever draws them.
-pub struct PaperRun {
-    pub report: PaperReport,
-    pub model: DiagnosisModel,
-    pub dataset: Dataset,
-    pub scenario: Scenario,
-    pub training: Vec<(Run, Measured)>,
-    pub tests: Vec<(Run, Measured, Verdict)>,
-}
-
-pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result<PaperRun> {
-    let fmu = Fmu::open(fmu_path)?;
-    let table = LabelTable::default();
-    let runs = scenario.training_runs();
-    let training = measure_runs(&fmu, scenario, &runs, "sweep")?;
-    let dataset = Dataset::from_runs(scenario, &runs, &training)?;
-    let provenance = Provenance {
-        fmu_guid: Some(fmu.guid().to_string()),
-        scenario: Some(scenario.clone()),
-        dataset: None,
-        train: params.clone(),
-        tool: format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
-    };
-    let measurement = scenario.measurement();
-    let bar = crate::dataset::progress(1, "training");
-    let (model, validation) = DiagnosisModel::fit(
-        &dataset,
-        &table,
-        measurement,
-        scenario.features.clone(),
-        params,
-        provenance,
-    )?;
-    bar.finish_and_clear();
-
-    let tests = scenario.test_runs();
-    let test_runs = measure_runs(&fmu, scenario, &tests, "test sets")?;
-    let mut table4 = Vec::new();
-    let mut table5 = Vec::new();
-    let mut test_verdicts = Vec::new();
-    for (i, (run, measured)) in tests.iter().zip(&test_runs).enumerate() {
-        let verdict = model
-            .diagnose(&measured.signal)
-            .with_context(|| format!("test set {}", run.id))?;
-        table4.push(Table4Row {
-            set: i + 1,
-            road: run.road.label().into(),
-            reduction: run.reduction,
-            prediction: verdict.class.clone(),
-            confidence: verdict.confidence,
-            outlier: verdict.unknown_pattern,
-            outlier_windows: verdict.outlier_windows,
-            windows: verdict.windows,
-        });
-        table5.push(Table5Row {
-            set: i + 1,
-            road: run.road.label().into(),
-            reduction: run.reduction,
-            clusters: verdict.clusters.clone(),
-        });
-        test_verdicts.push((run.clone(), measured.clone(), verdict));
-    }
-    let exposure = crate::exposure::study(&fmu, scenario)?;
-    let report = PaperReport {
-        fmu_guid: fmu.guid().to_string(),
-        runs: runs.len(),
-        windows: dataset.rows.len(),
-        explained_variance_ratio: model.pca.explained_variance_ratio.clone(),
-        table3: model
-            .clusters
-            .iter()
-            .enumerate()
-            .map(|(k, c)| Table3Row {
-                cluster: k + 1,
-                stats: c.clone(),
-            })
-            .collect(),
-        validation,
-        paper_accuracy: PAPER_ACCURACY,
-        boundary_margin: model.boundary_margin,
-        table4,
-        table5,
-        exposure,
-        recording: None,
-    };
-    Ok(PaperRun {
-        report,
-        model,
-        dataset,
-        scenario: scenario.clone(),
-        training: runs.into_iter().zip(training).collect(),
-        tests: test_verdicts,
-    })
-}
-
-impl PaperRun {
-    /// `dataset.csv`, `model.json`, `report.md`, `recording.rrd`, then
-    /// `report.json`: the report comes last, so its presence means the run
-    /// is complete.
-    pub fn write(&mut self, out: &Path, params: &TrainParams) -> Result<()> {
-        std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
-        let _ = std::fs::remove_file(out.join("report.json"));
-        let table = &self.model.labels;
-        let holdout = holdout_mask(&self.dataset, table, params);
-        self.dataset
-            .write_csv(&out.join("dataset.csv"), table, &holdout)?;
-        self.model.save(&out.join("model.json"))?;
-        let md = markdown(&self.report);
-        crate::write_atomically(&out.join("report.md"), |f| {
-            Ok(std::io::Write::write_all(f, md.as_bytes())?)
-        })?;
-        self.report.recording = Some(crate::recording::write(&out.join("recording.rrd"), self)?);
-        crate::write_atomically(&out.join("report.json"), |f| {
-            serde_json::to_writer_pretty(std::io::BufWriter::new(f), &self.report)?;
-            Ok(())
-        })
-    }
-}
-
-fn pct(x: f64) -> String {
-    format!("{:.1} %", 100.0 * x)
-}
-
-/// A confusion matrix as a markdown table (rows: true class).
-pub fn confusion(out: &mut String, classes: &[String], m: &[Vec<usize>]) {
-    let _ = writeln!(out, "| true \\ predicted | {} |", classes.join(" | "));
-    let _ = writeln!(out, "|---|{}", "---|".repeat(classes.len()));
-    for (name, row) in classes.iter().zip(m) {
-        let cells: Vec<String> = row.iter().map(|v| v.to_string()).collect();
-        let _ = writeln!(out, "| {name} | {} |", cells.join(" | "));
-    }
-}
-
-/// The report as readable tables.
+/// The whole report.
 pub fn markdown(r: &PaperReport) -> String {
+    [
+        header(r),
+        table3(r),
+        validation(r),
+        table4(r),
+        table5(r),
+        exposure(&r.exposure),
+    ]
+    .concat()
+}
+
+/// The title and what the run was made of.
+pub fn header(r: &PaperReport) -> String {
     let mut s = String::new();
-    let v = &r.validation;
     let _ = writeln!(
         s,
         "# Suspension fault diagnosis: the paper's pipeline through the FMU\n"
@@ -224,6 +40,12 @@ pub fn markdown(r: &PaperReport) -> String {
             .collect::<Vec<_>>()
             .join(", ")
     );
+    s
+}
+
+/// Table 3: the clusters and the reductions they hold.
+pub fn table3(r: &PaperReport) -> String {
+    let mut s = String::new();
     let _ = writeln!(
         s,
         "## Table 3: K-means clusters (K = 4) of the training windows\n"
@@ -254,6 +76,13 @@ pub fn markdown(r: &PaperReport) -> String {
             c.boundary
         );
     }
+    s
+}
+
+/// The network's validation: three splits, confusion matrices and Table 2's gaps.
+pub fn validation(r: &PaperReport) -> String {
+    let mut s = String::new();
+    let v = &r.validation;
     let _ = writeln!(
         s,
         "\n## Validation of the neural network (20-10 ReLU, L-BFGS)\n"
@@ -316,6 +145,12 @@ pub fn markdown(r: &PaperReport) -> String {
             );
         }
     }
+    s
+}
+
+/// Table 4: each test set's prediction and whether to trust it.
+pub fn table4(r: &PaperReport) -> String {
+    let mut s = String::new();
     let _ = writeln!(
         s,
         "\n## Table 4: predictions on the test sets (noise unseen in training)\n"
@@ -342,6 +177,12 @@ pub fn markdown(r: &PaperReport) -> String {
             t.windows
         );
     }
+    s
+}
+
+/// Table 5: each test set's distance to every cluster.
+pub fn table5(r: &PaperReport) -> String {
+    let mut s = String::new();
     let _ = writeln!(
         s,
         "\n## Table 5: distance of each set's most anomalous window to each cluster\n"
@@ -366,14 +207,15 @@ pub fn markdown(r: &PaperReport) -> String {
             );
         }
     }
-    exposure_markdown(&mut s, &r.exposure);
     s
 }
 
+///
 /// The driver's exposure: a summary per road, then every cell.
-fn exposure_markdown(s: &mut String, rows: &[ExposureRow]) {
+pub fn exposure(rows: &[ExposureRow]) -> String {
+    let mut s = String::new();
     let Some(first) = rows.first() else {
-        return;
+        return s;
     };
     let e = &first.exposure;
     let seat = if first.channel == "acc_seat" {
@@ -439,6 +281,7 @@ fn exposure_markdown(s: &mut String, rows: &[ExposureRow]) {
             e.comfort,
         );
     }
+    s
 }
 
 #[cfg(test)]
@@ -449,21 +292,19 @@ mod tests {
     #[test]
     fn the_exposure_section_names_the_channel_it_judged() {
         let signal: Vec<f64> = (0..3000).map(|i| (0.05 * i as f64).sin()).collect();
-        let exposure = Exposure::assess(&signal, 100.0, 500, &HealthParams::default()).unwrap();
+        let judged = Exposure::assess(&signal, 100.0, 500, &HealthParams::default()).unwrap();
         let row = |channel: &str| ExposureRow {
             road: "sine".into(),
             label: "5-mm sinusoidal".into(),
             channel: channel.into(),
             reduction: 0.0,
-            exposure: exposure.clone(),
+            exposure: judged.clone(),
         };
-        let mut seat = String::new();
-        exposure_markdown(&mut seat, &[row("acc_seat")]);
+        let seat = exposure(&[row("acc_seat")]);
         assert!(
             seat.contains("`acc_seat` (the body's vertical acceleration under the driver's seat)")
         );
-        let mut corner = String::new();
-        exposure_markdown(&mut corner, &[row("acc_corner1")]);
+        let corner = exposure(&[row("acc_corner1")]);
         assert!(corner.contains("`acc_corner1`, Wk weighted"), "{corner}");
         assert!(!corner.contains("seat"), "{corner}");
     }

@@ -1,0 +1,255 @@
+//! The model's clusters in PCA space, in 2-D and 3-D: training windows
+//! coloured by cluster, centroids, outlier radii, and the windows of the
+//! runs diagnosed, those outside every cluster apart.
+
+use anyhow::Result;
+use rerun::{Radius, Rgba32};
+
+use super::Writer;
+use super::entities::{
+    PCA, PCA_2D, PCA_3D, PCA_BOUNDARIES, PCA_CENTROIDS, PCA_OUTLIERS, PCA_TEST_SETS, PCA_TRAINING,
+};
+use crate::model::paper::{PaperModel, Verdict, Windows};
+
+/// Cluster colours, mildest to most severe.
+const COLORS: [[u8; 3]; 4] = [[46, 160, 67], [230, 180, 30], [235, 110, 30], [200, 30, 45]];
+/// Class ids of the diagnosed windows, drawn apart from the clusters.
+const TEST_CLASS: u16 = 10;
+const OUTLIER_CLASS: u16 = 11;
+/// Sizes on screen, whatever the scale of the scores.
+const WINDOW: f32 = 2.0;
+const TEST_WINDOW: f32 = 3.5;
+const CENTROID: f32 = 7.0;
+
+/// A diagnosed run to draw among the clusters.
+pub struct Diagnosed<'a> {
+    /// Names it in the label of its farthest outlier.
+    pub title: String,
+    pub verdict: &'a Verdict,
+}
+
+fn point2(p: &[f64]) -> [f32; 2] {
+    [p[0] as f32, p.get(1).copied().unwrap_or(0.0) as f32]
+}
+
+fn point3(p: &[f64]) -> [f32; 3] {
+    [
+        p[0] as f32,
+        p.get(1).copied().unwrap_or(0.0) as f32,
+        p.get(2).copied().unwrap_or(0.0) as f32,
+    ]
+}
+
+fn circle(center: [f32; 2], radius: f32) -> Vec<[f32; 2]> {
+    (0..=64)
+        .map(|i| {
+            let a = i as f32 / 64.0 * std::f32::consts::TAU;
+            [center[0] + radius * a.cos(), center[1] + radius * a.sin()]
+        })
+        .collect()
+}
+
+impl Writer {
+    /// The clusters, the training windows (if any) and the diagnosed runs.
+    pub(super) fn clusters(
+        &mut self,
+        model: &PaperModel,
+        training: &Windows,
+        runs: &[Diagnosed],
+    ) -> Result<()> {
+        let mut classes: Vec<(u16, String, Rgba32)> = model
+            .clusters
+            .iter()
+            .zip(COLORS)
+            .enumerate()
+            .map(|(k, (c, [r, g, b]))| {
+                let range = match (c.reduction_min, c.reduction_max) {
+                    (Some(a), Some(b)) => format!("{a:.0}-{b:.0} %"),
+                    _ => "no run".into(),
+                };
+                (
+                    k as u16,
+                    format!("cluster {}: {range}", k + 1),
+                    Rgba32::from_rgb(r, g, b),
+                )
+            })
+            .collect();
+        classes.push((
+            TEST_CLASS,
+            "diagnosed window".into(),
+            Rgba32::from_rgb(60, 110, 220),
+        ));
+        classes.push((
+            OUTLIER_CLASS,
+            "outlier (unknown pattern)".into(),
+            Rgba32::from_rgb(150, 30, 200),
+        ));
+        let context = self.entity(PCA);
+        self.rec.log_static(
+            context,
+            &rerun::AnnotationContext::new(
+                classes
+                    .iter()
+                    .map(|(id, label, color)| (*id, label.as_str(), *color)),
+            ),
+        )?;
+
+        let centroids: Vec<&[f64]> = model
+            .clusters
+            .iter()
+            .map(|c| c.centroid.as_slice())
+            .collect();
+        let ids: Vec<u16> = (0..centroids.len() as u16).collect();
+        let labels: Vec<String> = (1..=centroids.len()).map(|k| k.to_string()).collect();
+        let nearest: Vec<u16> = training
+            .distances
+            .iter()
+            .map(|d| {
+                (0..d.len())
+                    .min_by(|&a, &b| d[a].total_cmp(&d[b]))
+                    .unwrap_or(0) as u16
+            })
+            .collect();
+        let radii: Vec<f32> = model
+            .clusters
+            .iter()
+            .map(|c| model.outlier_radius(c) as f32)
+            .collect();
+        let path = |base: &str, leaf: &str| format!("{base}/{leaf}");
+
+        // Training windows below, boundaries above them, centroids on top.
+        let p = self.entity(&path(PCA_2D, PCA_TRAINING));
+        self.rec.log_static(
+            p,
+            &rerun::Points2D::new(training.scores.iter().map(|p| point2(p)))
+                .with_class_ids(nearest.iter().copied())
+                .with_radii([Radius::new_ui_points(WINDOW)])
+                .with_draw_order(1.0)
+                .with_show_labels(false),
+        )?;
+        let p = self.entity(&path(PCA_2D, PCA_BOUNDARIES));
+        self.rec.log_static(
+            p,
+            &rerun::LineStrips2D::new(
+                centroids
+                    .iter()
+                    .zip(&radii)
+                    .map(|(c, r)| circle(point2(c), *r)),
+            )
+            .with_class_ids(ids.clone())
+            .with_radii([Radius::new_ui_points(1.0)])
+            .with_draw_order(2.0)
+            .with_show_labels(false),
+        )?;
+        let p = self.entity(&path(PCA_2D, PCA_CENTROIDS));
+        self.rec.log_static(
+            p,
+            &rerun::Points2D::new(centroids.iter().map(|c| point2(c)))
+                .with_class_ids(ids.clone())
+                .with_labels(labels.clone())
+                .with_radii([Radius::new_ui_points(CENTROID)])
+                .with_draw_order(4.0),
+        )?;
+        let p = self.entity(&path(PCA_3D, PCA_TRAINING));
+        self.rec.log_static(
+            p,
+            &rerun::Points3D::new(training.scores.iter().map(|p| point3(p)))
+                .with_class_ids(nearest.iter().copied())
+                .with_radii([Radius::new_ui_points(WINDOW)])
+                .with_show_labels(false),
+        )?;
+        let p = self.entity(&path(PCA_3D, PCA_CENTROIDS));
+        self.rec.log_static(
+            p,
+            &rerun::Points3D::new(centroids.iter().map(|c| point3(c)))
+                .with_class_ids(ids.clone())
+                .with_labels(labels)
+                .with_radii([Radius::new_ui_points(CENTROID)]),
+        )?;
+        let p = self.entity(&path(PCA_3D, PCA_BOUNDARIES));
+        self.rec.log_static(
+            p,
+            &rerun::Ellipsoids3D::from_centers_and_radii(
+                centroids.iter().map(|c| point3(c)),
+                radii.iter().copied(),
+            )
+            .with_class_ids(ids)
+            .with_fill_mode(rerun::FillMode::MajorWireframe)
+            .with_show_labels(false),
+        )?;
+        self.summary.pca_points += 2 * (training.scores.len() + centroids.len());
+
+        for (i, run) in runs.iter().enumerate() {
+            self.diagnosed(model, &format!("set{}", i + 1), run)?;
+        }
+        Ok(())
+    }
+
+    /// One diagnosed run: windows inside a cluster, and the outliers with
+    /// one label, on the farthest, so that the view stays readable.
+    fn diagnosed(&mut self, model: &PaperModel, name: &str, run: &Diagnosed) -> Result<()> {
+        let w = &run.verdict.windows_analysed;
+        let beyond: Vec<f64> = w.distances.iter().map(|d| model.beyond(d)).collect();
+        let (outside, inside): (Vec<usize>, Vec<usize>) =
+            (0..w.scores.len()).partition(|&i| beyond[i] > 0.0);
+        let farthest = outside
+            .iter()
+            .copied()
+            .max_by(|&a, &b| beyond[a].total_cmp(&beyond[b]));
+        let labels: Vec<String> = outside
+            .iter()
+            .map(|&i| {
+                if Some(i) == farthest {
+                    format!(
+                        "{}: {:.2} beyond the nearest boundary",
+                        run.title, beyond[i]
+                    )
+                } else {
+                    String::new()
+                }
+            })
+            .collect();
+        let at = |rows: &[usize]| -> Vec<&[f64]> {
+            rows.iter().map(|&i| w.scores[i].as_slice()).collect()
+        };
+        for (base, three) in [(PCA_2D, false), (PCA_3D, true)] {
+            let inside_path = self.entity(&format!("{base}/{PCA_TEST_SETS}/{name}"));
+            let outside_path = self.entity(&format!("{base}/{PCA_OUTLIERS}/{name}"));
+            if three {
+                self.rec.log_static(
+                    inside_path,
+                    &rerun::Points3D::new(at(&inside).into_iter().map(point3))
+                        .with_class_ids([TEST_CLASS])
+                        .with_radii([Radius::new_ui_points(TEST_WINDOW)])
+                        .with_show_labels(false),
+                )?;
+                self.rec.log_static(
+                    outside_path,
+                    &rerun::Points3D::new(at(&outside).into_iter().map(point3))
+                        .with_class_ids([OUTLIER_CLASS])
+                        .with_labels(labels.clone())
+                        .with_radii([Radius::new_ui_points(TEST_WINDOW)]),
+                )?;
+            } else {
+                self.rec.log_static(
+                    inside_path,
+                    &rerun::Points2D::new(at(&inside).into_iter().map(point2))
+                        .with_class_ids([TEST_CLASS])
+                        .with_radii([Radius::new_ui_points(TEST_WINDOW)])
+                        .with_draw_order(3.0)
+                        .with_show_labels(false),
+                )?;
+                self.rec.log_static(
+                    outside_path,
+                    &rerun::Points2D::new(at(&outside).into_iter().map(point2))
+                        .with_class_ids([OUTLIER_CLASS])
+                        .with_labels(labels.clone())
+                        .with_radii([Radius::new_ui_points(TEST_WINDOW)])
+                        .with_draw_order(3.0),
+                )?;
+            }
+        }
+        self.summary.pca_points += 2 * w.scores.len();
+        Ok(())
+    }
+}

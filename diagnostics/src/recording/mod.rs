@@ -1,0 +1,154 @@
+//! Rerun recordings (`.rrd`), one module per recording, with the entity
+//! paths of [`entities`] shared by the writers and the [`blueprint`]:
+//!
+//! - [`paper`]: the paper run, with the default layout;
+//! - [`diagnosis`]: one diagnosis among the model's clusters;
+//! - [`health`]: one exposure to vibration.
+
+pub mod blueprint;
+mod clusters;
+pub mod diagnosis;
+pub mod entities;
+pub mod health;
+pub mod paper;
+
+use std::path::Path;
+
+use anyhow::{Context, Result};
+use rerun::blueprint::Blueprint;
+use rerun::{RecordingStream, RecordingStreamBuilder, TimeColumn};
+use serde::{Deserialize, Serialize};
+
+/// What was written, so that a reader can check that nothing was lost.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct RecordingSummary {
+    /// Scalar samples logged on the `sim_time` timeline.
+    pub trace_samples: usize,
+    /// Scalar samples logged on the `iteration` timeline.
+    pub training_samples: usize,
+    /// Points logged in the PCA views (2-D and 3-D together).
+    pub pca_points: usize,
+    /// Scalar samples logged on the `reduction_pct` timeline.
+    pub exposure_samples: usize,
+    /// Every entity path logged to.
+    pub entities: Vec<String>,
+}
+
+/// A recording being written, counting what it holds.
+struct Writer {
+    rec: RecordingStream,
+    summary: RecordingSummary,
+}
+
+impl Writer {
+    /// Notes `path` as logged to.
+    fn entity(&mut self, path: &str) -> String {
+        if !self.summary.entities.iter().any(|e| e == path) {
+            self.summary.entities.push(path.to_string());
+        }
+        path.to_string()
+    }
+
+    /// A whole channel at once on the `sim_time` timeline, as columns.
+    fn trace(&mut self, path: &str, time: &[f64], values: &[f64]) -> Result<()> {
+        let path = self.entity(path);
+        self.rec.send_columns(
+            path,
+            [TimeColumn::new_duration_secs(
+                "sim_time",
+                time.iter().copied(),
+            )],
+            rerun::Scalars::new(values.iter().copied()).columns_of_unit_batches()?,
+        )?;
+        self.summary.trace_samples += values.len();
+        Ok(())
+    }
+
+    /// A whole series at once on the sequence timeline `timeline`; returns
+    /// the number of samples.
+    fn sequence(
+        &mut self,
+        path: &str,
+        timeline: &'static str,
+        indices: &[i64],
+        values: &[f64],
+    ) -> Result<usize> {
+        let path = self.entity(path);
+        self.rec.send_columns(
+            path,
+            [TimeColumn::new_sequence(timeline, indices.iter().copied())],
+            rerun::Scalars::new(values.iter().copied()).columns_of_unit_batches()?,
+        )?;
+        Ok(values.len())
+    }
+
+    /// `values` against `at` as a static bar chart: visible whichever
+    /// timeline the viewer shows.
+    fn bars(&mut self, path: &str, at: &[i64], values: &[f64]) -> Result<()> {
+        let path = self.entity(path);
+        self.rec
+            .log_static(path, &rerun::BarChart::new(values).with_abscissa(at))?;
+        Ok(())
+    }
+
+    /// A static markdown document.
+    fn text(&mut self, path: &str, markdown: impl Into<String>) -> Result<()> {
+        let path = self.entity(path);
+        self.rec
+            .log_static(path, &rerun::TextDocument::from_markdown(markdown.into()))?;
+        Ok(())
+    }
+}
+
+/// Records to `path` atomically ([`crate::atomic::commit`]): a failure
+/// never leaves a recording that looks complete.
+fn save(
+    path: &Path,
+    application_id: &'static str,
+    blueprint: Option<Blueprint>,
+    body: impl FnOnce(&mut Writer) -> Result<()>,
+) -> Result<RecordingSummary> {
+    crate::atomic::commit(path, |partial| {
+        let mut builder = RecordingStreamBuilder::new(application_id);
+        if let Some(blueprint) = blueprint {
+            builder = builder.with_blueprint(blueprint);
+        }
+        let rec = builder
+            .save(partial)
+            .with_context(|| format!("cannot write {}", partial.display()))?;
+        let mut w = Writer {
+            rec,
+            summary: RecordingSummary::default(),
+        };
+        body(&mut w)?;
+        w.rec.flush_blocking().context("flushing the recording")?;
+        Ok(w.summary)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_failing_recording_leaves_nothing() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("run.rrd");
+        let err = save(&path, "test", None, |w| {
+            w.trace("x", &[0.0, 0.01], &[1.0, 2.0])?;
+            anyhow::bail!("the run failed half way")
+        })
+        .unwrap_err();
+        assert!(err.to_string().contains("half way"));
+        let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+        assert!(left.is_empty(), "{left:?}");
+
+        let summary = save(&path, "test", None, |w| {
+            w.trace("x", &[0.0, 0.01], &[1.0, 2.0])
+        })
+        .unwrap();
+        assert_eq!(summary.trace_samples, 2);
+        assert!(std::fs::metadata(&path).unwrap().len() > 100);
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+}
