@@ -1,62 +1,48 @@
-"""docs/viewer-traces.png: the paper recording's default layout as a new
-user first sees it in the web viewer, in headless Chromium.
+"""docs/viewer-*.png: each tab of the paper recording's default layout in
+the web viewer, in headless Chromium, as a new user sees it.
 
-Run by `cargo xtask screenshot` after a paper run:
-    python tests/python/screenshots.py VIEWER RECORDING OUT_DIR
-
-Only the first tab is shot: a click sent through the DevTools protocol
-moves egui's pointer over a tab (it highlights) but does not select it.
+Run by `cargo xtask screenshot`, which writes one recording per tab laid out
+with that tab alone (`examples/tab_recordings.rs`: a click sent through the
+DevTools protocol highlights an egui tab but does not select it):
+    python tests/python/screenshots.py VIEWER RECORDINGS_DIR OUT_DIR
 """
 
 import base64
-import json
 import pathlib
 import shutil
 import subprocess
 import sys
 import tempfile
 import time
-import urllib.request
 
-from test_viewer import CHROMIUM_FLAGS, DevTools, lines_of, wait_for
-
-def shoot(tools, path):
-    shot = tools.call("Page.captureScreenshot", format="png")
-    path.write_bytes(base64.b64decode(shot["data"]))
-    print(f"wrote {path}")
+from test_viewer import lines_of, open_chromium, wait_for
 
 
-def main(viewer_binary, recording, out_dir):
-    out_dir = pathlib.Path(out_dir)
-    viewer = subprocess.Popen([viewer_binary, recording, "--port", "0"], stdout=subprocess.PIPE, text=True)
+def shoot(viewer_binary, recording, png):
+    viewer = subprocess.Popen([viewer_binary, str(recording), "--port", "0"], stdout=subprocess.PIPE, text=True)
     profile = tempfile.mkdtemp()
     browser = None
     try:
         out = lines_of(viewer)
         url = wait_for(out, "viewer: open ", 120).removeprefix("viewer: open ")
-        browser = subprocess.Popen(
-            [shutil.which("chromium"), *CHROMIUM_FLAGS, f"--user-data-dir={profile}",
-             "--remote-debugging-port=0", "about:blank"],
-            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-        )
-        port_file = pathlib.Path(profile) / "DevToolsActivePort"
-        for _ in range(300):
-            if port_file.exists() and port_file.read_text().strip():
-                break
-            time.sleep(0.1)
-        port = port_file.read_text().split()[0]
-        pages = json.load(urllib.request.urlopen(f"http://127.0.0.1:{port}/json/list"))
-        tools = DevTools(next(p for p in pages if p["type"] == "page")["webSocketDebuggerUrl"])
-        tools.call("Page.enable")
+        browser, tools = open_chromium(shutil.which("chromium"), profile)
         tools.call("Page.navigate", url=url)
         wait_for(out, "viewer: served recording.rrd", 90)
-        time.sleep(20)
-        shoot(tools, out_dir / "viewer-traces.png")
+        time.sleep(20)  # real time for the wasm viewer to decode and draw
+        shot = tools.call("Page.captureScreenshot", format="png")
+        png.write_bytes(base64.b64decode(shot["data"]))
+        print(f"wrote {png}")
     finally:
         if browser:
             browser.kill()
         viewer.kill()
         shutil.rmtree(profile, ignore_errors=True)
+
+
+def main(viewer_binary, recordings, out_dir):
+    for recording in sorted(pathlib.Path(recordings).glob("*.rrd")):
+        tab = recording.stem.split("-", 1)[1]
+        shoot(viewer_binary, recording, pathlib.Path(out_dir) / f"viewer-{tab}.png")
 
 
 if __name__ == "__main__":

@@ -70,6 +70,25 @@ class DevTools:
                 return reply.get("result", {})
 
 
+def open_chromium(chromium, profile):
+    """A headless Chromium on a blank page, and the DevTools of that page."""
+    browser = subprocess.Popen(
+        [chromium, *CHROMIUM_FLAGS, f"--user-data-dir={profile}", "--remote-debugging-port=0", "about:blank"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+    )
+    port_file = pathlib.Path(profile) / "DevToolsActivePort"
+    for _ in range(300):
+        if port_file.exists() and port_file.read_text().strip():
+            break
+        time.sleep(0.1)
+    port = port_file.read_text().split()[0]
+    pages = json.load(urllib.request.urlopen(f"http://127.0.0.1:{port}/json/list"))
+    page = next(p for p in pages if p["type"] == "page")
+    tools = DevTools(page["webSocketDebuggerUrl"])
+    tools.call("Page.enable")
+    return browser, tools
+
+
 @pytest.fixture()
 def recording():
     paper = pathlib.Path(os.environ.get("PAPER_DIR", ROOT / "target/paper-test"))
@@ -103,20 +122,7 @@ def test_chromium_loads_the_recording_in_the_web_viewer(recording):
         assert line, "the viewer printed no address"
         url = line.removeprefix("viewer: open ")
         assert url.startswith("http://127.0.0.1:")
-        browser = subprocess.Popen(
-            [chromium, *CHROMIUM_FLAGS, f"--user-data-dir={profile}", "--remote-debugging-port=0", "about:blank"],
-            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-        )
-        port_file = pathlib.Path(profile) / "DevToolsActivePort"
-        for _ in range(300):
-            if port_file.exists() and port_file.read_text().strip():
-                break
-            time.sleep(0.1)
-        port = port_file.read_text().split()[0]
-        pages = json.load(urllib.request.urlopen(f"http://127.0.0.1:{port}/json/list"))
-        page = next(p for p in pages if p["type"] == "page")
-        tools = DevTools(page["webSocketDebuggerUrl"])
-        tools.call("Page.enable")
+        browser, tools = open_chromium(chromium, profile)
         tools.call("Page.navigate", url=url)
         size = recording.stat().st_size
         served = wait_for(out, "viewer: served recording.rrd", 90)

@@ -4,8 +4,8 @@
 //! - `model-description`: rewrite `modelDescription.xml` from the variable table;
 //! - `paper`: bundle, then the whole paper pipeline through the FMU into
 //!   `target/paper` (report, dataset, model);
-//! - `screenshot`: `docs/viewer-traces.png`, the web viewer on the paper
-//!   run in headless Chromium;
+//! - `screenshot`: `docs/viewer-*.png`, each tab of the paper recording in
+//!   the web viewer, in headless Chromium;
 //! - `test`: format and lint checks, bundle, then every test: Rust
 //!   (`cargo test`) and the Python clients in `tests/python` (fmpy,
 //!   libcosimpy, ecospy) from the `.venv` that `.ci/setup` makes.
@@ -140,17 +140,29 @@ fn paper(fmu: &Path, out: &Path, profile: &str) -> Result<(), String> {
         .arg(out))
 }
 
-/// `docs/viewer-traces.png`: the web viewer on the paper run as a new user
-/// first sees it, in headless Chromium (Debian's, from `.ci/setup`).
+/// `docs/viewer-*.png`: each tab of the paper recording's layout in the web
+/// viewer, in headless Chromium (Debian's, from `.ci/setup`), from one
+/// recording per tab laid out with that tab alone.
 fn screenshot() -> Result<(), String> {
     let fmu = bundle()?;
-    let paper_dir = target_dir().join("paper");
-    paper(&fmu, &paper_dir, "release")?;
+    let recordings = target_dir().join("screenshots");
+    run(cargo()
+        .args([
+            "run",
+            "--release",
+            "--package",
+            "diagnostics",
+            "--example",
+            "tab_recordings",
+            "--",
+        ])
+        .arg(&fmu)
+        .arg(&recordings))?;
     run(cargo().args(["build", "--release", "--package", "viewer"]))?;
     run(Command::new(venv("python")?)
         .arg("tests/python/screenshots.py")
         .arg(target_dir().join("release/viewer"))
-        .arg(paper_dir.join("recording.rrd"))
+        .arg(&recordings)
         .arg(root().join("docs")))
 }
 

@@ -23,6 +23,16 @@ pub const PAPER_TABS: [&str; 5] = [
 /// The paper recording's layout; the health tab shows the roads of
 /// `scenario`'s exposure study.
 pub fn paper(scenario: &Scenario) -> Blueprint {
+    layout(paper_tabs(scenario))
+}
+
+/// The layout with only tab `index` of [`PAPER_TABS`], for a picture of it.
+pub fn paper_tab(scenario: &Scenario, index: usize) -> Blueprint {
+    layout(paper_tabs(scenario).into_iter().skip(index).take(1))
+}
+
+/// The tabs of [`PAPER_TABS`], in order.
+fn paper_tabs(scenario: &Scenario) -> Vec<ContainerLike> {
     let mut traces: Vec<ContainerLike> = vec![
         TimeSeriesView::new(format!("training sweep: measured {}", scenario.channel))
             .with_origin(e::TRAINING_RUNS)
@@ -106,20 +116,25 @@ pub fn paper(scenario: &Scenario) -> Blueprint {
     ]);
 
     let [t, c, l, h, r] = PAPER_TABS;
-    Blueprint::new(Tabs::new([
+    vec![
         Grid::new(traces).with_name(t).into(),
         clusters.with_name(c).into(),
         training.with_name(l).into(),
         Grid::new(health).with_name(h).into(),
         tables.with_name(r).into(),
-    ]))
-    // The side panels folded away, so the views have the window.
-    .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
-    .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
-    .with_time_panel(
-        TimePanel::new()
-            .with_timeline("sim_time")
-            .with_play_state(PlayState::Paused)
-            .with_state(PanelState::Collapsed),
-    )
+    ]
+}
+
+/// `tabs` as the viewport, opening on `sim_time`, paused.
+fn layout(tabs: impl IntoIterator<Item = ContainerLike>) -> Blueprint {
+    Blueprint::new(Tabs::new(tabs))
+        // The side panels folded away, so the views have the window.
+        .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
+        .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
+        .with_time_panel(
+            TimePanel::new()
+                .with_timeline("sim_time")
+                .with_play_state(PlayState::Paused)
+                .with_state(PanelState::Collapsed),
+        )
 }

@@ -200,10 +200,7 @@ impl Writer {
             .iter()
             .map(|&i| {
                 if Some(i) == farthest {
-                    format!(
-                        "{}: {:.2} beyond the nearest boundary",
-                        run.title, beyond[i]
-                    )
+                    format!("{}: {:.1} beyond a boundary", run.title, beyond[i])
                 } else {
                     String::new()
                 }

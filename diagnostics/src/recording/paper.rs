@@ -6,6 +6,7 @@
 use std::path::Path;
 
 use anyhow::Result;
+use rerun::blueprint::Blueprint;
 
 use super::clusters::Diagnosed;
 use super::entities as e;
@@ -18,43 +19,49 @@ use crate::paper::PaperRun;
 use crate::report::{confusion, paper as report};
 use crate::scenario::{Road, Run, Scenario};
 
-/// Writes the recording of a paper run to `path`.
+/// Writes the recording of a paper run to `path`, with the default layout.
 pub fn write(path: &Path, paper: &PaperRun) -> Result<RecordingSummary> {
-    save(
-        path,
-        "suspension_diagnostics",
-        Some(super::blueprint::paper(&paper.scenario)),
-        |w| {
-            for (run, measured) in &paper.training {
-                w.run(e::TRAINING_RUNS, run, measured, &paper.scenario)?;
-            }
-            for (run, measured, _) in &paper.tests {
-                w.run(e::TEST_RUNS, run, measured, &paper.scenario)?;
-            }
-            let model = &paper.model;
-            let rows: Vec<usize> = (0..paper.dataset.rows.len()).collect();
-            let training = model.windows(&paper.dataset.matrix(&rows));
-            let tests: Vec<Diagnosed> = paper
-                .tests
-                .iter()
-                .enumerate()
-                .map(|(i, (run, _, verdict))| Diagnosed {
-                    title: format!("Set-{} {} {:.0} %", i + 1, run.road.label(), run.reduction),
-                    verdict,
-                })
-                .collect();
-            w.clusters(model, &training, &tests)?;
-            let v = &paper.report.validation;
-            w.training(model, &v.holdout.confusion_matrix, &v.classes)?;
-            w.exposure(&paper.report.exposure)?;
-            let r = &paper.report;
-            w.text(e::TABLE3, report::table3(r))?;
-            w.text(e::TABLE4, report::table4(r))?;
-            w.text(e::TABLE5, report::table5(r))?;
-            w.text(e::EXPOSURE_TABLE, report::exposure(&r.exposure))?;
-            w.text(e::REPORT, report::markdown(r))
-        },
-    )
+    write_with_layout(path, paper, super::blueprint::paper(&paper.scenario))
+}
+
+/// Writes the recording of a paper run to `path`, laid out by `layout`.
+pub fn write_with_layout(
+    path: &Path,
+    paper: &PaperRun,
+    layout: Blueprint,
+) -> Result<RecordingSummary> {
+    save(path, "suspension_diagnostics", Some(layout), |w| {
+        for (run, measured) in &paper.training {
+            w.run(e::TRAINING_RUNS, run, measured, &paper.scenario)?;
+        }
+        for (run, measured, _) in &paper.tests {
+            w.run(e::TEST_RUNS, run, measured, &paper.scenario)?;
+        }
+        let model = &paper.model;
+        let rows: Vec<usize> = (0..paper.dataset.rows.len()).collect();
+        let training = model.windows(&paper.dataset.matrix(&rows));
+        let tests: Vec<Diagnosed> = paper
+            .tests
+            .iter()
+            .enumerate()
+            .map(|(i, (_, _, verdict))| Diagnosed {
+                // Table 4 names the sets; a short label stays readable
+                // where two sets' outliers lie close together.
+                title: format!("Set-{}", i + 1),
+                verdict,
+            })
+            .collect();
+        w.clusters(model, &training, &tests)?;
+        let v = &paper.report.validation;
+        w.training(model, &v.holdout.confusion_matrix, &v.classes)?;
+        w.exposure(&paper.report.exposure)?;
+        let r = &paper.report;
+        w.text(e::TABLE3, report::table3(r))?;
+        w.text(e::TABLE4, report::table4(r))?;
+        w.text(e::TABLE5, report::table5(r))?;
+        w.text(e::EXPOSURE_TABLE, report::exposure(&r.exposure))?;
+        w.text(e::REPORT, report::markdown(r))
+    })
 }
 
 /// A figure of the exposure study: its entity name and how to read it.
