@@ -320,6 +320,74 @@ fn severity_ordered(
         .collect()
 }
 
+/// The deployed classifier, trained on `deployed`, and the network's three
+/// validations: the paper's hold-out (`deployed`'s test rows), whole runs
+/// held out (windows of one run are near twins), and k-fold
+/// cross-validation; all trainings run in parallel. `y` holds the labels
+/// of the `labelled` rows of `x`.
+fn train_and_validate(
+    data: &Dataset,
+    x: &DMatrix<f64>,
+    y: &[usize],
+    labelled: &[usize],
+    deployed: &Split,
+    params: &TrainParams,
+    classes: usize,
+) -> Result<(Classifier, Score, RunHoldout, KFold)> {
+    let position = |i: usize| labelled.binary_search(&i).expect("a labelled row");
+    let run_names: Vec<String> = labelled.iter().map(|&i| data.rows[i].run.clone()).collect();
+    let labels: Vec<usize> = labelled.iter().map(|&i| y[i]).collect();
+    let whole = run_holdout(
+        &run_names,
+        &labels,
+        params.run_holdout_fraction,
+        params.split_seed,
+    );
+    let whole_runs = Split::holding_out(labelled, |i| whole[position(i)]);
+    let fold_of = stratified_folds(&labels, params.folds, params.split_seed);
+    let folds: Vec<Split> = (0..params.folds)
+        .map(|f| Split::holding_out(labelled, |i| fold_of[position(i)] == f))
+        .collect();
+    let run = |s: &Split| s.run(x, y, &params.mlp, classes);
+    let (trained, (trained_whole, trained_folds)) = rayon::join(
+        || run(deployed),
+        || {
+            rayon::join(
+                || run(&whole_runs),
+                || folds.par_iter().map(run).collect::<Result<Vec<_>>>(),
+            )
+        },
+    );
+    let (trained, trained_whole, trained_folds) = (trained?, trained_whole?, trained_folds?);
+
+    let mut held_out_runs: Vec<String> = whole_runs
+        .test
+        .iter()
+        .map(|&i| data.rows[i].run.clone())
+        .collect();
+    held_out_runs.dedup();
+    let (mut truth, mut predicted) = (Vec::new(), Vec::new());
+    for (split, t) in folds.iter().zip(&trained_folds) {
+        truth.extend(split.test.iter().map(|&i| y[i]));
+        predicted.extend(t.predicted.iter().copied());
+    }
+    let k_fold = KFold {
+        folds: params.folds,
+        score: Score::new(&truth, &predicted, classes),
+        fold_accuracy: folds
+            .iter()
+            .zip(&trained_folds)
+            .map(|(s, t)| s.score(t, y, classes).accuracy)
+            .collect(),
+    };
+    let holdout = deployed.score(&trained, y, classes);
+    let run_held_out = RunHoldout {
+        score: whole_runs.score(&trained_whole, y, classes),
+        held_out_runs,
+    };
+    Ok((trained.classifier, holdout, run_held_out, k_fold))
+}
+
 /// What the model makes of each window of raw features.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Windows {
@@ -378,61 +446,15 @@ impl PaperModel {
         let runs: Vec<&str> = fitted.iter().map(|&i| data.rows[i].run.as_str()).collect();
         let clusters = severity_ordered(&kmeans, &scores, &reductions, &runs);
 
-        // Two stricter evaluations beside the paper's: whole runs held out
-        // (windows of one run are near twins), and k-fold cross-validation.
-        let position = |i: usize| labelled.binary_search(&i).expect("a labelled row");
-        let run_names: Vec<String> = labelled.iter().map(|&i| data.rows[i].run.clone()).collect();
-        let labels: Vec<usize> = labelled.iter().map(|&i| y_labelled[i]).collect();
-        let whole = run_holdout(
-            &run_names,
-            &labels,
-            params.run_holdout_fraction,
-            params.split_seed,
-        );
-        let whole_runs = Split::holding_out(&labelled, |i| whole[position(i)]);
-        let fold_of = stratified_folds(&labels, params.folds, params.split_seed);
-        let folds: Vec<Split> = (0..params.folds)
-            .map(|f| Split::holding_out(&labelled, |i| fold_of[position(i)] == f))
-            .collect();
-        let run = |s: &Split| s.run(&x, &y_labelled, &params.mlp, classes);
-        let (trained, (trained_whole, trained_folds)) = rayon::join(
-            || run(&deployed),
-            || {
-                rayon::join(
-                    || run(&whole_runs),
-                    || folds.par_iter().map(run).collect::<Result<Vec<_>>>(),
-                )
-            },
-        );
-        let (trained, trained_whole, trained_folds) = (trained?, trained_whole?, trained_folds?);
-        debug_assert_eq!(trained.classifier.scaler, scaler);
-
-        let mut held_out_runs: Vec<String> = whole_runs
-            .test
-            .iter()
-            .map(|&i| data.rows[i].run.clone())
-            .collect();
-        held_out_runs.dedup();
-        let (mut truth, mut predicted) = (Vec::new(), Vec::new());
-        for (split, t) in folds.iter().zip(&trained_folds) {
-            truth.extend(split.test.iter().map(|&i| y_labelled[i]));
-            predicted.extend(t.predicted.iter().copied());
-        }
-        let k_fold = KFold {
-            folds: params.folds,
-            score: Score::new(&truth, &predicted, classes),
-            fold_accuracy: folds
-                .iter()
-                .zip(&trained_folds)
-                .map(|(s, t)| s.score(t, &y_labelled, classes).accuracy)
-                .collect(),
-        };
+        let (classifier, holdout, run_held_out, k_fold) =
+            train_and_validate(data, &x, &y_labelled, &labelled, &deployed, params, classes)?;
+        debug_assert_eq!(classifier.scaler, scaler);
         let model = PaperModel {
             schema_version: SCHEMA_VERSION,
             measurement,
             feature_names: data.feature_names.clone(),
             features,
-            classifier: trained.classifier.clone(),
+            classifier,
             pca,
             clusters,
             kmeans_inertia: kmeans.inertia,
@@ -441,11 +463,8 @@ impl PaperModel {
             provenance,
         };
         let validation = Validation {
-            holdout: deployed.score(&trained, &y_labelled, classes),
-            run_held_out: RunHoldout {
-                score: whole_runs.score(&trained_whole, &y_labelled, classes),
-                held_out_runs,
-            },
+            holdout,
+            run_held_out,
             k_fold,
             gaps: model.gap_predictions(data, &x, &y),
             classes: table.classes.iter().map(|c| c.name.clone()).collect(),
