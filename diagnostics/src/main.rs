@@ -66,9 +66,11 @@ enum Command {
         /// The scenario the dataset was made with (features, channel).
         #[arg(long)]
         scenario: Option<PathBuf>,
-        /// K-means starts; the paper uses one.
-        #[arg(long, default_value_t = 1)]
-        kmeans_replicates: usize,
+        /// K-means starts, keeping the lowest inertia. The paper uses one;
+        /// with one, runs at the edge of two clusters fall either way.
+        #[arg(long, default_value_t = TrainParams::default().kmeans.replicates as u64,
+              value_parser = clap::value_parser!(u64).range(1..))]
+        kmeans_replicates: u64,
         /// Seed of the K-means starts.
         #[arg(long)]
         kmeans_seed: Option<u64>,
@@ -131,9 +133,11 @@ enum Command {
         fmu: PathBuf,
         #[arg(long)]
         scenario: Option<PathBuf>,
-        /// K-means starts; the paper uses one.
-        #[arg(long, default_value_t = 1)]
-        kmeans_replicates: usize,
+        /// K-means starts, keeping the lowest inertia. The paper uses one;
+        /// with one, runs at the edge of two clusters fall either way.
+        #[arg(long, default_value_t = TrainParams::default().kmeans.replicates as u64,
+              value_parser = clap::value_parser!(u64).range(1..))]
+        kmeans_replicates: u64,
         #[arg(long)]
         out: PathBuf,
     },
@@ -235,9 +239,9 @@ fn write_paper(paper: &PaperRun, out: &std::path::Path, params: &TrainParams) ->
     })
 }
 
-fn train_params(kmeans_replicates: usize) -> TrainParams {
+fn train_params(kmeans_replicates: u64) -> TrainParams {
     let mut params = TrainParams::default();
-    params.kmeans.replicates = kmeans_replicates.max(1);
+    params.kmeans.replicates = kmeans_replicates as usize;
     params
 }
 

@@ -5,7 +5,10 @@
 
 use std::sync::OnceLock;
 
-use diagnostics::model::paper::TrainParams;
+use diagnostics::cosim::Fmu;
+use diagnostics::dataset::{Dataset, measure_runs};
+use diagnostics::labels::LabelTable;
+use diagnostics::model::paper::{Cluster, PaperModel, Provenance, TrainParams};
 use diagnostics::paper::{self, PaperRun};
 use diagnostics::scenario::Scenario;
 
@@ -36,38 +39,11 @@ fn the_paper_pipeline_gives_the_papers_findings() {
     let r = &run.report;
     assert_eq!(r.runs, 46, "10 % to 100 % in 2 % steps");
 
-    // Table 3: four clusters over severity-ordered ranges that together
-    // cover the sweep. Neighbouring 2 % steps lie within the sensor noise
-    // of one another, so a run at the edge of two clusters may fall either
-    // way (K-means' local optima differ there): consecutive ranges may share
-    // at most the few runs of that edge.
+    // Table 3: four clusters over contiguous, severity-ordered ranges that
+    // together cover the sweep.
     assert_eq!(r.table3.len(), 4);
-    let ranges: Vec<(f64, f64)> = r
-        .table3
-        .iter()
-        .map(|c| {
-            (
-                c.stats.reduction_min.expect("a run"),
-                c.stats.reduction_max.expect("a run"),
-            )
-        })
-        .collect();
-    assert_eq!(ranges[0].0, 10.0);
-    assert_eq!(ranges[3].1, 100.0);
-    for w in ranges.windows(2) {
-        assert!(
-            w[1].0 > w[0].0 && w[1].1 > w[0].1,
-            "severity-ordered: {ranges:?}"
-        );
-        assert!(
-            w[1].0 <= w[0].1 + 2.0,
-            "no run left out between clusters: {ranges:?}"
-        );
-        assert!(
-            w[0].1 - w[1].0 <= 6.0,
-            "overlap only at the edge: {ranges:?}"
-        );
-    }
+    let stats: Vec<Cluster> = r.table3.iter().map(|c| c.stats.clone()).collect();
+    assert!(contiguous(&stats), "{:?}", ranges(&stats));
     let membership: f64 = r.table3.iter().map(|c| c.stats.membership).sum();
     assert!((membership - 1.0).abs() < 1e-12);
 
@@ -117,6 +93,67 @@ fn the_paper_pipeline_gives_the_papers_findings() {
             t4.set
         );
     }
+}
+
+/// The reduction range of each cluster's runs, percent.
+fn ranges(clusters: &[Cluster]) -> Vec<(f64, f64)> {
+    clusters
+        .iter()
+        .map(|c| {
+            (
+                c.reduction_min.unwrap_or(f64::NAN),
+                c.reduction_max.unwrap_or(f64::NAN),
+            )
+        })
+        .collect()
+}
+
+/// Table 3 as the paper has it: from 10 % to 100 %, each cluster's runs
+/// starting one 2 % step after the previous cluster's end.
+fn contiguous(clusters: &[Cluster]) -> bool {
+    let r = ranges(clusters);
+    r.first().is_some_and(|f| f.0 == 10.0)
+        && r.last().is_some_and(|l| l.1 == 100.0)
+        && r.windows(2)
+            .all(|w| w[1].0 == w[0].1 + 2.0 && w[0].0 <= w[0].1)
+}
+
+#[test]
+fn table_3_is_contiguous_for_nine_of_ten_noise_seeds() {
+    let fmu = Fmu::open(&interop::fmu_path()).unwrap();
+    let mut good = 0;
+    for seed in 1..=10 {
+        let mut s = Scenario::default();
+        s.noise.seed = seed;
+        let runs = s.training_runs();
+        let measured = measure_runs(&fmu, &s, &runs, "sweep").unwrap();
+        let data = Dataset::from_runs(&s, &runs, &measured).unwrap();
+        let params = TrainParams::default();
+        let provenance = Provenance {
+            fmu_guid: None,
+            scenario: None,
+            dataset: None,
+            train: params.clone(),
+            tool: "test".into(),
+        };
+        let (model, _) = PaperModel::fit(
+            &data,
+            &LabelTable::default(),
+            s.measurement(),
+            s.features.clone(),
+            &params,
+            provenance,
+        )
+        .unwrap();
+        let ok = contiguous(&model.clusters);
+        good += ok as usize;
+        println!(
+            "noise seed {seed:2}: Table 3 runs {:?} {}",
+            ranges(&model.clusters),
+            if ok { "contiguous" } else { "NOT contiguous" }
+        );
+    }
+    assert!(good >= 9, "{good} of 10 seeds give a contiguous Table 3");
 }
 
 #[test]

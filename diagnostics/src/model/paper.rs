@@ -134,7 +134,15 @@ impl Default for TrainParams {
     fn default() -> Self {
         TrainParams {
             pca: PcaParams { components: 3 },
-            kmeans: KMeansParams::default(),
+            // Ten starts, as MATLAB's 'Replicates' and scikit-learn's
+            // n_init long were: with the paper's one, a run at the edge of
+            // two clusters falls either way and Table 3's ranges overlap
+            // for some noise seeds; with ten they are contiguous for every
+            // one of ten seeds tried (tests/paper.rs).
+            kmeans: KMeansParams {
+                replicates: 10,
+                ..KMeansParams::default()
+            },
             mlp: MlpParams::default(),
             holdout_fraction: 0.05,
             run_holdout_fraction: 0.2,
