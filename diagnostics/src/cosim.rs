@@ -42,6 +42,12 @@ fn last_message(name: &str) -> Option<String> {
     Some(messages.remove(at).1)
 }
 
+/// The longest run the master steps, s: a day of driving.
+pub const MAX_STOP_TIME: f64 = 86_400.0;
+/// The most samples of one channel a run records (8.6 M is a day at 100 Hz),
+/// which bounds its memory.
+pub const MAX_SAMPLES: f64 = 10_000_000.0;
+
 /// One run: start values, length and the channels to record.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunSpec {
@@ -49,6 +55,30 @@ pub struct RunSpec {
     pub stop_time: f64,
     pub step: f64,
     pub channels: Vec<String>,
+}
+
+impl RunSpec {
+    /// A run that ends, in bounded memory, at a communication step the FMU
+    /// can take.
+    pub fn check(&self) -> Result<()> {
+        let (stop, step) = (self.stop_time, self.step);
+        if !(step.is_finite() && step > 0.0 && step <= 1.0) {
+            bail!("step = {step} s must be in (0, 1]");
+        }
+        if !(stop.is_finite() && stop >= step && stop <= MAX_STOP_TIME) {
+            bail!("stop time = {stop} s must be in [step, {MAX_STOP_TIME}]");
+        }
+        if stop / step > MAX_SAMPLES {
+            bail!(
+                "stop time {stop} s at step {step} s is {:.0} samples, more than {MAX_SAMPLES}",
+                stop / step
+            );
+        }
+        if let Some((name, v)) = self.start_values.iter().find(|(_, v)| !v.is_finite()) {
+            bail!("{name} = {v} is not a finite number");
+        }
+        Ok(())
+    }
 }
 
 /// An imported FMU; runs can go in parallel, one instance each.
@@ -96,6 +126,7 @@ impl Fmu {
     }
 
     pub fn simulate(&self, spec: &RunSpec, instance_name: &str) -> Result<TimeSeries> {
+        spec.check()?;
         let fmi_err = |what: &str| {
             let what = what.to_string();
             move |e: fmi::fmi2::Fmi2Error| match last_message(instance_name) {
@@ -111,10 +142,17 @@ impl Fmu {
             .context("fmi2Instantiate failed")?;
         for (name, value) in &spec.start_values {
             let (vr, kind) = self.variable(name)?;
+            let integral = value.fract() == 0.0 && value.abs() <= f64::from(i32::MAX);
             let set = match kind {
                 Kind::Real => fmu.set_real(&[vr], &[*value]),
-                Kind::Integer => fmu.set_integer(&[vr], &[*value as i32]),
-                Kind::Boolean => fmu.set_boolean(&[vr], &[(*value != 0.0) as i32]),
+                Kind::Integer if integral => fmu.set_integer(&[vr], &[*value as i32]),
+                Kind::Boolean if *value == 0.0 || *value == 1.0 => {
+                    fmu.set_boolean(&[vr], &[*value as i32])
+                }
+                Kind::Integer => {
+                    bail!("{name} = {value}: an Integer variable takes a whole number")
+                }
+                Kind::Boolean => bail!("{name} = {value}: a Boolean variable takes 0 or 1"),
             };
             set.map_err(fmi_err(&format!("setting {name} = {value}")))?;
         }

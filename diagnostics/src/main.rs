@@ -39,9 +39,10 @@ enum Command {
         /// Start value, NAME=VALUE (repeatable).
         #[arg(long = "set", value_parser = parse_assignment)]
         set: Vec<(String, f64)>,
-        #[arg(long, default_value_t = 40.0)]
+        #[arg(long, default_value_t = 40.0, allow_negative_numbers = true)]
         stop_time: f64,
-        #[arg(long, default_value_t = 0.01)]
+        /// Communication step = sampling interval, s.
+        #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
         step: f64,
         /// Channels to record (repeatable).
         #[arg(long = "channel", default_values_t = ["acc_corner1".to_string()])]
@@ -103,9 +104,19 @@ enum Command {
     Health {
         #[command(flatten)]
         source: Source,
-        #[arg(long, default_value_t = 40.0, requires = "fmu")]
+        #[arg(
+            long,
+            default_value_t = 40.0,
+            requires = "fmu",
+            allow_negative_numbers = true
+        )]
         stop_time: f64,
-        #[arg(long, default_value_t = 0.01, requires = "fmu")]
+        #[arg(
+            long,
+            default_value_t = 0.01,
+            requires = "fmu",
+            allow_negative_numbers = true
+        )]
         step: f64,
         #[arg(long, default_value = "acc_seat")]
         channel: String,

@@ -7,15 +7,11 @@ use std::path::Path;
 use anyhow::{Context, Result, bail};
 use serde::{Deserialize, Serialize};
 
-use crate::cosim::RunSpec;
+use crate::cosim::{MAX_STOP_TIME, RunSpec};
 use crate::features::FeatureParams;
 use crate::health::HealthParams;
 use crate::noise::{Noise, add_noise, seeds};
 use crate::series::{Measurement, TimeSeries};
-
-/// The longest run a scenario may ask for, s: a day of driving. It bounds
-/// the memory of one recorded channel (8.6 M samples at 100 Hz).
-pub const MAX_STOP_TIME: f64 = 86_400.0;
 
 /// Fault reductions in percent: `from`, `from + step`, ... up to `to`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

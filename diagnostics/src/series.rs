@@ -69,6 +69,11 @@ impl Measurement {
     pub fn range(&self, series: &TimeSeries) -> Result<Range<usize>> {
         let (name, t, n) = (&self.channel, self.fault_time, self.analysis_samples);
         let values = series.channel(name)?;
+        if let Some(&first) = series.time.first()
+            && first > t + 1e-9
+        {
+            bail!("the series starts at t = {first} s, after the analysis window's start at {t} s");
+        }
         let start = series.index_at(t)?;
         if values.len() < start + n {
             bail!(

@@ -435,3 +435,123 @@ fn health_refuses_an_unknown_weighting() {
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("not a weighting"));
 }
+
+/// `simulate` with `args` fails with one line holding `words`, and leaves
+/// nothing where its output would have gone.
+fn simulate_refuses(case: &str, args: &[&str], words: &str) {
+    let dir = tempdir(case);
+    let out = dir.join("run.csv");
+    let (fmu, out) = (fmu(), out.to_str().unwrap().to_string());
+    let mut all = vec!["simulate", "--fmu", &fmu, "--out", &out];
+    all.extend(args);
+    fails_with(&diagnostics(&all), words);
+    assert!(files(&dir).is_empty(), "{:?}", files(&dir));
+}
+
+/// One test per bad input, named for it.
+macro_rules! simulate_refuses {
+    ($($case:ident: [$($arg:expr),*] => $words:expr;)*) => {$(
+        #[test]
+        fn $case() {
+            simulate_refuses(stringify!($case), &[$($arg),*], $words);
+        }
+    )*};
+}
+
+simulate_refuses! {
+    simulate_refuses_a_negative_step: ["--step", "-0.01"] => "step = -0.01 s must be in (0, 1]";
+    simulate_refuses_a_nan_step: ["--step", "nan"] => "step = NaN s must be in (0, 1]";
+    simulate_refuses_an_infinite_step: ["--step", "inf"] => "step = inf s must be in (0, 1]";
+    simulate_refuses_a_step_of_100_s: ["--step", "100"] => "step = 100 s must be in (0, 1]";
+    simulate_refuses_an_endless_run: ["--stop-time", "inf"] => "stop time = inf s must be in [step, 86400]";
+    simulate_refuses_a_run_of_years: ["--stop-time", "1e12"] => "stop time = 1000000000000 s";
+    simulate_refuses_a_day_at_a_microsecond: ["--stop-time", "86400", "--step", "1e-6"] => "more than 10000000";
+    simulate_refuses_a_fractional_road_class: ["--set", "road_class=2.7"] => "road_class = 2.7: an Integer variable takes a whole number";
+    simulate_refuses_a_fractional_corner: ["--set", "fault_corner=4.9"] => "fault_corner = 4.9: an Integer variable";
+    simulate_refuses_a_nan_road_class: ["--set", "road_class=nan"] => "road_class = NaN is not a finite number";
+}
+
+/// `diagnose` of a CSV holding `text` fails with one line holding `words`.
+fn diagnose_refuses_csv(case: &str, text: &str, words: &str) {
+    let csv = tempdir(case).join("run.csv");
+    std::fs::write(&csv, text).unwrap();
+    fails_with(
+        &diagnostics(&[
+            "diagnose",
+            "--model",
+            &model(),
+            "--csv",
+            csv.to_str().unwrap(),
+        ]),
+        words,
+    );
+}
+
+/// A CSV of `acc_corner1` from `t0` s for `seconds` at `rate` Hz, with
+/// `edit` applied to the (time, value) rows.
+fn csv_text(t0: f64, seconds: f64, rate: f64, edit: impl Fn(&mut Vec<(f64, f64)>)) -> String {
+    let n = (seconds * rate) as usize;
+    let mut rows: Vec<(f64, f64)> = (0..=n).map(|i| (t0 + i as f64 / rate, 0.0)).collect();
+    edit(&mut rows);
+    let body: String = rows.iter().map(|(t, v)| format!("{t},{v}\n")).collect();
+    format!("time,acc_corner1\n{body}")
+}
+
+#[test]
+fn diagnose_refuses_a_csv_with_a_nan_sample() {
+    let text = csv_text(0.0, 40.0, 100.0, |_| {}).replacen("\n25,0\n", "\n25,nan\n", 1);
+    diagnose_refuses_csv("cli-nan", &text, "'nan' is not a finite number");
+}
+
+#[test]
+fn diagnose_refuses_a_csv_that_starts_after_the_fault() {
+    let text = csv_text(100.0, 40.0, 100.0, |_| {});
+    diagnose_refuses_csv(
+        "cli-late",
+        &text,
+        "starts at t = 100 s, after the analysis window's start at 20 s",
+    );
+}
+
+#[test]
+fn diagnose_refuses_time_in_milliseconds() {
+    let text = csv_text(0.0, 40_000.0, 0.1, |_| {});
+    diagnose_refuses_csv(
+        "cli-ms",
+        &text,
+        "sampled at 0.1 Hz, below the model's 100 Hz",
+    );
+}
+
+#[test]
+fn diagnose_refuses_reversed_or_repeated_time() {
+    let reversed = csv_text(0.0, 40.0, 100.0, |rows| rows.reverse());
+    diagnose_refuses_csv("cli-reversed", &reversed, "constant interval");
+    let repeated = csv_text(0.0, 40.0, 100.0, |rows| rows[10].0 = rows[9].0);
+    diagnose_refuses_csv("cli-repeated", &repeated, "constant interval");
+}
+
+#[test]
+fn sweep_refuses_a_scenario_that_sweeps_backwards() {
+    let dir = tempdir("cli-backwards");
+    let scenario = dir.join("s.toml");
+    std::fs::write(
+        &scenario,
+        "[reductions]\nfrom = 90.0\nto = 10.0\nstep = 2.0\n",
+    )
+    .unwrap();
+    let out = dir.join("d.csv");
+    fails_with(
+        &diagnostics(&[
+            "sweep",
+            "--fmu",
+            &fmu(),
+            "--scenario",
+            scenario.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]),
+        "reductions: from = 90, to = 10, step = 2 must have 0 <= from <= to <= 100",
+    );
+    assert_eq!(files(&dir), ["s.toml"]);
+}
