@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="suspension"
-  guid="{42f5c8cc-1e72-50a3-924a-95866061395e}"
+  guid="{2668be84-3299-538d-ab7c-49bb9ef6508d}"
   description="Nonlinear 7-DOF full-car suspension with a spring fault (Table 1 of the paper)"
   version="0.1.0"
   generationTool="suspension 0.1.0"
@@ -176,7 +176,7 @@
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="solver_step" valueReference="33" description="Fixed internal RK4 step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.001" min="0.000000000001" max="1"/>
+      <Real unit="s" start="0.001" min="0.000001" max="1"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="road_class" valueReference="34" description="ISO 8608 roughness added to the road: 0 none, 1..8 classes A-H (Gd(n0) = 16e-6 * 4^(class - 1) m3)" causality="parameter" variability="fixed" initial="exact">

@@ -16,6 +16,9 @@ pub const CORNERS: usize = 4;
 pub const DOF: usize = 7;
 /// Continuous states: the coordinates and their velocities.
 pub const STATES: usize = 2 * DOF;
+/// The most RK4 substeps one call to [`Car::advance`] may be asked for: it
+/// bounds the work of one communication step (about 0.2 s of CPU).
+pub const MAX_SUBSTEPS: f64 = 1e6;
 
 /// Everything that stays fixed during a run.
 #[derive(Clone, Debug, PartialEq)]
@@ -307,8 +310,9 @@ impl Car {
     }
 
     /// Tolerance within which an instant counts as an event time: absorbs
-    /// the rounding of masters that add up step sizes.
-    fn event_tolerance(&self) -> f64 {
+    /// the rounding of masters that add up step sizes. A step shorter than
+    /// this does not integrate.
+    pub fn event_tolerance(&self) -> f64 {
         1e-6 * self.params.solver_step
     }
 

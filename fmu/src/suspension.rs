@@ -5,8 +5,8 @@
 
 use std::cell::Cell;
 
-use crate::fmi2::{Causality, Model, ModelInfo, Unit, Variable};
-use crate::model::{Car, Outputs, STATES};
+use crate::fmi2::{Causality, Model, ModelInfo, StepLimits, Unit, Variable};
+use crate::model::{Car, MAX_SUBSTEPS, Outputs, STATES};
 
 /// The car plus a cache of its outputs, so that reading 24 outputs after a
 /// step evaluates the model once, not 24 times.
@@ -298,7 +298,9 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Fixed internal RK4 step",
         params.solver_step
     )
-    .range(POSITIVE, Some(1.0)),
+    // At most 1 s, which the road and the wheel hop need resolved; at least
+    // 1 us, below which a second takes a million substeps.
+    .range(Some(1e-6), Some(1.0)),
     Variable::integer(
         "road_class",
         34,
@@ -595,6 +597,13 @@ impl Model for Suspension {
     fn set_start_time(&mut self, time: f64) {
         self.car.time = time;
         self.touch();
+    }
+
+    fn step_limits(&self) -> StepLimits {
+        StepLimits {
+            resolution: self.car.event_tolerance(),
+            longest: MAX_SUBSTEPS * self.car.params.solver_step,
+        }
     }
 
     fn validate(&self) -> Result<(), String> {

@@ -175,6 +175,44 @@ fn illegal_calls_are_refused_and_leave_the_instance_usable() {
 }
 
 #[test]
+fn no_step_runs_without_end_or_returns_ok_without_progress() {
+    let refused = |r: Result<(), Fail>, words: &str| match r {
+        Err(Fail::Refused(m)) => assert!(m.contains(words), "{m}"),
+        other => panic!("{words}: expected a refusal, got {other:?}"),
+    };
+    let mut s = running();
+    // 1e6 substeps of 1 ms at most: 1000 s.
+    refused(
+        s.do_step(0.0, 1e308),
+        "1e308 s is more than one call takes (1000 s at most)",
+    );
+    refused(s.do_step(0.0, 1e4), "more than one call takes");
+    refused(s.do_step(0.0, 5e-324), "cannot advance time 0 s");
+    s.do_step(0.0, 0.01).expect("an ordinary step");
+    refused(s.do_step(0.01, 1e-12), "cannot advance time 0.01 s");
+
+    // Start times whose doubles cannot resolve the model's steps.
+    for start in [1e16, 1e13, 1e308, -1e308] {
+        let mut s = Slave::<Fmu>::new(false);
+        s.setup_experiment(start, None).unwrap();
+        s.enter_initialization_mode().unwrap();
+        refused(s.exit_initialization_mode(), "cannot resolve the model's");
+        assert_eq!(s.mode(), Mode::Initialization, "a refusal changes nothing");
+    }
+    let mut s = Slave::<Fmu>::new(false);
+    s.setup_experiment(1e5, None).unwrap();
+    s.enter_initialization_mode().unwrap();
+    s.exit_initialization_mode()
+        .expect("a day and more is resolved");
+    s.do_step(1e5, 0.01).unwrap();
+    assert!((s.last_successful_time().unwrap() - (1e5 + 0.01)).abs() < 1e-9);
+
+    // A solver step below 1 us is refused where it is set.
+    let mut s = Slave::<Fmu>::new(false);
+    refused(s.set_real(&[vr("solver_step")], &[1e-12]), "solver_step");
+}
+
+#[test]
 fn parameters_are_range_checked_and_validated() {
     let mut s = Slave::<Fmu>::new(false);
     assert!(s.set_integer(&[vr("fault_corner")], &[5]).is_err());

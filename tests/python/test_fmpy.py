@@ -6,6 +6,7 @@ import pathlib
 import shutil
 import subprocess
 import sys
+import time
 import zipfile
 
 import numpy as np
@@ -170,6 +171,38 @@ def test_illegal_calls_are_errors_with_a_logged_reason(fmu, model, vr):
     assert len(run(s, vr, 0.0, 1.0)) == 100
     s.terminate()
     s.freeInstance()
+    del keep
+
+
+def test_no_call_runs_without_end_or_returns_ok_without_progress(fmu, model, vr):
+    messages = []
+    callbacks, keep = make_logger(messages)
+
+    def refused(call, words):
+        messages.clear()
+        began = time.monotonic()
+        with pytest.raises(Exception, match="status 3"):
+            call()
+        assert time.monotonic() - began < 1.0, "refused at once"
+        text = " ".join(m for _, _, m in messages)
+        assert all(w in text for w in words), (words, messages)
+
+    s = slave(fmu, model)
+    s.instantiate(callbacks=callbacks)
+    refused(lambda: s.setReal([vr["solver_step"]], [1e-12]), ["solver_step"])
+    start(s)
+    refused(lambda: s.doStep(0.0, 1e308), ["more than one call takes"])
+    refused(lambda: s.doStep(0.0, 5e-324), ["cannot advance time"])
+    s.doStep(0.0, 0.01)
+    s.terminate()
+    s.freeInstance()
+    for start_time in (1e16, 1e13, 1e308, -1e308):
+        s = slave(fmu, model, f"start{start_time}")
+        s.instantiate(callbacks=callbacks)
+        s.setupExperiment(startTime=start_time)
+        s.enterInitializationMode()
+        refused(s.exitInitializationMode, ["startTime", "cannot resolve"])
+        s.freeInstance()
     del keep
 
 

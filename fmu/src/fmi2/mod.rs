@@ -11,6 +11,24 @@ mod slave;
 
 pub use slave::{Category, Fail, Failed, LogRecord, Mode, Slave, Snapshot};
 
+/// The steps a model can take: a master's step outside them is refused, so
+/// that no call returns OK without progress or runs without end.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepLimits {
+    /// The shortest step that moves the model; time must resolve it.
+    pub resolution: f64,
+    /// The longest step one call may take, which bounds its work.
+    pub longest: f64,
+}
+
+impl StepLimits {
+    /// Whether time `t` resolves this model's steps: adding `resolution`
+    /// to it changes it by that much, within a quarter.
+    pub fn resolves(&self, t: f64) -> bool {
+        (((t + self.resolution) - t) - self.resolution).abs() <= 0.25 * self.resolution
+    }
+}
+
 /// What an FMI variable is to the importer.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
@@ -146,6 +164,9 @@ pub trait Model: Clone + Default + Send + 'static {
 
     /// The model's current time.
     fn time(&self) -> f64;
+
+    /// What one `do_step` can do with the parameters as they are.
+    fn step_limits(&self) -> StepLimits;
 
     /// Advances by `h`; `event` is told of every time event passed.
     fn do_step(&mut self, h: f64, event: &mut dyn FnMut(String)) -> Result<(), String>;

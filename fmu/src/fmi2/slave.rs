@@ -256,6 +256,13 @@ impl<M: Model> Slave<M> {
         self.model
             .validate()
             .map_err(|e| Fail::Refused(format!("invalid parameters: {e}")))?;
+        let limits = self.model.step_limits();
+        if !limits.resolves(self.start_time) {
+            return Err(Fail::Refused(format!(
+                "startTime {} s cannot resolve the model's {} s steps in double precision",
+                self.start_time, limits.resolution
+            )));
+        }
         self.mode = Mode::StepComplete;
         Ok(())
     }
@@ -401,6 +408,19 @@ impl<M: Model> Slave<M> {
             return Err(Fail::Refused(format!(
                 "a step to {} would pass stopTime {stop}",
                 communication_point + h
+            )));
+        }
+        let limits = self.model.step_limits();
+        if h > limits.longest {
+            return Err(Fail::Refused(format!(
+                "communicationStepSize {h:e} s is more than one call takes ({} s at most)",
+                limits.longest
+            )));
+        }
+        if h < limits.resolution || !limits.resolves(now) || (now + h) - now < 0.75 * h {
+            return Err(Fail::Refused(format!(
+                "communicationStepSize {h:e} s cannot advance time {now} s (the model resolves {} s)",
+                limits.resolution
             )));
         }
         let mut events = Vec::new();
