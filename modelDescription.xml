@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="suspension"
-  guid="{2668be84-3299-538d-ab7c-49bb9ef6508d}"
+  guid="{508056ce-9ecd-548f-99b8-fdcf7308280e}"
   description="Nonlinear 7-DOF full-car suspension with a spring fault (Table 1 of the paper)"
   version="0.1.0"
   generationTool="suspension 0.1.0"
@@ -44,107 +44,107 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="M" valueReference="0" description="Body (sprung) mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1000" min="0.000000000001"/>
+      <Real unit="kg" start="1000" min="0.001" max="100000"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="m1" valueReference="1" description="Unsprung mass, front left" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="25" min="0.000000000001"/>
+      <Real unit="kg" start="25" min="0.001" max="10000"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="m2" valueReference="2" description="Unsprung mass, front right" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="25" min="0.000000000001"/>
+      <Real unit="kg" start="25" min="0.001" max="10000"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="m3" valueReference="3" description="Unsprung mass, rear left" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="45" min="0.000000000001"/>
+      <Real unit="kg" start="45" min="0.001" max="10000"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="m4" valueReference="4" description="Unsprung mass, rear right" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="45" min="0.000000000001"/>
+      <Real unit="kg" start="45" min="0.001" max="10000"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="Ix" valueReference="5" description="Roll inertia of the body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="550" min="0.000000000001"/>
+      <Real unit="kg.m2" start="550" min="0.001" max="1000000"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="Iy" valueReference="6" description="Pitch inertia of the body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="1848" min="0.000000000001"/>
+      <Real unit="kg.m2" start="1848" min="0.001" max="1000000"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="k1" valueReference="7" description="Linear spring stiffness, front left" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="15000" min="0"/>
+      <Real unit="N/m" start="15000" min="0" max="100000000"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="k2" valueReference="8" description="Linear spring stiffness, front right" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="15000" min="0"/>
+      <Real unit="N/m" start="15000" min="0" max="100000000"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="k3" valueReference="9" description="Linear spring stiffness, rear left" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="17000" min="0"/>
+      <Real unit="N/m" start="17000" min="0" max="100000000"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="k4" valueReference="10" description="Linear spring stiffness, rear right" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="17000" min="0"/>
+      <Real unit="N/m" start="17000" min="0" max="100000000"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="kn1" valueReference="11" description="Cubic spring stiffness, front left" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m3" start="15000" min="0"/>
+      <Real unit="N/m3" start="15000" min="0" max="1000000000000"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="kn2" valueReference="12" description="Cubic spring stiffness, front right" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m3" start="15000" min="0"/>
+      <Real unit="N/m3" start="15000" min="0" max="1000000000000"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="kn3" valueReference="13" description="Cubic spring stiffness, rear left" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m3" start="17000" min="0"/>
+      <Real unit="N/m3" start="17000" min="0" max="1000000000000"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="kn4" valueReference="14" description="Cubic spring stiffness, rear right" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m3" start="17000" min="0"/>
+      <Real unit="N/m3" start="17000" min="0" max="1000000000000"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="be" valueReference="15" description="Damping in extension (deflection rate &gt; 0), all corners" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1500" min="0"/>
+      <Real unit="N.s/m" start="1500" min="0" max="1000000"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="bc" valueReference="16" description="Damping in compression (deflection rate &lt;= 0), all corners" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1000" min="0"/>
+      <Real unit="N.s/m" start="1000" min="0" max="1000000"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="kt1" valueReference="17" description="Tyre stiffness, front left" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="250000" min="0"/>
+      <Real unit="N/m" start="250000" min="0" max="100000000"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="kt2" valueReference="18" description="Tyre stiffness, front right" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="250000" min="0"/>
+      <Real unit="N/m" start="250000" min="0" max="100000000"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="kt3" valueReference="19" description="Tyre stiffness, rear left" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="250000" min="0"/>
+      <Real unit="N/m" start="250000" min="0" max="100000000"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="kt4" valueReference="20" description="Tyre stiffness, rear right" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="250000" min="0"/>
+      <Real unit="N/m" start="250000" min="0" max="100000000"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="a" valueReference="21" description="Centre of gravity to front axle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.2" min="0"/>
+      <Real unit="m" start="1.2" min="0" max="10"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="b" valueReference="22" description="Centre of gravity to rear axle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.4" min="0"/>
+      <Real unit="m" start="1.4" min="0" max="10"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="c" valueReference="23" description="Centre of gravity to left wheels" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.7" min="0"/>
+      <Real unit="m" start="0.7" min="0" max="10"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="d" valueReference="24" description="Centre of gravity to right wheels" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.8" min="0"/>
+      <Real unit="m" start="0.8" min="0" max="10"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="V" valueReference="25" description="Forward speed" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="10" min="0.000000000001"/>
+      <Real unit="m/s" start="10" min="0.1" max="100"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="fault_corner" valueReference="26" description="Corner whose spring weakens: 1 front left, 2 front right, 3 rear left, 4 rear right" causality="parameter" variability="fixed" initial="exact">
@@ -156,23 +156,23 @@
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="fault_time" valueReference="28" description="Instant the spring fault appears" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="20"/>
+      <Real unit="s" start="20" min="0" max="10000000"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="road_amplitude" valueReference="29" description="Amplitude of the sine road" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.005"/>
+      <Real unit="m" start="0.005" min="0" max="1"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="road_wavelength" valueReference="30" description="Wavelength of the sine road" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="5" min="0.000000000001"/>
+      <Real unit="m" start="5" min="0.01" max="10000"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="step_height" valueReference="31" description="Height of the road step (negative: a step down)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="0" min="-1" max="1"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="step_time" valueReference="32" description="Instant the front wheels reach the step; the rear ones (a + b) / V later" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="22"/>
+      <Real unit="s" start="22" min="0" max="10000000"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="solver_step" valueReference="33" description="Fixed internal RK4 step" causality="parameter" variability="fixed" initial="exact">
@@ -184,7 +184,7 @@
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="road_gd0" valueReference="35" description="ISO 8608 roughness by its displacement PSD at n0 = 0.1 cycles/m, used when road_class = 0; 0: none" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" start="0" min="0"/>
+      <Real unit="m3" start="0" min="0" max="1"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="road_seed" valueReference="36" description="Seed of the roughness' random phases; the left and right tracks are independent" causality="parameter" variability="fixed" initial="exact">
@@ -192,43 +192,43 @@
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="seat_x" valueReference="37" description="Driver's seat ahead of the centre of gravity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.3"/>
+      <Real unit="m" start="0.3" min="-10" max="10"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="seat_y" valueReference="38" description="Driver's seat to the left of the centre of gravity (negative: to the right)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.35"/>
+      <Real unit="m" start="0.35" min="-10" max="10"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="road_ext1" valueReference="100" description="Added to the road height under the front-left wheel" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="0" min="-1" max="1"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="road_ext2" valueReference="101" description="Added to the road height under the front-right wheel" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="0" min="-1" max="1"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="road_ext3" valueReference="102" description="Added to the road height under the rear-left wheel" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="0" min="-1" max="1"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="road_ext4" valueReference="103" description="Added to the road height under the rear-right wheel" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" start="0" min="-1" max="1"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="f1" valueReference="104" description="Actuator force, front left (pushes body up, wheel down)" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+      <Real unit="N" start="0" min="-1000000" max="1000000"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="f2" valueReference="105" description="Actuator force, front right" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+      <Real unit="N" start="0" min="-1000000" max="1000000"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="f3" valueReference="106" description="Actuator force, rear left" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+      <Real unit="N" start="0" min="-1000000" max="1000000"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="f4" valueReference="107" description="Actuator force, rear right" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+      <Real unit="N" start="0" min="-1000000" max="1000000"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="z" valueReference="200" description="Body heave at the centre of gravity, up positive" causality="output" variability="continuous" initial="calculated">

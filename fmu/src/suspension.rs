@@ -82,11 +82,13 @@ macro_rules! output {
     };
 }
 
-const POSITIVE: Option<f64> = Some(1e-12);
 const NONNEGATIVE: Option<f64> = Some(0.0);
+/// The latest time a time parameter may name, s: about four months.
+const MAX_TIME: f64 = 1e7;
 
 static VARIABLES: &[Variable<Suspension>] = &[
-    parameter!("M", 0, "kg", "Body (sprung) mass", params.body_mass).range(POSITIVE, None),
+    parameter!("M", 0, "kg", "Body (sprung) mass", params.body_mass)
+    .range(Some(1e-3), Some(1e5)),
     parameter!(
         "m1",
         1,
@@ -94,7 +96,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Unsprung mass, front left",
         params.wheel_mass[0]
     )
-    .range(POSITIVE, None),
+    .range(Some(1e-3), Some(1e4)),
     parameter!(
         "m2",
         2,
@@ -102,7 +104,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Unsprung mass, front right",
         params.wheel_mass[1]
     )
-    .range(POSITIVE, None),
+    .range(Some(1e-3), Some(1e4)),
     parameter!(
         "m3",
         3,
@@ -110,7 +112,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Unsprung mass, rear left",
         params.wheel_mass[2]
     )
-    .range(POSITIVE, None),
+    .range(Some(1e-3), Some(1e4)),
     parameter!(
         "m4",
         4,
@@ -118,7 +120,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Unsprung mass, rear right",
         params.wheel_mass[3]
     )
-    .range(POSITIVE, None),
+    .range(Some(1e-3), Some(1e4)),
     parameter!(
         "Ix",
         5,
@@ -126,7 +128,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Roll inertia of the body",
         params.roll_inertia
     )
-    .range(POSITIVE, None),
+    .range(Some(1e-3), Some(1e6)),
     parameter!(
         "Iy",
         6,
@@ -134,7 +136,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Pitch inertia of the body",
         params.pitch_inertia
     )
-    .range(POSITIVE, None),
+    .range(Some(1e-3), Some(1e6)),
     parameter!(
         "k1",
         7,
@@ -142,7 +144,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Linear spring stiffness, front left",
         params.k[0]
     )
-    .range(NONNEGATIVE, None),
+    .range(NONNEGATIVE, Some(1e8)),
     parameter!(
         "k2",
         8,
@@ -150,7 +152,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Linear spring stiffness, front right",
         params.k[1]
     )
-    .range(NONNEGATIVE, None),
+    .range(NONNEGATIVE, Some(1e8)),
     parameter!(
         "k3",
         9,
@@ -158,7 +160,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Linear spring stiffness, rear left",
         params.k[2]
     )
-    .range(NONNEGATIVE, None),
+    .range(NONNEGATIVE, Some(1e8)),
     parameter!(
         "k4",
         10,
@@ -166,7 +168,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Linear spring stiffness, rear right",
         params.k[3]
     )
-    .range(NONNEGATIVE, None),
+    .range(NONNEGATIVE, Some(1e8)),
     parameter!(
         "kn1",
         11,
@@ -174,7 +176,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Cubic spring stiffness, front left",
         params.kn[0]
     )
-    .range(NONNEGATIVE, None),
+    .range(NONNEGATIVE, Some(1e12)),
     parameter!(
         "kn2",
         12,
@@ -182,7 +184,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Cubic spring stiffness, front right",
         params.kn[1]
     )
-    .range(NONNEGATIVE, None),
+    .range(NONNEGATIVE, Some(1e12)),
     parameter!(
         "kn3",
         13,
@@ -190,7 +192,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Cubic spring stiffness, rear left",
         params.kn[2]
     )
-    .range(NONNEGATIVE, None),
+    .range(NONNEGATIVE, Some(1e12)),
     parameter!(
         "kn4",
         14,
@@ -198,7 +200,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Cubic spring stiffness, rear right",
         params.kn[3]
     )
-    .range(NONNEGATIVE, None),
+    .range(NONNEGATIVE, Some(1e12)),
     parameter!(
         "be",
         15,
@@ -206,7 +208,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Damping in extension (deflection rate > 0), all corners",
         params.be
     )
-    .range(NONNEGATIVE, None),
+    .range(NONNEGATIVE, Some(1e6)),
     parameter!(
         "bc",
         16,
@@ -214,9 +216,9 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Damping in compression (deflection rate <= 0), all corners",
         params.bc
     )
-    .range(NONNEGATIVE, None),
+    .range(NONNEGATIVE, Some(1e6)),
     parameter!("kt1", 17, "N/m", "Tyre stiffness, front left", params.kt[0])
-        .range(NONNEGATIVE, None),
+    .range(NONNEGATIVE, Some(1e8)),
     parameter!(
         "kt2",
         18,
@@ -224,17 +226,21 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Tyre stiffness, front right",
         params.kt[1]
     )
-    .range(NONNEGATIVE, None),
+    .range(NONNEGATIVE, Some(1e8)),
     parameter!("kt3", 19, "N/m", "Tyre stiffness, rear left", params.kt[2])
-        .range(NONNEGATIVE, None),
+    .range(NONNEGATIVE, Some(1e8)),
     parameter!("kt4", 20, "N/m", "Tyre stiffness, rear right", params.kt[3])
-        .range(NONNEGATIVE, None),
-    parameter!("a", 21, "m", "Centre of gravity to front axle", params.a).range(NONNEGATIVE, None),
-    parameter!("b", 22, "m", "Centre of gravity to rear axle", params.b).range(NONNEGATIVE, None),
-    parameter!("c", 23, "m", "Centre of gravity to left wheels", params.c).range(NONNEGATIVE, None),
+    .range(NONNEGATIVE, Some(1e8)),
+    parameter!("a", 21, "m", "Centre of gravity to front axle", params.a)
+    .range(NONNEGATIVE, Some(10.0)),
+    parameter!("b", 22, "m", "Centre of gravity to rear axle", params.b)
+    .range(NONNEGATIVE, Some(10.0)),
+    parameter!("c", 23, "m", "Centre of gravity to left wheels", params.c)
+    .range(NONNEGATIVE, Some(10.0)),
     parameter!("d", 24, "m", "Centre of gravity to right wheels", params.d)
-        .range(NONNEGATIVE, None),
-    parameter!("V", 25, "m/s", "Forward speed", params.speed).range(POSITIVE, None),
+    .range(NONNEGATIVE, Some(10.0)),
+    parameter!("V", 25, "m/s", "Forward speed", params.speed)
+    .range(Some(0.1), Some(100.0)),
     Variable::integer(
         "fault_corner",
         26,
@@ -261,14 +267,16 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "s",
         "Instant the spring fault appears",
         params.fault.time
-    ),
+    )
+    .range(NONNEGATIVE, Some(MAX_TIME)),
     parameter!(
         "road_amplitude",
         29,
         "m",
         "Amplitude of the sine road",
         params.road.amplitude
-    ),
+    )
+    .range(NONNEGATIVE, Some(1.0)),
     parameter!(
         "road_wavelength",
         30,
@@ -276,21 +284,23 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Wavelength of the sine road",
         params.road.wavelength
     )
-    .range(POSITIVE, None),
+    .range(Some(0.01), Some(1e4)),
     parameter!(
         "step_height",
         31,
         "m",
         "Height of the road step (negative: a step down)",
         params.road.step_height
-    ),
+    )
+    .range(Some(-1.0), Some(1.0)),
     parameter!(
         "step_time",
         32,
         "s",
         "Instant the front wheels reach the step; the rear ones (a + b) / V later",
         params.road.step_time
-    ),
+    )
+    .range(NONNEGATIVE, Some(MAX_TIME)),
     parameter!(
         "solver_step",
         33,
@@ -320,7 +330,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "ISO 8608 roughness by its displacement PSD at n0 = 0.1 cycles/m, used when road_class = 0; 0: none",
         params.road.gd0
     )
-    .range(NONNEGATIVE, None),
+    .range(NONNEGATIVE, Some(1.0)),
     Variable::integer(
         "road_seed",
         36,
@@ -338,52 +348,62 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "m",
         "Driver's seat ahead of the centre of gravity",
         params.seat_x
-    ),
+    )
+    .range(Some(-10.0), Some(10.0)),
     parameter!(
         "seat_y",
         38,
         "m",
         "Driver's seat to the left of the centre of gravity (negative: to the right)",
         params.seat_y
-    ),
+    )
+    .range(Some(-10.0), Some(10.0)),
     input!(
         "road_ext1",
         100,
         "m",
         "Added to the road height under the front-left wheel",
         road_ext[0]
-    ),
+    )
+    .range(Some(-1.0), Some(1.0)),
     input!(
         "road_ext2",
         101,
         "m",
         "Added to the road height under the front-right wheel",
         road_ext[1]
-    ),
+    )
+    .range(Some(-1.0), Some(1.0)),
     input!(
         "road_ext3",
         102,
         "m",
         "Added to the road height under the rear-left wheel",
         road_ext[2]
-    ),
+    )
+    .range(Some(-1.0), Some(1.0)),
     input!(
         "road_ext4",
         103,
         "m",
         "Added to the road height under the rear-right wheel",
         road_ext[3]
-    ),
+    )
+    .range(Some(-1.0), Some(1.0)),
     input!(
         "f1",
         104,
         "N",
         "Actuator force, front left (pushes body up, wheel down)",
         force[0]
-    ),
-    input!("f2", 105, "N", "Actuator force, front right", force[1]),
-    input!("f3", 106, "N", "Actuator force, rear left", force[2]),
-    input!("f4", 107, "N", "Actuator force, rear right", force[3]),
+    )
+    .range(Some(-1e6), Some(1e6)),
+    input!("f2", 105, "N", "Actuator force, front right", force[1])
+    .range(Some(-1e6), Some(1e6)),
+    input!("f3", 106, "N", "Actuator force, rear left", force[2])
+    .range(Some(-1e6), Some(1e6)),
+    input!("f4", 107, "N", "Actuator force, rear right", force[3])
+    .range(Some(-1e6), Some(1e6)),
     output!(
         "z",
         200,

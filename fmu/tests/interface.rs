@@ -207,6 +207,15 @@ fn no_step_runs_without_end_or_returns_ok_without_progress() {
     s.do_step(1e5, 0.01).unwrap();
     assert!((s.last_successful_time().unwrap() - (1e5 + 0.01)).abs() < 1e-9);
 
+    // Values that made an output infinite behind an OK are out of range.
+    let mut s = running();
+    refused(
+        s.set_real(&[vr("road_ext1")], &[1e308]),
+        "road_ext1 = 1e308 is above its maximum 1",
+    );
+    let mut s = Slave::<Fmu>::new(false);
+    refused(s.set_real(&[vr("seat_x")], &[1.7e308]), "seat_x");
+
     // A solver step below 1 us is refused where it is set.
     let mut s = Slave::<Fmu>::new(false);
     refused(s.set_real(&[vr("solver_step")], &[1e-12]), "solver_step");
@@ -362,6 +371,77 @@ fn serialized_state_replays_the_run_bit_for_bit() {
         panic!("a fault_corner of 99 must be refused");
     };
     assert!(err.message().contains("fault_corner"), "{err:?}");
+}
+
+/// Where variable `name` lies in serialized `bytes` of this model.
+fn offset_of(bytes: &[u8], name: &str) -> usize {
+    let settable: Vec<_> = Fmu::variables()
+        .iter()
+        .filter(|v| v.is_settable())
+        .collect();
+    let position = settable.iter().position(|v| v.name == name).unwrap();
+    let hidden = 1 + 14;
+    bytes.len() - 8 * (hidden + settable.len() - position) - 4
+}
+
+/// Where the start time lies: after the header, the GUID and the mode.
+fn start_offset(bytes: &[u8]) -> usize {
+    let guid = u32::from_le_bytes(bytes[8..12].try_into().unwrap()) as usize;
+    12 + guid + 1
+}
+
+#[test]
+fn a_deserialized_state_meets_every_check_of_the_setters() {
+    let mut s = running();
+    s.do_step(0.0, 0.01).unwrap();
+    let bytes = s.get_state().unwrap().serialize();
+    assert!(Snapshot::<Fmu>::deserialize(&bytes).is_ok());
+    let refused = |edit: &dyn Fn(&mut Vec<u8>), words: &str| {
+        let mut crafted = bytes.clone();
+        edit(&mut crafted);
+        match Snapshot::<Fmu>::deserialize(&crafted) {
+            Err(e) => assert!(e.message().contains(words), "{words}: {e:?}"),
+            Ok(_) => panic!("{words}: must be refused"),
+        }
+    };
+    let put = |b: &mut Vec<u8>, at: usize, v: f64| b[at..at + 8].copy_from_slice(&v.to_le_bytes());
+    let start = start_offset(&bytes);
+    refused(&|b| put(b, start, f64::NAN), "startTime NaN is not finite");
+    refused(
+        &|b| put(b, start, f64::INFINITY),
+        "startTime inf is not finite",
+    );
+    refused(
+        &|b| put(b, start + 8, -1.0),
+        "stopTime -1 is before startTime 0",
+    );
+    refused(
+        &|b| put(b, offset_of(b, "fault_corner"), 3.999),
+        "fault_corner = 3.999 is not a whole number",
+    );
+    refused(
+        &|b| {
+            put(b, offset_of(b, "road_class"), 2.0);
+            put(b, offset_of(b, "road_gd0"), 1e-4);
+        },
+        "not both",
+    );
+    // The hidden state's time, where 0.01 s steps cannot be resolved.
+    refused(&|b| put(b, b.len() - 8 * 15, 1e16), "cannot resolve");
+
+    // An instance in the error state has no state to save.
+    let mut broken = Slave::<Fmu>::new(false);
+    broken.set_real(&[vr("solver_step")], &[0.5]).unwrap();
+    broken.setup_experiment(0.0, None).unwrap();
+    broken.enter_initialization_mode().unwrap();
+    broken.exit_initialization_mode().unwrap();
+    let mut t = 0.0;
+    while let Ok(()) = broken.do_step(t, 0.5) {
+        t += 0.5;
+    }
+    let _ = broken.finish::<()>("fmi2DoStep", Err(Fail::Broken("diverged".into())));
+    assert_eq!(broken.mode(), Mode::Error);
+    assert!(matches!(broken.get_state(), Err(Fail::Refused(_))));
 }
 
 #[test]

@@ -23,6 +23,14 @@ impl Mode {
         Mode::Terminated,
         Mode::Error,
     ];
+    /// The modes whose state can be saved and restored: an instance in the
+    /// error state has none worth keeping.
+    pub const SAVED: [Mode; 4] = [
+        Mode::Instantiated,
+        Mode::Initialization,
+        Mode::StepComplete,
+        Mode::Terminated,
+    ];
 }
 
 /// Why a call returned fmi2Error.
@@ -364,10 +372,11 @@ impl<M: Model> Slave<M> {
             self.check_set(var, *value)?;
             setters.push((set.expect("settable causality has a setter"), *value));
         }
-        for (set, value) in setters {
-            set(&mut self.model, value);
-        }
-        Ok(())
+        self.apply(|model| {
+            for (set, value) in setters {
+                set(model, value);
+            }
+        })
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Fail> {
@@ -381,10 +390,38 @@ impl<M: Model> Slave<M> {
             self.check_set(var, *value as f64)?;
             setters.push((set.expect("settable causality has a setter"), *value));
         }
-        for (set, value) in setters {
-            set(&mut self.model, value);
+        self.apply(|model| {
+            for (set, value) in setters {
+                set(model, value);
+            }
+        })
+    }
+
+    /// Applies checked values; where outputs can be read, a value that makes
+    /// one of them non-finite is refused and the model left as it was.
+    fn apply(&mut self, set: impl FnOnce(&mut M)) -> Result<(), Fail> {
+        if self.mode == Mode::Instantiated {
+            set(&mut self.model);
+            return Ok(());
+        }
+        let before = self.model.clone();
+        set(&mut self.model);
+        if let Some((name, value)) = self.non_finite_output() {
+            self.model = before;
+            return Err(Fail::Refused(format!(
+                "the values set would make the output {name} {value}"
+            )));
         }
         Ok(())
+    }
+
+    /// The first output that is not a finite number, if any.
+    fn non_finite_output(&self) -> Option<(&'static str, f64)> {
+        M::variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| (v.name, v.get_f64(&self.model)))
+            .find(|(_, value)| !value.is_finite())
     }
 
     pub fn do_step(&mut self, communication_point: f64, h: f64) -> Result<(), Fail> {
@@ -428,7 +465,14 @@ impl<M: Model> Slave<M> {
         for e in events {
             self.note(Category::Events, false, e);
         }
-        result.map_err(Fail::Broken)
+        result.map_err(Fail::Broken)?;
+        match self.non_finite_output() {
+            Some((name, value)) => Err(Fail::Broken(format!(
+                "the output {name} became non-finite ({value}) at t = {} s",
+                self.model.time()
+            ))),
+            None => Ok(()),
+        }
     }
 
     pub fn last_successful_time(&self) -> Result<f64, Fail> {
@@ -437,7 +481,7 @@ impl<M: Model> Slave<M> {
     }
 
     pub fn get_state(&self) -> Result<Snapshot<M>, Fail> {
-        self.require(&Mode::ALL)?;
+        self.require(&Mode::SAVED)?;
         Ok(Snapshot {
             model: self.model.clone(),
             mode: self.mode,
@@ -456,24 +500,35 @@ impl<M: Model> Slave<M> {
     }
 }
 
+/// A number as a reader wants it: 1e308, not 309 digits.
+fn show(x: f64) -> String {
+    if x != 0.0 && (x.abs() >= 1e15 || x.abs() < 1e-4) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// A value fits a variable: finite and within its range.
 fn check_value<M>(var: &Variable<M>, value: f64) -> Result<(), Fail> {
-    let name = var.name;
+    let (name, shown) = (var.name, show(value));
     if !value.is_finite() {
-        return Err(Fail::Refused(format!("{name} must be finite, got {value}")));
+        return Err(Fail::Refused(format!("{name} must be finite, got {shown}")));
     }
     if let Some(min) = var.min
         && value < min
     {
         return Err(Fail::Refused(format!(
-            "{name} = {value} is below its minimum {min}"
+            "{name} = {shown} is below its minimum {}",
+            show(min)
         )));
     }
     if let Some(max) = var.max
         && value > max
     {
         return Err(Fail::Refused(format!(
-            "{name} = {value} is above its maximum {max}"
+            "{name} = {shown} is above its maximum {}",
+            show(max)
         )));
     }
     Ok(())
@@ -530,9 +585,19 @@ impl<M: Model> Snapshot<M> {
         let mode = r
             .take(1)
             .and_then(|b| mode_from_code(b[0]))
+            .filter(|m| Mode::SAVED.contains(m))
             .ok_or_else(|| bad("unknown mode"))?;
         let start_time = r.f64().ok_or_else(|| bad("truncated"))?;
         let stop = r.f64().ok_or_else(|| bad("truncated"))?;
+        // The same checks as fmi2SetupExperiment.
+        if !start_time.is_finite() {
+            return Err(bad(&format!("startTime {start_time} is not finite")));
+        }
+        if stop < start_time {
+            return Err(bad(&format!(
+                "stopTime {stop} is before startTime {start_time}"
+            )));
+        }
         let vars = r.f64_list().ok_or_else(|| bad("truncated"))?;
         let hidden = r.f64_list().ok_or_else(|| bad("truncated"))?;
         if r.at != bytes.len() {
@@ -548,11 +613,33 @@ impl<M: Model> Snapshot<M> {
             check_value(var, value).map_err(|f| bad(f.message()))?;
             match var.access {
                 Access::Real { set: Some(set), .. } => set(&mut model, value),
-                Access::Integer { set: Some(set), .. } => set(&mut model, value as i32),
+                Access::Integer { set: Some(set), .. } if value.fract() == 0.0 => {
+                    set(&mut model, value as i32)
+                }
+                Access::Integer { .. } => {
+                    return Err(bad(&format!(
+                        "{} = {value} is not a whole number",
+                        var.name
+                    )));
+                }
                 _ => unreachable!("filtered to settable variables"),
             }
         }
         model.set_hidden_state(&hidden).map_err(|e| bad(&e))?;
+        // A state past initialization passed fmi2ExitInitializationMode's
+        // checks; the bytes must too.
+        if matches!(mode, Mode::StepComplete | Mode::Terminated) {
+            model
+                .validate()
+                .map_err(|e| bad(&format!("invalid parameters: {e}")))?;
+            let limits = model.step_limits();
+            if !limits.resolves(model.time()) {
+                return Err(bad(&format!(
+                    "time {} s cannot resolve the model's steps",
+                    model.time()
+                )));
+            }
+        }
         Ok(Snapshot {
             model,
             mode,
