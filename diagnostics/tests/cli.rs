@@ -69,27 +69,32 @@ fn model() -> String {
     paper_dir().join("model.json").to_str().unwrap().to_string()
 }
 
+/// `simulate` into `run.csv` of a fresh folder `name`, with `args`.
+fn simulate_csv(name: &str, args: &[&str]) -> String {
+    let csv = tempdir(name).join("run.csv");
+    let (fmu, out) = (fmu(), csv.to_str().unwrap().to_string());
+    let mut all = vec!["simulate", "--fmu", &fmu, "--out", &out];
+    all.extend(args);
+    succeeds(&all);
+    out
+}
+
 /// A run at a 100 % reduction with `acc_corner1` and `z`, sampled every
 /// `step` seconds.
 fn simulated(name: &str, step: &str) -> String {
-    let dir = tempdir(name);
-    let csv = dir.join("run.csv");
-    succeeds(&[
-        "simulate",
-        "--fmu",
-        &fmu(),
-        "--set",
-        "fault_reduction=1.0",
-        "--step",
-        step,
-        "--channel",
-        "acc_corner1",
-        "--channel",
-        "z",
-        "--out",
-        csv.to_str().unwrap(),
-    ]);
-    csv.to_str().unwrap().to_string()
+    simulate_csv(
+        name,
+        &[
+            "--set",
+            "fault_reduction=1.0",
+            "--step",
+            step,
+            "--channel",
+            "acc_corner1",
+            "--channel",
+            "z",
+        ],
+    )
 }
 
 fn verdict(args: &[&str]) -> serde_json::Value {
@@ -317,19 +322,10 @@ fn a_device_is_not_replaced_by_an_output() {
 fn rough_csv() -> &'static str {
     static CSV: OnceLock<String> = OnceLock::new();
     CSV.get_or_init(|| {
-        let csv = tempdir("cli-health").join("rough.csv");
-        succeeds(&[
-            "simulate",
-            "--fmu",
-            &fmu(),
-            "--set",
-            "road_class=3",
-            "--channel",
-            "acc_seat",
-            "--out",
-            csv.to_str().unwrap(),
-        ]);
-        csv.to_str().unwrap().to_string()
+        simulate_csv(
+            "cli-health",
+            &["--set", "road_class=3", "--channel", "acc_seat"],
+        )
     })
 }
 

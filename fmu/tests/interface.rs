@@ -249,21 +249,27 @@ fn parameters_are_range_checked_and_validated() {
     assert!(message.contains("not both"), "{message}");
 }
 
-#[test]
-fn a_non_finite_state_is_an_error_state() {
+/// An instance whose 0.5 s solver steps diverge, stepped until a step
+/// fails: the instance, the failure and the time it came at.
+fn diverging() -> (Slave<Fmu>, Fail, f64) {
     let mut s = Slave::<Fmu>::new(false);
     s.set_real(&[vr("solver_step")], &[0.5]).unwrap();
     s.setup_experiment(0.0, None).unwrap();
     s.enter_initialization_mode().unwrap();
     s.exit_initialization_mode().unwrap();
     let mut t = 0.0;
-    let fail = loop {
+    loop {
         match s.do_step(t, 0.5) {
             Ok(()) => t += 0.5,
-            Err(f) => break f,
+            Err(f) => return (s, f, t),
         }
         assert!(t < 1e4, "must blow up");
-    };
+    }
+}
+
+#[test]
+fn a_non_finite_state_is_an_error_state() {
+    let (mut s, fail, t) = diverging();
     let Fail::Broken(message) = fail else {
         panic!("expected Broken, got {fail:?}")
     };
@@ -351,16 +357,7 @@ fn serialized_state_replays_the_run_bit_for_bit() {
         assert!(Snapshot::<Fmu>::deserialize(broken).is_err());
     }
     // A crafted state with fault_corner = 99 is refused, not a panic later.
-    let settable: Vec<_> = Fmu::variables()
-        .iter()
-        .filter(|v| v.is_settable())
-        .collect();
-    let position = settable
-        .iter()
-        .position(|v| v.name == "fault_corner")
-        .unwrap();
-    let hidden = 1 + 14;
-    let at = bytes.len() - 8 * (hidden + settable.len() - position) - 4;
+    let at = offset_of(&bytes, "fault_corner");
     assert_eq!(
         f64::from_le_bytes(bytes[at..at + 8].try_into().unwrap()),
         1.0
@@ -430,16 +427,8 @@ fn a_deserialized_state_meets_every_check_of_the_setters() {
     refused(&|b| put(b, b.len() - 8 * 15, 1e16), "cannot resolve");
 
     // An instance in the error state has no state to save.
-    let mut broken = Slave::<Fmu>::new(false);
-    broken.set_real(&[vr("solver_step")], &[0.5]).unwrap();
-    broken.setup_experiment(0.0, None).unwrap();
-    broken.enter_initialization_mode().unwrap();
-    broken.exit_initialization_mode().unwrap();
-    let mut t = 0.0;
-    while let Ok(()) = broken.do_step(t, 0.5) {
-        t += 0.5;
-    }
-    let _ = broken.finish::<()>("fmi2DoStep", Err(Fail::Broken("diverged".into())));
+    let (mut broken, fail, _) = diverging();
+    let _ = broken.finish::<()>("fmi2DoStep", Err(fail));
     assert_eq!(broken.mode(), Mode::Error);
     assert!(matches!(broken.get_state(), Err(Fail::Refused(_))));
 }
