@@ -246,17 +246,9 @@ fn a_truncated_model_is_refused() {
 
 #[test]
 fn a_csv_without_the_channel_is_refused() {
-    let dir = tempdir("cli-channel");
-    let other = dir.join("other.csv");
-    std::fs::write(&other, "time,z\n0,0\n0.01,0\n").unwrap();
-    fails_with(
-        &diagnostics(&[
-            "diagnose",
-            "--model",
-            &model(),
-            "--csv",
-            other.to_str().unwrap(),
-        ]),
+    diagnose_refuses_csv(
+        "cli-channel",
+        "time,z\n0,0\n0.01,0\n",
         "no channel 'acc_corner1'",
     );
 }
