@@ -14,10 +14,27 @@ use crate::scenario::{Run, Scenario};
 pub struct Row {
     pub run: String,
     pub road: String,
-    /// Fault reduction, percent.
+    /// Fault reduction, percent; NaN where it is not known.
     pub reduction: f64,
     pub window: usize,
     pub features: Vec<f64>,
+    /// The class of a window fed back into training with its true label;
+    /// none for a window labelled by its reduction (Table 2).
+    pub learned: Option<String>,
+}
+
+impl Row {
+    /// The window's class in `table`: its learned label, else the class of
+    /// its reduction; none in Table 2's gaps.
+    pub fn class(&self, table: &LabelTable) -> Result<Option<usize>> {
+        match &self.learned {
+            Some(name) => table
+                .index(name)
+                .map(Some)
+                .with_context(|| format!("run {}: '{name}' is not a class of the model", self.run)),
+            None => Ok(table.label(self.reduction)),
+        }
+    }
 }
 
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -75,6 +92,7 @@ impl Dataset {
                     reduction: run.reduction,
                     window,
                     features,
+                    learned: None,
                 });
             }
         }
@@ -89,29 +107,63 @@ impl Dataset {
         nalgebra::DMatrix::from_fn(rows.len(), m, |r, c| self.rows[rows[r]].features[c])
     }
 
+    /// These windows with those of `added`, each of which must carry the
+    /// class it is fed back with.
+    pub fn fed_back(&self, added: &Dataset) -> Result<Dataset> {
+        if added.feature_names != self.feature_names {
+            bail!("the windows fed back do not have the training dataset's feature columns");
+        }
+        if let Some(row) = added.rows.iter().find(|r| r.learned.is_none()) {
+            bail!(
+                "window {} of run {} has no class to be fed back with",
+                row.window,
+                row.run
+            );
+        }
+        let mut all = self.clone();
+        all.rows.extend(added.rows.iter().cloned());
+        Ok(all)
+    }
+
     /// CSV: the feature columns, `label` (class name, empty in Table 2's
-    /// gaps), `holdout` (the paper's 5 % hold-out), and `run`, `road`,
-    /// `reduction`, `window` naming where the row comes from.
+    /// gaps), `holdout` (the paper's 5 % hold-out), `run`, `road`,
+    /// `reduction` (empty where unknown), `window` naming where the row comes
+    /// from, and `learned` (the class of a window fed back, else empty).
     pub fn write_csv(&self, path: &Path, table: &LabelTable, holdout: &[bool]) -> Result<()> {
+        let classes = self
+            .rows
+            .iter()
+            .map(|r| r.class(table))
+            .collect::<Result<Vec<_>>>()?;
         crate::atomic::write_atomically(path, |file| {
             let mut w = csv::Writer::from_writer(file);
             let mut header = self.feature_names.clone();
             header.extend(
-                ["label", "holdout", "run", "road", "reduction", "window"].map(String::from),
+                [
+                    "label",
+                    "holdout",
+                    "run",
+                    "road",
+                    "reduction",
+                    "window",
+                    "learned",
+                ]
+                .map(String::from),
             );
             w.write_record(&header)?;
             for (i, row) in self.rows.iter().enumerate() {
                 let mut record: Vec<String> = row.features.iter().map(|v| v.to_string()).collect();
-                record.push(
-                    table
-                        .label(row.reduction)
-                        .map_or(String::new(), |c| table.name(c).to_string()),
-                );
+                record.push(classes[i].map_or(String::new(), |c| table.name(c).to_string()));
                 record.push((holdout[i] as u8).to_string());
                 record.push(row.run.clone());
                 record.push(row.road.clone());
-                record.push(row.reduction.to_string());
+                record.push(if row.reduction.is_finite() {
+                    row.reduction.to_string()
+                } else {
+                    String::new()
+                });
                 record.push(row.window.to_string());
+                record.push(row.learned.clone().unwrap_or_default());
                 w.write_record(&record)?;
             }
             w.flush()?;
@@ -120,7 +172,8 @@ impl Dataset {
     }
 
     /// Reads what [`Dataset::write_csv`] wrote (labels are recomputed from
-    /// the reduction by the label table).
+    /// the reduction by the label table, except the learned ones; a file
+    /// without a `learned` column has none).
     pub fn read_csv(path: &Path) -> Result<Self> {
         let mut reader = csv::Reader::from_path(path)
             .with_context(|| format!("cannot read {}", path.display()))?;
@@ -134,6 +187,7 @@ impl Dataset {
         let label = col("label")?;
         let (run, road, reduction, window) =
             (col("run")?, col("road")?, col("reduction")?, col("window")?);
+        let learned = col("learned").ok();
         let feature_names = headers[..label].to_vec();
         if feature_names.is_empty() {
             bail!("{}: no feature columns before 'label'", path.display());
@@ -156,12 +210,20 @@ impl Dataset {
                         )
                     })
             };
+            let learned = learned
+                .map(|c| record[c].to_string())
+                .filter(|l| !l.is_empty());
             rows.push(Row {
                 run: record[run].to_string(),
                 road: record[road].to_string(),
-                reduction: number(reduction)?,
+                reduction: if learned.is_some() && record[reduction].is_empty() {
+                    f64::NAN
+                } else {
+                    number(reduction)?
+                },
                 window: number(window)? as usize,
                 features: (0..label).map(number).collect::<Result<_>>()?,
+                learned,
             });
         }
         if rows.is_empty() {

@@ -34,7 +34,7 @@ impl Score {
     }
 }
 
-/// Marks `fraction` of each class (at least one sample) as test.
+/// Marks `fraction` of each class present (at least one sample) as test.
 pub fn stratified_holdout(labels: &[usize], fraction: f64, seed: u64) -> Vec<bool> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut test = vec![false; labels.len()];
@@ -42,7 +42,8 @@ pub fn stratified_holdout(labels: &[usize], fraction: f64, seed: u64) -> Vec<boo
     for c in 0..classes {
         let mut members: Vec<usize> = (0..labels.len()).filter(|&i| labels[i] == c).collect();
         members.shuffle(&mut rng);
-        let n = ((members.len() as f64 * fraction).round() as usize).clamp(1, members.len());
+        let n = ((members.len() as f64 * fraction).round() as usize)
+            .clamp(1.min(members.len()), members.len());
         for &i in &members[..n] {
             test[i] = true;
         }
@@ -50,7 +51,8 @@ pub fn stratified_holdout(labels: &[usize], fraction: f64, seed: u64) -> Vec<boo
     test
 }
 
-/// Marks whole runs as test: `fraction` of each class's runs, at least one.
+/// Marks whole runs as test: `fraction` of each class's runs, at least one
+/// of each class present.
 /// `runs[i]` names the run of sample i.
 pub fn run_holdout(runs: &[String], labels: &[usize], fraction: f64, seed: u64) -> Vec<bool> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -66,7 +68,8 @@ pub fn run_holdout(runs: &[String], labels: &[usize], fraction: f64, seed: u64) 
         names.sort();
         names.dedup();
         names.shuffle(&mut rng);
-        let n = ((names.len() as f64 * fraction).round() as usize).clamp(1, names.len());
+        let n = ((names.len() as f64 * fraction).round() as usize)
+            .clamp(1.min(names.len()), names.len());
         chosen.extend(names.into_iter().take(n));
     }
     runs.iter().map(|r| chosen.contains(r)).collect()
@@ -127,5 +130,16 @@ mod tests {
         for f in 0..5 {
             assert_eq!(folds.iter().filter(|&&x| x == f).count(), 40);
         }
+    }
+
+    #[test]
+    fn a_class_absent_from_the_labels_is_skipped() {
+        // Only class 3 present, as in a sweep of 90-100 % alone.
+        let labels = vec![3; 36];
+        let test = stratified_holdout(&labels, 0.05, 3);
+        assert_eq!(test.iter().filter(|t| **t).count(), 2);
+        let runs: Vec<String> = (0..36).map(|i| format!("run{}", i / 18)).collect();
+        let test = run_holdout(&runs, &labels, 0.2, 3);
+        assert_eq!(test.iter().filter(|t| **t).count(), 18);
     }
 }

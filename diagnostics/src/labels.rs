@@ -42,6 +42,11 @@ impl LabelTable {
             .position(|c| reduction >= c.from - 1e-9 && reduction <= c.to + 1e-9)
     }
 
+    /// The class called `name`.
+    pub fn index(&self, name: &str) -> Option<usize> {
+        self.classes.iter().position(|c| c.name == name)
+    }
+
     pub fn name(&self, class: usize) -> &str {
         &self.classes[class].name
     }

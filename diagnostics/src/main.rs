@@ -8,16 +8,16 @@ use std::process::ExitCode;
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 use diagnostics::cosim::{Fmu, RunSpec};
-use diagnostics::dataset::{Dataset, measure_runs};
+use diagnostics::dataset::{Dataset, Row, measure_runs};
 use diagnostics::health::{Exposure, HealthParams, Weighting};
 use diagnostics::labels::LabelTable;
-use diagnostics::model::paper::{PaperModel, Provenance, TrainParams, holdout_mask};
+use diagnostics::model::paper::{Learned, PaperModel, Provenance, TrainParams, holdout_mask};
 use diagnostics::noise::{Noise, add_noise};
 use diagnostics::paper::PaperRun;
 use diagnostics::recording::{self, RecordingSummary};
 use diagnostics::report;
 use diagnostics::scenario::Scenario;
-use diagnostics::series::TimeSeries;
+use diagnostics::series::{Measurement, TimeSeries};
 use serde::Serialize;
 
 #[derive(Parser)]
@@ -78,20 +78,46 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Feed labelled windows back into a model's training and refit every
+    /// stage: scaler, PCA, clusters and network (the paper's future work).
+    Learn {
+        #[arg(long)]
+        model: PathBuf,
+        /// The dataset the model was trained on; by default `dataset.csv`
+        /// beside the model, where `paper` writes it.
+        #[arg(long)]
+        dataset: Option<PathBuf>,
+        /// The run to feed back: a CSV with a `time` column and the model's
+        /// channel, or a fresh FMU run.
+        #[command(flatten)]
+        source: Source,
+        #[command(flatten)]
+        noise: SensorNoise,
+        /// The run's true class, one of the model's (Table 2).
+        #[arg(long)]
+        label: Option<String>,
+        /// The run's fault reduction, percent, where known.
+        #[arg(long)]
+        reduction: Option<f64>,
+        /// The batch form: a dataset CSV (as `sweep` writes it) whose
+        /// labelled windows are all fed back with their labels, as they are.
+        #[arg(long, conflicts_with_all = ["csv", "fmu", "label", "reduction"])]
+        windows: Option<PathBuf>,
+        #[arg(long)]
+        out: PathBuf,
+        /// Also write the training dataset with the windows fed back, for
+        /// the next `learn`.
+        #[arg(long)]
+        dataset_out: Option<PathBuf>,
+    },
     /// Diagnose a run from a CSV file or a fresh FMU run.
     Diagnose {
         #[arg(long)]
         model: PathBuf,
         #[command(flatten)]
         source: Source,
-        /// Seed of the sensor noise added to the signal: the model's own
-        /// r.m.s., which it was trained with.
-        #[arg(long, default_value_t = 0, conflicts_with = "no_noise")]
-        noise_seed: u64,
-        /// Diagnose the signal as it is, without the model's sensor noise
-        /// (a clean simulation is not what an accelerometer gives).
-        #[arg(long)]
-        no_noise: bool,
+        #[command(flatten)]
+        noise: SensorNoise,
         /// Print the verdict as JSON.
         #[arg(long)]
         json: bool,
@@ -154,11 +180,56 @@ enum Command {
     },
 }
 
+/// The model's sensor noise, added to a signal before it is read: a
+/// simulation, from the FMU or from a CSV that `simulate` wrote, is clean,
+/// and a model trained on noisy signals finds a clean one unknown.
+#[derive(clap::Args)]
+struct SensorNoise {
+    /// Seed of the sensor noise added to the signal: the model's own
+    /// r.m.s., which it was trained with.
+    #[arg(long, default_value_t = 0, conflicts_with = "no_noise")]
+    noise_seed: u64,
+    /// Read the signal as it is, without the model's sensor noise (a
+    /// measured one has its own).
+    #[arg(long)]
+    no_noise: bool,
+}
+
+impl SensorNoise {
+    /// The noise to add to a signal of `measurement`, if any.
+    fn of(&self, measurement: &Measurement) -> Option<Noise> {
+        (!self.no_noise).then_some(Noise {
+            rms: measurement.noise_rms,
+            seed: self.noise_seed,
+        })
+    }
+}
+
+/// The signal `model` reads from `source`: its analysis window, with the
+/// sensor noise `noise` gives (returned too, for the record).
+fn signal_of(
+    model: &PaperModel,
+    source: &Source,
+    noise: &SensorNoise,
+) -> Result<(Vec<f64>, Option<Noise>)> {
+    let m = &model.measurement;
+    let series = source.series(m.stop_time(), m.step(), &m.channel)?;
+    let clean = m.analysed(&series).with_context(|| source.name())?;
+    let noise = noise.of(m);
+    let signal = match &noise {
+        Some(n) => add_noise(&clean, n.rms, n.seed),
+        None => clean,
+    };
+    Ok((signal, noise))
+}
+
 /// Where a signal comes from: a CSV file or a fresh run of an FMU.
 #[derive(clap::Args)]
 struct Source {
+    /// A CSV with a `time` column and the model's channel.
     #[arg(long, conflicts_with = "fmu")]
     csv: Option<PathBuf>,
+    /// An FMU to run, with the model's step and stop time.
     #[arg(long)]
     fmu: Option<PathBuf>,
     /// Start value for the FMU run, NAME=VALUE (repeatable).
@@ -183,6 +254,16 @@ impl Source {
             }
             _ => bail!("give --csv FILE or --fmu FILE"),
         }
+    }
+
+    fn is_given(&self) -> bool {
+        self.csv.is_some() || self.fmu.is_some()
+    }
+
+    /// The file and, for an FMU run, its start values, for the record.
+    fn describe(&self) -> String {
+        let set = self.set.iter().map(|(name, v)| format!(" {name}={v}"));
+        std::iter::once(self.name()).chain(set).collect()
     }
 
     /// The file the signal comes from, for error messages.
@@ -218,23 +299,36 @@ struct ReportFile<'a> {
     recording: RecordingSummary,
 }
 
-/// `dataset.csv`, `model.json`, `report.md`, `recording.rrd`, then
-/// `report.json`: the report comes last, so its presence means the run is
-/// complete.
+/// `dataset.csv`, `model.json`, `learned-model.json` and
+/// `learned-dataset.csv` (after the feedback; removed when there is none),
+/// `report.md`, `recording.rrd`, then `report.json`: the report comes last,
+/// so its presence means the run is complete.
 fn write_paper(paper: &PaperRun, out: &std::path::Path, params: &TrainParams) -> Result<()> {
     use std::io::Write;
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     let done = out.join("report.json");
-    if done.exists() {
-        std::fs::remove_file(&done)
-            .with_context(|| format!("cannot replace {}", done.display()))?;
-    }
+    remove_if_present(&done)?;
     let table = &paper.model.labels;
-    let holdout = holdout_mask(&paper.dataset, table, params);
+    let holdout = holdout_mask(&paper.dataset, table, params)?;
     paper
         .dataset
         .write_csv(&out.join("dataset.csv"), table, &holdout)?;
     paper.model.save(&out.join("model.json"))?;
+    let (learned_model, learned_dataset) = (
+        out.join("learned-model.json"),
+        out.join("learned-dataset.csv"),
+    );
+    match &paper.learned {
+        Some((model, dataset)) => {
+            model.save(&learned_model)?;
+            let holdout = holdout_mask(dataset, table, params)?;
+            dataset.write_csv(&learned_dataset, table, &holdout)?;
+        }
+        None => {
+            remove_if_present(&learned_model)?;
+            remove_if_present(&learned_dataset)?;
+        }
+    }
     let md = report::paper::markdown(&paper.report);
     diagnostics::atomic::write_atomically(&out.join("report.md"), |f| {
         Ok(f.write_all(md.as_bytes())?)
@@ -250,10 +344,97 @@ fn write_paper(paper: &PaperRun, out: &std::path::Path, params: &TrainParams) ->
     })
 }
 
+fn remove_if_present(path: &std::path::Path) -> Result<()> {
+    match std::fs::remove_file(path) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+            Err(e).with_context(|| format!("cannot remove {}", path.display()))
+        }
+        _ => Ok(()),
+    }
+}
+
 fn train_params(kmeans_replicates: u64) -> TrainParams {
     let mut params = TrainParams::default();
     params.kmeans.replicates = kmeans_replicates as usize;
     params
+}
+
+/// The windows of one run, with its true class, to feed back.
+fn learned_run(
+    model: &PaperModel,
+    source: &Source,
+    noise: &SensorNoise,
+    label: &str,
+    reduction: Option<f64>,
+) -> Result<(Dataset, Learned)> {
+    if model.labels.index(label).is_none() {
+        let names: Vec<&str> = model
+            .labels
+            .classes
+            .iter()
+            .map(|c| c.name.as_str())
+            .collect();
+        bail!(
+            "--label '{label}' is not a class of the model ({})",
+            names.join(", ")
+        );
+    }
+    if let Some(r) = reduction.filter(|r| !(0.0..=100.0).contains(r)) {
+        bail!("--reduction {r} is not a percentage 0-100");
+    }
+    let (signal, noise) = signal_of(model, source, noise)?;
+    // A run of its own in the cross-validations, whatever file it came from.
+    let run = format!("learned/{}", model.provenance.learned.len() + 1);
+    let rows = model
+        .features
+        .extract(&signal, model.measurement.sample_rate)?
+        .into_iter()
+        .enumerate()
+        .map(|(window, features)| Row {
+            run: run.clone(),
+            road: "learned".into(),
+            reduction: reduction.unwrap_or(f64::NAN),
+            window,
+            features,
+            learned: Some(label.to_string()),
+        })
+        .collect::<Vec<_>>();
+    let learned = Learned {
+        source: source.describe(),
+        label: label.to_string(),
+        reduction,
+        noise,
+        windows: rows.len(),
+    };
+    let added = Dataset {
+        feature_names: model.feature_names.clone(),
+        rows,
+    };
+    Ok((added, learned))
+}
+
+/// The labelled windows of a dataset CSV, each with its class, to feed back.
+fn learned_windows(model: &PaperModel, path: &std::path::Path) -> Result<(Dataset, Learned)> {
+    let mut added = Dataset::read_csv(path)?;
+    let mut rows = Vec::new();
+    for mut row in added.rows {
+        if let Some(class) = row.class(&model.labels)? {
+            row.learned = Some(model.labels.name(class).to_string());
+            rows.push(row);
+        }
+    }
+    if rows.is_empty() {
+        bail!("{}: no labelled windows to feed back", path.display());
+    }
+    added.rows = rows;
+    let learned = Learned {
+        source: path.display().to_string(),
+        label: "by reduction".into(),
+        reduction: None,
+        noise: None,
+        windows: added.rows.len(),
+    };
+    Ok((added, learned))
 }
 
 fn main() -> ExitCode {
@@ -298,7 +479,7 @@ fn run(cli: Cli) -> Result<()> {
             let measured = measure_runs(&fmu, &s, &runs, "sweep")?;
             let data = Dataset::from_runs(&s, &runs, &measured)?;
             let table = LabelTable::default();
-            let holdout = holdout_mask(&data, &table, &TrainParams::default());
+            let holdout = holdout_mask(&data, &table, &TrainParams::default())?;
             data.write_csv(&out, &table, &holdout)?;
             println!(
                 "wrote {} ({} windows of {} runs)",
@@ -332,6 +513,7 @@ fn run(cli: Cli) -> Result<()> {
                     dataset: Some(dataset.display().to_string()),
                     train: params.clone(),
                     tool: format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
+                    learned: Vec::new(),
                 },
             )?;
             model.save(&out)?;
@@ -344,26 +526,56 @@ fn run(cli: Cli) -> Result<()> {
                 100.0 * validation.k_fold.score.accuracy
             );
         }
+        Command::Learn {
+            model,
+            dataset,
+            source,
+            noise,
+            label,
+            reduction,
+            windows,
+            out,
+            dataset_out,
+        } => {
+            let dataset = dataset.unwrap_or_else(|| model.with_file_name("dataset.csv"));
+            let model = PaperModel::load(&model)?;
+            let data = Dataset::read_csv(&dataset)?;
+            let (added, learned) = match (&windows, source.is_given(), label) {
+                (Some(windows), ..) => learned_windows(&model, windows)?,
+                (None, true, Some(label)) => {
+                    learned_run(&model, &source, &noise, &label, reduction)?
+                }
+                (None, true, None) => bail!("--label CLASS names the run's true class"),
+                (None, false, _) => {
+                    bail!("give --csv FILE or --fmu FILE with --label CLASS, or --windows DATASET")
+                }
+            };
+            let (learned_model, validation, all) = model
+                .learn(&data, &added, learned)
+                .with_context(|| format!("learning on {}", dataset.display()))?;
+            // The model last: it is what a user takes as the result.
+            if let Some(path) = dataset_out {
+                let train = &learned_model.provenance.train;
+                let holdout = holdout_mask(&all, &learned_model.labels, train)?;
+                all.write_csv(&path, &learned_model.labels, &holdout)?;
+            }
+            learned_model.save(&out)?;
+            println!(
+                "wrote {}: {} windows fed back; hold-out accuracy {:.1} %",
+                out.display(),
+                added.rows.len(),
+                100.0 * validation.holdout.accuracy
+            );
+        }
         Command::Diagnose {
             model,
             source,
-            noise_seed,
-            no_noise,
+            noise,
             json,
             rrd,
         } => {
             let model = PaperModel::load(&model)?;
-            let m = &model.measurement;
-            let series = source.series(m.stop_time(), m.step(), &m.channel)?;
-            let clean = m.analysed(&series).with_context(|| source.name())?;
-            let noise = (!no_noise).then_some(Noise {
-                rms: m.noise_rms,
-                seed: noise_seed,
-            });
-            let signal = match &noise {
-                Some(n) => add_noise(&clean, n.rms, n.seed),
-                None => clean,
-            };
+            let (signal, noise) = signal_of(&model, &source, &noise)?;
             let verdict = model.diagnose(&signal)?;
             if let Some(path) = rrd {
                 recording::diagnosis::write(&path, &model, &signal, &verdict)?;

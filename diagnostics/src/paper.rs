@@ -14,7 +14,7 @@ use crate::dataset::{Dataset, Measured, measure_runs};
 use crate::exposure::ExposureRow;
 use crate::labels::LabelTable;
 use crate::model::paper::{
-    Cluster, ClusterDistance, PaperModel, Provenance, TrainParams, Validation, Verdict,
+    Cluster, ClusterDistance, Learned, PaperModel, Provenance, TrainParams, Validation, Verdict,
 };
 use crate::scenario::{Run, Scenario};
 
@@ -34,11 +34,31 @@ pub struct Table4Row {
     pub set: usize,
     pub road: String,
     pub reduction: f64,
+    #[serde(flatten)]
+    pub judged: Judgement,
+}
+
+/// What a model makes of a run: Table 4's cells.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Judgement {
     pub prediction: String,
     pub confidence: f64,
+    /// Some window lies outside every cluster: an unknown pattern.
     pub outlier: bool,
     pub outlier_windows: usize,
     pub windows: usize,
+}
+
+impl From<&Verdict> for Judgement {
+    fn from(v: &Verdict) -> Self {
+        Judgement {
+            prediction: v.class.clone(),
+            confidence: v.confidence,
+            outlier: v.unknown_pattern,
+            outlier_windows: v.outlier_windows,
+            windows: v.windows,
+        }
+    }
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -63,6 +83,36 @@ pub struct PaperReport {
     pub table5: Vec<Table5Row>,
     /// ISO 2631-1 at the driver's seat, by road and fault severity.
     pub exposure: Vec<ExposureRow>,
+    /// The unusual roads fed back into training, and Table 4 again; none
+    /// when the scenario has no feedback reductions.
+    pub feedback: Option<Feedback>,
+}
+
+/// One test set of Table 4 before and after the feedback.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FeedbackRow {
+    pub set: usize,
+    pub road: String,
+    pub reduction: f64,
+    /// The class Table 2 gives the set's reduction.
+    pub truth: String,
+    pub before: Judgement,
+    pub after: Judgement,
+}
+
+/// The paper's future work done: the unusual roads, at reductions other
+/// than the test sets', fed back into training with their true labels.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Feedback {
+    /// The runs fed back.
+    pub runs: Vec<String>,
+    pub windows: usize,
+    /// The paper's hold-out of the usual road's windows (the same windows
+    /// before and after: fed-back windows are never held out).
+    pub holdout_accuracy_before: f64,
+    pub holdout_accuracy_after: f64,
+    /// Table 4's eight sets, with the same measured signals.
+    pub table4: Vec<FeedbackRow>,
 }
 
 /// Everything the `paper` command computes, with the runs and verdicts
@@ -74,6 +124,9 @@ pub struct PaperRun {
     pub scenario: Scenario,
     pub training: Vec<(Run, Measured)>,
     pub tests: Vec<(Run, Measured, Verdict)>,
+    /// The model after the feedback, if any, and the dataset it was
+    /// refitted on.
+    pub learned: Option<(PaperModel, Dataset)>,
 }
 
 pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result<PaperRun> {
@@ -88,6 +141,7 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
         dataset: None,
         train: params.clone(),
         tool: format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
+        learned: Vec::new(),
     };
     let measurement = scenario.measurement();
     let bar = crate::progress::bar(1, "training");
@@ -114,11 +168,7 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
             set: i + 1,
             road: run.road.label().into(),
             reduction: run.reduction,
-            prediction: verdict.class.clone(),
-            confidence: verdict.confidence,
-            outlier: verdict.unknown_pattern,
-            outlier_windows: verdict.outlier_windows,
-            windows: verdict.windows,
+            judged: Judgement::from(&verdict),
         });
         table5.push(Table5Row {
             set: i + 1,
@@ -128,6 +178,15 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
         });
         test_verdicts.push((run.clone(), measured.clone(), verdict));
     }
+    let (learned, feedback) = feed_back(
+        &fmu,
+        scenario,
+        &model,
+        &dataset,
+        &validation,
+        &test_verdicts,
+    )?
+    .unzip();
     let exposure = crate::exposure::study(&fmu, scenario)?;
     let report = PaperReport {
         fmu_guid: fmu.guid().to_string(),
@@ -149,6 +208,7 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
         table4,
         table5,
         exposure,
+        feedback,
     };
     Ok(PaperRun {
         report,
@@ -157,5 +217,78 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
         scenario: scenario.clone(),
         training: runs.into_iter().zip(training).collect(),
         tests: test_verdicts,
+        learned,
     })
+}
+
+/// Feeds the scenario's feedback runs back into `model`'s training `data`
+/// with their true labels, and judges the test sets again; none without
+/// feedback runs.
+fn feed_back(
+    fmu: &Fmu,
+    scenario: &Scenario,
+    model: &PaperModel,
+    data: &Dataset,
+    validation: &Validation,
+    tests: &[(Run, Measured, Verdict)],
+) -> Result<Option<((PaperModel, Dataset), Feedback)>> {
+    let labels = &model.labels;
+    let reductions = &scenario.feedback_reductions;
+    if reductions.is_empty() {
+        return Ok(None);
+    }
+    let runs = scenario.feedback_runs();
+    let measured = measure_runs(fmu, scenario, &runs, "feedback")?;
+    let mut added = Dataset::from_runs(scenario, &runs, &measured)?;
+    // The scenario's check keeps feedback reductions out of Table 2's gaps.
+    for row in &mut added.rows {
+        row.learned = labels
+            .label(row.reduction)
+            .map(|c| labels.name(c).to_string());
+    }
+    let learned = Learned {
+        source: format!(
+            "the unusual roads at {} %",
+            reductions
+                .iter()
+                .map(|r| r.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        label: "by reduction".into(),
+        reduction: None,
+        noise: None,
+        windows: added.rows.len(),
+    };
+    let bar = crate::progress::bar(1, "feedback");
+    let (after, after_validation, all) = model.learn(data, &added, learned)?;
+    bar.finish_and_clear();
+    let table4 = tests
+        .iter()
+        .enumerate()
+        .map(|(i, (run, measured, before))| {
+            let verdict = after
+                .diagnose(&measured.signal)
+                .with_context(|| format!("test set {} after feedback", run.id))?;
+            Ok(FeedbackRow {
+                set: i + 1,
+                road: run.road.label().into(),
+                reduction: run.reduction,
+                truth: labels
+                    .label(run.reduction)
+                    .map_or("-", |c| labels.name(c))
+                    .to_string(),
+                before: Judgement::from(before),
+                after: Judgement::from(&verdict),
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let feedback = Feedback {
+        runs: runs.iter().map(|r| r.id.clone()).collect(),
+        windows: added.rows.len(),
+        holdout_accuracy_before: validation.holdout.accuracy,
+        holdout_accuracy_after: after_validation.holdout.accuracy,
+        table4,
+    };
+    Ok(Some(((after, all), feedback)))
 }

@@ -108,6 +108,8 @@ fn paper_writes_every_file_and_a_complete_report() {
         files(out),
         [
             "dataset.csv",
+            "learned-dataset.csv",
+            "learned-model.json",
             "model.json",
             "recording.rrd",
             "report.json",
@@ -121,6 +123,7 @@ fn paper_writes_every_file_and_a_complete_report() {
         "validation",
         "table4",
         "table5",
+        "feedback",
         "exposure",
         "recording",
     ] {
@@ -542,4 +545,237 @@ fn sweep_refuses_a_scenario_that_sweeps_backwards() {
         "reductions: from = 90, to = 10, step = 2 must have 0 <= from <= to <= 100",
     );
     assert_eq!(files(&dir), ["s.toml"]);
+}
+
+/// `diagnose --json` of a fresh run of the 15 mm sine at `reduction`
+/// (0-1) by `model`, with the model's noise.
+fn high_sine_verdict(model: &str, reduction: f64) -> serde_json::Value {
+    let (fmu, set) = (fmu(), format!("fault_reduction={reduction}"));
+    verdict(&[
+        "diagnose",
+        "--json",
+        "--fmu",
+        &fmu,
+        "--model",
+        model,
+        "--set",
+        "road_amplitude=0.015",
+        "--set",
+        &set,
+    ])
+}
+
+#[test]
+fn learn_feeds_a_road_back_in_batch_and_then_one_run() {
+    let dir = tempdir("cli-learn");
+    let path = |name: &str| dir.join(name).to_str().unwrap().to_string();
+    // The 15 mm sine at 90 and 100 %, labelled by reduction: Fail high.
+    std::fs::write(
+        path("sine.toml"),
+        "start_values = { road_amplitude = 0.015 }\n[reductions]\nfrom = 90.0\nto = 100.0\nstep = 10.0\n",
+    )
+    .unwrap();
+    let fmu = fmu();
+    let sweep = ["sweep", "--fmu", &fmu, "--scenario", &path("sine.toml")];
+    succeeds(&[&sweep[..], &["--out", &path("sine.csv")]].concat());
+    let before = high_sine_verdict(&model(), 0.96);
+    assert_eq!(before["unknown_pattern"], true, "{before}");
+
+    let out = succeeds(&[
+        "learn",
+        "--model",
+        &model(),
+        "--windows",
+        &path("sine.csv"),
+        "--out",
+        &path("model2.json"),
+        "--dataset-out",
+        &path("dataset2.csv"),
+    ]);
+    assert!(String::from_utf8_lossy(&out.stdout).contains("36 windows fed back"));
+    let after = high_sine_verdict(&path("model2.json"), 0.96);
+    assert_eq!(after["class"], "Fail high", "{after}");
+    assert_eq!(after["unknown_pattern"], false, "{after}");
+    let usual = verdict(&[
+        "diagnose",
+        "--json",
+        "--fmu",
+        &fmu,
+        "--model",
+        &path("model2.json"),
+        "--set",
+        "fault_reduction=0.3",
+    ]);
+    assert_eq!(
+        usual["class"], "Good",
+        "the usual road is not unlearned: {usual}"
+    );
+    assert_eq!(usual["unknown_pattern"], false, "{usual}");
+    let dataset2 = std::fs::read_to_string(path("dataset2.csv")).unwrap();
+    assert_eq!(
+        dataset2
+            .lines()
+            .filter(|l| l.ends_with(",Fail high"))
+            .count(),
+        36
+    );
+
+    // One run of the sine at 30 %, fed back on top from its CSV with the
+    // model's noise (seed 0), then read with other noise.
+    let csv = simulate_csv(
+        "cli-learn-run",
+        &[
+            "--set",
+            "road_amplitude=0.015",
+            "--set",
+            "fault_reduction=0.3",
+        ],
+    );
+    succeeds(&[
+        "learn",
+        "--model",
+        &path("model2.json"),
+        "--dataset",
+        &path("dataset2.csv"),
+        "--csv",
+        &csv,
+        "--label",
+        "Good",
+        "--reduction",
+        "30",
+        "--out",
+        &path("model3.json"),
+    ]);
+    let model3: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path("model3.json")).unwrap()).unwrap();
+    let learned = model3["provenance"]["learned"].as_array().unwrap();
+    assert_eq!(learned.len(), 2, "{learned:?}");
+    assert_eq!(learned[0]["windows"], 36);
+    assert_eq!(learned[1]["label"], "Good");
+    assert_eq!(learned[1]["reduction"], 30.0);
+    assert_eq!(learned[1]["windows"], 18);
+    assert_eq!(learned[1]["noise"]["seed"], 0);
+    let v = verdict(&[
+        "diagnose",
+        "--json",
+        "--model",
+        &path("model3.json"),
+        "--csv",
+        &csv,
+        "--noise-seed",
+        "7",
+    ]);
+    assert_eq!(v["class"], "Good", "{v}");
+    assert_eq!(v["unknown_pattern"], false, "{v}");
+}
+
+/// `learn` from the paper's model with `args` fails with one line holding
+/// `words`, and writes no model.
+fn learn_refuses(case: &str, args: &[&str], words: &str) {
+    let dir = tempdir(case);
+    let out = dir.join("model2.json");
+    let (model, out) = (model(), out.to_str().unwrap().to_string());
+    let mut all = vec!["learn", "--model", &model, "--out", &out];
+    all.extend(args);
+    fails_with(&diagnostics(&all), words);
+    assert!(files(&dir).is_empty(), "{:?}", files(&dir));
+}
+
+#[test]
+fn learn_refuses_a_class_the_model_does_not_have() {
+    let csv = simulated("cli-learn-class", "0.01");
+    learn_refuses(
+        "cli-learn-class-out",
+        &["--csv", &csv, "--label", "Broken"],
+        "--label 'Broken' is not a class of the model (Good, Usual, Fail, Fail high)",
+    );
+}
+
+#[test]
+fn learn_refuses_a_reduction_that_is_no_percentage() {
+    let csv = simulated("cli-learn-pct", "0.01");
+    learn_refuses(
+        "cli-learn-pct-out",
+        &["--csv", &csv, "--label", "Fail high", "--reduction", "150"],
+        "--reduction 150 is not a percentage 0-100",
+    );
+}
+
+#[test]
+fn learn_refuses_nothing_to_learn() {
+    learn_refuses(
+        "cli-learn-none",
+        &[],
+        "give --csv FILE or --fmu FILE with --label CLASS, or --windows DATASET",
+    );
+}
+
+#[test]
+fn learn_refuses_a_run_without_its_class() {
+    let csv = simulated("cli-learn-unlabelled", "0.01");
+    learn_refuses(
+        "cli-learn-unlabelled-out",
+        &["--csv", &csv],
+        "--label CLASS names the run's true class",
+    );
+}
+
+#[test]
+fn learn_refuses_a_dataset_the_model_was_not_trained_on() {
+    let dir = tempdir("cli-learn-foreign");
+    let text = std::fs::read_to_string(paper_dir().join("dataset.csv")).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let other = dir.join("dataset.csv");
+    std::fs::write(&other, lines[..lines.len() - 18].join("\n")).unwrap();
+    let csv = simulated("cli-learn-foreign-run", "0.01");
+    learn_refuses(
+        "cli-learn-foreign-out",
+        &[
+            "--dataset",
+            other.to_str().unwrap(),
+            "--csv",
+            &csv,
+            "--label",
+            "Fail high",
+        ],
+        "the training dataset is not the model's own",
+    );
+    // The paper's learned model is not trained on `dataset.csv`, beside it.
+    let learned = paper_dir().join("learned-model.json");
+    let out = tempdir("cli-learn-foreign-default").join("model2.json");
+    fails_with(
+        &diagnostics(&[
+            "learn",
+            "--model",
+            learned.to_str().unwrap(),
+            "--csv",
+            &csv,
+            "--label",
+            "Fail high",
+            "--out",
+            out.to_str().unwrap(),
+        ]),
+        "dataset.csv: the training dataset is not the model's own",
+    );
+}
+
+#[test]
+fn learn_refuses_a_dataset_of_other_features() {
+    let dir = tempdir("cli-learn-features");
+    let text = std::fs::read_to_string(paper_dir().join("dataset.csv")).unwrap();
+    let other = dir.join("dataset.csv");
+    std::fs::write(&other, text.replacen("rms", "r.m.s.", 1)).unwrap();
+    let csv = simulated("cli-learn-features-run", "0.01");
+    learn_refuses(
+        "cli-learn-features-out",
+        &[
+            "--dataset",
+            other.to_str().unwrap(),
+            "--csv",
+            &csv,
+            "--label",
+            "Fail high",
+        ],
+        "the training dataset does not have the model's feature columns",
+    );
 }

@@ -75,10 +75,14 @@ fn the_paper_pipeline_gives_the_papers_findings() {
             } else {
                 "Fail high"
             };
-            assert_eq!(t.prediction, want, "set {}", t.set);
-            assert!(!t.outlier, "set {} is a known pattern", t.set);
+            assert_eq!(t.judged.prediction, want, "set {}", t.set);
+            assert!(!t.judged.outlier, "set {} is a known pattern", t.set);
         } else {
-            assert!(t.outlier, "set {} ({}) must be flagged", t.set, t.road);
+            assert!(
+                t.judged.outlier,
+                "set {} ({}) must be flagged",
+                t.set, t.road
+            );
         }
     }
     driver_exposure(&r.exposure);
@@ -88,7 +92,7 @@ fn the_paper_pipeline_gives_the_papers_findings() {
             .iter()
             .all(|c| c.outside && c.distance > c.boundary);
         assert_eq!(
-            outside_all, t4.outlier,
+            outside_all, t4.judged.outlier,
             "Table 5 agrees with Table 4 for set {}",
             t4.set
         );
@@ -135,6 +139,7 @@ fn table_3_is_contiguous_for_nine_of_ten_noise_seeds() {
             dataset: None,
             train: params.clone(),
             tool: "test".into(),
+            learned: Vec::new(),
         };
         let (model, _) = PaperModel::fit(
             &data,
@@ -154,6 +159,61 @@ fn table_3_is_contiguous_for_nine_of_ten_noise_seeds() {
         );
     }
     assert!(good >= 9, "{good} of 10 seeds give a contiguous Table 3");
+}
+
+#[test]
+fn roads_fed_back_are_learned_and_the_usual_road_is_not_unlearned() {
+    let run = paper_run();
+    let f = run.report.feedback.as_ref().expect("the paper feeds back");
+    assert_eq!(f.runs.len(), 3 * 12, "three unusual roads at 12 reductions");
+    assert!(
+        f.runs.iter().all(|id| !id.starts_with("usual")),
+        "{:?}",
+        f.runs
+    );
+    assert_eq!(f.table4.len(), 8);
+    for (t, before) in f.table4.iter().zip(&run.report.table4) {
+        assert_eq!(t.before, before.judged, "set {}: Table 4 as it was", t.set);
+        assert_eq!(t.after.prediction, t.truth, "set {} ({})", t.set, t.road);
+        assert!(
+            !t.after.outlier,
+            "set {} ({}): {:?}",
+            t.set, t.road, t.after
+        );
+    }
+    // Every unusual road was an unknown pattern before, so the test above
+    // sees the feedback change something.
+    assert!(
+        f.table4
+            .iter()
+            .filter(|t| t.road != "5-mm sinusoidal")
+            .all(|t| t.before.outlier)
+    );
+    assert_eq!(f.holdout_accuracy_after, f.holdout_accuracy_before);
+
+    let (learned, dataset) = run.learned.as_ref().unwrap();
+    let fed = &learned.provenance.learned;
+    assert_eq!(fed.len(), 1);
+    assert_eq!(fed[0].windows, f.windows);
+    assert_eq!(f.windows, 3 * 12 * 18, "18 windows a run");
+    assert_eq!(dataset.rows.len(), run.dataset.rows.len() + f.windows);
+    assert!(learned.trained_on(dataset).unwrap());
+    assert!(
+        !learned.trained_on(&run.dataset).unwrap(),
+        "not without the feedback"
+    );
+    assert!(run.model.trained_on(&run.dataset).unwrap());
+
+    // The learned model round-trips through its file and says the same.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("learned-model.json");
+    learned.save(&path).unwrap();
+    let loaded = PaperModel::load(&path).unwrap();
+    assert_eq!(&loaded, learned);
+    for ((_, measured, _), t) in run.tests.iter().zip(&f.table4) {
+        let verdict = loaded.diagnose(&measured.signal).unwrap();
+        assert_eq!(paper::Judgement::from(&verdict), t.after, "set {}", t.set);
+    }
 }
 
 #[test]

@@ -3,10 +3,10 @@ same feature matrix, and prints the ratio measured in this one run.
 
     cargo xtask paper && .venv/bin/python tests/python/bench_training.py
 
-Both sides do the same work: z-score, PCA (3), K-means (K = 4, one start),
-and seven 20-10 ReLU networks trained by L-BFGS for at most 1000 iterations
-(the hold-out, the run hold-out and five folds), on the windows of
-`target/paper/dataset.csv`. Ours uses both cores (rayon); scikit-learn's
+Both sides do the same work: z-score, PCA (3), K-means (K = 4, 10 starts),
+and seven 20-10 ReLU networks (the hold-out, the run hold-out and five
+folds), each the best of 4 starts trained by L-BFGS for at most 1000
+iterations, on the windows of `target/paper/dataset.csv`. Ours uses both cores (rayon); scikit-learn's
 numpy uses what its BLAS uses."""
 
 import csv
@@ -55,7 +55,7 @@ def main():
     def sklearn_training():
         train = ~holdout
         z = StandardScaler().fit_transform(x[train])
-        KMeans(4, n_init=1, random_state=0).fit(PCA(3).fit_transform(z))
+        KMeans(4, n_init=10, random_state=0).fit(PCA(3).fit_transform(z))
         labelled = label != ""
         held_runs = set(sorted(set(runs[labelled]))[::5])
         splits = [(train & labelled, holdout), (labelled & ~np.isin(runs, list(held_runs)), None)]
@@ -66,11 +66,13 @@ def main():
             splits.append((mask, None))
         for fit_rows, _ in splits:
             scaler = StandardScaler().fit(x[fit_rows])
-            MLPClassifier(hidden_layer_sizes=(20, 10), solver="lbfgs", alpha=0,
-                          max_iter=1000, random_state=0).fit(scaler.transform(x[fit_rows]), label[fit_rows])
+            for start in range(4):
+                MLPClassifier(hidden_layer_sizes=(20, 10), solver="lbfgs", alpha=0, max_iter=1000,
+                              random_state=start).fit(scaler.transform(x[fit_rows]), label[fit_rows])
 
     theirs = timed(sklearn_training)
-    print(f"paper run (46 FMU runs + 8 test sets + 33 exposure runs, training, report): {paper:.2f} s")
+    print("paper run (46 FMU runs + 8 test sets + 36 fed back + 33 exposure runs, two trainings,"
+          f" report): {paper:.2f} s")
     print(f"training, ours (diagnostics train):  {ours:.2f} s")
     print(f"training, scikit-learn, same work:   {theirs:.2f} s")
     print(f"ratio scikit-learn / ours:           {theirs / ours:.2f}")

@@ -66,6 +66,7 @@ def test_every_named_entity_is_there(paper):
         "/tables/table3",
         "/tables/table4",
         "/tables/table5",
+        "/tables/feedback",
         "/tables/exposure",
         "/health/a8/sine",
         "/health/a8/class_c",
@@ -142,8 +143,8 @@ def test_the_blueprint_has_a_tab_per_topic_and_every_view_shows_data(paper):
     assert {"Traces", "Clusters and outliers", "Training", "Health", "Tables"} <= set(containers)
     assert timeline == "sim_time"
     kinds = sorted(kind for kind, _, _ in views)
-    # 5 time series, 3 spatial 2-D, 1 3-D, 5 bar charts, 6 documents.
-    assert len(views) == 20, views
+    # 5 time series, 3 spatial 2-D, 1 3-D, 5 bar charts, 7 documents.
+    assert len(views) == 21, views
     assert kinds.count("TimeSeries") == 5 and kinds.count("BarChart") == 5, kinds
     paths = set(store.schema().entity_paths())
     for kind, name, origin in views:

@@ -2,15 +2,18 @@
 recording from the viewer, and draws; the screenshot stays under target/."""
 
 import base64
+import http.client
 import json
 import os
 import pathlib
 import queue
 import shutil
+import socket
 import subprocess
 import tempfile
 import threading
 import time
+import urllib.parse
 import urllib.request
 
 import pytest
@@ -98,13 +101,40 @@ def recording():
     return path
 
 
+def refused(path, words):
+    out = subprocess.run([viewer_binary(), str(path)], capture_output=True, text=True, timeout=60)
+    assert out.returncode != 0
+    assert words in out.stderr and len(out.stderr.strip().splitlines()) == 1, out.stderr
+
+
 def test_bad_files_are_clear_errors(tmp_path):
-    cut = tmp_path / "cut.rrd"
-    cut.write_bytes(b"")
-    for path, words in [(tmp_path / "missing.rrd", "cannot open"), (cut, "not a rerun recording")]:
-        out = subprocess.run([viewer_binary(), str(path)], capture_output=True, text=True, timeout=60)
-        assert out.returncode != 0
-        assert words in out.stderr and len(out.stderr.strip().splitlines()) == 1, out.stderr
+    empty = tmp_path / "empty.rrd"
+    empty.write_bytes(b"")
+    refused(tmp_path / "missing.rrd", "cannot open")
+    refused(empty, "not a rerun recording")
+
+
+@pytest.mark.parametrize("cut", [1, 16, 31, 32, 33, 4096])
+def test_a_recording_cut_short_is_refused(recording, tmp_path, cut):
+    damaged = tmp_path / "cut.rrd"
+    damaged.write_bytes(recording.read_bytes()[:-cut])
+    refused(damaged, "is not a complete rerun recording")
+
+
+def test_a_recording_with_bytes_added_is_refused(recording, tmp_path):
+    damaged = tmp_path / "added.rrd"
+    damaged.write_bytes(recording.read_bytes() + b"garbage!")
+    refused(damaged, "it does not end with a footer")
+
+
+def test_a_recording_whose_manifest_is_damaged_is_refused(recording, tmp_path):
+    # The footer's last entry field is the manifest's xxh32 (bytes -16..-12
+    # from the end); flipping one bit of it must be seen.
+    data = bytearray(recording.read_bytes())
+    data[-13] ^= 0x01
+    damaged = tmp_path / "crc.rrd"
+    damaged.write_bytes(bytes(data))
+    refused(damaged, "does not match the footer's checksum")
 
 
 def test_chromium_loads_the_recording_in_the_web_viewer(recording):
@@ -143,3 +173,73 @@ def test_chromium_loads_the_recording_in_the_web_viewer(recording):
             browser.kill()
         viewer.kill()
         shutil.rmtree(profile, ignore_errors=True)
+
+
+@pytest.fixture()
+def served(recording):
+    """A running viewer: (the viewer's origin, the file server's host and
+    port, the recording's bytes)."""
+    viewer = subprocess.Popen(
+        [viewer_binary(), str(recording), "--port", "0"], stdout=subprocess.PIPE, text=True
+    )
+    try:
+        line = wait_for(lines_of(viewer), "viewer: open ", 120)
+        assert line, "the viewer printed no address"
+        url = urllib.parse.urlsplit(line.removeprefix("viewer: open "))
+        files = urllib.parse.urlsplit(urllib.parse.parse_qs(url.query)["url"][0])
+        yield f"{url.scheme}://{url.netloc}", (files.hostname, files.port), recording.read_bytes()
+    finally:
+        viewer.kill()
+
+
+def get(address, headers):
+    connection = http.client.HTTPConnection(*address, timeout=10)
+    connection.request("GET", "/recording.rrd", headers=headers)
+    response = connection.getresponse()
+    return response, response.read()
+
+
+def test_the_recording_goes_to_the_viewers_page_only(served):
+    origin, address, data = served
+    response, body = get(address, {"Origin": origin})
+    assert response.status == 200 and body == data
+    assert response.getheader("Access-Control-Allow-Origin") == origin
+    response, body = get(address, {"Origin": "http://evil.example"})
+    assert response.status == 403 and body == b""
+    assert response.getheader("Access-Control-Allow-Origin") is None
+
+
+def test_an_idle_connection_does_not_hold_up_the_file(served):
+    origin, address, data = served
+    idle = socket.create_connection(address)
+    try:
+        response, body = get(address, {"Origin": origin})
+        assert response.status == 200 and body == data
+    finally:
+        idle.close()
+
+
+def test_an_endless_header_is_cut_off_and_the_server_goes_on(served):
+    origin, address, data = served
+    with socket.create_connection(address, timeout=10) as s:
+        s.sendall(b"GET /recording.rrd HTTP/1.1\r\nX-Long: ")
+        try:
+            for _ in range(1024):
+                s.sendall(b"a" * 1024)
+            answer = s.recv(1024)
+        except (ConnectionResetError, BrokenPipeError):
+            answer = b""
+        assert answer == b"" or answer.startswith(b"HTTP/1.1 431"), answer[:80]
+    response, body = get(address, {"Origin": origin})
+    assert response.status == 200 and body == data
+
+
+def test_a_client_that_stalls_is_cut_off(served):
+    _, address, _ = served
+    with socket.create_connection(address, timeout=30) as s:
+        s.sendall(b"GET /recording.rrd HTTP/1.1\r\n")
+        start = time.time()
+        answer = s.recv(1024)
+        waited = time.time() - start
+    assert answer == b"" or answer.startswith(b"HTTP/1.1 408"), answer[:80]
+    assert waited < 15, waited

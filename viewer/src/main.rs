@@ -1,17 +1,20 @@
 //! `viewer FILE.rrd`: checks the recording, then serves the rerun web viewer
-//! and the file on localhost and prints the address to open. `--native`
+//! and the file on localhost (the file to the viewer's page only) and
+//! prints the address to open. `--native`
 //! hands the file to a `rerun` executable on PATH instead.
 
 #![forbid(unsafe_code)]
 
-use std::io::{BufRead, BufReader, Write};
-use std::net::{TcpListener, TcpStream};
+mod serve;
+
+use std::io::Write;
+use std::net::TcpListener;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
 use clap::Parser;
-use rerun::external::re_log_encoding::DecoderApp;
+use rerun::external::re_log_encoding::{Decodable, DecoderApp, StreamFooter};
 
 #[derive(Parser)]
 #[command(
@@ -32,86 +35,56 @@ struct Cli {
     port: u16,
 }
 
-/// Reads the whole file as rerun log messages: a missing, foreign or
-/// truncated file is an error here, not a blank page later.
-fn check_recording(path: &Path) -> Result<usize> {
-    let file =
-        std::fs::File::open(path).with_context(|| format!("cannot open {}", path.display()))?;
-    let size = file.metadata()?.len();
+/// Reads the whole file as rerun log messages and checks its footer: a
+/// missing, foreign, cut or damaged file is an error here, not a blank page
+/// later. Gives the file's bytes.
+fn check_recording(path: &Path) -> Result<Vec<u8>> {
+    let bytes = std::fs::read(path).with_context(|| format!("cannot open {}", path.display()))?;
+    let size = bytes.len();
     let mut messages = 0;
-    let mut decoder = DecoderApp::decode_eager(BufReader::new(file))
+    let mut decoder = DecoderApp::decode_eager(&bytes[..])
         .with_context(|| format!("{} is not a rerun recording", path.display()))?;
     for message in decoder.by_ref() {
         let _message = message.with_context(|| format!("{} is damaged", path.display()))?;
         messages += 1;
     }
-    // A complete file ends with its manifest; a cut one does not.
-    let complete = decoder
-        .rrd_manifests()
-        .map(|m| !m.is_empty())
-        .unwrap_or(false);
     if messages == 0 {
         bail!(
             "{} is not a rerun recording ({size} bytes, no messages)",
             path.display()
         );
     }
-    if !complete {
-        bail!(
-            "{} is not a complete rerun recording ({size} bytes, {messages} messages): was it cut short?",
+    check_footer(&bytes).map_err(|why| {
+        anyhow::anyhow!(
+            "{} is not a complete rerun recording ({size} bytes, {messages} messages): {why}",
             path.display()
-        );
-    }
-    Ok(messages)
+        )
+    })?;
+    Ok(bytes)
 }
 
-/// Serves the recording's bytes at `/recording.rrd` to the web viewer, and
-/// says on stdout each time it has been sent whole.
-fn serve_file(listener: TcpListener, bytes: Vec<u8>) {
-    for stream in listener.incoming().flatten() {
-        if let Err(e) = answer(stream, &bytes) {
-            eprintln!("viewer: a request failed: {e}");
-        }
-    }
-}
-
-fn answer(mut stream: TcpStream, bytes: &[u8]) -> std::io::Result<()> {
-    let peer = stream.peer_addr()?;
-    let mut reader = BufReader::new(stream.try_clone()?);
-    let mut request = String::new();
-    reader.read_line(&mut request)?;
-    let mut line = String::new();
-    while reader.read_line(&mut line)? > 2 {
-        line.clear();
-    }
-    let cors = "Access-Control-Allow-Origin: *\r\nAccess-Control-Allow-Headers: *\r\n";
-    let mut parts = request.split_whitespace();
-    match (parts.next(), parts.next()) {
-        (Some("OPTIONS"), _) => {
-            write!(
-                stream,
-                "HTTP/1.1 204 No Content\r\n{cors}Content-Length: 0\r\n\r\n"
-            )?;
-        }
-        (Some("GET"), Some("/recording.rrd")) => {
-            write!(
-                stream,
-                "HTTP/1.1 200 OK\r\n{cors}Content-Type: application/octet-stream\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
-                bytes.len()
-            )?;
-            stream.write_all(bytes)?;
-            stream.flush()?;
-            println!(
-                "viewer: served recording.rrd ({} bytes) to {peer}",
-                bytes.len()
-            );
-        }
-        _ => {
-            write!(
-                stream,
-                "HTTP/1.1 404 Not Found\r\n{cors}Content-Length: 0\r\n\r\n"
-            )?;
-        }
+/// The file's own integrity check: it ends with a stream footer whose one
+/// manifest lies inside the file, with the xxh32 checksum the footer holds.
+/// The messages themselves carry no checksum; the decoder is their check.
+fn check_footer(bytes: &[u8]) -> std::result::Result<(), String> {
+    let n = StreamFooter::ENCODED_SIZE_BYTES;
+    let body = bytes.len().checked_sub(n).ok_or("too short for a footer")?;
+    let footer = StreamFooter::from_rrd_bytes(&bytes[body..])
+        .map_err(|_| "it does not end with a footer: was it cut short, or added to?")?;
+    let [entry] = footer.entries[..] else {
+        return Err(format!(
+            "its footer points to {} manifests, not one",
+            footer.entries.len()
+        ));
+    };
+    let span = entry.rrd_footer_byte_span_from_start_excluding_header;
+    let manifest = usize::try_from(span.start)
+        .ok()
+        .zip(usize::try_from(span.len).ok())
+        .and_then(|(start, len)| bytes[..body].get(start..start.checked_add(len)?))
+        .ok_or("its footer points outside the file")?;
+    if StreamFooter::compute_crc(manifest) != entry.crc_excluding_header {
+        return Err("its manifest does not match the footer's checksum".into());
     }
     Ok(())
 }
@@ -133,11 +106,9 @@ fn native(path: &Path, bind: &str) -> Result<()> {
     }
 }
 
-fn web(path: &Path, bind: &str, port: u16) -> Result<()> {
-    let bytes = std::fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
+fn web(bytes: Vec<u8>, bind: &str, port: u16) -> Result<()> {
     let files = TcpListener::bind((bind, 0)).with_context(|| format!("cannot listen on {bind}"))?;
     let file_url = format!("http://{}/recording.rrd", files.local_addr()?);
-    std::thread::spawn(move || serve_file(files, bytes));
     let server = rerun::web_viewer::WebViewerConfig {
         bind_ip: bind.to_string(),
         web_port: port.into(),
@@ -146,6 +117,13 @@ fn web(path: &Path, bind: &str, port: u16) -> Result<()> {
     }
     .host_web_viewer()
     .context("cannot start the web viewer")?;
+    let origin = server.server_url();
+    std::thread::spawn(move || {
+        if let Err(e) = serve::run(files, bytes, &origin, serve::Limits::default()) {
+            eprintln!("viewer: the file server stopped: {e:#}");
+            std::process::exit(1);
+        }
+    });
     let encoded: String = file_url
         .bytes()
         .map(|b| match b {
@@ -164,11 +142,11 @@ fn web(path: &Path, bind: &str, port: u16) -> Result<()> {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = check_recording(&cli.recording).and_then(|_| {
+    let result = check_recording(&cli.recording).and_then(|bytes| {
         if cli.native {
             native(&cli.recording, &cli.bind)
         } else {
-            web(&cli.recording, &cli.bind, cli.port)
+            web(bytes, &cli.bind, cli.port)
         }
     });
     match result {

@@ -1,6 +1,7 @@
 //! The classifier of Section 5.4: hidden layers of 20 and 10 ReLU units, a
 //! softmax output and cross-entropy loss; Glorot-uniform weights and zero
-//! biases; trained by L-BFGS (argmin) for at most 1000 iterations.
+//! biases; trained by L-BFGS (argmin) for at most 1000 iterations, from
+//! `starts` initial weights, keeping the lowest loss.
 
 use anyhow::{Context, Result, bail};
 use std::sync::{Arc, Mutex};
@@ -21,6 +22,15 @@ pub struct MlpParams {
     /// L-BFGS history length (scipy's default).
     pub memory: usize,
     pub seed: u64,
+    /// Trainings from different initial weights (seeds `seed`,
+    /// `seed + 1`, ...), keeping the lowest loss: L-BFGS from one start
+    /// can stall far from a fit.
+    #[serde(default = "one")]
+    pub starts: usize,
+}
+
+fn one() -> usize {
+    1
 }
 
 impl Default for MlpParams {
@@ -30,6 +40,7 @@ impl Default for MlpParams {
             max_iter: 1000,
             memory: 10,
             seed: 7,
+            starts: 4,
         }
     }
 }
@@ -212,8 +223,28 @@ impl MlpParams {
         p
     }
 
-    /// Trains on `x` with labels `y` in `0..classes`.
+    /// Trains on `x` with labels `y` in `0..classes`: the best of the
+    /// starts, the earliest among equals.
     pub fn fit(&self, x: &DMatrix<f64>, y: &[usize], classes: usize) -> Result<Mlp> {
+        if self.starts == 0 {
+            bail!("MLP: starts = 0; at least one training is needed");
+        }
+        let mut best: Option<Mlp> = None;
+        for start in 0..self.starts as u64 {
+            let one = MlpParams {
+                seed: self.seed.wrapping_add(start),
+                starts: 1,
+                ..self.clone()
+            };
+            let mlp = one.fit_once(x, y, classes)?;
+            if best.as_ref().is_none_or(|b| mlp.loss < b.loss) {
+                best = Some(mlp);
+            }
+        }
+        best.context("MLP: no training")
+    }
+
+    fn fit_once(&self, x: &DMatrix<f64>, y: &[usize], classes: usize) -> Result<Mlp> {
         if x.nrows() != y.len() || x.nrows() == 0 {
             bail!("MLP: {} samples but {} labels", x.nrows(), y.len());
         }
@@ -350,5 +381,43 @@ mod tests {
             "one step per iteration"
         );
         assert!(mlp.history.last().unwrap().loss < mlp.history[0].loss);
+    }
+
+    #[test]
+    fn the_best_of_several_starts_is_kept() {
+        let (x, y) = toy();
+        let one = |seed| {
+            let params = MlpParams {
+                seed,
+                starts: 1,
+                max_iter: 5,
+                ..MlpParams::default()
+            };
+            params.fit(&x, &y, 3).unwrap()
+        };
+        let losses: Vec<f64> = (7..11).map(|seed| one(seed).loss).collect();
+        let best = MlpParams {
+            starts: 4,
+            max_iter: 5,
+            ..MlpParams::default()
+        }
+        .fit(&x, &y, 3)
+        .unwrap();
+        let lowest = losses.iter().copied().fold(f64::INFINITY, f64::min);
+        assert_eq!(best.loss, lowest, "{losses:?}");
+        assert!(
+            losses.iter().any(|l| *l > lowest),
+            "the starts differ: {losses:?}"
+        );
+        let none = MlpParams {
+            starts: 0,
+            ..MlpParams::default()
+        };
+        assert!(
+            none.fit(&x, &y, 3)
+                .unwrap_err()
+                .to_string()
+                .contains("starts = 0")
+        );
     }
 }

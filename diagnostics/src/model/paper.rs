@@ -54,6 +54,24 @@ pub struct Provenance {
     pub dataset: Option<String>,
     pub train: TrainParams,
     pub tool: String,
+    /// Windows fed back into training since the first fit, oldest first.
+    #[serde(default)]
+    pub learned: Vec<Learned>,
+}
+
+/// Windows fed back into training with their true class.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Learned {
+    /// Where they came from: a file, or the runs of the paper's feedback.
+    pub source: String,
+    /// Their class, or "by reduction" where each takes its reduction's.
+    pub label: String,
+    /// Their fault reduction, percent, where known.
+    pub reduction: Option<f64>,
+    /// The sensor noise added to a simulated run, if any.
+    pub noise: Option<crate::noise::Noise>,
+    pub windows: usize,
 }
 
 /// The z-score and the network: what classifies a window.
@@ -189,23 +207,27 @@ pub struct Validation {
     pub classes: Vec<String>,
 }
 
-/// The rows of the paper's hold-out: a stratified share of the labelled
-/// windows, the same for a dataset whoever asks.
-pub fn holdout_mask(data: &Dataset, table: &LabelTable, params: &TrainParams) -> Vec<bool> {
-    let y = labels_of(data, table);
-    let labelled: Vec<usize> = (0..y.len()).filter(|&i| y[i].is_some()).collect();
-    let labels: Vec<usize> = labelled.iter().filter_map(|&i| y[i]).collect();
+/// The rows of the paper's hold-out: a stratified share of the windows
+/// labelled by their reduction, the same for a dataset whoever asks.
+/// Windows fed back into training are never held out, so the hold-out of a
+/// dataset and of the same dataset with windows fed back are the same.
+pub fn holdout_mask(data: &Dataset, table: &LabelTable, params: &TrainParams) -> Result<Vec<bool>> {
+    let y = labels_of(data, table)?;
+    let drawn: Vec<usize> = (0..y.len())
+        .filter(|&i| y[i].is_some() && data.rows[i].learned.is_none())
+        .collect();
+    let labels: Vec<usize> = drawn.iter().filter_map(|&i| y[i]).collect();
     let held = stratified_holdout(&labels, params.holdout_fraction, params.split_seed);
     let mut mask = vec![false; y.len()];
-    for (&i, h) in labelled.iter().zip(held) {
+    for (&i, h) in drawn.iter().zip(held) {
         mask[i] = h;
     }
-    mask
+    Ok(mask)
 }
 
-/// The class of each row by its reduction; none in Table 2's gaps.
-fn labels_of(data: &Dataset, table: &LabelTable) -> Vec<Option<usize>> {
-    data.rows.iter().map(|r| table.label(r.reduction)).collect()
+/// The class of each row; none in Table 2's gaps.
+fn labels_of(data: &Dataset, table: &LabelTable) -> Result<Vec<Option<usize>>> {
+    data.rows.iter().map(|r| r.class(table)).collect()
 }
 
 /// Rows `rows` of `x`.
@@ -265,7 +287,8 @@ impl Split {
 }
 
 /// Severity-ordered clusters of the training windows' PCA `scores`, with
-/// their statistics; `reductions` and `runs` name each window's run.
+/// their statistics; `reductions` (NaN where unknown) and `runs` name each
+/// window's run.
 fn severity_ordered(
     kmeans: &KMeans,
     scores: &DMatrix<f64>,
@@ -278,8 +301,14 @@ fn severity_ordered(
         let r: Vec<f64> = (0..found.len())
             .filter(|&i| found[i] == c)
             .map(|i| reductions[i])
+            .filter(|r| r.is_finite())
             .collect();
-        r.iter().sum::<f64>() / r.len().max(1) as f64
+        // A cluster of windows of unknown reduction only comes last.
+        if r.is_empty() {
+            f64::INFINITY
+        } else {
+            r.iter().sum::<f64>() / r.len() as f64
+        }
     };
     let mut order: Vec<usize> = (0..k).collect();
     order.sort_by(|&a, &b| mean_reduction(a).total_cmp(&mean_reduction(b)));
@@ -309,10 +338,14 @@ fn severity_ordered(
                 .iter()
                 .map(|&i| sq_dist(&row(scores, i), &centroid).sqrt())
                 .fold(0.0, f64::max);
-            let windows: Vec<f64> = members.iter().map(|&i| reductions[i]).collect();
+            let windows: Vec<f64> = members
+                .iter()
+                .map(|&i| reductions[i])
+                .filter(|r| r.is_finite())
+                .collect();
             let of_runs: Vec<f64> = votes
                 .values()
-                .filter(|(_, v)| majority(v) == Some(c))
+                .filter(|(r, v)| r.is_finite() && majority(v) == Some(c))
                 .map(|(r, _)| *r)
                 .collect();
             Cluster {
@@ -424,7 +457,7 @@ impl PaperModel {
         measurement.check()?;
         let classes = table.len();
         let x = data.matrix(&(0..data.rows.len()).collect::<Vec<_>>());
-        let y = labels_of(data, table);
+        let y = labels_of(data, table)?;
         for c in 0..classes {
             if !y.contains(&Some(c)) {
                 bail!("no training window has the class '{}'", table.name(c));
@@ -438,7 +471,7 @@ impl PaperModel {
         // The paper's hold-out: 5 % of the labelled windows of each class.
         // Everything else, Table 2's gaps included, fits the scaler, PCA and
         // K-means; the labelled rest trains the network.
-        let held = holdout_mask(data, table, params);
+        let held = holdout_mask(data, table, params)?;
         let fitted: Vec<usize> = (0..y.len()).filter(|&i| !held[i]).collect();
         let deployed = Split {
             scale: fitted.clone(),
@@ -478,6 +511,55 @@ impl PaperModel {
             classes: table.classes.iter().map(|c| c.name.clone()).collect(),
         };
         Ok((model, validation))
+    }
+
+    /// The model refitted, every stage, on its training `data` with the
+    /// windows of `added` fed back (each marked with its class), as the
+    /// paper's future work proposes; the provenance records `learned`.
+    /// Also gives the dataset it was refitted on, for the next `learn`.
+    pub fn learn(
+        &self,
+        data: &Dataset,
+        added: &Dataset,
+        learned: Learned,
+    ) -> Result<(Self, Validation, Dataset)> {
+        if data.feature_names != self.feature_names {
+            bail!("the training dataset does not have the model's feature columns");
+        }
+        if !self.trained_on(data)? {
+            bail!(
+                "the training dataset is not the model's own: refitted on it, the z-score differs from the model's"
+            );
+        }
+        let all = data.fed_back(added)?;
+        let mut provenance = self.provenance.clone();
+        provenance.learned.push(learned);
+        let params = provenance.train.clone();
+        let (model, validation) = Self::fit(
+            &all,
+            &self.labels,
+            self.measurement.clone(),
+            self.features.clone(),
+            &params,
+            provenance,
+        )?;
+        Ok((model, validation, all))
+    }
+
+    /// Whether this model was trained on `data`: the z-score refitted on
+    /// the same rows (all but the hold-out) is the model's, to 1e-9.
+    pub fn trained_on(&self, data: &Dataset) -> Result<bool> {
+        let held = holdout_mask(data, &self.labels, &self.provenance.train)?;
+        let fitted: Vec<usize> = (0..held.len()).filter(|&i| !held[i]).collect();
+        let refit = Scaler::fit(&data.matrix(&fitted));
+        let own = &self.classifier.scaler;
+        let close = |a: &[f64], b: &[f64]| {
+            a.len() == b.len()
+                && a.iter()
+                    .zip(b)
+                    .all(|(x, y)| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()))
+        };
+        Ok(close(&refit.mean, &own.mean) && close(&refit.scale, &own.scale))
     }
 
     /// The network's majority class for each reduction in Table 2's gaps.
@@ -749,5 +831,30 @@ impl Verdict {
             self.class,
             100.0 * self.confidence
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn clusters_go_by_severity_and_those_of_unknown_reduction_last() {
+        let kmeans = KMeans {
+            centroids: vec![vec![0.0], vec![10.0], vec![20.0]],
+            inertia: 0.0,
+            iterations: 1,
+        };
+        let scores = DMatrix::from_column_slice(6, 1, &[0.0, 1.0, 10.0, 11.0, 20.0, 21.0]);
+        let reductions = [50.0, 50.0, f64::NAN, f64::NAN, 10.0, 10.0];
+        let runs = ["a", "a", "learned/1", "learned/1", "b", "b"];
+        let clusters = severity_ordered(&kmeans, &scores, &reductions, &runs);
+        let centroids: Vec<f64> = clusters.iter().map(|c| c.centroid[0]).collect();
+        assert_eq!(centroids, [20.0, 0.0, 10.0]);
+        assert_eq!(clusters[0].reduction_min, Some(10.0));
+        assert_eq!(clusters[1].reduction_max, Some(50.0));
+        assert_eq!(clusters[2].reduction_min, None);
+        assert_eq!(clusters[2].window_reduction_min, None);
+        assert_eq!(clusters[2].boundary, 1.0);
     }
 }

@@ -110,6 +110,9 @@ fn paper_tabs(scenario: &Scenario) -> Vec<ContainerLike> {
         TextDocumentView::new("Table 5")
             .with_origin(e::TABLE5)
             .into(),
+        TextDocumentView::new("feedback")
+            .with_origin(e::FEEDBACK)
+            .into(),
         TextDocumentView::new("report")
             .with_origin(e::REPORT)
             .into(),

@@ -52,6 +52,7 @@ pub fn caution_zone(edge: &str) -> String {
 pub const TABLE3: &str = "tables/table3";
 pub const TABLE4: &str = "tables/table4";
 pub const TABLE5: &str = "tables/table5";
+pub const FEEDBACK: &str = "tables/feedback";
 pub const EXPOSURE_TABLE: &str = "tables/exposure";
 pub const REPORT: &str = "tables/report";
 

@@ -59,6 +59,7 @@ pub fn write_with_layout(
         w.text(e::TABLE3, report::table3(r))?;
         w.text(e::TABLE4, report::table4(r))?;
         w.text(e::TABLE5, report::table5(r))?;
+        w.text(e::FEEDBACK, report::feedback(r))?;
         w.text(e::EXPOSURE_TABLE, report::exposure(&r.exposure))?;
         w.text(e::REPORT, report::markdown(r))
     })

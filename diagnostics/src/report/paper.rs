@@ -6,7 +6,7 @@ use std::fmt::Write;
 use super::{confusion, pct};
 use crate::exposure::ExposureRow;
 use crate::health::{CAUTION_AW, CAUTION_VDV, hours_text};
-use crate::paper::PaperReport;
+use crate::paper::{Judgement, PaperReport};
 
 /// The whole report.
 pub fn markdown(r: &PaperReport) -> String {
@@ -16,6 +16,7 @@ pub fn markdown(r: &PaperReport) -> String {
         validation(r),
         table4(r),
         table5(r),
+        feedback(r),
         exposure(&r.exposure),
     ]
     .concat()
@@ -166,15 +167,15 @@ pub fn table4(r: &PaperReport) -> String {
             t.set,
             t.road,
             t.reduction,
-            t.prediction,
-            pct(t.confidence),
-            if t.outlier {
+            t.judged.prediction,
+            pct(t.judged.confidence),
+            if t.judged.outlier {
                 "yes: do not trust the prediction"
             } else {
                 "no"
             },
-            t.outlier_windows,
-            t.windows
+            t.judged.outlier_windows,
+            t.judged.windows
         );
     }
     s
@@ -210,7 +211,54 @@ pub fn table5(r: &PaperReport) -> String {
     s
 }
 
-///
+/// The unusual roads fed back into training, and Table 4 again.
+pub fn feedback(r: &PaperReport) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "\n## Unknown patterns fed back into training (the paper's future work)\n"
+    );
+    let Some(f) = &r.feedback else {
+        let _ = writeln!(s, "None: the scenario's `feedback_reductions` is empty.");
+        return s;
+    };
+    let _ = writeln!(
+        s,
+        "{} runs of the unusual roads ({} windows), at reductions other than the test sets', fed back with their true classes; every stage refitted. The test sets are the same signals as in Table 4. Hold-out accuracy on the usual road: {} before, {} after.\n",
+        f.runs.len(),
+        f.windows,
+        pct(f.holdout_accuracy_before),
+        pct(f.holdout_accuracy_after)
+    );
+    let _ = writeln!(
+        s,
+        "| set | road | reduction | true class | before | outlier before | after | outlier after |\n|---|---|---|---|---|---|---|---|"
+    );
+    let cell = |j: &Judgement| format!("{} ({})", j.prediction, pct(j.confidence));
+    let outlier = |j: &Judgement| {
+        if j.outlier {
+            format!("yes ({}/{})", j.outlier_windows, j.windows)
+        } else {
+            "no".to_string()
+        }
+    };
+    for t in &f.table4 {
+        let _ = writeln!(
+            s,
+            "| Set-{} | {} | {:.0} % | {} | {} | {} | {} | {} |",
+            t.set,
+            t.road,
+            t.reduction,
+            t.truth,
+            cell(&t.before),
+            outlier(&t.before),
+            cell(&t.after),
+            outlier(&t.after)
+        );
+    }
+    s
+}
+
 /// The driver's exposure: a summary per road, then every cell.
 pub fn exposure(rows: &[ExposureRow]) -> String {
     let mut s = String::new();
