@@ -720,29 +720,33 @@ fn learn_refuses_a_run_without_its_class() {
     );
 }
 
+/// `learn` on the paper's dataset changed by `edit` fails with `words`.
+fn learn_refuses_dataset(case: &str, edit: impl Fn(&str) -> String, words: &str) {
+    let dir = tempdir(case);
+    let text = std::fs::read_to_string(paper_dir().join("dataset.csv")).unwrap();
+    let other = dir.join("dataset.csv");
+    std::fs::write(&other, edit(&text)).unwrap();
+    let csv = simulated(&format!("{case}-run"), "0.01");
+    let other = other.to_str().unwrap();
+    let args = ["--dataset", other, "--csv", &csv, "--label", "Fail high"];
+    learn_refuses(&format!("{case}-out"), &args, words);
+}
+
 #[test]
 fn learn_refuses_a_dataset_the_model_was_not_trained_on() {
-    let dir = tempdir("cli-learn-foreign");
-    let text = std::fs::read_to_string(paper_dir().join("dataset.csv")).unwrap();
-    let lines: Vec<&str> = text.lines().collect();
-    let other = dir.join("dataset.csv");
-    std::fs::write(&other, lines[..lines.len() - 18].join("\n")).unwrap();
-    let csv = simulated("cli-learn-foreign-run", "0.01");
-    learn_refuses(
-        "cli-learn-foreign-out",
-        &[
-            "--dataset",
-            other.to_str().unwrap(),
-            "--csv",
-            &csv,
-            "--label",
-            "Fail high",
-        ],
+    let without_a_run = |text: &str| {
+        let lines: Vec<&str> = text.lines().collect();
+        lines[..lines.len() - 18].join("\n")
+    };
+    learn_refuses_dataset(
+        "cli-learn-foreign",
+        without_a_run,
         "the training dataset is not the model's own",
     );
     // The paper's learned model is not trained on `dataset.csv`, beside it.
     let learned = paper_dir().join("learned-model.json");
     let out = tempdir("cli-learn-foreign-default").join("model2.json");
+    let csv = simulated("cli-learn-foreign-default-run", "0.01");
     fails_with(
         &diagnostics(&[
             "learn",
@@ -761,21 +765,9 @@ fn learn_refuses_a_dataset_the_model_was_not_trained_on() {
 
 #[test]
 fn learn_refuses_a_dataset_of_other_features() {
-    let dir = tempdir("cli-learn-features");
-    let text = std::fs::read_to_string(paper_dir().join("dataset.csv")).unwrap();
-    let other = dir.join("dataset.csv");
-    std::fs::write(&other, text.replacen("rms", "r.m.s.", 1)).unwrap();
-    let csv = simulated("cli-learn-features-run", "0.01");
-    learn_refuses(
-        "cli-learn-features-out",
-        &[
-            "--dataset",
-            other.to_str().unwrap(),
-            "--csv",
-            &csv,
-            "--label",
-            "Fail high",
-        ],
+    learn_refuses_dataset(
+        "cli-learn-features",
+        |text| text.replacen("rms", "r.m.s.", 1),
         "the training dataset does not have the model's feature columns",
     );
 }
