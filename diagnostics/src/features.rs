@@ -107,6 +107,13 @@ impl FeatureParams {
             fft.process(&mut input, &mut spectrum)
                 .expect("buffers come from the plan");
             row.extend(self.spectral_features(&spectrum, rate));
+            if let Some(i) = row.iter().position(|v| !v.is_finite()) {
+                bail!(
+                    "window {w}: feature {} = {} is not finite: samples this large overflow (is the signal in the model's unit?)",
+                    self.names()[i],
+                    row[i]
+                );
+            }
             rows.push(row);
         }
         Ok(rows)

@@ -387,7 +387,8 @@ fn learned_run(
     let run = format!("learned/{}", model.provenance.learned.len() + 1);
     let rows = model
         .features
-        .extract(&signal, model.measurement.sample_rate)?
+        .extract(&signal, model.measurement.sample_rate)
+        .with_context(|| source.name())?
         .into_iter()
         .enumerate()
         .map(|(window, features)| Row {
@@ -576,7 +577,7 @@ fn run(cli: Cli) -> Result<()> {
         } => {
             let model = PaperModel::load(&model)?;
             let (signal, noise) = signal_of(&model, &source, &noise)?;
-            let verdict = model.diagnose(&signal)?;
+            let verdict = model.diagnose(&signal).with_context(|| source.name())?;
             if let Some(path) = rrd {
                 recording::diagnosis::write(&path, &model, &signal, &verdict)?;
             }

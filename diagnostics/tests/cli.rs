@@ -771,3 +771,13 @@ fn learn_refuses_a_dataset_of_other_features() {
         "the training dataset does not have the model's feature columns",
     );
 }
+
+#[test]
+fn diagnose_refuses_samples_that_overflow_the_features() {
+    let text = csv_text(0.0, 40.0, 100.0, |rows| rows[2500].1 = 1e308);
+    diagnose_refuses_csv(
+        "cli-huge",
+        &text,
+        "= inf is not finite: samples this large overflow",
+    );
+}
