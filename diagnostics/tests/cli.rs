@@ -140,6 +140,26 @@ fn paper_writes_every_file_and_a_complete_report() {
 }
 
 #[test]
+fn paper_without_feedback_leaves_no_learned_model_behind() {
+    // Over a complete run with feedback: its learned files must go.
+    let out = tempdir("cli-paper-no-feedback");
+    for name in files(paper_dir()) {
+        std::fs::copy(paper_dir().join(&name), out.join(&name)).unwrap();
+    }
+    let scenario = out.join("scenario.toml");
+    std::fs::write(&scenario, "feedback_reductions = []\n").unwrap();
+    let (fmu, scenario, dir) = (fmu(), scenario.to_str().unwrap(), out.to_str().unwrap());
+    succeeds(&["paper", "--fmu", &fmu, "--scenario", scenario, "--out", dir]);
+    let left = files(&out);
+    assert!(!left.iter().any(|f| f.starts_with("learned")), "{left:?}");
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
+    assert!(report["feedback"].is_null());
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("None: the scenario's `feedback_reductions` is empty."));
+}
+
+#[test]
 fn a_rough_road_is_an_unknown_pattern_with_a_recording() {
     let dir = tempdir("cli-rough");
     let rrd = dir.join("diagnosis.rrd");
