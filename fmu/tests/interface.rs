@@ -192,7 +192,7 @@ fn no_step_runs_without_end_or_returns_ok_without_progress() {
     refused(s.do_step(0.01, 1e-12), "cannot advance time 0.01 s");
 
     // Start times whose doubles cannot resolve the model's steps.
-    for start in [1e16, 1e13, 1e308, -1e308] {
+    for start in [1e16, 1e13] {
         let mut s = Slave::<Fmu>::new(false);
         s.setup_experiment(start, None).unwrap();
         s.enter_initialization_mode().unwrap();
@@ -268,12 +268,40 @@ fn diverging() -> (Slave<Fmu>, Fail, f64) {
 }
 
 #[test]
+fn a_start_time_that_makes_an_output_non_finite_is_refused() {
+    let mut s = Slave::<Fmu>::new(false);
+    s.setup_experiment(1e308, None).unwrap();
+    let Err(Fail::Refused(message)) = s.enter_initialization_mode() else {
+        panic!("a start time of 1e308 s must be refused")
+    };
+    assert!(
+        message.contains("startTime 1e308 s makes the output"),
+        "{message}"
+    );
+    assert_eq!(s.mode(), Mode::Instantiated, "nothing changed");
+    s.setup_experiment(0.0, None).unwrap();
+    s.enter_initialization_mode().unwrap();
+}
+
+#[test]
 fn a_non_finite_state_is_an_error_state() {
     let (mut s, fail, t) = diverging();
     let Fail::Broken(message) = fail else {
         panic!("expected Broken, got {fail:?}")
     };
     assert!(message.contains("non-finite"), "{message}");
+    // The broken step is undone: every output is finite, and the last
+    // successful time is the step's start.
+    assert_eq!(s.last_successful_time().unwrap(), t);
+    let outputs: Vec<&str> = Fmu::variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| v.name)
+        .collect();
+    for name in outputs {
+        let value = get(&mut s, name);
+        assert!(value.is_finite(), "{name} = {value}");
+    }
     let _ = s.finish::<()>("fmi2DoStep", Err(Fail::Broken(message)));
     assert_eq!(s.mode(), Mode::Error);
     assert!(s.do_step(t, 0.5).is_err(), "no stepping in the error state");

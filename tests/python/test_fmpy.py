@@ -196,12 +196,19 @@ def test_no_call_runs_without_end_or_returns_ok_without_progress(fmu, model, vr)
     s.doStep(0.0, 0.01)
     s.terminate()
     s.freeInstance()
-    for start_time in (1e16, 1e13, 1e308, -1e308):
+    for start_time in (1e16, 1e13):
         s = slave(fmu, model, f"start{start_time}")
         s.instantiate(callbacks=callbacks)
         s.setupExperiment(startTime=start_time)
         s.enterInitializationMode()
         refused(s.exitInitializationMode, ["startTime", "cannot resolve"])
+        s.freeInstance()
+    for start_time in (1e308, -1e308):
+        # Where the road's outputs would already be NaN, before any step.
+        s = slave(fmu, model, f"start{start_time}")
+        s.instantiate(callbacks=callbacks)
+        s.setupExperiment(startTime=start_time)
+        refused(s.enterInitializationMode, ["startTime", "makes the output"])
         s.freeInstance()
     del keep
 

@@ -254,7 +254,16 @@ impl<M: Model> Slave<M> {
 
     pub fn enter_initialization_mode(&mut self) -> Result<(), Fail> {
         self.require(&[Mode::Instantiated])?;
+        // Outputs can be read from here on: none may be non-finite.
+        let before = self.model.clone();
         self.model.set_start_time(self.start_time);
+        if let Some((name, value)) = self.non_finite_output() {
+            self.model = before;
+            return Err(Fail::Refused(format!(
+                "startTime {} s makes the output {name} {value}",
+                show(self.start_time)
+            )));
+        }
         self.mode = Mode::Initialization;
         Ok(())
     }
@@ -460,17 +469,28 @@ impl<M: Model> Slave<M> {
                 limits.resolution
             )));
         }
+        // A step that breaks leaves the model as it was before it: what can
+        // be read back, and the last successful time, are the step's start.
+        let before = self.model.clone();
         let mut events = Vec::new();
         let result = self.model.do_step(h, &mut |e| events.push(e));
         for e in events {
             self.note(Category::Events, false, e);
         }
-        result.map_err(Fail::Broken)?;
-        match self.non_finite_output() {
-            Some((name, value)) => Err(Fail::Broken(format!(
-                "the output {name} became non-finite ({value}) at t = {} s",
-                self.model.time()
-            ))),
+        let broken = match result {
+            Err(e) => Some(e),
+            Ok(()) => self.non_finite_output().map(|(name, value)| {
+                format!(
+                    "the output {name} became non-finite ({value}) at t = {} s",
+                    self.model.time()
+                )
+            }),
+        };
+        match broken {
+            Some(why) => {
+                self.model = before;
+                Err(Fail::Broken(why))
+            }
             None => Ok(()),
         }
     }

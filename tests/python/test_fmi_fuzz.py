@@ -1,0 +1,123 @@
+"""Random FMI call sequences through fmpy's low-level API, bounded and
+seeded: no call may crash or take a second, every OK leaves only finite
+outputs, and every refusal changes nothing that can be read back."""
+
+import math
+import random
+import time
+
+from fmpy import extract
+from fmpy.fmi2 import FMU2Slave
+
+SEQUENCES = 200
+CALLS = 80
+
+# Values a hostile caller tries, beside ordinary ones.
+NASTY = [0.0, -0.0, 1e-324, 5e-324, 1e-12, -1.0, 1.0, 1e13, 1e16, 1e308, -1e308,
+         math.inf, -math.inf, math.nan]
+
+
+def value(rng, variable):
+    if rng.random() < 0.5:
+        return rng.choice(NASTY)
+    low = float(variable.min) if variable.min is not None else -10.0
+    high = float(variable.max) if variable.max is not None else 10.0
+    return rng.uniform(max(low, -1e3), min(high, 1e3))
+
+
+def snapshot(s, reals, integers):
+    """Every variable's value, or None where the instance reads none."""
+    try:
+        return s.getReal(reals), s.getInteger(integers)
+    except Exception:
+        return None
+
+
+def test_random_call_sequences_keep_the_fmi_promises(fmu, model):
+    directory = extract(fmu)
+    variables = model.modelVariables
+    reals = [v for v in variables if v.type == "Real"]
+    settable = [v for v in reals if v.causality in ("parameter", "input")]
+    integers = [v for v in variables if v.type == "Integer"]
+    outputs = [v.valueReference for v in reals if v.causality == "output"]
+    real_vrs = [v.valueReference for v in reals]
+    integer_vrs = [v.valueReference for v in integers]
+    rng = random.Random(2026)
+    calls = oks = refusals = 0
+    for sequence in range(SEQUENCES):
+        s = FMU2Slave(guid=model.guid, unzipDirectory=directory,
+                      modelIdentifier=model.coSimulation.modelIdentifier,
+                      instanceName=f"fuzz{sequence}")
+        s.instantiate()
+        time_now = 0.0
+        states = []
+        for _ in range(CALLS):
+            kind = rng.choice(["setReal", "setInteger", "setup", "enter", "exit", "step",
+                               "step", "step", "getState", "setState", "serialize",
+                               "reset", "terminate"])
+            if kind == "setReal":
+                v = rng.choice(settable)
+                call = lambda v=v: s.setReal([v.valueReference], [value(rng, v)])
+            elif kind == "setInteger":
+                v = rng.choice(integers)
+                n = rng.choice([-(2**31), -1, 0, 1, 2, 3, 4, 5, 8, 9, 2**31 - 1])
+                call = lambda v=v, n=n: s.setInteger([v.valueReference], [n])
+            elif kind == "setup":
+                t0 = rng.choice([0.0, 0.0, 1.0, 1e13, -1.0, 1e308, math.nan])
+                stop = rng.choice([None, 5.0, 50.0, -1.0, math.inf])
+                call = lambda t0=t0, stop=stop: s.setupExperiment(startTime=t0, stopTime=stop)
+            elif kind == "enter":
+                call = s.enterInitializationMode
+            elif kind == "exit":
+                call = s.exitInitializationMode
+            elif kind == "step":
+                h = rng.choice([0.01, 0.01, 0.1, 1.0, 1e4, 1e308, 5e-324, -0.01, 0.0, math.nan])
+                t = time_now if rng.random() < 0.8 else rng.choice([time_now + 1.0, -1.0])
+                call = lambda t=t, h=h: s.doStep(currentCommunicationPoint=t,
+                                                 communicationStepSize=h)
+            elif kind == "getState":
+                call = lambda t=time_now: states.append((s.getFMUstate(), t))
+            elif kind == "setState":
+                if not states:
+                    continue
+                state, state_time = rng.choice(states)
+                call = lambda state=state: s.setFMUstate(state)
+            elif kind == "serialize":
+                call = lambda: s.deSerializeFMUstate(s.serializeFMUstate(s.getFMUstate()))
+            elif kind == "reset":
+                call = s.reset
+            else:
+                call = s.terminate
+            before = snapshot(s, real_vrs, integer_vrs)
+            began = time.monotonic()
+            try:
+                call()
+                ok = True
+            except Exception:
+                ok = False
+            took = time.monotonic() - began
+            calls += 1
+            assert took < 1.0, f"{kind} took {took:.2f} s"
+            if ok:
+                oks += 1
+                if kind == "step":
+                    time_now += h
+                elif kind == "setup":
+                    time_now = t0
+                elif kind == "reset":
+                    time_now = 0.0
+                elif kind == "setState":
+                    time_now = state_time
+                read = snapshot(s, outputs, [])
+                if read is not None:
+                    bad = [x for x in read[0] if not math.isfinite(x)]
+                    assert not bad, f"{kind} returned OK with outputs {bad}"
+            else:
+                refusals += 1
+                after = snapshot(s, real_vrs, integer_vrs)
+                if before is not None and after is not None:
+                    same = all(a == b or (a != a and b != b) for a, b in zip(before[0], after[0]))
+                    assert same and before[1] == after[1], f"a refused {kind} changed values"
+        s.freeInstance()
+    print(f"{calls} calls: {oks} OK, {refusals} refused")
+    assert calls > 0.9 * SEQUENCES * CALLS and oks > 0 and refusals > 0, (calls, oks, refusals)
