@@ -121,3 +121,42 @@ fn importer_state_round_trip_replays_exactly() {
         "deserialized state replays in another instance"
     );
 }
+
+#[test]
+fn importer_sees_hostile_values_refused_and_the_instance_survives() {
+    let import = import();
+    let vr = |name| vr(&import, name);
+    let mut fmu = import.instantiate_cs("hostile", false, false).unwrap();
+    for (name, value) in [
+        ("solver_step", 1e-12),
+        ("road_ext1", 1e308),
+        ("seat_x", f64::MAX),
+    ] {
+        assert!(
+            fmu.set_real(&[vr(name)], &[value]).is_err(),
+            "{name} = {value}"
+        );
+    }
+    start(&mut fmu);
+    for h in [1e308, 1e4, 5e-324, f64::NAN] {
+        assert!(fmu.do_step(0.0, h, true).is_err(), "a step of {h} s");
+    }
+    assert!(
+        fmu.deserialize_fmu_state(&[1, 2, 3]).is_err(),
+        "bytes that are no FMU state"
+    );
+    fmu.do_step(0.0, 0.01, true)
+        .expect("the refusals left it usable");
+    let mut acc = [0.0];
+    fmu.get_real(&[vr("acc_seat")], &mut acc).unwrap();
+    assert!(acc[0].is_finite());
+
+    // Start times the solver cannot resolve, or at which the road is NaN.
+    for start_time in [1e16, 1e308, -1e308] {
+        let mut late = import.instantiate_cs("late", false, false).unwrap();
+        late.setup_experiment(None, start_time, None).unwrap();
+        let refused =
+            late.enter_initialization_mode().is_err() || late.exit_initialization_mode().is_err();
+        assert!(refused, "startTime {start_time}");
+    }
+}

@@ -333,6 +333,15 @@ impl Exposure {
         let running = running_rms(w, rate, params.running_tau);
         let mtvv = running.iter().copied().fold(0.0, f64::max);
         let vdv = (w.iter().map(|x| x.powi(4)).sum::<f64>() * dt).powf(0.25);
+        if let Some((name, value)) = [("a_w", a_w), ("MTVV", mtvv), ("VDV", vdv)]
+            .into_iter()
+            .find(|(_, v)| !v.is_finite())
+        {
+            bail!(
+                "{name} = {value}: samples this large overflow (the largest is {:e}; is the signal in m/s2?)",
+                signal.iter().fold(0.0f64, |m, x| m.max(x.abs()))
+            );
+        }
         let day = params.daily_hours * 3600.0;
         let a8 = a_w * (params.daily_hours / 8.0).sqrt();
         let vdv_daily = vdv * (day / duration).powf(0.25);

@@ -441,6 +441,26 @@ fn health_refuses_more_hours_than_a_day() {
 }
 
 #[test]
+fn health_refuses_samples_that_overflow_its_figures() {
+    let dir = tempdir("cli-health-huge");
+    let csv = dir.join("run.csv");
+    let rows: String = (0..=4000)
+        .map(|i| {
+            format!(
+                "{},{}\n",
+                i as f64 / 100.0,
+                if i == 2500 { 1e308 } else { 0.0 }
+            )
+        })
+        .collect();
+    std::fs::write(&csv, format!("time,acc_seat\n{rows}")).unwrap();
+    health_refuses(
+        &["--csv", csv.to_str().unwrap()],
+        "samples this large overflow (the largest is 1e308",
+    );
+}
+
+#[test]
 fn health_refuses_an_unknown_weighting() {
     let bad = diagnostics(&["health", "--csv", rough_csv(), "--weighting", "wz"]);
     assert!(!bad.status.success());
@@ -800,4 +820,28 @@ fn diagnose_refuses_samples_that_overflow_the_features() {
         &text,
         "= inf is not finite: samples this large overflow",
     );
+}
+
+#[test]
+fn train_refuses_a_dataset_with_a_nan_cell() {
+    let dir = tempdir("cli-train-nan");
+    let text = std::fs::read_to_string(paper_dir().join("dataset.csv")).unwrap();
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    let mut cells: Vec<&str> = lines[5].split(',').collect();
+    cells[2] = "nan";
+    lines[5] = cells.join(",");
+    let dataset = dir.join("dataset.csv");
+    std::fs::write(&dataset, lines.join("\n")).unwrap();
+    let out = dir.join("model.json");
+    fails_with(
+        &diagnostics(&[
+            "train",
+            "--dataset",
+            dataset.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]),
+        "row 6, column 'rms': 'nan' is not a finite number",
+    );
+    assert_eq!(files(&dir), ["dataset.csv"]);
 }
