@@ -309,10 +309,7 @@ fn write_paper(paper: &PaperRun, out: &std::path::Path, params: &TrainParams) ->
     let done = out.join("report.json");
     remove_if_present(&done)?;
     let table = &paper.model.labels;
-    let holdout = holdout_mask(&paper.dataset, table, params)?;
-    paper
-        .dataset
-        .write_csv(&out.join("dataset.csv"), table, &holdout)?;
+    write_dataset(&paper.dataset, &out.join("dataset.csv"), table, params)?;
     paper.model.save(&out.join("model.json"))?;
     let (learned_model, learned_dataset) = (
         out.join("learned-model.json"),
@@ -321,8 +318,7 @@ fn write_paper(paper: &PaperRun, out: &std::path::Path, params: &TrainParams) ->
     match &paper.learned {
         Some((model, dataset)) => {
             model.save(&learned_model)?;
-            let holdout = holdout_mask(dataset, table, params)?;
-            dataset.write_csv(&learned_dataset, table, &holdout)?;
+            write_dataset(dataset, &learned_dataset, table, params)?;
         }
         None => {
             remove_if_present(&learned_model)?;
@@ -342,6 +338,16 @@ fn write_paper(paper: &PaperRun, out: &std::path::Path, params: &TrainParams) ->
         serde_json::to_writer_pretty(f, &file)?;
         Ok(())
     })
+}
+
+/// `data` as CSV, its `holdout` column the hold-out `params` draw.
+fn write_dataset(
+    data: &Dataset,
+    path: &std::path::Path,
+    table: &LabelTable,
+    params: &TrainParams,
+) -> Result<()> {
+    data.write_csv(path, table, &holdout_mask(data, table, params)?)
 }
 
 fn remove_if_present(path: &std::path::Path) -> Result<()> {
@@ -480,8 +486,7 @@ fn run(cli: Cli) -> Result<()> {
             let measured = measure_runs(&fmu, &s, &runs, "sweep")?;
             let data = Dataset::from_runs(&s, &runs, &measured)?;
             let table = LabelTable::default();
-            let holdout = holdout_mask(&data, &table, &TrainParams::default())?;
-            data.write_csv(&out, &table, &holdout)?;
+            write_dataset(&data, &out, &table, &TrainParams::default())?;
             println!(
                 "wrote {} ({} windows of {} runs)",
                 out.display(),
@@ -557,8 +562,7 @@ fn run(cli: Cli) -> Result<()> {
             // The model last: it is what a user takes as the result.
             if let Some(path) = dataset_out {
                 let train = &learned_model.provenance.train;
-                let holdout = holdout_mask(&all, &learned_model.labels, train)?;
-                all.write_csv(&path, &learned_model.labels, &holdout)?;
+                write_dataset(&all, &path, &learned_model.labels, train)?;
             }
             learned_model.save(&out)?;
             println!(

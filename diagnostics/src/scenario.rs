@@ -353,21 +353,26 @@ impl Scenario {
     /// The eight sets of Table 4: each road at each test reduction, with
     /// noise seeds never used in training.
     pub fn test_runs(&self) -> Vec<Run> {
-        let sets = Road::ALL
-            .into_iter()
-            .flat_map(|road| self.test_reductions.iter().map(move |&r| (road, r)));
-        sets.zip(seeds(self.noise.seed.wrapping_add(TEST_SEED_OFFSET)))
-            .map(|((road, r), seed)| Self::run(road, r, seed))
-            .collect()
+        self.runs_of(&Road::ALL, &self.test_reductions, TEST_SEED_OFFSET)
     }
 
     /// The unusual roads at the feedback reductions, with noise seeds used
     /// nowhere else.
     pub fn feedback_runs(&self) -> Vec<Run> {
-        let sets = Road::ALL[1..]
+        self.runs_of(
+            &Road::ALL[1..],
+            &self.feedback_reductions,
+            FEEDBACK_SEED_OFFSET,
+        )
+    }
+
+    /// Each of `roads` at each of `reductions`, their noise seeds drawn from
+    /// the scenario's seed plus `seed_offset`.
+    fn runs_of(&self, roads: &[Road], reductions: &[f64], seed_offset: u64) -> Vec<Run> {
+        let sets = roads
             .iter()
-            .flat_map(|&road| self.feedback_reductions.iter().map(move |&r| (road, r)));
-        sets.zip(seeds(self.noise.seed.wrapping_add(FEEDBACK_SEED_OFFSET)))
+            .flat_map(|&road| reductions.iter().map(move |&r| (road, r)));
+        sets.zip(seeds(self.noise.seed.wrapping_add(seed_offset)))
             .map(|((road, r), seed)| Self::run(road, r, seed))
             .collect()
     }

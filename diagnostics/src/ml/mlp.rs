@@ -233,7 +233,6 @@ impl MlpParams {
         for start in 0..self.starts as u64 {
             let one = MlpParams {
                 seed: self.seed.wrapping_add(start),
-                starts: 1,
                 ..self.clone()
             };
             let mlp = one.fit_once(x, y, classes)?;

@@ -225,6 +225,18 @@ pub fn holdout_mask(data: &Dataset, table: &LabelTable, params: &TrainParams) ->
     Ok(mask)
 }
 
+/// The hold-out mask, and the rows that fit the scaler, PCA and K-means:
+/// every row but the hold-out, Table 2's gaps included.
+fn scaled_rows(
+    data: &Dataset,
+    table: &LabelTable,
+    params: &TrainParams,
+) -> Result<(Vec<bool>, Vec<usize>)> {
+    let held = holdout_mask(data, table, params)?;
+    let fitted = (0..held.len()).filter(|&i| !held[i]).collect();
+    Ok((held, fitted))
+}
+
 /// The class of each row; none in Table 2's gaps.
 fn labels_of(data: &Dataset, table: &LabelTable) -> Result<Vec<Option<usize>>> {
     data.rows.iter().map(|r| r.class(table)).collect()
@@ -471,8 +483,7 @@ impl PaperModel {
         // The paper's hold-out: 5 % of the labelled windows of each class.
         // Everything else, Table 2's gaps included, fits the scaler, PCA and
         // K-means; the labelled rest trains the network.
-        let held = holdout_mask(data, table, params)?;
-        let fitted: Vec<usize> = (0..y.len()).filter(|&i| !held[i]).collect();
+        let (held, fitted) = scaled_rows(data, table, params)?;
         let deployed = Split {
             scale: fitted.clone(),
             train: fitted.iter().copied().filter(|&i| y[i].is_some()).collect(),
@@ -549,8 +560,7 @@ impl PaperModel {
     /// Whether this model was trained on `data`: the z-score refitted on
     /// the same rows (all but the hold-out) is the model's, to 1e-9.
     pub fn trained_on(&self, data: &Dataset) -> Result<bool> {
-        let held = holdout_mask(data, &self.labels, &self.provenance.train)?;
-        let fitted: Vec<usize> = (0..held.len()).filter(|&i| !held[i]).collect();
+        let (_, fitted) = scaled_rows(data, &self.labels, &self.provenance.train)?;
         let refit = Scaler::fit(&data.matrix(&fitted));
         let own = &self.classifier.scaler;
         let close = |a: &[f64], b: &[f64]| {

@@ -255,15 +255,20 @@ impl<M: Model> Slave<M> {
     pub fn enter_initialization_mode(&mut self) -> Result<(), Fail> {
         self.require(&[Mode::Instantiated])?;
         // Outputs can be read from here on: none may be non-finite.
-        let before = self.model.clone();
-        self.model.set_start_time(self.start_time);
-        if let Some((name, value)) = self.non_finite_output() {
-            self.model = before;
-            return Err(Fail::Refused(format!(
-                "startTime {} s makes the output {name} {value}",
-                show(self.start_time)
-            )));
-        }
+        let start = self.start_time;
+        self.change_or_undo(
+            |model| {
+                model.set_start_time(start);
+                Ok(())
+            },
+            |name, value, _| {
+                format!(
+                    "startTime {} s makes the output {name} {value}",
+                    show(start)
+                )
+            },
+        )
+        .map_err(Fail::Refused)?;
         self.mode = Mode::Initialization;
         Ok(())
     }
@@ -413,15 +418,38 @@ impl<M: Model> Slave<M> {
             set(&mut self.model);
             return Ok(());
         }
+        self.change_or_undo(
+            |model| {
+                set(model);
+                Ok(())
+            },
+            |name, value, _| format!("the values set would make the output {name} {value}"),
+        )
+        .map_err(Fail::Refused)
+    }
+
+    /// Runs `change` on the model; if it fails, or leaves an output
+    /// non-finite (`name`, `value`, at model time: described by
+    /// `non_finite`), the model is put back as it was and the reason given.
+    fn change_or_undo(
+        &mut self,
+        change: impl FnOnce(&mut M) -> Result<(), String>,
+        non_finite: impl FnOnce(&str, f64, f64) -> String,
+    ) -> Result<(), String> {
         let before = self.model.clone();
-        set(&mut self.model);
-        if let Some((name, value)) = self.non_finite_output() {
-            self.model = before;
-            return Err(Fail::Refused(format!(
-                "the values set would make the output {name} {value}"
-            )));
+        let undone = match change(&mut self.model) {
+            Err(why) => Some(why),
+            Ok(()) => self
+                .non_finite_output()
+                .map(|(name, value)| non_finite(name, value, self.model.time())),
+        };
+        match undone {
+            Some(why) => {
+                self.model = before;
+                Err(why)
+            }
+            None => Ok(()),
         }
-        Ok(())
     }
 
     /// The first output that is not a finite number, if any.
@@ -471,28 +499,17 @@ impl<M: Model> Slave<M> {
         }
         // A step that breaks leaves the model as it was before it: what can
         // be read back, and the last successful time, are the step's start.
-        let before = self.model.clone();
         let mut events = Vec::new();
-        let result = self.model.do_step(h, &mut |e| events.push(e));
+        let result = self.change_or_undo(
+            |model| model.do_step(h, &mut |e| events.push(e)),
+            |name, value, time| {
+                format!("the output {name} became non-finite ({value}) at t = {time} s")
+            },
+        );
         for e in events {
             self.note(Category::Events, false, e);
         }
-        let broken = match result {
-            Err(e) => Some(e),
-            Ok(()) => self.non_finite_output().map(|(name, value)| {
-                format!(
-                    "the output {name} became non-finite ({value}) at t = {} s",
-                    self.model.time()
-                )
-            }),
-        };
-        match broken {
-            Some(why) => {
-                self.model = before;
-                Err(Fail::Broken(why))
-            }
-            None => Ok(()),
-        }
+        result.map_err(Fail::Broken)
     }
 
     pub fn last_successful_time(&self) -> Result<f64, Fail> {
