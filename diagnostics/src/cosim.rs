@@ -5,7 +5,8 @@ use std::path::Path;
 
 use anyhow::{Context, Result, bail};
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+pub use fmi::fmi2::schema::Causality;
 use fmi::fmi2::schema::ScalarVariableElement;
 use fmi::traits::FmiImport;
 
@@ -86,10 +87,37 @@ pub struct Fmu {
     import: Fmi2Import,
 }
 
-enum Kind {
+/// The FMI type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
     Real,
     Integer,
     Boolean,
+}
+
+impl Kind {
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Real => "Real",
+            Kind::Integer => "Integer",
+            Kind::Boolean => "Boolean",
+        }
+    }
+}
+
+/// A variable of an FMU, as a master addresses it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub vr: u32,
+    pub kind: Kind,
+    pub causality: Causality,
+}
+
+/// An instance of an FMU, initialized and ready to step.
+pub struct Instance {
+    inner: InstanceCS,
+    name: String,
 }
 
 impl Fmu {
@@ -110,65 +138,77 @@ impl Fmu {
         &self.import.model_description().guid
     }
 
-    fn variable(&self, name: &str) -> Result<(u32, Kind)> {
+    pub fn model_name(&self) -> &str {
+        &self.import.model_description().model_name
+    }
+
+    /// The variable `name`, or an error naming the FMU.
+    pub fn variable(&self, name: &str) -> Result<Variable> {
         let var = self
             .import
             .model_description()
             .model_variable_by_name(name)
-            .map_err(|_| anyhow::anyhow!("the FMU has no variable '{name}'"))?;
+            .map_err(|_| {
+                anyhow::anyhow!("the FMU {} has no variable '{name}'", self.model_name())
+            })?;
         let kind = match var.elem {
             ScalarVariableElement::Real(_) => Kind::Real,
             ScalarVariableElement::Integer(_) | ScalarVariableElement::Enumeration => Kind::Integer,
             ScalarVariableElement::Boolean(_) => Kind::Boolean,
             ScalarVariableElement::String => bail!("'{name}' is a String variable"),
         };
-        Ok((var.value_reference, kind))
+        Ok(Variable {
+            name: name.to_string(),
+            vr: var.value_reference,
+            kind,
+            causality: var.causality.clone(),
+        })
+    }
+
+    /// A new instance with `start_values` set, through initialization, for
+    /// a run to `stop_time`.
+    pub fn start(
+        &self,
+        instance_name: &str,
+        start_values: &[(String, f64)],
+        stop_time: f64,
+    ) -> Result<Instance> {
+        let inner = self
+            .import
+            .instantiate_cs(instance_name, false, false)
+            .with_context(|| format!("fmi2Instantiate of {instance_name} failed"))?;
+        let mut instance = Instance {
+            inner,
+            name: instance_name.to_string(),
+        };
+        for (name, value) in start_values {
+            let var = self.variable(name)?;
+            instance.set(&var, *value)?;
+        }
+        let fmu = &mut instance.inner;
+        fmu.setup_experiment(None, 0.0, Some(stop_time))
+            .map_err(fmi_error(instance_name, "fmi2SetupExperiment"))?;
+        fmu.enter_initialization_mode()
+            .map_err(fmi_error(instance_name, "fmi2EnterInitializationMode"))?;
+        fmu.exit_initialization_mode()
+            .map_err(fmi_error(instance_name, "fmi2ExitInitializationMode"))?;
+        Ok(instance)
     }
 
     pub fn simulate(&self, spec: &RunSpec, instance_name: &str) -> Result<TimeSeries> {
         spec.check()?;
-        let fmi_err = |what: &str| {
-            let what = what.to_string();
-            move |e: fmi::fmi2::Fmi2Error| match last_message(instance_name) {
-                // The FMU's own message may already name the call.
-                Some(why) if why.starts_with(&what) => anyhow::anyhow!(why),
-                Some(why) => anyhow::anyhow!("{what}: {why}"),
-                None => anyhow::anyhow!("{what}: {e}"),
-            }
-        };
-        let mut fmu = self
-            .import
-            .instantiate_cs(instance_name, false, false)
-            .context("fmi2Instantiate failed")?;
-        for (name, value) in &spec.start_values {
-            let (vr, kind) = self.variable(name)?;
-            let integral = value.fract() == 0.0 && value.abs() <= f64::from(i32::MAX);
-            let set = match kind {
-                Kind::Real => fmu.set_real(&[vr], &[*value]),
-                Kind::Integer if integral => fmu.set_integer(&[vr], &[*value as i32]),
-                Kind::Boolean if *value == 0.0 || *value == 1.0 => {
-                    fmu.set_boolean(&[vr], &[*value as i32])
-                }
-                Kind::Integer => {
-                    bail!("{name} = {value}: an Integer variable takes a whole number")
-                }
-                Kind::Boolean => bail!("{name} = {value}: a Boolean variable takes 0 or 1"),
-            };
-            set.map_err(fmi_err(&format!("setting {name} = {value}")))?;
-        }
         let mut vrs = Vec::with_capacity(spec.channels.len());
         for name in &spec.channels {
             match self.variable(name)? {
-                (vr, Kind::Real) => vrs.push(vr),
+                Variable {
+                    vr,
+                    kind: Kind::Real,
+                    ..
+                } => vrs.push(vr),
                 _ => bail!("channel '{name}' is not a Real variable"),
             }
         }
-        fmu.setup_experiment(None, 0.0, Some(spec.stop_time))
-            .map_err(fmi_err("fmi2SetupExperiment"))?;
-        fmu.enter_initialization_mode()
-            .map_err(fmi_err("fmi2EnterInitializationMode"))?;
-        fmu.exit_initialization_mode()
-            .map_err(fmi_err("fmi2ExitInitializationMode"))?;
+        let mut fmu = self.start(instance_name, &spec.start_values, spec.stop_time)?;
         let steps = (spec.stop_time / spec.step).round() as usize;
         let mut series = TimeSeries {
             time: Vec::with_capacity(steps + 1),
@@ -183,17 +223,95 @@ impl Fmu {
             let t = i as f64 * spec.step;
             if i > 0 {
                 let t0 = (i - 1) as f64 * spec.step;
-                fmu.do_step(t0, t - t0, true)
-                    .map_err(fmi_err(&format!("fmi2DoStep at t = {t0} s")))?;
+                fmu.step(t0, t - t0)?;
             }
-            fmu.get_real(&vrs, &mut values)
-                .map_err(fmi_err("fmi2GetReal"))?;
+            fmu.get_reals(&vrs, &mut values)?;
             series.time.push(t);
             for (channel, v) in series.channels.iter_mut().zip(&values) {
                 channel.1.push(*v);
             }
         }
-        fmu.terminate().map_err(fmi_err("fmi2Terminate"))?;
+        fmu.terminate()?;
         Ok(series)
+    }
+}
+
+/// Turns an FMI error of instance `name` in `what` into one line, with the
+/// FMU's own message where it logged one.
+fn fmi_error(name: &str, what: &str) -> impl Fn(fmi::fmi2::Fmi2Error) -> anyhow::Error + use<> {
+    let (name, what) = (name.to_string(), what.to_string());
+    move |e| match last_message(&name) {
+        // The FMU's own message may already name the call.
+        Some(why) if why.starts_with(&what) => anyhow::anyhow!(why),
+        Some(why) => anyhow::anyhow!("{what}: {why}"),
+        None => anyhow::anyhow!("{what}: {e}"),
+    }
+}
+
+impl Instance {
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Sets `var` to `value`, which must fit its type.
+    pub fn set(&mut self, var: &Variable, value: f64) -> Result<()> {
+        let (name, vr) = (&var.name, var.vr);
+        let integral = value.fract() == 0.0 && value.abs() <= f64::from(i32::MAX);
+        let fmu = &mut self.inner;
+        let set = match var.kind {
+            Kind::Real => fmu.set_real(&[vr], &[value]),
+            Kind::Integer if integral => fmu.set_integer(&[vr], &[value as i32]),
+            Kind::Boolean if value == 0.0 || value == 1.0 => {
+                fmu.set_boolean(&[vr], &[value as i32])
+            }
+            Kind::Integer => bail!("{name} = {value}: an Integer variable takes a whole number"),
+            Kind::Boolean => bail!("{name} = {value}: a Boolean variable takes 0 or 1"),
+        };
+        set.map(drop)
+            .map_err(fmi_error(&self.name, &format!("setting {name} = {value}")))
+    }
+
+    /// The value of `var`, whatever its type, as a number.
+    pub fn get(&mut self, var: &Variable) -> Result<f64> {
+        let fail = fmi_error(&self.name, &format!("reading {}", var.name));
+        let fmu = &mut self.inner;
+        Ok(match var.kind {
+            Kind::Real => {
+                let mut v = [0.0];
+                fmu.get_real(&[var.vr], &mut v).map_err(fail)?;
+                v[0]
+            }
+            Kind::Integer => {
+                let mut v = [0];
+                fmu.get_integer(&[var.vr], &mut v).map_err(fail)?;
+                f64::from(v[0])
+            }
+            Kind::Boolean => {
+                let mut v = [0];
+                fmu.get_boolean(&[var.vr], &mut v).map_err(fail)?;
+                f64::from(u8::from(v[0] != 0))
+            }
+        })
+    }
+
+    pub fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<()> {
+        self.inner
+            .get_real(vrs, values)
+            .map(drop)
+            .map_err(fmi_error(&self.name, "fmi2GetReal"))
+    }
+
+    pub fn step(&mut self, t0: f64, h: f64) -> Result<()> {
+        self.inner
+            .do_step(t0, h, true)
+            .map(drop)
+            .map_err(fmi_error(&self.name, &format!("fmi2DoStep at t = {t0} s")))
+    }
+
+    pub fn terminate(&mut self) -> Result<()> {
+        self.inner
+            .terminate()
+            .map(drop)
+            .map_err(fmi_error(&self.name, "fmi2Terminate"))
     }
 }

@@ -32,3 +32,4 @@ pub mod recording;
 pub mod report;
 pub mod scenario;
 pub mod series;
+pub mod system;

@@ -18,6 +18,7 @@ use diagnostics::recording::{self, RecordingSummary};
 use diagnostics::report;
 use diagnostics::scenario::Scenario;
 use diagnostics::series::{Measurement, TimeSeries};
+use diagnostics::system::{System, SystemRun};
 use serde::Serialize;
 
 #[derive(Parser)]
@@ -46,6 +47,27 @@ enum Command {
         step: f64,
         /// Channels to record (repeatable).
         #[arg(long = "channel", default_values_t = ["acc_corner1".to_string()])]
+        channels: Vec<String>,
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Run a system of FMUs from an SSP 1.0 archive (a `SystemStructure.ssd`
+    /// with its FMUs) and write its signals to CSV.
+    System {
+        #[arg(long)]
+        ssp: PathBuf,
+        /// Start value over the SSD's, COMPONENT.VARIABLE=VALUE (repeatable).
+        #[arg(long = "set", value_parser = parse_assignment)]
+        set: Vec<(String, f64)>,
+        /// s; the SSD's default experiment's when absent.
+        #[arg(long, allow_negative_numbers = true)]
+        stop_time: Option<f64>,
+        /// Communication step of every FMU = sampling interval, s.
+        #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
+        step: f64,
+        /// COMPONENT.VARIABLE to record (repeatable); every output connector
+        /// the SSD declares when absent.
+        #[arg(long = "channel")]
         channels: Vec<String>,
         #[arg(long)]
         out: PathBuf,
@@ -473,6 +495,27 @@ fn run(cli: Cli) -> Result<()> {
             Fmu::open(&fmu)?
                 .simulate(&spec, "simulate")?
                 .write_csv(&out)?;
+            println!("wrote {}", out.display());
+        }
+        Command::System {
+            ssp,
+            set,
+            stop_time,
+            step,
+            channels,
+            out,
+        } => {
+            let system = System::open(&ssp)?;
+            let stop_time = stop_time.or(system.stop_time).with_context(|| {
+                format!("{} gives no stop time: pass --stop-time", ssp.display())
+            })?;
+            let run = SystemRun {
+                overrides: set,
+                stop_time,
+                step,
+                channels,
+            };
+            system.simulate(&run)?.write_csv(&out)?;
             println!("wrote {}", out.display());
         }
         Command::Sweep {

@@ -845,3 +845,112 @@ fn train_refuses_a_dataset_with_a_nan_cell() {
     );
     assert_eq!(files(&dir), ["dataset.csv"]);
 }
+
+/// The closed-loop system of `systems/` with `edit` made to its SSD, packed
+/// with the bundled FMUs into `dir/system.ssp`.
+fn system_archive(dir: &Path, edit: impl Fn(String) -> String) -> String {
+    use std::io::Write;
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let ssd =
+        std::fs::read_to_string(root.join("systems/closed-loop/SystemStructure.ssd")).unwrap();
+    let fmus = interop::fmu_path().parent().unwrap().to_path_buf();
+    let path = dir.join("system.ssp");
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+    let options = zip::write::SimpleFileOptions::default();
+    zip.start_file("SystemStructure.ssd", options).unwrap();
+    zip.write_all(edit(ssd).as_bytes()).unwrap();
+    for name in ["road", "suspension", "controller"] {
+        zip.start_file(format!("resources/{name}.fmu"), options)
+            .unwrap();
+        zip.write_all(&std::fs::read(fmus.join(format!("{name}.fmu"))).unwrap())
+            .unwrap();
+    }
+    zip.finish().unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+#[test]
+fn system_runs_an_ssp_archive_to_csv() {
+    let dir = tempdir("system-run");
+    let ssp = system_archive(&dir, |ssd| ssd);
+    let out = dir.join("traces.csv");
+    succeeds(&[
+        "system",
+        "--ssp",
+        &ssp,
+        "--stop-time",
+        "0.5",
+        "--set",
+        "controller.c_sky=0",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let table = std::fs::read_to_string(&out).unwrap();
+    let header = table.lines().next().unwrap();
+    // Every output connector the SSD declares, in its order.
+    assert!(header.starts_with("time,road.road1,road.road2,road.road3,road.road4,car.acc_seat,"));
+    assert!(header.ends_with("controller.f3,controller.f4"), "{header}");
+    assert_eq!(table.lines().count(), 1 + 51);
+    // With no skyhook damping the controller's forces stay 0.
+    let last: Vec<f64> = table
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert_eq!(&last[last.len() - 4..], &[0.0; 4]);
+}
+
+#[test]
+fn system_refuses_a_miswired_ssd_in_one_line_and_writes_nothing() {
+    let cases: [(&str, &str, &str, &str); 6] = [
+        (
+            "unknown variable",
+            r#"endConnector="road_ext1""#,
+            r#"endConnector="road_extra1""#,
+            "car.road_extra1: the FMU suspension has no variable 'road_extra1'",
+        ),
+        (
+            "type mismatch",
+            r#"startElement="controller" startConnector="f1""#,
+            r#"startElement="controller" startConnector="saturated""#,
+            "connection controller.saturated -> car.f1: controller.saturated is Boolean and car.f1 is Real",
+        ),
+        (
+            "output to output",
+            r#"endElement="car" endConnector="road_ext1""#,
+            r#"endElement="car" endConnector="acc_seat""#,
+            "connection road.road1 -> car.acc_seat: car.acc_seat is not an input",
+        ),
+        (
+            "input to input",
+            r#"startElement="road" startConnector="road1""#,
+            r#"startElement="car" startConnector="f2""#,
+            "connection car.f2 -> car.road_ext1: car.f2 is not an output",
+        ),
+        (
+            "an input driven twice",
+            r#"startConnector="road2" endElement="car" endConnector="road_ext2""#,
+            r#"startConnector="road2" endElement="car" endConnector="road_ext1""#,
+            "car.road_ext1 is driven by both road.road1 and road.road2",
+        ),
+        (
+            "unknown component",
+            r#"startElement="road" startConnector="road1""#,
+            r#"startElement="tyre" startConnector="road1""#,
+            "the system has no component 'tyre' (it has road, car, controller)",
+        ),
+    ];
+    for (what, from, to, words) in cases {
+        let dir = tempdir(&format!("system-{}", what.replace(' ', "-")));
+        let ssp = system_archive(&dir, |ssd| {
+            assert!(ssd.contains(from), "{what}: {from}");
+            ssd.replacen(from, to, 1)
+        });
+        let out = dir.join("traces.csv");
+        let result = diagnostics(&["system", "--ssp", &ssp, "--out", out.to_str().unwrap()]);
+        fails_with(&result, words);
+        assert_eq!(files(&dir), ["system.ssp"], "{what}");
+    }
+}

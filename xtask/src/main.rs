@@ -1,7 +1,11 @@
 //! Project tasks, run as `cargo xtask <task>`:
 //!
-//! - `bundle`: build the release library and write `target/fmu/suspension.fmu`;
-//! - `model-description`: rewrite `modelDescription.xml` from the variable table;
+//! - `bundle`: build the release libraries and write the FMUs to
+//!   `target/fmu`: `suspension.fmu` (the car), `road.fmu`, `controller.fmu`;
+//!   then the systems of `systems/` with them as SSP archives to
+//!   `target/systems`;
+//! - `model-description`: rewrite the car's `modelDescription.xml` from its
+//!   variable table;
 //! - `paper`: bundle, then the whole paper pipeline through the FMU into
 //!   `target/paper` (report, dataset, model);
 //! - `screenshot`: `docs/viewer-*.png`, each tab of the paper recording in
@@ -17,9 +21,40 @@ use std::os::unix::fs::PermissionsExt;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-use suspension::fmi2::{Model, description};
+use fmi2_export::{Model, description};
 
-type Fmu = suspension::Exported;
+type Car = suspension::suspension::Suspension;
+
+/// An FMU the workspace builds: its package and the description and
+/// documentation its variable table makes.
+struct Package {
+    name: &'static str,
+    /// The library's file name in the target directory.
+    library: &'static str,
+    identifier: &'static str,
+    description: fn() -> Result<String, String>,
+    documentation: fn() -> String,
+}
+
+impl Package {
+    fn of<M: Model>(name: &'static str, library: &'static str) -> Package {
+        Package {
+            name,
+            library,
+            identifier: M::INFO.model_identifier,
+            description: description::model_description::<M>,
+            documentation: description::documentation_html::<M>,
+        }
+    }
+}
+
+fn packages() -> [Package; 3] {
+    [
+        Package::of::<Car>("suspension-fmu", "libsuspension.so"),
+        Package::of::<road::fmu::RoadFmu>("road-fmu", "libroad.so"),
+        Package::of::<controller::fmu::Controller>("controller-fmu", "libcontroller.so"),
+    ]
+}
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -65,7 +100,7 @@ fn cargo() -> Command {
 
 /// The committed model description must be what the code generates.
 fn check_model_description() -> Result<String, String> {
-    let generated = description::model_description::<Fmu>();
+    let generated = description::model_description::<Car>()?;
     let path = root().join("modelDescription.xml");
     let committed = std::fs::read_to_string(&path).unwrap_or_default();
     if committed != generated {
@@ -77,35 +112,126 @@ fn check_model_description() -> Result<String, String> {
     Ok(generated)
 }
 
+/// Builds every FMU and the SSP archives of `systems/`; returns the car's
+/// path.
 fn bundle() -> Result<PathBuf, String> {
-    let xml = check_model_description()?;
-    run(cargo().args(["build", "--release", "--package", "suspension-fmu", "--lib"]))?;
-    let id = Fmu::INFO.model_identifier;
-    let library = target_dir().join("release").join("libsuspension.so");
+    check_model_description()?;
+    let mut car = None;
+    for package in packages() {
+        let fmu = bundle_one(&package)?;
+        car.get_or_insert(fmu);
+    }
+    let car = car.expect("the car is the first package");
+    bundle_systems(car.parent().expect("the FMUs have a folder"))?;
+    Ok(car)
+}
+
+/// Builds one FMU's release library, with its C symbols, and zips it with
+/// its model description and documentation into `target/fmu/<id>.fmu`.
+fn bundle_one(package: &Package) -> Result<PathBuf, String> {
+    let xml = (package.description)().map_err(|e| format!("{}: {e}", package.name))?;
+    run(cargo().args([
+        "build",
+        "--release",
+        "--package",
+        package.name,
+        "--lib",
+        "--features",
+        "export",
+    ]))?;
+    let id = package.identifier;
+    let library = target_dir().join("release").join(package.library);
+    // Read at once: building another package may rebuild this library
+    // without its symbols.
     let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
-    let out_dir = target_dir().join("fmu");
-    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    let fmu = out_dir.join(format!("{id}.fmu"));
-    // Written beside and renamed, so a failed bundle never looks complete;
-    // the partial file goes when `partial` drops.
+    let html = (package.documentation)();
+    let fmu = target_dir().join("fmu").join(format!("{id}.fmu"));
+    write_zip(
+        &fmu,
+        &[
+            ("modelDescription.xml".into(), xml.as_bytes()),
+            (format!("binaries/linux64/{id}.so"), &binary),
+            ("documentation/index.html".into(), html.as_bytes()),
+        ],
+    )?;
+    Ok(fmu)
+}
+
+/// The SSP archives of `systems/`: each `SystemStructure.ssd` with the FMUs
+/// it names, from `fmus`, under `resources/`, into `target/systems`.
+fn bundle_systems(fmus: &Path) -> Result<Vec<PathBuf>, String> {
+    let mut written = Vec::new();
+    let systems = root().join("systems");
+    let mut names: Vec<_> = std::fs::read_dir(&systems)
+        .map_err(|e| format!("{}: {e}", systems.display()))?
+        .filter_map(|entry| entry.ok().map(|e| e.path()))
+        .filter(|path| path.join("SystemStructure.ssd").is_file())
+        .collect();
+    names.sort();
+    for dir in names {
+        let ssd_path = dir.join("SystemStructure.ssd");
+        let ssd = std::fs::read_to_string(&ssd_path)
+            .map_err(|e| format!("{}: {e}", ssd_path.display()))?;
+        let mut entries = vec![("SystemStructure.ssd".to_string(), ssd.clone().into_bytes())];
+        for source in component_sources(&ssd) {
+            let file = source.strip_prefix("resources/").ok_or_else(|| {
+                format!("{}: {source} is not under resources/", ssd_path.display())
+            })?;
+            let fmu = fmus.join(file);
+            let bytes = std::fs::read(&fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+            if !entries.iter().any(|(name, _)| *name == source) {
+                entries.push((source, bytes));
+            }
+        }
+        let name = dir
+            .file_name()
+            .expect("a folder has a name")
+            .to_string_lossy();
+        let out = target_dir().join("systems").join(format!("{name}.ssp"));
+        let borrowed: Vec<(String, &[u8])> = entries
+            .iter()
+            .map(|(n, b)| (n.clone(), b.as_slice()))
+            .collect();
+        write_zip(&out, &borrowed)?;
+        written.push(out);
+    }
+    Ok(written)
+}
+
+/// The `source` attributes of an SSD's components.
+fn component_sources(ssd: &str) -> Vec<String> {
+    ssd.split("<ssd:Component ")
+        .skip(1)
+        .filter_map(|tag| {
+            let start = tag.find("source=\"")? + "source=\"".len();
+            let end = start + tag[start..].find('"')?;
+            Some(tag[start..end].to_string())
+        })
+        .collect()
+}
+
+/// Writes a zip archive of `entries` to `path`: beside it first, then
+/// renamed, so that a failed write never looks complete (the partial file
+/// goes when it drops).
+fn write_zip(path: &Path, entries: &[(String, &[u8])]) -> Result<(), String> {
+    let dir = path.parent().expect("an archive has a folder");
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let file_name = path
+        .file_name()
+        .expect("an archive has a name")
+        .to_string_lossy();
     let partial = tempfile::Builder::new()
-        .prefix(&format!(".{id}.fmu."))
+        .prefix(&format!(".{file_name}."))
         .suffix(".partial")
         .permissions(std::fs::Permissions::from_mode(0o666))
-        .tempfile_in(&out_dir)
-        .map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    let html = description::documentation_html::<Fmu>();
+        .tempfile_in(dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?;
     let write = || -> zip::result::ZipResult<()> {
         let mut zip = zip::ZipWriter::new(partial.as_file());
         let options = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Deflated);
-        let entries: [(String, &[u8]); 3] = [
-            ("modelDescription.xml".into(), xml.as_bytes()),
-            (format!("binaries/linux64/{id}.so"), &binary),
-            ("documentation/index.html".into(), html.as_bytes()),
-        ];
         for (name, bytes) in entries {
-            zip.start_file(name, options)?;
+            zip.start_file(name.as_str(), options)?;
             zip.write_all(bytes)?;
         }
         zip.finish()?.sync_all()?;
@@ -113,9 +239,9 @@ fn bundle() -> Result<PathBuf, String> {
     };
     write().map_err(|e| format!("writing {}: {e}", partial.path().display()))?;
     partial
-        .persist(&fmu)
-        .map_err(|e| format!("{}: {e}", fmu.display()))?;
-    Ok(fmu)
+        .persist(path)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(())
 }
 
 /// The paper pipeline through the bundled FMU, into `out`, by the
@@ -197,12 +323,17 @@ fn test() -> Result<(), String> {
 fn main() -> ExitCode {
     let task = std::env::args().nth(1).unwrap_or_default();
     let result = match task.as_str() {
-        "bundle" => bundle().map(|fmu| println!("wrote {}", fmu.display())),
+        "bundle" => bundle().map(|car| {
+            let dir = car.parent().expect("the FMUs have a folder");
+            println!("wrote {}", dir.display());
+        }),
         "model-description" => {
             let path = root().join("modelDescription.xml");
-            std::fs::write(&path, description::model_description::<Fmu>())
-                .map(|()| println!("wrote {}", path.display()))
-                .map_err(|e| format!("{}: {e}", path.display()))
+            description::model_description::<Car>().and_then(|xml| {
+                std::fs::write(&path, xml)
+                    .map(|()| println!("wrote {}", path.display()))
+                    .map_err(|e| format!("{}: {e}", path.display()))
+            })
         }
         "paper" => bundle().and_then(|fmu| paper(&fmu, &target_dir().join("paper"), "release")),
         "screenshot" => screenshot(),

@@ -1,12 +1,12 @@
 //! The car as an FMU: the variable table that joins the physics of
-//! [`crate::model`] to the FMI glue of [`crate::fmi2`]. Names follow Table 1
+//! [`crate::model`] to the FMI glue of `fmi2_export`. Names follow Table 1
 //! of the paper. Value references: parameters from 0, inputs
 //! from 100, outputs from 200.
 
 use std::cell::Cell;
 
-use crate::fmi2::{Causality, Model, ModelInfo, StepLimits, Unit, Variable};
 use crate::model::{Car, MAX_SUBSTEPS, Outputs, STATES};
+use fmi2_export::{Causality, Model, ModelInfo, StepLimits, Unit, Variable};
 
 /// The car plus a cache of its outputs, so that reading 24 outputs after a
 /// step evaluates the model once, not 24 times.
@@ -342,6 +342,17 @@ static VARIABLES: &[Variable<Suspension>] = &[
             s.touch();
         }),
     ),
+    Variable::boolean(
+        "road_built_in",
+        39,
+        Causality::Parameter,
+        "Whether the built-in road (sine, step, roughness) is under the wheels; false: only the road_ext inputs, a road from outside",
+        |s: &Suspension| s.car.params.built_in_road,
+        Some(|s: &mut Suspension, v| {
+            s.car.params.built_in_road = v;
+            s.touch();
+        }),
+    ),
     parameter!(
         "seat_x",
         37,
@@ -543,6 +554,62 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "Vertical body acceleration under the driver's seat (seat_x, seat_y), for ISO 2631-1",
         acc_seat
     ),
+    output!(
+        "vel_corner1",
+        225,
+        "m/s",
+        "Vertical velocity of the body above the wheel, front left",
+        vel_corner[0]
+    ),
+    output!(
+        "vel_corner2",
+        226,
+        "m/s",
+        "Vertical velocity of the body above the wheel, front right",
+        vel_corner[1]
+    ),
+    output!(
+        "vel_corner3",
+        227,
+        "m/s",
+        "Vertical velocity of the body above the wheel, rear left",
+        vel_corner[2]
+    ),
+    output!(
+        "vel_corner4",
+        228,
+        "m/s",
+        "Vertical velocity of the body above the wheel, rear right",
+        vel_corner[3]
+    ),
+    output!(
+        "defl_rate1",
+        229,
+        "m/s",
+        "Suspension deflection rate (body corner velocity - wheel velocity), front left",
+        defl_rate[0]
+    ),
+    output!(
+        "defl_rate2",
+        230,
+        "m/s",
+        "Suspension deflection rate (body corner velocity - wheel velocity), front right",
+        defl_rate[1]
+    ),
+    output!(
+        "defl_rate3",
+        231,
+        "m/s",
+        "Suspension deflection rate (body corner velocity - wheel velocity), rear left",
+        defl_rate[2]
+    ),
+    output!(
+        "defl_rate4",
+        232,
+        "m/s",
+        "Suspension deflection rate (body corner velocity - wheel velocity), rear right",
+        defl_rate[3]
+    ),
 ];
 
 static UNITS: &[Unit] = &[
@@ -606,6 +673,7 @@ impl Model for Suspension {
         model_identifier: "suspension",
         description: "Nonlinear 7-DOF full-car suspension with a spring fault (Table 1 of the paper)",
         version: env!("CARGO_PKG_VERSION"),
+        events: "Time events: the fault appears, a wheel reaches the road step",
         units: UNITS,
         default_experiment: (0.0, 40.0, 0.01),
     };

@@ -4,7 +4,7 @@
 
 use std::fmt::Write;
 
-use super::{Access, Category, Causality, Model, Variable};
+use super::{Access, Category, Causality, Model, Table, Variable};
 
 /// Attribute-safe text.
 fn escape(text: &str) -> String {
@@ -29,18 +29,17 @@ fn causality_name(c: Causality) -> &'static str {
     }
 }
 
-fn variability_name(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "fixed",
-        Causality::Input | Causality::Output => "continuous",
+/// Only Real variables can change continuously; others change at events.
+fn variability_name<M>(v: &Variable<M>) -> &'static str {
+    match (v.causality, &v.access) {
+        (Causality::Parameter, _) => "fixed",
+        (_, Access::Real { .. }) => "continuous",
+        _ => "discrete",
     }
 }
 
 fn type_name<M>(v: &Variable<M>) -> &'static str {
-    match v.access {
-        Access::Real { .. } => "Real",
-        Access::Integer { .. } => "Integer",
-    }
+    v.access.type_name()
 }
 
 /// The start value of a variable: what a fresh model holds. Outputs have
@@ -49,6 +48,7 @@ pub fn start_value<M: Model>(v: &Variable<M>, fresh: &M) -> Option<String> {
     (v.causality != Causality::Output).then(|| match v.access {
         Access::Real { get, .. } => format!("{}", get(fresh)),
         Access::Integer { get, .. } => format!("{}", get(fresh)),
+        Access::Boolean { get, .. } => format!("{}", get(fresh)),
     })
 }
 
@@ -60,9 +60,10 @@ pub fn guid<M: Model>() -> String {
     format!("{{{id}}}")
 }
 
-/// The complete `modelDescription.xml`.
-pub fn model_description<M: Model>() -> String {
-    xml_with_guid::<M>(&guid::<M>())
+/// The complete `modelDescription.xml`, once the variable table is checked.
+pub fn model_description<M: Model>() -> Result<String, String> {
+    Table::<M>::new()?;
+    Ok(xml_with_guid::<M>(&guid::<M>()))
 }
 
 fn xml_with_guid<M: Model>(guid: &str) -> String {
@@ -80,15 +81,14 @@ fn xml_with_guid<M: Model>(guid: &str) -> String {
   guid="{}"
   description="{}"
   version="{}"
-  generationTool="{} {}"
+  generationTool="fmi2-export {}"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">"#,
         escape(info.model_name),
         escape(guid),
         escape(info.description),
         escape(info.version),
-        escape(info.model_identifier),
-        escape(info.version),
+        env!("CARGO_PKG_VERSION"),
     );
     let _ = writeln!(
         w,
@@ -130,7 +130,7 @@ fn xml_with_guid<M: Model>(guid: &str) -> String {
             w,
             r#"    <Category name="{}" description="{}"/>"#,
             c.name(),
-            escape(c.description())
+            escape(c.description::<M>())
         );
     }
     let _ = writeln!(w, "  </LogCategories>");
@@ -154,7 +154,7 @@ fn xml_with_guid<M: Model>(guid: &str) -> String {
             v.vr,
             escape(v.description),
             causality_name(v.causality),
-            variability_name(v.causality),
+            variability_name(v),
         );
         let mut attrs = String::new();
         if !v.unit.is_empty() {
@@ -261,7 +261,7 @@ th {{ background: #eee; }}
             w,
             "<li><code>{}</code>: {}</li>",
             c.name(),
-            escape(c.description())
+            escape(c.description::<M>())
         );
     }
     let _ = writeln!(w, "</ul>\n</body>\n</html>");

@@ -3,7 +3,7 @@
 //! while a failure inside the model moves it to the error state, from which
 //! only fmi2Reset, fmi2SetFMUstate, the getters and fmi2FreeInstance lead on.
 
-use super::{Access, Causality, Model, Variable, description};
+use super::{Access, Causality, Model, Table, Variable, description};
 
 /// The standard's states of a Co-Simulation slave.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -54,10 +54,154 @@ impl Fail {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Failed;
 
+/// Every FMI 2.0 Co-Simulation function that takes an instance, with the
+/// states it may be called in: the standard's state table (section 4.2.4),
+/// in one place. This slave never has a pending, failed or canceled step
+/// (it runs no step asynchronously; a failed step is an error).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Call {
+    SetDebugLogging,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    GetString,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetString,
+    GetFMUstate,
+    SetFMUstate,
+    FreeFMUstate,
+    SerializedFMUstateSize,
+    SerializeFMUstate,
+    DeSerializeFMUstate,
+    GetDirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+    GetRealStatus,
+    GetIntegerStatus,
+    GetBooleanStatus,
+    GetStringStatus,
+}
+
+use Mode::{Error, Initialization, Instantiated, StepComplete, Terminated};
+
+impl Call {
+    pub const ALL: [Call; 30] = [
+        Call::SetDebugLogging,
+        Call::SetupExperiment,
+        Call::EnterInitializationMode,
+        Call::ExitInitializationMode,
+        Call::Terminate,
+        Call::Reset,
+        Call::GetReal,
+        Call::GetInteger,
+        Call::GetBoolean,
+        Call::GetString,
+        Call::SetReal,
+        Call::SetInteger,
+        Call::SetBoolean,
+        Call::SetString,
+        Call::GetFMUstate,
+        Call::SetFMUstate,
+        Call::FreeFMUstate,
+        Call::SerializedFMUstateSize,
+        Call::SerializeFMUstate,
+        Call::DeSerializeFMUstate,
+        Call::GetDirectionalDerivative,
+        Call::SetRealInputDerivatives,
+        Call::GetRealOutputDerivatives,
+        Call::DoStep,
+        Call::CancelStep,
+        Call::GetStatus,
+        Call::GetRealStatus,
+        Call::GetIntegerStatus,
+        Call::GetBooleanStatus,
+        Call::GetStringStatus,
+    ];
+
+    /// The states this call is allowed in.
+    pub const fn allowed(self) -> &'static [Mode] {
+        const ANY: &[Mode] = &Mode::ALL;
+        const SETTABLE: &[Mode] = &[Instantiated, Initialization, StepComplete];
+        const READABLE: &[Mode] = &[Initialization, StepComplete, Terminated, Error];
+        const AFTER_STEP: &[Mode] = &[StepComplete, Terminated, Error];
+        match self {
+            Call::SetDebugLogging | Call::Reset => ANY,
+            Call::SetupExperiment | Call::EnterInitializationMode => &[Instantiated],
+            Call::ExitInitializationMode => &[Initialization],
+            Call::Terminate | Call::DoStep => &[StepComplete],
+            Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => READABLE,
+            Call::GetDirectionalDerivative => READABLE,
+            Call::SetReal | Call::SetInteger | Call::SetBoolean | Call::SetString => SETTABLE,
+            Call::SetRealInputDerivatives => SETTABLE,
+            // An instance in the error state has no state worth keeping.
+            Call::GetFMUstate => &Mode::SAVED,
+            Call::SetFMUstate
+            | Call::FreeFMUstate
+            | Call::SerializedFMUstateSize
+            | Call::SerializeFMUstate
+            | Call::DeSerializeFMUstate => ANY,
+            Call::GetRealOutputDerivatives => AFTER_STEP,
+            // Only while a step is pending, which never happens here.
+            Call::CancelStep => &[],
+            Call::GetStatus
+            | Call::GetRealStatus
+            | Call::GetIntegerStatus
+            | Call::GetBooleanStatus
+            | Call::GetStringStatus => AFTER_STEP,
+        }
+    }
+
+    /// The C function's name, as logged.
+    pub fn name(self) -> &'static str {
+        match self {
+            Call::SetDebugLogging => "fmi2SetDebugLogging",
+            Call::SetupExperiment => "fmi2SetupExperiment",
+            Call::EnterInitializationMode => "fmi2EnterInitializationMode",
+            Call::ExitInitializationMode => "fmi2ExitInitializationMode",
+            Call::Terminate => "fmi2Terminate",
+            Call::Reset => "fmi2Reset",
+            Call::GetReal => "fmi2GetReal",
+            Call::GetInteger => "fmi2GetInteger",
+            Call::GetBoolean => "fmi2GetBoolean",
+            Call::GetString => "fmi2GetString",
+            Call::SetReal => "fmi2SetReal",
+            Call::SetInteger => "fmi2SetInteger",
+            Call::SetBoolean => "fmi2SetBoolean",
+            Call::SetString => "fmi2SetString",
+            Call::GetFMUstate => "fmi2GetFMUstate",
+            Call::SetFMUstate => "fmi2SetFMUstate",
+            Call::FreeFMUstate => "fmi2FreeFMUstate",
+            Call::SerializedFMUstateSize => "fmi2SerializedFMUstateSize",
+            Call::SerializeFMUstate => "fmi2SerializeFMUstate",
+            Call::DeSerializeFMUstate => "fmi2DeSerializeFMUstate",
+            Call::GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
+            Call::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
+            Call::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
+            Call::DoStep => "fmi2DoStep",
+            Call::CancelStep => "fmi2CancelStep",
+            Call::GetStatus => "fmi2GetStatus",
+            Call::GetRealStatus => "fmi2GetRealStatus",
+            Call::GetIntegerStatus => "fmi2GetIntegerStatus",
+            Call::GetBooleanStatus => "fmi2GetBooleanStatus",
+            Call::GetStringStatus => "fmi2GetStringStatus",
+        }
+    }
+}
+
 /// The log categories of the model description.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Category {
-    /// Time events: fault applied, road steps reached.
+    /// Time events of the model ([`crate::ModelInfo::events`]).
     Events,
     /// Every call that returned fmi2Error, with the reason.
     StatusError,
@@ -76,9 +220,9 @@ impl Category {
         }
     }
 
-    pub fn description(self) -> &'static str {
+    pub fn description<M: Model>(self) -> &'static str {
         match self {
-            Category::Events => "Time events: the fault appears, a wheel reaches the road step",
+            Category::Events => M::INFO.events,
             Category::StatusError => "Why a call returned fmi2Error",
             Category::Calls => "Every FMI function call",
         }
@@ -112,8 +256,7 @@ pub struct Slave<M: Model> {
     mode: Mode,
     start_time: f64,
     stop_time: Option<f64>,
-    /// Position in the variable table of each value reference.
-    by_vr: Vec<Option<u16>>,
+    table: Table<M>,
     logging: [bool; Category::ALL.len()],
     log: Vec<LogRecord>,
 }
@@ -131,24 +274,21 @@ fn mode_name(mode: Mode) -> &'static str {
 }
 
 impl<M: Model> Slave<M> {
-    pub fn new(logging_on: bool) -> Self {
-        let vars = M::variables();
-        let max_vr = vars.iter().map(|v| v.vr as usize).max().unwrap_or(0);
-        let mut by_vr = vec![None; max_vr + 1];
-        for (i, v) in vars.iter().enumerate() {
-            by_vr[v.vr as usize] = Some(i as u16);
-        }
+    /// A fresh instance; refused if the model's variable table is not
+    /// sound (see [`Table::new`]).
+    pub fn new(logging_on: bool) -> Result<Self, String> {
+        let table = Table::new()?;
         let mut logging = [logging_on; Category::ALL.len()];
         logging[Category::StatusError.index()] = true;
-        Slave {
+        Ok(Slave {
             model: M::default(),
             mode: Mode::Instantiated,
             start_time: 0.0,
             stop_time: None,
-            by_vr,
+            table,
             logging,
             log: Vec::new(),
-        }
+        })
     }
 
     pub fn mode(&self) -> Mode {
@@ -198,8 +338,9 @@ impl<M: Model> Slave<M> {
         }
     }
 
-    fn require(&self, allowed: &[Mode]) -> Result<(), Fail> {
-        if allowed.contains(&self.mode) {
+    /// Refuses `call` unless the state table allows it in the current state.
+    pub fn require(&self, call: Call) -> Result<(), Fail> {
+        if call.allowed().contains(&self.mode) {
             Ok(())
         } else {
             Err(Fail::Refused(format!(
@@ -209,7 +350,15 @@ impl<M: Model> Slave<M> {
         }
     }
 
+    /// For a function the model does not provide: refused, with `why`, in
+    /// whatever state.
+    pub fn unsupported(&self, call: Call, why: &str) -> Result<(), Fail> {
+        self.require(call)?;
+        Err(Fail::Refused(why.to_string()))
+    }
+
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), Fail> {
+        self.require(Call::SetDebugLogging)?;
         if categories.is_empty() {
             self.logging = [on; Category::ALL.len()];
             return Ok(());
@@ -234,7 +383,7 @@ impl<M: Model> Slave<M> {
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Fail> {
-        self.require(&[Mode::Instantiated])?;
+        self.require(Call::SetupExperiment)?;
         if !start.is_finite() {
             return Err(Fail::Refused(format!(
                 "startTime must be finite, got {start}"
@@ -253,7 +402,7 @@ impl<M: Model> Slave<M> {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<(), Fail> {
-        self.require(&[Mode::Instantiated])?;
+        self.require(Call::EnterInitializationMode)?;
         // Outputs can be read from here on: none may be non-finite.
         let start = self.start_time;
         self.change_or_undo(
@@ -274,7 +423,7 @@ impl<M: Model> Slave<M> {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), Fail> {
-        self.require(&[Mode::Initialization])?;
+        self.require(Call::ExitInitializationMode)?;
         self.model
             .validate()
             .map_err(|e| Fail::Refused(format!("invalid parameters: {e}")))?;
@@ -290,60 +439,68 @@ impl<M: Model> Slave<M> {
     }
 
     pub fn terminate(&mut self) -> Result<(), Fail> {
-        self.require(&[Mode::StepComplete])?;
+        self.require(Call::Terminate)?;
         self.mode = Mode::Terminated;
         Ok(())
     }
 
     /// Back to the state right after fmi2Instantiate; log settings stay.
-    pub fn reset(&mut self) {
+    pub fn reset(&mut self) -> Result<(), Fail> {
+        self.require(Call::Reset)?;
         self.model = M::default();
         self.mode = Mode::Instantiated;
         self.start_time = 0.0;
         self.stop_time = None;
+        Ok(())
     }
 
     fn lookup(&self, vr: u32) -> Result<&'static Variable<M>, Fail> {
-        self.by_vr
-            .get(vr as usize)
-            .copied()
-            .flatten()
-            .map(|i| &M::variables()[i as usize])
+        self.table
+            .get(vr)
             .ok_or_else(|| Fail::Refused(format!("unknown value reference {vr}")))
     }
 
-    const READABLE: [Mode; 4] = [
-        Mode::Initialization,
-        Mode::StepComplete,
-        Mode::Terminated,
-        Mode::Error,
-    ];
-
-    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Fail> {
-        self.require(&Self::READABLE)?;
+    /// Reads each of `vrs` into `values` through `read`, which picks the
+    /// getter of the asked type or returns `None` for another type.
+    fn get<T>(
+        &self,
+        call: Call,
+        vrs: &[u32],
+        values: &mut [T],
+        read: impl Fn(&Access<M>, &M) -> Option<T>,
+    ) -> Result<(), Fail> {
+        self.require(call)?;
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
-            match self.lookup(*vr)?.access {
-                Access::Real { get, .. } => *value = get(&self.model),
-                Access::Integer { .. } => return Err(wrong_type(*vr, "Integer", "Real")),
-            }
+            let access = &self.lookup(*vr)?.access;
+            *value = read(access, &self.model).ok_or_else(|| wrong_type(*vr, access, call))?;
         }
         Ok(())
     }
 
-    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Fail> {
-        self.require(&Self::READABLE)?;
-        for (vr, value) in vrs.iter().zip(values.iter_mut()) {
-            match self.lookup(*vr)?.access {
-                Access::Integer { get, .. } => *value = get(&self.model),
-                Access::Real { .. } => return Err(wrong_type(*vr, "Real", "Integer")),
-            }
-        }
-        Ok(())
+    pub fn get_real(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), Fail> {
+        self.get(Call::GetReal, vrs, values, |a, m| match a {
+            Access::Real { get, .. } => Some(get(m)),
+            _ => None,
+        })
     }
 
-    /// The model has no Boolean or String variables: any reference is unknown.
-    pub fn no_such_variables(&self, vrs: &[u32]) -> Result<(), Fail> {
-        self.require(&Mode::ALL)?;
+    pub fn get_integer(&self, vrs: &[u32], values: &mut [i32]) -> Result<(), Fail> {
+        self.get(Call::GetInteger, vrs, values, |a, m| match a {
+            Access::Integer { get, .. } => Some(get(m)),
+            _ => None,
+        })
+    }
+
+    pub fn get_boolean(&self, vrs: &[u32], values: &mut [bool]) -> Result<(), Fail> {
+        self.get(Call::GetBoolean, vrs, values, |a, m| match a {
+            Access::Boolean { get, .. } => Some(get(m)),
+            _ => None,
+        })
+    }
+
+    /// No model here has String variables: any reference is unknown.
+    pub fn no_strings(&self, call: Call, vrs: &[u32]) -> Result<(), Fail> {
+        self.require(call)?;
         match vrs.first() {
             Some(vr) => Err(Fail::Refused(format!("unknown value reference {vr}"))),
             None => Ok(()),
@@ -374,17 +531,26 @@ impl<M: Model> Slave<M> {
         check_value(var, value)
     }
 
-    /// Sets all values or, if any is refused, none.
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Fail> {
-        self.require(&[Mode::Instantiated, Mode::Initialization, Mode::StepComplete])?;
+    /// Sets all of `vrs` to `values` or, if any is refused, none; `setter`
+    /// picks the setter of the asked type, `None` for another type.
+    fn set<T: Copy>(
+        &mut self,
+        call: Call,
+        vrs: &[u32],
+        values: &[T],
+        as_f64: impl Fn(T) -> f64,
+        setter: impl Fn(&Access<M>) -> Option<Option<fn(&mut M, T)>>,
+    ) -> Result<(), Fail> {
+        self.require(call)?;
         let mut setters = Vec::with_capacity(vrs.len());
         for (vr, value) in vrs.iter().zip(values) {
             let var = self.lookup(*vr)?;
-            let Access::Real { set, .. } = var.access else {
-                return Err(wrong_type(*vr, "Integer", "Real"));
-            };
-            self.check_set(var, *value)?;
-            setters.push((set.expect("settable causality has a setter"), *value));
+            let set = setter(&var.access).ok_or_else(|| wrong_type(*vr, &var.access, call))?;
+            self.check_set(var, as_f64(*value))?;
+            setters.push((
+                set.expect("the table gives settable causalities a setter"),
+                *value,
+            ));
         }
         self.apply(|model| {
             for (set, value) in setters {
@@ -393,22 +559,37 @@ impl<M: Model> Slave<M> {
         })
     }
 
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Fail> {
+        self.set(
+            Call::SetReal,
+            vrs,
+            values,
+            |v| v,
+            |a| match a {
+                Access::Real { set, .. } => Some(*set),
+                _ => None,
+            },
+        )
+    }
+
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Fail> {
-        self.require(&[Mode::Instantiated, Mode::Initialization, Mode::StepComplete])?;
-        let mut setters = Vec::with_capacity(vrs.len());
-        for (vr, value) in vrs.iter().zip(values) {
-            let var = self.lookup(*vr)?;
-            let Access::Integer { set, .. } = var.access else {
-                return Err(wrong_type(*vr, "Real", "Integer"));
-            };
-            self.check_set(var, *value as f64)?;
-            setters.push((set.expect("settable causality has a setter"), *value));
-        }
-        self.apply(|model| {
-            for (set, value) in setters {
-                set(model, value);
-            }
+        self.set(Call::SetInteger, vrs, values, f64::from, |a| match a {
+            Access::Integer { set, .. } => Some(*set),
+            _ => None,
         })
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Fail> {
+        self.set(
+            Call::SetBoolean,
+            vrs,
+            values,
+            |v| f64::from(u8::from(v)),
+            |a| match a {
+                Access::Boolean { set, .. } => Some(*set),
+                _ => None,
+            },
+        )
     }
 
     /// Applies checked values; where outputs can be read, a value that makes
@@ -462,7 +643,7 @@ impl<M: Model> Slave<M> {
     }
 
     pub fn do_step(&mut self, communication_point: f64, h: f64) -> Result<(), Fail> {
-        self.require(&[Mode::StepComplete])?;
+        self.require(Call::DoStep)?;
         if !h.is_finite() || h <= 0.0 {
             return Err(Fail::Refused(format!(
                 "communicationStepSize must be finite and > 0, got {h}"
@@ -513,12 +694,12 @@ impl<M: Model> Slave<M> {
     }
 
     pub fn last_successful_time(&self) -> Result<f64, Fail> {
-        self.require(&[Mode::StepComplete, Mode::Terminated, Mode::Error])?;
+        self.require(Call::GetRealStatus)?;
         Ok(self.model.time())
     }
 
     pub fn get_state(&self) -> Result<Snapshot<M>, Fail> {
-        self.require(&Mode::SAVED)?;
+        self.require(Call::GetFMUstate)?;
         Ok(Snapshot {
             model: self.model.clone(),
             mode: self.mode,
@@ -528,7 +709,7 @@ impl<M: Model> Slave<M> {
     }
 
     pub fn set_state(&mut self, snapshot: &Snapshot<M>) -> Result<(), Fail> {
-        self.require(&Mode::ALL)?;
+        self.require(Call::SetFMUstate)?;
         self.model = snapshot.model.clone();
         self.mode = snapshot.mode;
         self.start_time = snapshot.start_time;
@@ -571,8 +752,18 @@ fn check_value<M>(var: &Variable<M>, value: f64) -> Result<(), Fail> {
     Ok(())
 }
 
-fn wrong_type(vr: u32, is: &str, asked: &str) -> Fail {
-    Fail::Refused(format!("value reference {vr} is {is}, not {asked}"))
+/// `call` asked for a type that variable `vr` is not.
+fn wrong_type<M>(vr: u32, is: &Access<M>, call: Call) -> Fail {
+    let asked = match call {
+        Call::GetReal | Call::SetReal => "Real",
+        Call::GetInteger | Call::SetInteger => "Integer",
+        Call::GetBoolean | Call::SetBoolean => "Boolean",
+        _ => "String",
+    };
+    Fail::Refused(format!(
+        "value reference {vr} is {}, not {asked}",
+        is.type_name()
+    ))
 }
 
 impl<M: Model> Snapshot<M> {
@@ -658,6 +849,12 @@ impl<M: Model> Snapshot<M> {
                         "{} = {value} is not a whole number",
                         var.name
                     )));
+                }
+                Access::Boolean { set: Some(set), .. } if value == 0.0 || value == 1.0 => {
+                    set(&mut model, value == 1.0)
+                }
+                Access::Boolean { .. } => {
+                    return Err(bad(&format!("{} = {value} is not 0 or 1", var.name)));
                 }
                 _ => unreachable!("filtered to settable variables"),
             }

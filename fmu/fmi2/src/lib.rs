@@ -1,15 +1,36 @@
 //! FMI 2.0 Co-Simulation, written once for any model that implements
-//! [`Model`]. Nothing here knows about cars: a model hands over a variable
-//! table and a way to step; this module provides the state machine, the
-//! checks, FMU states, the model description and (in `ffi`) the C symbols.
+//! [`Model`]. A model hands over a variable table and a way to step; this
+//! crate provides the state machine, the checks, FMU states, the model
+//! description, and (through [`export_fmi2!`]) the C symbols.
+//!
+//! A model crate becomes an FMU in three lines:
+//!
+//! ```ignore
+//! // Cargo.toml: crate-type = ["cdylib", "rlib"], and a feature `export = []`.
+//! fmi2_export::export_fmi2!(MyModel);
+//! ```
+//!
+//! The symbols are compiled only with the model crate's `export` feature,
+//! which `cargo xtask bundle` turns on for the one FMU it builds. Without it
+//! the crate is a plain library, so that one binary (a test, the xtask) can
+//! link the tables of several models without their C symbols clashing.
+
+#![deny(unsafe_code)]
 
 pub mod description;
 // The C boundary: the only place in the crate where `unsafe` is allowed.
 #[allow(unsafe_code)]
-pub(crate) mod ffi;
+#[doc(hidden)]
+pub mod ffi;
 mod slave;
+mod table;
 
-pub use slave::{Category, Fail, Failed, LogRecord, Mode, Slave, Snapshot};
+pub use slave::{Call, Category, Fail, Failed, LogRecord, Mode, Slave, Snapshot};
+pub use table::Table;
+
+/// The FMI 2.0 C types, for the code [`export_fmi2!`] writes.
+#[doc(hidden)]
+pub use fmi_sys::fmi2 as sys;
 
 /// The steps a model can take: a master's step outside them is refused, so
 /// that no call returns OK without progress or runs without end.
@@ -50,6 +71,21 @@ pub enum Access<M> {
         get: fn(&M) -> i32,
         set: Option<fn(&mut M, i32)>,
     },
+    Boolean {
+        get: fn(&M) -> bool,
+        set: Option<fn(&mut M, bool)>,
+    },
+}
+
+impl<M> Access<M> {
+    /// The FMI type name, as in the model description.
+    pub fn type_name(&self) -> &'static str {
+        match self {
+            Access::Real { .. } => "Real",
+            Access::Integer { .. } => "Integer",
+            Access::Boolean { .. } => "Boolean",
+        }
+    }
 }
 
 /// One row of a model's variable table: the single source of truth for the
@@ -59,7 +95,7 @@ pub struct Variable<M> {
     pub name: &'static str,
     pub vr: u32,
     pub causality: Causality,
-    /// Unit name from [`ModelInfo::units`]; empty for Integer variables.
+    /// Unit name from [`ModelInfo::units`]; empty for Integer and Boolean.
     pub unit: &'static str,
     pub min: Option<f64>,
     pub max: Option<f64>,
@@ -109,6 +145,26 @@ impl<M> Variable<M> {
         }
     }
 
+    pub const fn boolean(
+        name: &'static str,
+        vr: u32,
+        causality: Causality,
+        description: &'static str,
+        get: fn(&M) -> bool,
+        set: Option<fn(&mut M, bool)>,
+    ) -> Self {
+        Variable {
+            name,
+            vr,
+            causality,
+            unit: "",
+            min: None,
+            max: None,
+            description,
+            access: Access::Boolean { get, set },
+        }
+    }
+
     /// The range the importer may set; checked on every set.
     pub const fn range(mut self, min: Option<f64>, max: Option<f64>) -> Self {
         self.min = min;
@@ -120,14 +176,16 @@ impl<M> Variable<M> {
         match self.access {
             Access::Real { set, .. } => set.is_some(),
             Access::Integer { set, .. } => set.is_some(),
+            Access::Boolean { set, .. } => set.is_some(),
         }
     }
 
-    /// The value as a number, whatever its type.
+    /// The value as a number, whatever its type (a Boolean is 0 or 1).
     pub fn get_f64(&self, model: &M) -> f64 {
         match self.access {
             Access::Real { get, .. } => get(model),
             Access::Integer { get, .. } => get(model) as f64,
+            Access::Boolean { get, .. } => f64::from(u8::from(get(model))),
         }
     }
 }
@@ -144,6 +202,8 @@ pub struct ModelInfo {
     pub model_identifier: &'static str,
     pub description: &'static str,
     pub version: &'static str,
+    /// What the model logs in the category `logEvents`.
+    pub events: &'static str,
     pub units: &'static [Unit],
     /// Start, stop and step of the default experiment, s.
     pub default_experiment: (f64, f64, f64),

@@ -1,7 +1,9 @@
-//! The FMI 2.0 Co-Simulation C symbols: the crate's only unsafe code. Each
-//! function turns raw pointers into safe values, calls [`Slave`], catches
-//! any panic (returned as fmi2Error with a logged message) and sends the
-//! messages the slave logged through the importer's logger.
+//! The FMI 2.0 Co-Simulation C functions for any [`Model`]: the crate's only
+//! unsafe code. Each turns raw pointers into safe values, calls [`Slave`],
+//! catches any panic (returned as fmi2Error with a logged message) and sends
+//! the messages the slave logged through the importer's logger.
+//! [`export_fmi2!`](crate::export_fmi2) exports them, for one model, under
+//! the standard's names.
 //!
 //! The safety contract of every function is the FMI 2.0 standard's: the
 //! importer passes the component it got from `fmi2Instantiate`, never calls
@@ -14,12 +16,10 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use fmi_sys::fmi2::*;
 
-use super::{Category, Fail, Slave, Snapshot, description};
-
-type M = crate::Exported;
+use super::{Call, Category, Fail, Model, Slave, Snapshot, description};
 
 /// What an `fmi2Component` points to.
-struct Component {
+struct Component<M: Model> {
     slave: Slave<M>,
     name: CString,
     logger: fmi2CallbackLogger,
@@ -60,7 +60,7 @@ fn send(
     };
 }
 
-impl Component {
+impl<M: Model> Component<M> {
     fn flush(&mut self) {
         for record in self.slave.drain_log() {
             send(
@@ -84,18 +84,19 @@ fn panic_message(panic: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// Runs `body` on the slave behind `c`, turning its result into a status.
-fn call(
+fn call<M: Model>(
     c: fmi2Component,
-    function: &'static str,
+    call: Call,
     body: impl FnOnce(&mut Slave<M>) -> Result<(), Fail>,
 ) -> fmi2Status {
     if c.is_null() {
         return fmi2Status_fmi2Error;
     }
+    let function = call.name();
     // SAFETY: a non-null component is the pointer fmi2Instantiate returned and
     // the importer has not freed it; FMI forbids concurrent calls on one
     // instance, so this is the only reference to it.
-    let component = unsafe { &mut *(c as *mut Component) };
+    let component = unsafe { &mut *(c as *mut Component<M>) };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         let slave = &mut component.slave;
         if slave.is_logging(Category::Calls) {
@@ -161,18 +162,15 @@ fn refuse(message: &str) -> Result<(), Fail> {
     Err(Fail::Refused(message.to_string()))
 }
 
-#[unsafe(no_mangle)]
-pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+pub unsafe fn fmi2GetTypesPlatform<M: Model>() -> *const c_char {
     c"default".as_ptr()
 }
 
-#[unsafe(no_mangle)]
-pub extern "C" fn fmi2GetVersion() -> *const c_char {
+pub unsafe fn fmi2GetVersion<M: Model>() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Instantiate(
+pub unsafe fn fmi2Instantiate<M: Model>(
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
@@ -218,8 +216,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 theirs.unwrap_or("(null)")
             ));
         }
+        let slave = match Slave::<M>::new(loggingOn != 0) {
+            Ok(slave) => slave,
+            Err(why) => return fail(format!("the model's variable table is not sound: {why}")),
+        };
         let component = Box::new(Component {
-            slave: Slave::new(loggingOn != 0),
+            slave,
             name,
             logger: callbacks.logger,
             environment: callbacks.componentEnvironment,
@@ -229,25 +231,23 @@ pub unsafe extern "C" fn fmi2Instantiate(
     outcome.unwrap_or(std::ptr::null_mut())
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
     if c.is_null() {
         return;
     }
     // SAFETY: the pointer came from Box::into_raw in fmi2Instantiate and the
     // standard makes this its last use.
-    let component = unsafe { Box::from_raw(c as *mut Component) };
+    let component = unsafe { Box::from_raw(c as *mut Component<M>) };
     let _ = catch_unwind(AssertUnwindSafe(move || drop(component)));
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
+pub unsafe fn fmi2SetDebugLogging<M: Model>(
     c: fmi2Component,
     loggingOn: fmi2Boolean,
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    call(c, "fmi2SetDebugLogging", |s| {
+    call::<M>(c, Call::SetDebugLogging, |s| {
         // SAFETY: `categories` holds `nCategories` strings by the contract.
         let pointers = unsafe { array(categories, nCategories) }?;
         let mut names = Vec::with_capacity(pointers.len());
@@ -262,8 +262,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetupExperiment(
+pub unsafe fn fmi2SetupExperiment<M: Model>(
     c: fmi2Component,
     _toleranceDefined: fmi2Boolean,
     _tolerance: fmi2Real,
@@ -272,143 +271,137 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTime: fmi2Real,
 ) -> fmi2Status {
     let stop = (stopTimeDefined != 0).then_some(stopTime);
-    call(c, "fmi2SetupExperiment", |s| {
+    call::<M>(c, Call::SetupExperiment, |s| {
         s.setup_experiment(startTime, stop)
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2EnterInitializationMode", |s| {
+pub unsafe fn fmi2EnterInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, Call::EnterInitializationMode, |s| {
         s.enter_initialization_mode()
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2ExitInitializationMode", |s| {
+pub unsafe fn fmi2ExitInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, Call::ExitInitializationMode, |s| {
         s.exit_initialization_mode()
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2Terminate", |s| s.terminate())
+pub unsafe fn fmi2Terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, Call::Terminate, |s| s.terminate())
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2Reset", |s| {
-        s.reset();
-        Ok(())
-    })
+pub unsafe fn fmi2Reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, Call::Reset, |s| s.reset())
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetReal(
+pub unsafe fn fmi2GetReal<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2GetReal", |s| {
+    call::<M>(c, Call::GetReal, |s| {
         // SAFETY: both arrays hold `nvr` elements by the contract.
         let (vr, value) = unsafe { (array(vr, nvr)?, array_mut(value, nvr)?) };
         s.get_real(vr, value)
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetInteger(
+pub unsafe fn fmi2GetInteger<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    call(c, "fmi2GetInteger", |s| {
+    call::<M>(c, Call::GetInteger, |s| {
         // SAFETY: both arrays hold `nvr` elements by the contract.
         let (vr, value) = unsafe { (array(vr, nvr)?, array_mut(value, nvr)?) };
         s.get_integer(vr, value)
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBoolean(
+pub unsafe fn fmi2GetBoolean<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *mut fmi2Boolean,
+    value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    // SAFETY: `vr` holds `nvr` elements by the contract.
-    call(c, "fmi2GetBoolean", |s| {
-        s.no_such_variables(unsafe { array(vr, nvr) }?)
+    call::<M>(c, Call::GetBoolean, |s| {
+        // SAFETY: both arrays hold `nvr` elements by the contract.
+        let (vr, value) = unsafe { (array(vr, nvr)?, array_mut(value, nvr)?) };
+        let mut read = vec![false; vr.len()];
+        s.get_boolean(vr, &mut read)?;
+        for (out, b) in value.iter_mut().zip(read) {
+            *out = if b { fmi2True } else { fmi2False } as fmi2Boolean;
+        }
+        Ok(())
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(
+pub unsafe fn fmi2GetString<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     _value: *mut fmi2String,
 ) -> fmi2Status {
     // SAFETY: `vr` holds `nvr` elements by the contract.
-    call(c, "fmi2GetString", |s| {
-        s.no_such_variables(unsafe { array(vr, nvr) }?)
+    call::<M>(c, Call::GetString, |s| {
+        s.no_strings(Call::GetString, unsafe { array(vr, nvr) }?)
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetReal(
+pub unsafe fn fmi2SetReal<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2SetReal", |s| {
+    call::<M>(c, Call::SetReal, |s| {
         // SAFETY: both arrays hold `nvr` elements by the contract.
         let (vr, value) = unsafe { (array(vr, nvr)?, array(value, nvr)?) };
         s.set_real(vr, value)
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetInteger(
+pub unsafe fn fmi2SetInteger<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    call(c, "fmi2SetInteger", |s| {
+    call::<M>(c, Call::SetInteger, |s| {
         // SAFETY: both arrays hold `nvr` elements by the contract.
         let (vr, value) = unsafe { (array(vr, nvr)?, array(value, nvr)?) };
         s.set_integer(vr, value)
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetBoolean(
+pub unsafe fn fmi2SetBoolean<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *const fmi2Boolean,
+    value: *const fmi2Boolean,
 ) -> fmi2Status {
-    // SAFETY: `vr` holds `nvr` elements by the contract.
-    call(c, "fmi2SetBoolean", |s| {
-        s.no_such_variables(unsafe { array(vr, nvr) }?)
+    call::<M>(c, Call::SetBoolean, |s| {
+        // SAFETY: both arrays hold `nvr` elements by the contract.
+        let (vr, value) = unsafe { (array(vr, nvr)?, array(value, nvr)?) };
+        // Any non-zero value is true, as C reads it.
+        let value: Vec<bool> = value.iter().map(|b| *b != 0).collect();
+        s.set_boolean(vr, &value)
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetString(
+pub unsafe fn fmi2SetString<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     _value: *const fmi2String,
 ) -> fmi2Status {
     // SAFETY: `vr` holds `nvr` elements by the contract.
-    call(c, "fmi2SetString", |s| {
-        s.no_such_variables(unsafe { array(vr, nvr) }?)
+    call::<M>(c, Call::SetString, |s| {
+        s.no_strings(Call::SetString, unsafe { array(vr, nvr) }?)
     })
 }
 
@@ -416,7 +409,7 @@ pub unsafe extern "C" fn fmi2SetString(
 ///
 /// # Safety
 /// `slot` is valid for writes; a non-null `*slot` came from this module.
-unsafe fn store(slot: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> Result<(), Fail> {
+unsafe fn store<M: Model>(slot: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> Result<(), Fail> {
     if slot.is_null() {
         return refuse("null FMUstate pointer");
     }
@@ -434,7 +427,7 @@ unsafe fn store(slot: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> Result<(), Fa
 
 /// # Safety
 /// A non-null `state` came from this module and is not freed.
-unsafe fn snapshot<'a>(state: fmi2FMUstate) -> Result<&'a Snapshot<M>, Fail> {
+unsafe fn snapshot<'a, M: Model>(state: fmi2FMUstate) -> Result<&'a Snapshot<M>, Fail> {
     if state.is_null() {
         return Err(Fail::Refused("null FMUstate".into()));
     }
@@ -442,32 +435,30 @@ unsafe fn snapshot<'a>(state: fmi2FMUstate) -> Result<&'a Snapshot<M>, Fail> {
     Ok(unsafe { &*(state as *const Snapshot<M>) })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(
+pub unsafe fn fmi2GetFMUstate<M: Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(c, "fmi2GetFMUstate", |s| {
+    call::<M>(c, Call::GetFMUstate, |s| {
         let snap = s.get_state()?;
         // SAFETY: the importer passes a writable slot holding null or a state of ours.
         unsafe { store(FMUstate, snap) }
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     // SAFETY: the importer passes a state it got from this FMU.
-    call(c, "fmi2SetFMUstate", |s| {
+    call::<M>(c, Call::SetFMUstate, |s| {
         s.set_state(unsafe { snapshot(FMUstate) }?)
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(
+pub unsafe fn fmi2FreeFMUstate<M: Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(c, "fmi2FreeFMUstate", |_| {
+    call::<M>(c, Call::FreeFMUstate, |s| {
+        s.require(Call::FreeFMUstate)?;
         if FMUstate.is_null() {
             return refuse("null FMUstate pointer");
         }
@@ -484,15 +475,15 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    call(c, "fmi2SerializedFMUstateSize", |_| {
+    call::<M>(c, Call::SerializedFMUstateSize, |s| {
+        s.require(Call::SerializedFMUstateSize)?;
         // SAFETY: the importer passes a state it got from this FMU.
-        let n = unsafe { snapshot(FMUstate) }?.serialize().len();
+        let n = unsafe { snapshot::<M>(FMUstate) }?.serialize().len();
         // SAFETY: `size` is writable by the contract (checked for null).
         match unsafe { size.as_mut() } {
             Some(size) => *size = n,
@@ -502,16 +493,16 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
+pub unsafe fn fmi2SerializeFMUstate<M: Model>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    call(c, "fmi2SerializeFMUstate", |_| {
+    call::<M>(c, Call::SerializeFMUstate, |s| {
+        s.require(Call::SerializeFMUstate)?;
         // SAFETY: the importer passes a state it got from this FMU.
-        let bytes = unsafe { snapshot(FMUstate) }?.serialize();
+        let bytes = unsafe { snapshot::<M>(FMUstate) }?.serialize();
         if bytes.len() != size {
             return Err(Fail::Refused(format!(
                 "buffer of {size} bytes given, the state needs {} (ask fmi2SerializedFMUstateSize)",
@@ -525,14 +516,14 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
     c: fmi2Component,
     serializedState: *const fmi2Byte,
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(c, "fmi2DeSerializeFMUstate", |_| {
+    call::<M>(c, Call::DeSerializeFMUstate, |s| {
+        s.require(Call::DeSerializeFMUstate)?;
         // SAFETY: the buffer holds `size` bytes by the contract.
         let bytes = unsafe { array(serializedState as *const u8, size) }?;
         let snap = Snapshot::<M>::deserialize(bytes)?;
@@ -541,8 +532,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
     c: fmi2Component,
     _vUnknown_ref: *const fmi2ValueReference,
     _nUnknown: usize,
@@ -551,74 +541,83 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2GetDirectionalDerivative", |_| {
-        refuse("not provided (providesDirectionalDerivative is false)")
+    call::<M>(c, Call::GetDirectionalDerivative, |s| {
+        s.unsupported(
+            Call::GetDirectionalDerivative,
+            "not provided (providesDirectionalDerivative is false)",
+        )
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+pub unsafe fn fmi2SetRealInputDerivatives<M: Model>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2SetRealInputDerivatives", |_| {
-        refuse("inputs are held constant over a step (canInterpolateInputs is false)")
+    call::<M>(c, Call::SetRealInputDerivatives, |s| {
+        s.unsupported(
+            Call::SetRealInputDerivatives,
+            "inputs are held constant over a step (canInterpolateInputs is false)",
+        )
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+pub unsafe fn fmi2GetRealOutputDerivatives<M: Model>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2GetRealOutputDerivatives", |_| {
-        refuse("not provided (maxOutputDerivativeOrder is 0)")
+    call::<M>(c, Call::GetRealOutputDerivatives, |s| {
+        s.unsupported(
+            Call::GetRealOutputDerivatives,
+            "not provided (maxOutputDerivativeOrder is 0)",
+        )
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DoStep(
+pub unsafe fn fmi2DoStep<M: Model>(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
     communicationStepSize: fmi2Real,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
-    call(c, "fmi2DoStep", |s| {
+    call::<M>(c, Call::DoStep, |s| {
         s.do_step(currentCommunicationPoint, communicationStepSize)
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2CancelStep", |_| {
-        refuse("no step is pending (canRunAsynchronuously is false)")
+pub unsafe fn fmi2CancelStep<M: Model>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, Call::CancelStep, |s| {
+        s.unsupported(
+            Call::CancelStep,
+            "no step is pending (canRunAsynchronuously is false)",
+        )
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(
+pub unsafe fn fmi2GetStatus<M: Model>(
     c: fmi2Component,
     _s: fmi2StatusKind,
     _value: *mut fmi2Status,
 ) -> fmi2Status {
-    call(c, "fmi2GetStatus", |_| {
-        refuse("no step is pending (canRunAsynchronuously is false)")
+    call::<M>(c, Call::GetStatus, |s| {
+        s.unsupported(
+            Call::GetStatus,
+            "no step is pending (canRunAsynchronuously is false)",
+        )
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealStatus(
+pub unsafe fn fmi2GetRealStatus<M: Model>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2GetRealStatus", |slave| {
+    call::<M>(c, Call::GetRealStatus, |slave| {
         if s != fmi2StatusKind_fmi2LastSuccessfulTime {
             return refuse("only fmi2LastSuccessfulTime is a Real status");
         }
@@ -632,24 +631,23 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
+pub unsafe fn fmi2GetIntegerStatus<M: Model>(
     c: fmi2Component,
     _s: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    call(c, "fmi2GetIntegerStatus", |_| {
-        refuse("there is no Integer status")
+    call::<M>(c, Call::GetIntegerStatus, |s| {
+        s.unsupported(Call::GetIntegerStatus, "there is no Integer status")
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
+pub unsafe fn fmi2GetBooleanStatus<M: Model>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    call(c, "fmi2GetBooleanStatus", |_| {
+    call::<M>(c, Call::GetBooleanStatus, |slave| {
+        slave.require(Call::GetBooleanStatus)?;
         if s != fmi2StatusKind_fmi2Terminated {
             return refuse("only fmi2Terminated is a Boolean status");
         }
@@ -663,51 +661,80 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(
+pub unsafe fn fmi2GetStringStatus<M: Model>(
     c: fmi2Component,
     _s: fmi2StatusKind,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    call(c, "fmi2GetStringStatus", |_| {
-        refuse("no step is pending (canRunAsynchronuously is false)")
+    call::<M>(c, Call::GetStringStatus, |s| {
+        s.unsupported(
+            Call::GetStringStatus,
+            "no step is pending (canRunAsynchronuously is false)",
+        )
     })
 }
 
-/// The compiler checks every symbol against the standard's own header.
-const _: () = {
-    let _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
-    let _: fmi2GetVersionTYPE = Some(fmi2GetVersion);
-    let _: fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
-    let _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
-    let _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
-    let _: fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
-    let _: fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
-    let _: fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
-    let _: fmi2TerminateTYPE = Some(fmi2Terminate);
-    let _: fmi2ResetTYPE = Some(fmi2Reset);
-    let _: fmi2GetRealTYPE = Some(fmi2GetReal);
-    let _: fmi2GetIntegerTYPE = Some(fmi2GetInteger);
-    let _: fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
-    let _: fmi2GetStringTYPE = Some(fmi2GetString);
-    let _: fmi2SetRealTYPE = Some(fmi2SetReal);
-    let _: fmi2SetIntegerTYPE = Some(fmi2SetInteger);
-    let _: fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
-    let _: fmi2SetStringTYPE = Some(fmi2SetString);
-    let _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
-    let _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
-    let _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
-    let _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
-    let _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
-    let _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
-    let _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
-    let _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
-    let _: fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
-    let _: fmi2DoStepTYPE = Some(fmi2DoStep);
-    let _: fmi2CancelStepTYPE = Some(fmi2CancelStep);
-    let _: fmi2GetStatusTYPE = Some(fmi2GetStatus);
-    let _: fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
-    let _: fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
-    let _: fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
-    let _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
-};
+/// Exports the FMI 2.0 Co-Simulation C functions for model `$model`, when
+/// the invoking crate's feature `export` is on. The compiler checks each
+/// against the standard's own header types.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        $crate::export_fmi2!(@each $model;
+            fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE () -> *const ::std::ffi::c_char;
+            fmi2GetVersion: fmi2GetVersionTYPE () -> *const ::std::ffi::c_char;
+            fmi2SetDebugLogging: fmi2SetDebugLoggingTYPE (c: fmi2Component, on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status;
+            fmi2Instantiate: fmi2InstantiateTYPE (name: fmi2String, kind: fmi2Type, guid: fmi2String, resources: fmi2String, functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, on: fmi2Boolean) -> fmi2Component;
+            fmi2FreeInstance: fmi2FreeInstanceTYPE (c: fmi2Component) -> ();
+            fmi2SetupExperiment: fmi2SetupExperimentTYPE (c: fmi2Component, tolerance_defined: fmi2Boolean, tolerance: fmi2Real, start: fmi2Real, stop_defined: fmi2Boolean, stop: fmi2Real) -> fmi2Status;
+            fmi2EnterInitializationMode: fmi2EnterInitializationModeTYPE (c: fmi2Component) -> fmi2Status;
+            fmi2ExitInitializationMode: fmi2ExitInitializationModeTYPE (c: fmi2Component) -> fmi2Status;
+            fmi2Terminate: fmi2TerminateTYPE (c: fmi2Component) -> fmi2Status;
+            fmi2Reset: fmi2ResetTYPE (c: fmi2Component) -> fmi2Status;
+            fmi2GetReal: fmi2GetRealTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Real) -> fmi2Status;
+            fmi2GetInteger: fmi2GetIntegerTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Integer) -> fmi2Status;
+            fmi2GetBoolean: fmi2GetBooleanTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Boolean) -> fmi2Status;
+            fmi2GetString: fmi2GetStringTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2String) -> fmi2Status;
+            fmi2SetReal: fmi2SetRealTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Real) -> fmi2Status;
+            fmi2SetInteger: fmi2SetIntegerTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Integer) -> fmi2Status;
+            fmi2SetBoolean: fmi2SetBooleanTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Boolean) -> fmi2Status;
+            fmi2SetString: fmi2SetStringTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2String) -> fmi2Status;
+            fmi2GetFMUstate: fmi2GetFMUstateTYPE (c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status;
+            fmi2SetFMUstate: fmi2SetFMUstateTYPE (c: fmi2Component, state: fmi2FMUstate) -> fmi2Status;
+            fmi2FreeFMUstate: fmi2FreeFMUstateTYPE (c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status;
+            fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE (c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status;
+            fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE (c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status;
+            fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE (c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status;
+            fmi2GetDirectionalDerivative: fmi2GetDirectionalDerivativeTYPE (c: fmi2Component, unknown: *const fmi2ValueReference, n_unknown: usize, known: *const fmi2ValueReference, n_known: usize, dv_known: *const fmi2Real, dv_unknown: *mut fmi2Real) -> fmi2Status;
+            fmi2SetRealInputDerivatives: fmi2SetRealInputDerivativesTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer, value: *const fmi2Real) -> fmi2Status;
+            fmi2GetRealOutputDerivatives: fmi2GetRealOutputDerivativesTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer, value: *mut fmi2Real) -> fmi2Status;
+            fmi2DoStep: fmi2DoStepTYPE (c: fmi2Component, point: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean) -> fmi2Status;
+            fmi2CancelStep: fmi2CancelStepTYPE (c: fmi2Component) -> fmi2Status;
+            fmi2GetStatus: fmi2GetStatusTYPE (c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status;
+            fmi2GetRealStatus: fmi2GetRealStatusTYPE (c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status;
+            fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE (c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status;
+            fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE (c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status;
+            fmi2GetStringStatus: fmi2GetStringStatusTYPE (c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status;
+        );
+    };
+    (@each $model:ty; $($name:ident : $check:ident ($($arg:ident : $ty:ty),*) -> $ret:ty;)*) => {
+        #[cfg(feature = "export")]
+        #[allow(non_snake_case, unsafe_code, clippy::missing_safety_doc)]
+        mod fmi2_symbols {
+            use $crate::sys::*;
+            $(
+                #[unsafe(no_mangle)]
+                pub unsafe extern "C" fn $name($($arg: $ty),*) -> $ret {
+                    // SAFETY: the importer keeps the FMI 2.0 contract of this
+                    // function, which is the contract of the one it calls.
+                    unsafe { $crate::ffi::$name::<super::Fmi2Model>($($arg),*) }
+                }
+            )*
+            const _: () = {
+                $(let _: $check = Some($name);)*
+            };
+        }
+        #[cfg(feature = "export")]
+        type Fmi2Model = $model;
+    };
+}

@@ -3,8 +3,8 @@
 
 #![forbid(unsafe_code)]
 
-use suspension::Exported as Fmu;
-use suspension::fmi2::{Causality, Fail, Mode, Model, Slave, Snapshot, description};
+use fmi2_export::{Causality, Fail, Mode, Model, Slave, Snapshot, description};
+use suspension::suspension::Suspension as Fmu;
 
 fn vr(name: &str) -> u32 {
     Fmu::variables()
@@ -15,7 +15,7 @@ fn vr(name: &str) -> u32 {
 }
 
 fn running() -> Slave<Fmu> {
-    let mut s = Slave::new(true);
+    let mut s = Slave::new(true).unwrap();
     s.setup_experiment(0.0, None).unwrap();
     s.enter_initialization_mode().unwrap();
     s.exit_initialization_mode().unwrap();
@@ -30,9 +30,9 @@ fn get(s: &mut Slave<Fmu>, name: &str) -> f64 {
 
 #[test]
 fn committed_model_description_is_the_generated_one() {
-    let committed = include_str!("../../modelDescription.xml");
+    let committed = include_str!("../../../modelDescription.xml");
     assert!(
-        committed == description::model_description::<Fmu>(),
+        committed == description::model_description::<Fmu>().unwrap(),
         "modelDescription.xml is out of date: run `cargo xtask model-description`"
     );
 }
@@ -126,7 +126,7 @@ fn start_values_are_table_1() {
 
 #[test]
 fn illegal_calls_are_refused_and_leave_the_instance_usable() {
-    let mut s = Slave::<Fmu>::new(false);
+    let mut s = Slave::<Fmu>::new(false).unwrap();
     assert!(
         matches!(s.do_step(0.0, 0.01), Err(Fail::Refused(_))),
         "doStep before init"
@@ -193,13 +193,13 @@ fn no_step_runs_without_end_or_returns_ok_without_progress() {
 
     // Start times whose doubles cannot resolve the model's steps.
     for start in [1e16, 1e13] {
-        let mut s = Slave::<Fmu>::new(false);
+        let mut s = Slave::<Fmu>::new(false).unwrap();
         s.setup_experiment(start, None).unwrap();
         s.enter_initialization_mode().unwrap();
         refused(s.exit_initialization_mode(), "cannot resolve the model's");
         assert_eq!(s.mode(), Mode::Initialization, "a refusal changes nothing");
     }
-    let mut s = Slave::<Fmu>::new(false);
+    let mut s = Slave::<Fmu>::new(false).unwrap();
     s.setup_experiment(1e5, None).unwrap();
     s.enter_initialization_mode().unwrap();
     s.exit_initialization_mode()
@@ -213,17 +213,17 @@ fn no_step_runs_without_end_or_returns_ok_without_progress() {
         s.set_real(&[vr("road_ext1")], &[1e308]),
         "road_ext1 = 1e308 is above its maximum 1",
     );
-    let mut s = Slave::<Fmu>::new(false);
+    let mut s = Slave::<Fmu>::new(false).unwrap();
     refused(s.set_real(&[vr("seat_x")], &[1.7e308]), "seat_x");
 
     // A solver step below 1 us is refused where it is set.
-    let mut s = Slave::<Fmu>::new(false);
+    let mut s = Slave::<Fmu>::new(false).unwrap();
     refused(s.set_real(&[vr("solver_step")], &[1e-12]), "solver_step");
 }
 
 #[test]
 fn parameters_are_range_checked_and_validated() {
-    let mut s = Slave::<Fmu>::new(false);
+    let mut s = Slave::<Fmu>::new(false).unwrap();
     assert!(s.set_integer(&[vr("fault_corner")], &[5]).is_err());
     assert!(s.set_real(&[vr("fault_reduction")], &[1.5]).is_err());
     assert!(s.set_real(&[vr("M")], &[0.0]).is_err());
@@ -236,7 +236,7 @@ fn parameters_are_range_checked_and_validated() {
     assert_eq!(corner, [3]);
 
     // Roughness by class or by Gd(n0), not both.
-    let mut s = Slave::<Fmu>::new(false);
+    let mut s = Slave::<Fmu>::new(false).unwrap();
     assert!(s.set_integer(&[vr("road_class")], &[9]).is_err());
     assert!(s.set_real(&[vr("road_gd0")], &[-1e-4]).is_err());
     s.set_integer(&[vr("road_class")], &[2]).unwrap();
@@ -252,7 +252,7 @@ fn parameters_are_range_checked_and_validated() {
 /// An instance whose 0.5 s solver steps diverge, stepped until a step
 /// fails: the instance, the failure and the time it came at.
 fn diverging() -> (Slave<Fmu>, Fail, f64) {
-    let mut s = Slave::<Fmu>::new(false);
+    let mut s = Slave::<Fmu>::new(false).unwrap();
     s.set_real(&[vr("solver_step")], &[0.5]).unwrap();
     s.setup_experiment(0.0, None).unwrap();
     s.enter_initialization_mode().unwrap();
@@ -269,7 +269,7 @@ fn diverging() -> (Slave<Fmu>, Fail, f64) {
 
 #[test]
 fn a_start_time_that_makes_an_output_non_finite_is_refused() {
-    let mut s = Slave::<Fmu>::new(false);
+    let mut s = Slave::<Fmu>::new(false).unwrap();
     s.setup_experiment(1e308, None).unwrap();
     let Err(Fail::Refused(message)) = s.enter_initialization_mode() else {
         panic!("a start time of 1e308 s must be refused")
@@ -305,7 +305,7 @@ fn a_non_finite_state_is_an_error_state() {
     let _ = s.finish::<()>("fmi2DoStep", Err(Fail::Broken(message)));
     assert_eq!(s.mode(), Mode::Error);
     assert!(s.do_step(t, 0.5).is_err(), "no stepping in the error state");
-    s.reset();
+    s.reset().unwrap();
     assert_eq!(s.mode(), Mode::Instantiated);
 }
 
@@ -323,12 +323,12 @@ fn run_through_fault(s: &mut Slave<Fmu>) {
 
 #[test]
 fn debug_logging_honours_categories() {
-    let mut s = Slave::<Fmu>::new(false);
+    let mut s = Slave::<Fmu>::new(false).unwrap();
     run_through_fault(&mut s);
     assert!(s.drain_log().is_empty(), "logging off: no events");
     assert!(s.set_debug_logging(true, &["logNoSuchThing"]).is_err());
     s.set_debug_logging(true, &["logEvents"]).unwrap();
-    s.reset();
+    s.reset().unwrap();
     run_through_fault(&mut s);
     let log = s.drain_log();
     assert_eq!(log.len(), 1, "{log:?}");
@@ -345,7 +345,7 @@ fn debug_logging_honours_categories() {
 fn serialized_state_replays_the_run_bit_for_bit() {
     // On a rough road, so that the restored instance must remake the same
     // roughness from the restored parameters.
-    let mut s = Slave::<Fmu>::new(false);
+    let mut s = Slave::<Fmu>::new(false).unwrap();
     s.set_integer(&[vr("road_class")], &[3]).unwrap();
     s.set_integer(&[vr("road_seed")], &[-7]).unwrap();
     s.setup_experiment(0.0, None).unwrap();
@@ -365,7 +365,7 @@ fn serialized_state_replays_the_run_bit_for_bit() {
             .collect::<Vec<_>>()
     };
     let first = trace(&mut s);
-    let mut other = Slave::<Fmu>::new(false);
+    let mut other = Slave::<Fmu>::new(false).unwrap();
     other
         .set_state(&Snapshot::deserialize(&bytes).unwrap())
         .unwrap();
@@ -464,7 +464,7 @@ fn a_deserialized_state_meets_every_check_of_the_setters() {
 #[test]
 fn instances_on_threads_match_one_alone() {
     let trace = |reduction: f64| {
-        let mut s = Slave::<Fmu>::new(false);
+        let mut s = Slave::<Fmu>::new(false).unwrap();
         s.set_real(&[vr("fault_reduction")], &[reduction]).unwrap();
         s.setup_experiment(0.0, None).unwrap();
         s.enter_initialization_mode().unwrap();

@@ -6,9 +6,7 @@
 //! 0..4 here). Heights are measured from static equilibrium, so gravity drops
 //! out, as in the paper.
 
-use std::f64::consts::PI;
-
-use crate::roughness::{self, Surface};
+pub use road::{Profile, Road};
 
 /// Number of wheels.
 pub const CORNERS: usize = 4;
@@ -57,6 +55,9 @@ pub struct Params {
     pub seat_y: f64,
     pub fault: Fault,
     pub road: Road,
+    /// Whether `road` is under the wheels. Off, the wheels see only the
+    /// `road_ext` inputs: a road from outside, such as a road FMU's.
+    pub built_in_road: bool,
     /// Fixed internal RK4 step, s.
     pub solver_step: f64,
 }
@@ -71,34 +72,6 @@ pub struct Fault {
     pub reduction: f64,
     /// Instant the fault appears, s.
     pub time: f64,
-}
-
-/// The built-in road at the front wheels: a sine plus a step plus ISO 8608
-/// roughness (independent on the left and the right); the rear wheels see the
-/// same profile (a + b) / V later.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Road {
-    /// Sine amplitude, m.
-    pub amplitude: f64,
-    /// Sine wavelength along the road, m.
-    pub wavelength: f64,
-    /// Height of the step, m.
-    pub step_height: f64,
-    /// Instant the front wheels reach the step, s.
-    pub step_time: f64,
-    /// ISO 8608 roughness class 1..=8 (A-H), 0 for none.
-    pub class: i32,
-    /// Gd(n0) set directly, m^3, when `class` is 0; 0 for none.
-    pub gd0: f64,
-    /// Seed of the roughness' random phases.
-    pub seed: u64,
-}
-
-impl Road {
-    /// The roughness' Gd(n0), m^3: from the class, else `gd0` (0: smooth).
-    pub fn roughness_gd0(&self) -> f64 {
-        roughness::class_gd0(self.class).unwrap_or(self.gd0)
-    }
 }
 
 impl Default for Params {
@@ -127,15 +100,8 @@ impl Default for Params {
                 reduction: 0.0,
                 time: 20.0,
             },
-            road: Road {
-                amplitude: 0.005,
-                wavelength: 5.0,
-                step_height: 0.0,
-                step_time: 22.0,
-                class: 0,
-                gd0: 0.0,
-                seed: 0,
-            },
+            road: Road::default(),
+            built_in_road: true,
             solver_step: 1e-3,
         }
     }
@@ -152,9 +118,9 @@ impl Params {
         [-self.c, self.d, -self.c, self.d]
     }
 
-    /// Time the rear wheels take to reach what the front wheels see.
-    pub fn axle_delay(&self) -> f64 {
-        (self.a + self.b) / self.speed
+    /// Front axle to rear axle, m.
+    pub fn wheelbase(&self) -> f64 {
+        self.a + self.b
     }
 
     /// Checks what a single range cannot: the model is defined for these.
@@ -164,7 +130,6 @@ impl Params {
             ("Ix", self.roll_inertia),
             ("Iy", self.pitch_inertia),
             ("V", self.speed),
-            ("road_wavelength", self.road.wavelength),
             ("solver_step", self.solver_step),
         ];
         for (name, value) in positive {
@@ -185,21 +150,7 @@ impl Params {
                 self.fault.corner + 1
             ));
         }
-        if !(0..=8).contains(&self.road.class) {
-            return Err(format!(
-                "road_class must be 0 (none) or 1..8 (ISO 8608 A-H), got {}",
-                self.road.class
-            ));
-        }
-        if !(self.road.gd0 >= 0.0 && self.road.gd0.is_finite()) {
-            return Err(format!("road_gd0 must be >= 0, got {}", self.road.gd0));
-        }
-        if self.road.class != 0 && self.road.gd0 != 0.0 {
-            return Err(format!(
-                "set road_class ({}) or road_gd0 ({}), not both",
-                self.road.class, self.road.gd0
-            ));
-        }
+        self.road.validate()?;
         if !(0.0..=1.0).contains(&self.fault.reduction) {
             return Err(format!(
                 "fault_reduction must be in 0..1, got {}",
@@ -239,6 +190,10 @@ pub struct Outputs {
     pub acc_wheel: [f64; CORNERS],
     /// Suspension deflection D_i = z_bi - y_i, m.
     pub defl: [f64; CORNERS],
+    /// Vertical velocity of the body above each wheel, z_bi', m/s.
+    pub vel_corner: [f64; CORNERS],
+    /// Suspension deflection rate D_i' = z_bi' - y_i', m/s.
+    pub defl_rate: [f64; CORNERS],
     /// Road height under each wheel, inputs included, m.
     pub road: [f64; CORNERS],
     /// Body (floor) acceleration under the driver's seat, m/s2.
@@ -274,9 +229,9 @@ pub struct Car {
     pub inputs: Inputs,
     pub time: f64,
     pub state: [f64; STATES],
-    /// The roughness made from `params.road`; [`Car::advance`] and
+    /// The road made from `params.road`; [`Car::advance`] and
     /// [`Car::sync_road`] remake it when those parameters change.
-    surface: Surface,
+    profile: Profile,
 }
 
 impl Default for Car {
@@ -293,20 +248,15 @@ impl Car {
             inputs: Inputs::default(),
             time: 0.0,
             state: [0.0; STATES],
-            surface: Surface::default(),
+            profile: Profile::default(),
         };
         car.sync_road();
         car
     }
 
-    /// Remakes the roughness if its parameters changed since it was made
-    /// (synthesis takes about a millisecond, so not on every evaluation).
+    /// Remakes the road's roughness if its parameters changed.
     pub fn sync_road(&mut self) {
-        let road = &self.params.road;
-        let gd0 = road.roughness_gd0();
-        if !self.surface.is(gd0, road.seed) {
-            self.surface = Surface::new(gd0, road.seed);
-        }
+        self.profile.sync(&self.params.road);
     }
 
     /// Tolerance within which an instant counts as an event time: absorbs
@@ -320,11 +270,8 @@ impl Car {
     /// the rear wheels reach it.
     pub fn events(&self) -> [f64; 3] {
         let p = &self.params;
-        [
-            p.fault.time,
-            p.road.step_time,
-            p.road.step_time + p.axle_delay(),
-        ]
+        let [front, rear] = p.road.step_times(p.speed, p.wheelbase());
+        [p.fault.time, front, rear]
     }
 
     /// Whether `t` lies within [`Car::advance`]'s tolerance of event time `e`
@@ -345,19 +292,14 @@ impl Car {
     /// Road height under each wheel at `t`, inputs included.
     fn road_at(&self, t: f64, regime: Regime) -> [f64; CORNERS] {
         let p = &self.params;
-        let step = |reached: bool| if reached { p.road.step_height } else { 0.0 };
-        let k = 2.0 * PI / p.road.wavelength;
-        let (front, rear) = (p.speed * t, p.speed * (t - p.axle_delay()));
-        let front_height = p.road.amplitude * (k * front).sin() + step(regime.front_step);
-        let rear_height = p.road.amplitude * (k * rear).sin() + step(regime.rear_step);
-        let ([fl, fr], [rl, rr]) = (self.surface.at(front), self.surface.at(rear));
-        let ext = self.inputs.road_ext;
-        [
-            front_height + fl + ext[0],
-            front_height + fr + ext[1],
-            rear_height + rl + ext[2],
-            rear_height + rr + ext[3],
-        ]
+        let steps = [regime.front_step, regime.rear_step];
+        let built_in = if p.built_in_road {
+            self.profile
+                .heights(&p.road, p.speed, p.wheelbase(), t, steps)
+        } else {
+            [0.0; CORNERS]
+        };
+        std::array::from_fn(|i| built_in[i] + self.inputs.road_ext[i])
     }
 
     /// The outputs at the current time and state.
@@ -375,6 +317,8 @@ impl Car {
         let pitch = cth * acc[1] - sth * s[8] * s[8];
         let roll = cph * acc[2] - sph * s[9] * s[9];
         let point = |x: f64, l: f64| acc[0] + x * pitch + l * roll;
+        let vel_corner: [f64; CORNERS] =
+            std::array::from_fn(|i| body_point(s, (sth, cth, sph, cph), x[i], l[i]).1);
         Outputs {
             z: s[0],
             theta: s[1],
@@ -384,6 +328,8 @@ impl Car {
             acc_corner: std::array::from_fn(|i| point(x[i], l[i])),
             acc_wheel: [acc[3], acc[4], acc[5], acc[6]],
             defl,
+            vel_corner,
+            defl_rate: std::array::from_fn(|i| vel_corner[i] - s[10 + i]),
             road,
             // The left is at negative lateral lever, as for the left wheels.
             acc_seat: point(self.params.seat_x, -self.params.seat_y),
@@ -453,6 +399,17 @@ impl Car {
     }
 }
 
+/// Height and vertical velocity of the body point ahead by `x` and at
+/// lateral lever `l`, given (sin, cos) of pitch and of roll.
+#[inline]
+fn body_point(s: &[f64; STATES], trig: (f64, f64, f64, f64), x: f64, l: f64) -> (f64, f64) {
+    let (sth, cth, sph, cph) = trig;
+    (
+        s[0] + x * sth + l * sph,
+        s[7] + x * cth * s[8] + l * cph * s[9],
+    )
+}
+
 /// The force laws with the constants of one regime resolved.
 struct Forces {
     x: [f64; CORNERS],
@@ -507,8 +464,7 @@ impl Forces {
         let mut defl = [0.0; CORNERS];
         let (mut heave, mut pitch, mut roll) = (0.0, 0.0, 0.0);
         for i in 0..CORNERS {
-            let body = s[0] + self.x[i] * sth + self.l[i] * sph;
-            let body_rate = s[7] + self.x[i] * cth * s[8] + self.l[i] * cph * s[9];
+            let (body, body_rate) = body_point(s, (sth, cth, sph, cph), self.x[i], self.l[i]);
             let d = body - s[3 + i];
             let rate = body_rate - s[10 + i];
             let spring = self.k[i] * d + self.kn[i] * d * d * d;

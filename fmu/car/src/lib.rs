@@ -1,0 +1,16 @@
+//! The paper's nonlinear 7-DOF full-car suspension model packaged as an
+//! FMI 2.0 Co-Simulation FMU.
+//!
+//! - [`model`]: the physics, knowing nothing of FMI, on the road of the
+//!   `road` crate;
+//! - [`suspension`]: the variable table that joins it to the FMI glue of
+//!   `fmi2_export`, which knows nothing of cars.
+
+#![deny(unsafe_code)]
+
+pub mod model;
+pub mod suspension;
+
+pub use road::roughness;
+
+fmi2_export::export_fmi2!(suspension::Suspension);

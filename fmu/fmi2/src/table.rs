@@ -1,0 +1,107 @@
+//! A model's variable table, checked once when it is built: what the
+//! importer reads in the model description must be what the slave serves.
+
+use super::{Access, Causality, Model, Variable};
+
+/// The checked variable table of model `M`, indexed by value reference.
+pub struct Table<M: 'static> {
+    variables: &'static [Variable<M>],
+    /// (value reference, position in `variables`), sorted.
+    by_vr: Vec<(u32, usize)>,
+}
+
+impl<M: Model> Table<M> {
+    /// Checks `M::variables()`: value references and names unique, setters
+    /// exactly where the causality allows a set, units declared, ranges
+    /// ordered, and the fresh model's start values finite and in range.
+    pub fn new() -> Result<Self, String> {
+        let variables = M::variables();
+        let mut by_vr: Vec<(u32, usize)> = variables
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (v.vr, i))
+            .collect();
+        by_vr.sort_unstable();
+        if let Some(pair) = by_vr.windows(2).find(|w| w[0].0 == w[1].0) {
+            let (a, b) = (&variables[pair[0].1], &variables[pair[1].1]);
+            return Err(format!(
+                "value reference {} is used by both {} and {}",
+                a.vr, a.name, b.name
+            ));
+        }
+        let mut names: Vec<&str> = variables.iter().map(|v| v.name).collect();
+        names.sort_unstable();
+        if let Some(pair) = names.windows(2).find(|w| w[0] == w[1]) {
+            return Err(format!("two variables are named {}", pair[0]));
+        }
+        let fresh = M::default();
+        for v in variables {
+            check_variable::<M>(v, &fresh)?;
+        }
+        Ok(Table { variables, by_vr })
+    }
+
+    pub fn variables(&self) -> &'static [Variable<M>] {
+        self.variables
+    }
+
+    pub fn get(&self, vr: u32) -> Option<&'static Variable<M>> {
+        let variables = self.variables;
+        self.by_vr
+            .binary_search_by_key(&vr, |(vr, _)| *vr)
+            .ok()
+            .map(|i| &variables[self.by_vr[i].1])
+    }
+}
+
+fn check_variable<M: Model>(v: &Variable<M>, fresh: &M) -> Result<(), String> {
+    let name = v.name;
+    if name.is_empty() {
+        return Err(format!("value reference {} has no name", v.vr));
+    }
+    let settable = v.causality != Causality::Output;
+    if v.is_settable() != settable {
+        return Err(if settable {
+            format!("{name} can be set by the importer but has no setter")
+        } else {
+            format!("{name} is an output but has a setter")
+        });
+    }
+    match v.access {
+        Access::Real { .. } => {
+            if !v.unit.is_empty() && !M::INFO.units.iter().any(|u| u.name == v.unit) {
+                return Err(format!(
+                    "{name} has the unit {}, which the model does not declare",
+                    v.unit
+                ));
+            }
+        }
+        Access::Integer { .. } | Access::Boolean { .. } => {
+            if !v.unit.is_empty() {
+                return Err(format!("{name} is not Real and cannot have a unit"));
+            }
+        }
+    }
+    if let Access::Boolean { .. } = v.access
+        && (v.min.is_some() || v.max.is_some())
+    {
+        return Err(format!("{name} is Boolean and cannot have a range"));
+    }
+    if let (Some(min), Some(max)) = (v.min, v.max)
+        && (min > max || min.is_nan() || max.is_nan())
+    {
+        return Err(format!("{name} has min {min} above max {max}"));
+    }
+    if settable {
+        let start = v.get_f64(fresh);
+        let in_range = start.is_finite()
+            && v.min.is_none_or(|min| start >= min)
+            && v.max.is_none_or(|max| start <= max);
+        if !in_range {
+            return Err(format!(
+                "{name} starts at {start}, outside its range or not finite"
+            ));
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,257 @@
+//! The road as an FMU: parameters as the car names them, outputs
+//! `road1..4`. Value references: parameters from 0, outputs from 200.
+
+use fmi2_export::{Causality, Model, ModelInfo, StepLimits, Unit, Variable};
+
+use crate::profile::{Profile, Road};
+
+/// Within this of a step's time, a wheel has reached it, s: the rounding of
+/// masters that add up step sizes (the car's, at its default solver step).
+pub const EVENT_TOLERANCE: f64 = 1e-9;
+/// The latest time a time parameter may name, s: about four months.
+const MAX_TIME: f64 = 1e7;
+
+/// The road at a time.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RoadFmu {
+    pub road: Road,
+    /// Forward speed of the car, m/s.
+    pub speed: f64,
+    /// Front axle to rear axle of the car, m.
+    pub wheelbase: f64,
+    pub time: f64,
+    profile: Profile,
+}
+
+impl Default for RoadFmu {
+    /// The paper's road under the paper's car at 10 m/s. The wheelbase is
+    /// the car's a + b summed as the car sums it (2.5999999999999996 m), so
+    /// that the rear wheels' road is the car's own to the last bit.
+    fn default() -> Self {
+        let road = Road::default();
+        RoadFmu {
+            profile: Profile::new(&road),
+            road,
+            speed: 10.0,
+            wheelbase: 1.2 + 1.4,
+            time: 0.0,
+        }
+    }
+}
+
+impl RoadFmu {
+    fn reached(&self, t: f64, event: f64) -> bool {
+        t >= event - EVENT_TOLERANCE
+    }
+
+    /// Height under each wheel now, m.
+    pub fn heights(&self) -> [f64; 4] {
+        let [front, rear] = self.road.step_times(self.speed, self.wheelbase);
+        let steps = [
+            self.reached(self.time, front),
+            self.reached(self.time, rear),
+        ];
+        self.profile
+            .heights(&self.road, self.speed, self.wheelbase, self.time, steps)
+    }
+
+    fn touch(&mut self) {
+        self.profile.sync(&self.road);
+    }
+}
+
+macro_rules! parameter {
+    ($name:literal, $vr:literal, $unit:literal, $desc:literal, $($field:tt)+) => {
+        Variable::real(
+            $name,
+            $vr,
+            Causality::Parameter,
+            $unit,
+            $desc,
+            |r: &RoadFmu| r.$($field)+,
+            Some(|r: &mut RoadFmu, v| {
+                r.$($field)+ = v;
+                r.touch();
+            }),
+        )
+    };
+}
+
+macro_rules! height {
+    ($name:literal, $vr:literal, $desc:literal, $i:literal) => {
+        Variable::real(
+            $name,
+            $vr,
+            Causality::Output,
+            "m",
+            $desc,
+            |r: &RoadFmu| r.heights()[$i],
+            None,
+        )
+    };
+}
+
+static VARIABLES: &[Variable<RoadFmu>] = &[
+    parameter!("V", 0, "m/s", "Forward speed of the car", speed).range(Some(0.01), Some(100.0)),
+    parameter!(
+        "wheelbase",
+        1,
+        "m",
+        "Front axle to rear axle: the rear wheels see the front's road wheelbase / V later",
+        wheelbase
+    )
+    .range(Some(0.1), Some(20.0)),
+    parameter!(
+        "road_amplitude",
+        2,
+        "m",
+        "Amplitude of the sine road",
+        road.amplitude
+    )
+    .range(Some(0.0), Some(1.0)),
+    parameter!(
+        "road_wavelength",
+        3,
+        "m",
+        "Wavelength of the sine road",
+        road.wavelength
+    )
+    .range(Some(0.01), Some(1e4)),
+    parameter!(
+        "step_height",
+        4,
+        "m",
+        "Height of the road step (negative: a step down)",
+        road.step_height
+    )
+    .range(Some(-1.0), Some(1.0)),
+    parameter!(
+        "step_time",
+        5,
+        "s",
+        "Instant the front wheels reach the step; the rear ones wheelbase / V later",
+        road.step_time
+    )
+    .range(Some(0.0), Some(MAX_TIME)),
+    Variable::integer(
+        "road_class",
+        6,
+        Causality::Parameter,
+        "ISO 8608 roughness: 0 none, 1..8 classes A-H (Gd(n0) = 16e-6 * 4^(class - 1) m3)",
+        |r: &RoadFmu| r.road.class,
+        Some(|r: &mut RoadFmu, v| {
+            r.road.class = v;
+            r.touch();
+        }),
+    )
+    .range(Some(0.0), Some(8.0)),
+    parameter!(
+        "road_gd0",
+        7,
+        "m3",
+        "ISO 8608 roughness by its displacement PSD at n0 = 0.1 cycles/m, used when road_class = 0; 0: none",
+        road.gd0
+    )
+    .range(Some(0.0), Some(1.0)),
+    Variable::integer(
+        "road_seed",
+        8,
+        Causality::Parameter,
+        "Seed of the roughness' random phases; the left and right tracks are independent",
+        |r: &RoadFmu| r.road.seed as u32 as i32,
+        Some(|r: &mut RoadFmu, v| {
+            r.road.seed = v as u32 as u64;
+            r.touch();
+        }),
+    ),
+    height!("road1", 200, "Road height under the front-left wheel", 0),
+    height!("road2", 201, "Road height under the front-right wheel", 1),
+    height!("road3", 202, "Road height under the rear-left wheel", 2),
+    height!("road4", 203, "Road height under the rear-right wheel", 3),
+];
+
+static UNITS: &[Unit] = &[
+    Unit {
+        name: "m",
+        base: &[("m", 1)],
+    },
+    Unit {
+        name: "m3",
+        base: &[("m", 3)],
+    },
+    Unit {
+        name: "m/s",
+        base: &[("m", 1), ("s", -1)],
+    },
+    Unit {
+        name: "s",
+        base: &[("s", 1)],
+    },
+];
+
+impl Model for RoadFmu {
+    const INFO: ModelInfo = ModelInfo {
+        model_name: "road",
+        model_identifier: "road",
+        description: "The road under a car's four wheels: sine, step and ISO 8608 roughness, the rear wheels a wheelbase behind",
+        version: env!("CARGO_PKG_VERSION"),
+        events: "Time events: a wheel reaches the road step",
+        units: UNITS,
+        default_experiment: (0.0, 40.0, 0.01),
+    };
+
+    fn variables() -> &'static [Variable<Self>] {
+        VARIABLES
+    }
+
+    fn set_start_time(&mut self, time: f64) {
+        self.time = time;
+    }
+
+    fn validate(&self) -> Result<(), String> {
+        self.road.validate()
+    }
+
+    fn time(&self) -> f64 {
+        self.time
+    }
+
+    fn step_limits(&self) -> StepLimits {
+        StepLimits {
+            resolution: EVENT_TOLERANCE,
+            longest: MAX_TIME,
+        }
+    }
+
+    fn do_step(&mut self, h: f64, event: &mut dyn FnMut(String)) -> Result<(), String> {
+        let before = self.time;
+        self.time += h;
+        if self.road.step_height != 0.0 {
+            let times = self.road.step_times(self.speed, self.wheelbase);
+            for (axle, at) in ["front", "rear"].into_iter().zip(times) {
+                if !self.reached(before, at) && self.reached(self.time, at) {
+                    event(format!(
+                        "t = {at} s: the {axle} wheels reach the {} m road step",
+                        self.road.step_height
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn hidden_state(&self) -> Vec<f64> {
+        vec![self.time]
+    }
+
+    fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String> {
+        match values {
+            [time] if time.is_finite() => {
+                self.time = *time;
+                self.touch();
+                Ok(())
+            }
+            _ => Err("expected one finite time".into()),
+        }
+    }
+}

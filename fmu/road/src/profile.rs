@@ -1,0 +1,132 @@
+//! The road under a car's four wheels: a sine, a step and ISO 8608
+//! roughness (independent on the left and the right) at the front wheels;
+//! the rear wheels see the same profile `wheelbase / speed` later. Pure
+//! physics: the car's built-in road and the road FMU both read it here, so
+//! the same parameters give the same road bit for bit.
+
+use std::f64::consts::PI;
+
+use crate::roughness::{self, Surface};
+
+/// The road's parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Road {
+    /// Sine amplitude, m.
+    pub amplitude: f64,
+    /// Sine wavelength along the road, m.
+    pub wavelength: f64,
+    /// Height of the step, m.
+    pub step_height: f64,
+    /// Instant the front wheels reach the step, s.
+    pub step_time: f64,
+    /// ISO 8608 roughness class 1..=8 (A-H), 0 for none.
+    pub class: i32,
+    /// Gd(n0) set directly, m^3, when `class` is 0; 0 for none.
+    pub gd0: f64,
+    /// Seed of the roughness' random phases.
+    pub seed: u64,
+}
+
+impl Default for Road {
+    /// The paper's road: a 5 mm, 5 m sine, no step (until a height is set,
+    /// then at 22 s), no roughness.
+    fn default() -> Self {
+        Road {
+            amplitude: 0.005,
+            wavelength: 5.0,
+            step_height: 0.0,
+            step_time: 22.0,
+            class: 0,
+            gd0: 0.0,
+            seed: 0,
+        }
+    }
+}
+
+impl Road {
+    /// The roughness' Gd(n0), m^3: from the class, else `gd0` (0: smooth).
+    pub fn roughness_gd0(&self) -> f64 {
+        roughness::class_gd0(self.class).unwrap_or(self.gd0)
+    }
+
+    /// Checks what a single range cannot.
+    pub fn validate(&self) -> Result<(), String> {
+        if self.wavelength.is_nan() || self.wavelength <= 0.0 {
+            return Err(format!(
+                "road_wavelength must be > 0, got {}",
+                self.wavelength
+            ));
+        }
+        if !(0..=8).contains(&self.class) {
+            return Err(format!(
+                "road_class must be 0 (none) or 1..8 (ISO 8608 A-H), got {}",
+                self.class
+            ));
+        }
+        if !(self.gd0 >= 0.0 && self.gd0.is_finite()) {
+            return Err(format!("road_gd0 must be >= 0, got {}", self.gd0));
+        }
+        if self.class != 0 && self.gd0 != 0.0 {
+            return Err(format!(
+                "set road_class ({}) or road_gd0 ({}), not both",
+                self.class, self.gd0
+            ));
+        }
+        Ok(())
+    }
+
+    /// When the front and the rear wheels reach the step, s.
+    pub fn step_times(&self, speed: f64, wheelbase: f64) -> [f64; 2] {
+        [self.step_time, self.step_time + wheelbase / speed]
+    }
+}
+
+/// A road with its roughness synthesised.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Profile {
+    surface: Surface,
+}
+
+impl Profile {
+    pub fn new(road: &Road) -> Self {
+        let mut profile = Profile::default();
+        profile.sync(road);
+        profile
+    }
+
+    /// Remakes the roughness if `road` changed it since it was made
+    /// (synthesis takes about a millisecond, so not on every evaluation).
+    pub fn sync(&mut self, road: &Road) {
+        let (gd0, seed) = (road.roughness_gd0(), road.seed);
+        if !self.surface.is(gd0, seed) {
+            self.surface = Surface::new(gd0, seed);
+        }
+    }
+
+    /// Height under each wheel (front left, front right, rear left, rear
+    /// right) at `t`, m, for a car at `speed` with `wheelbase`; `steps`
+    /// tells whether the front and the rear wheels have reached the step
+    /// (the caller decides, so that an integrator's substeps can end exactly
+    /// there).
+    pub fn heights(
+        &self,
+        road: &Road,
+        speed: f64,
+        wheelbase: f64,
+        t: f64,
+        steps: [bool; 2],
+    ) -> [f64; 4] {
+        let step = |reached: bool| if reached { road.step_height } else { 0.0 };
+        let k = 2.0 * PI / road.wavelength;
+        let (front, rear) = (speed * t, speed * (t - wheelbase / speed));
+        let front_height = road.amplitude * (k * front).sin() + step(steps[0]);
+        let rear_height = road.amplitude * (k * rear).sin() + step(steps[1]);
+        let ([fl, fr], [rl, rr]) = (self.surface.at(front), self.surface.at(rear));
+        [
+            front_height + fl,
+            front_height + fr,
+            rear_height + rl,
+            rear_height + rr,
+        ]
+    }
+}
