@@ -142,6 +142,26 @@ impl Fmu {
         &self.import.model_description().model_name
     }
 
+    /// Every parameter with its start value, as a number.
+    pub fn parameters(&self) -> Vec<(String, f64)> {
+        let description = self.import.model_description();
+        description
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter)
+            .filter_map(|v| {
+                let start = match &v.elem {
+                    ScalarVariableElement::Real(r) => r.start?,
+                    ScalarVariableElement::Integer(i) => f64::from(i.start?),
+                    ScalarVariableElement::Boolean(b) => f64::from(u8::from(b.start?)),
+                    _ => return None,
+                };
+                Some((v.name.clone(), start))
+            })
+            .collect()
+    }
+
     /// The variable `name`, or an error naming the FMU.
     pub fn variable(&self, name: &str) -> Result<Variable> {
         let var = self

@@ -9,7 +9,10 @@
 //!   of the paper is configured by;
 //! - [`dataset`], [`exposure`] (the driver's exposure study) and [`model`]
 //!   (the diagnosis models);
-//! - [`paper`], the paper run end to end;
+//! - [`system`], systems of FMUs from SSP archives, on the master of
+//!   [`cosim`];
+//! - [`paper`], the paper run end to end, and [`toolchain`], the car with a
+//!   controller in the loop;
 //! - [`report`] and [`recording`], which render a run and know nothing of
 //!   how it was computed.
 
@@ -33,3 +36,4 @@ pub mod report;
 pub mod scenario;
 pub mod series;
 pub mod system;
+pub mod toolchain;

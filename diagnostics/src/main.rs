@@ -19,6 +19,7 @@ use diagnostics::report;
 use diagnostics::scenario::Scenario;
 use diagnostics::series::{Measurement, TimeSeries};
 use diagnostics::system::{System, SystemRun};
+use diagnostics::toolchain::{self, RideParams, Systems, ToolchainReport};
 use serde::Serialize;
 
 #[derive(Parser)]
@@ -56,7 +57,8 @@ enum Command {
     System {
         #[arg(long)]
         ssp: PathBuf,
-        /// Start value over the SSD's, COMPONENT.VARIABLE=VALUE (repeatable).
+        /// Start value over the SSD's, COMPONENT.VARIABLE=VALUE, or
+        /// VARIABLE=VALUE for every component that has it (repeatable).
         #[arg(long = "set", value_parser = parse_assignment)]
         set: Vec<(String, f64)>,
         /// s; the SSD's default experiment's when absent.
@@ -65,10 +67,36 @@ enum Command {
         /// Communication step of every FMU = sampling interval, s.
         #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
         step: f64,
+        /// Communication steps per sampling step (1: the FMUs exchange
+        /// their signals at every sample).
+        #[arg(long, default_value_t = 1)]
+        exchanges: usize,
         /// COMPONENT.VARIABLE to record (repeatable); every output connector
         /// the SSD declares when absent.
         #[arg(long = "channel")]
         channels: Vec<String>,
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// The car in a tool chain: the ride on a random road with and without
+    /// a controller in the loop, and the paper model's verdicts on Table 4's
+    /// faults there. Writes report.md, recording.rrd and report.json (last).
+    Toolchain {
+        /// SSP archive of the passive car on its road.
+        #[arg(long)]
+        passive: PathBuf,
+        /// SSP archive of the same with the controller in the loop.
+        #[arg(long)]
+        closed_loop: PathBuf,
+        /// A paper model (`paper`'s model.json).
+        #[arg(long)]
+        model: PathBuf,
+        /// Speeds of the ride study, m/s (repeatable).
+        #[arg(long = "speed", default_values_t = RideParams::default().speeds, allow_negative_numbers = true)]
+        speeds: Vec<f64>,
+        /// Length of each ride, s.
+        #[arg(long, default_value_t = RideParams::default().stop_time, allow_negative_numbers = true)]
+        stop_time: f64,
         #[arg(long)]
         out: PathBuf,
     },
@@ -155,14 +183,14 @@ enum Command {
         #[arg(
             long,
             default_value_t = 40.0,
-            requires = "fmu",
+            requires = "run",
             allow_negative_numbers = true
         )]
         stop_time: f64,
         #[arg(
             long,
             default_value_t = 0.01,
-            requires = "fmu",
+            requires = "run",
             allow_negative_numbers = true
         )]
         step: f64,
@@ -245,27 +273,40 @@ fn signal_of(
     Ok((signal, noise))
 }
 
-/// Where a signal comes from: a CSV file or a fresh run of an FMU.
+/// Where a signal comes from: a CSV file, a fresh run of an FMU, or a run
+/// of a system of FMUs with the car in it.
 #[derive(clap::Args)]
 struct Source {
     /// A CSV with a `time` column and the model's channel.
-    #[arg(long, conflicts_with = "fmu")]
+    #[arg(long, conflicts_with_all = ["fmu", "ssp"])]
     csv: Option<PathBuf>,
     /// An FMU to run, with the model's step and stop time.
-    #[arg(long)]
+    #[arg(long, group = "run", conflicts_with = "ssp")]
     fmu: Option<PathBuf>,
-    /// Start value for the FMU run, NAME=VALUE (repeatable).
-    #[arg(long = "set", value_parser = parse_assignment, requires = "fmu")]
+    /// An SSP archive whose system to run, with the model's step and stop
+    /// time; the channel is read from the component --car.
+    #[arg(long, group = "run")]
+    ssp: Option<PathBuf>,
+    /// The system's component that is the car.
+    #[arg(long, default_value = "car", requires = "ssp")]
+    car: String,
+    /// Communication steps of the system per sample (1: exchange at every
+    /// sample).
+    #[arg(long, default_value_t = 1, requires = "ssp")]
+    exchanges: usize,
+    /// Start value for the run, NAME=VALUE (repeatable). In a system,
+    /// COMPONENT.NAME=VALUE, or NAME=VALUE for every component that has it.
+    #[arg(long = "set", value_parser = parse_assignment, requires = "run")]
     set: Vec<(String, f64)>,
 }
 
 impl Source {
-    /// The CSV file's series, or `channel` of an FMU run to `stop_time` at
+    /// The CSV file's series, or `channel` of a run to `stop_time` at
     /// `step`.
     fn series(&self, stop_time: f64, step: f64, channel: &str) -> Result<TimeSeries> {
-        match (&self.csv, &self.fmu) {
-            (Some(csv), None) => TimeSeries::read_csv(csv),
-            (None, Some(fmu)) => {
+        match (&self.csv, &self.fmu, &self.ssp) {
+            (Some(csv), None, None) => TimeSeries::read_csv(csv),
+            (None, Some(fmu), None) => {
                 let spec = RunSpec {
                     start_values: self.set.clone(),
                     stop_time,
@@ -274,15 +315,28 @@ impl Source {
                 };
                 Fmu::open(fmu)?.simulate(&spec, "run")
             }
-            _ => bail!("give --csv FILE or --fmu FILE"),
+            (None, None, Some(ssp)) => {
+                let run = SystemRun {
+                    overrides: self.set.clone(),
+                    stop_time,
+                    step,
+                    exchanges: self.exchanges,
+                    channels: vec![format!("{}.{channel}", self.car)],
+                };
+                let mut series = System::open(ssp)?.simulate(&run)?;
+                // The model knows its channel by the car's own name for it.
+                series.channels[0].0 = channel.to_string();
+                Ok(series)
+            }
+            _ => bail!("give --csv FILE, --fmu FILE or --ssp FILE"),
         }
     }
 
     fn is_given(&self) -> bool {
-        self.csv.is_some() || self.fmu.is_some()
+        self.csv.is_some() || self.fmu.is_some() || self.ssp.is_some()
     }
 
-    /// The file and, for an FMU run, its start values, for the record.
+    /// The file and, for a run, its start values, for the record.
     fn describe(&self) -> String {
         let set = self.set.iter().map(|(name, v)| format!(" {name}={v}"));
         std::iter::once(self.name()).chain(set).collect()
@@ -290,7 +344,11 @@ impl Source {
 
     /// The file the signal comes from, for error messages.
     fn name(&self) -> String {
-        let path = self.csv.as_ref().or(self.fmu.as_ref());
+        let path = self
+            .csv
+            .as_ref()
+            .or(self.fmu.as_ref())
+            .or(self.ssp.as_ref());
         path.map_or_else(String::new, |p| p.display().to_string())
     }
 }
@@ -315,9 +373,9 @@ fn scenario(path: &Option<PathBuf>) -> Result<Scenario> {
 
 /// `report.json`: the report and what the recording holds.
 #[derive(Serialize)]
-struct ReportFile<'a> {
+struct ReportFile<'a, R> {
     #[serde(flatten)]
-    report: &'a diagnostics::paper::PaperReport,
+    report: &'a R,
     recording: RecordingSummary,
 }
 
@@ -355,6 +413,26 @@ fn write_paper(paper: &PaperRun, out: &std::path::Path, params: &TrainParams) ->
     diagnostics::atomic::write_atomically(&done, |f| {
         let file = ReportFile {
             report: &paper.report,
+            recording,
+        };
+        serde_json::to_writer_pretty(f, &file)?;
+        Ok(())
+    })
+}
+
+fn write_toolchain(study: &ToolchainReport, out: &std::path::Path) -> Result<()> {
+    use std::io::Write;
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let done = out.join("report.json");
+    remove_if_present(&done)?;
+    let md = report::toolchain::markdown(study);
+    diagnostics::atomic::write_atomically(&out.join("report.md"), |f| {
+        Ok(f.write_all(md.as_bytes())?)
+    })?;
+    let recording = recording::toolchain::write(&out.join("recording.rrd"), study)?;
+    diagnostics::atomic::write_atomically(&done, |f| {
+        let file = ReportFile {
+            report: study,
             recording,
         };
         serde_json::to_writer_pretty(f, &file)?;
@@ -502,6 +580,7 @@ fn run(cli: Cli) -> Result<()> {
             set,
             stop_time,
             step,
+            exchanges,
             channels,
             out,
         } => {
@@ -513,6 +592,7 @@ fn run(cli: Cli) -> Result<()> {
                 overrides: set,
                 stop_time,
                 step,
+                exchanges,
                 channels,
             };
             system.simulate(&run)?.write_csv(&out)?;
@@ -698,6 +778,37 @@ fn run(cli: Cli) -> Result<()> {
                     exposure.text()
                 );
             }
+        }
+        Command::Toolchain {
+            passive,
+            closed_loop,
+            model,
+            speeds,
+            stop_time,
+            out,
+        } => {
+            let model = PaperModel::load(&model)?;
+            let scenario = match &model.provenance.scenario {
+                Some(value) => serde_json::from_value(value.clone())
+                    .context("the model's scenario cannot be read")?,
+                None => Scenario::default(),
+            };
+            if let Some(v) = speeds.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
+                bail!("--speed {v} must be a positive number of m/s");
+            }
+            let ride = RideParams {
+                speeds,
+                stop_time,
+                ..RideParams::default()
+            };
+            let (passive, closed_loop) = (System::open(&passive)?, System::open(&closed_loop)?);
+            let systems = Systems {
+                passive: &passive,
+                closed_loop: &closed_loop,
+            };
+            let study = toolchain::study(&systems, &model, &scenario, &ride)?;
+            write_toolchain(&study, &out)?;
+            println!("report: {}", out.join("report.md").display());
         }
         Command::Paper {
             fmu,

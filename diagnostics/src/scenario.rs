@@ -331,7 +331,8 @@ impl Scenario {
         Ok(())
     }
 
-    fn run(road: Road, reduction: f64, noise_seed: u64) -> Run {
+    /// A run of `road` at `reduction` % with the noise of `noise_seed`.
+    pub fn run(road: Road, reduction: f64, noise_seed: u64) -> Run {
         Run {
             id: run_id(road.name(), reduction),
             reduction,

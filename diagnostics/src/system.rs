@@ -50,10 +50,15 @@ pub struct System {
 /// One run of a system.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SystemRun {
-    /// Values set over the SSD's, `component.variable` = value.
+    /// Values set over the SSD's: `component.variable`, or a bare name for
+    /// every component that has it.
     pub overrides: Vec<(String, f64)>,
     pub stop_time: f64,
+    /// Sampling interval of the recorded channels, s.
     pub step: f64,
+    /// Communication steps per sampling interval: the FMUs exchange their
+    /// signals this many times per recorded sample (1: at every sample).
+    pub exchanges: usize,
     /// What to record, `component.variable`; empty: every output connector.
     pub channels: Vec<String>,
 }
@@ -127,13 +132,13 @@ impl System {
         })
     }
 
-    pub fn component_names(&self) -> impl Iterator<Item = &str> {
-        self.components.iter().map(|c| c.name.as_str())
+    /// The FMU of component `name`.
+    pub fn fmu_of(&self, name: &str) -> Result<&Fmu> {
+        Ok(&self.components[self.component_index(name)?].fmu)
     }
 
-    fn port(&self, component: &str, variable: &str) -> Result<Port> {
-        let index = self
-            .components
+    fn component_index(&self, component: &str) -> Result<usize> {
+        self.components
             .iter()
             .position(|c| c.name == component)
             .with_context(|| {
@@ -142,7 +147,15 @@ impl System {
                     "the system has no component '{component}' (it has {})",
                     known.join(", ")
                 )
-            })?;
+            })
+    }
+
+    pub fn component_names(&self) -> impl Iterator<Item = &str> {
+        self.components.iter().map(|c| c.name.as_str())
+    }
+
+    fn port(&self, component: &str, variable: &str) -> Result<Port> {
+        let index = self.component_index(component)?;
         let var = self.components[index]
             .fmu
             .variable(variable)
@@ -151,6 +164,33 @@ impl System {
             component: index,
             var,
         })
+    }
+
+    /// What `name` sets: `component.variable`, or a bare variable name,
+    /// which sets that variable in every component that has it (the speed
+    /// `V` of the road and of the car, say).
+    fn targets(&self, name: &str) -> Result<Vec<(usize, String)>> {
+        if let Some((component, variable)) = name.split_once('.')
+            && self.component_names().any(|c| c == component)
+        {
+            let port = self.port(component, variable)?;
+            return Ok(vec![(port.component, variable.to_string())]);
+        }
+        let targets: Vec<_> = self
+            .components
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.fmu.variable(name).is_ok())
+            .map(|(i, _)| (i, name.to_string()))
+            .collect();
+        if targets.is_empty() {
+            let known: Vec<_> = self.component_names().collect();
+            bail!(
+                "no component of the system has a variable '{name}' (components: {})",
+                known.join(", ")
+            );
+        }
+        Ok(targets)
     }
 
     fn port_name(&self, port: &Port) -> String {
@@ -197,8 +237,11 @@ impl System {
         if !(stop.is_finite() && stop >= step && stop <= MAX_STOP_TIME) {
             bail!("stop time = {stop} s must be in [step, {MAX_STOP_TIME}]");
         }
-        if stop / step > MAX_SAMPLES {
-            bail!("stop time {stop} s at step {step} s is more than {MAX_SAMPLES} samples");
+        if stop / step * run.exchanges as f64 > MAX_SAMPLES {
+            bail!(
+                "stop time {stop} s at step {step} s with {} exchanges each is more than {MAX_SAMPLES} communication steps",
+                run.exchanges
+            );
         }
         let mut start_values: Vec<Vec<(String, f64)>> = self
             .components
@@ -206,12 +249,12 @@ impl System {
             .map(|c| c.parameters.clone())
             .collect();
         for (name, value) in &run.overrides {
-            let (component, variable) = split(name)?;
-            let port = self.port(component, variable)?;
             if !value.is_finite() {
                 bail!("{name} = {value} is not a finite number");
             }
-            start_values[port.component].push((variable.to_string(), *value));
+            for (component, variable) in self.targets(name)? {
+                start_values[component].push((variable, *value));
+            }
         }
         let names = if run.channels.is_empty() {
             self.outputs.clone()
@@ -231,7 +274,20 @@ impl System {
             .zip(&start_values)
             .map(|(c, values)| c.fmu.start(&c.name, values, stop))
             .collect::<Result<_>>()?;
+        if run.exchanges == 0 || run.exchanges > 1000 {
+            bail!("exchanges = {} per sample must be 1..1000", run.exchanges);
+        }
         let steps = (stop / step).round() as usize;
+        let ex = run.exchanges;
+        // The instant of exchange j: samples fall exactly on multiples of
+        // the step, as in a run without exchanges between them.
+        let at = |j: usize| {
+            if j % ex == 0 {
+                (j / ex) as f64 * step
+            } else {
+                j as f64 * (step / ex as f64)
+            }
+        };
         let mut series = TimeSeries {
             time: Vec::with_capacity(steps + 1),
             channels: names
@@ -243,9 +299,14 @@ impl System {
         for i in 0..=steps {
             let t = i as f64 * step;
             if i > 0 {
-                let t0 = (i - 1) as f64 * step;
-                for instance in &mut instances {
-                    instance.step(t0, t - t0)?;
+                for j in (i - 1) * ex + 1..=i * ex {
+                    let (t0, t1) = (at(j - 1), at(j));
+                    for instance in &mut instances {
+                        instance.step(t0, t1 - t0)?;
+                    }
+                    if j < i * ex {
+                        self.transfer(&mut instances)?;
+                    }
                 }
             }
             series.time.push(t);

@@ -954,3 +954,117 @@ fn system_refuses_a_miswired_ssd_in_one_line_and_writes_nothing() {
         assert_eq!(files(&dir), ["system.ssp"], "{what}");
     }
 }
+
+/// The SSP archive `name` that `cargo xtask bundle` wrote beside the FMUs.
+fn system(name: &str) -> String {
+    let path = interop::fmu_path()
+        .parent()
+        .unwrap()
+        .join(format!("../systems/{name}.ssp"));
+    assert!(
+        path.exists(),
+        "{} is missing: run `cargo xtask bundle`",
+        path.display()
+    );
+    path.to_str().unwrap().to_string()
+}
+
+#[test]
+fn toolchain_measures_the_ride_and_judges_the_faults_in_both_systems() {
+    let out = tempdir("toolchain");
+    let (passive, closed_loop) = (system("passive"), system("closed-loop"));
+    succeeds(&[
+        "toolchain",
+        "--passive",
+        &passive,
+        "--closed-loop",
+        &closed_loop,
+        "--model",
+        &model(),
+        "--stop-time",
+        "20",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(files(&out), ["recording.rrd", "report.json", "report.md"]);
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
+    let ride = report["ride"].as_array().unwrap();
+    assert_eq!(ride.len(), 4, "two systems at 10 and 20 m/s");
+    for pair in ride.chunks(2) {
+        let (passive, closed) = (&pair[0], &pair[1]);
+        assert_eq!(passive["system"], "passive");
+        assert_eq!(closed["system"], "closed loop");
+        for key in ["a_w", "tyre_load_rms", "travel_rms"] {
+            let v = passive[key].as_f64().unwrap();
+            assert!(v.is_finite() && v > 0.0, "{key} = {v}");
+        }
+        // The skyhook damps the body: less suspension travel.
+        assert!(
+            closed["travel_rms"].as_f64() < passive["travel_rms"].as_f64(),
+            "{pair:?}"
+        );
+    }
+    let verdicts = report["verdicts"].as_array().unwrap();
+    assert_eq!(
+        verdicts.len(),
+        8 + 3 * 2,
+        "Table 4 and two faults at each other corner"
+    );
+    // The road FMU's road, exchanged every millisecond, is the car's own to
+    // the model: the passive system is judged as the car alone.
+    for v in verdicts {
+        for key in ["prediction", "outlier"] {
+            assert_eq!(
+                v["passive"][key], v["car_alone"][key],
+                "{}: {key}",
+                v["set"]
+            );
+        }
+    }
+    assert_eq!(
+        report["recording"]["trace_samples"].as_u64(),
+        Some(2 * 2 * 2001),
+        "the seat of both systems at both speeds"
+    );
+}
+
+#[test]
+fn diagnose_runs_a_system_and_reads_the_car_in_it() {
+    let out = diagnostics(&[
+        "diagnose",
+        "--model",
+        &model(),
+        "--ssp",
+        &system("passive"),
+        "--exchanges",
+        "10",
+        "--set",
+        "road_class=0",
+        "--set",
+        "road_amplitude=0.005",
+        "--set",
+        "fault_reduction=1.0",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let verdict: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(verdict["class"], "Fail high", "{verdict}");
+    let refused = diagnostics(&[
+        "diagnose",
+        "--model",
+        &model(),
+        "--ssp",
+        &system("passive"),
+        "--set",
+        "tyre=1",
+    ]);
+    fails_with(
+        &refused,
+        "no component of the system has a variable 'tyre' (components: road, car)",
+    );
+}

@@ -8,6 +8,8 @@
 //!   variable table;
 //! - `paper`: bundle, then the whole paper pipeline through the FMU into
 //!   `target/paper` (report, dataset, model);
+//! - `toolchain`: bundle, then the tool-chain study of `systems/` into
+//!   `target/toolchain` (the paper model first, if `target/paper` has none);
 //! - `screenshot`: `docs/viewer-*.png`, each tab of the paper recording in
 //!   the web viewer, in headless Chromium;
 //! - `test`: format and lint checks, bundle, then every test: Rust
@@ -266,6 +268,30 @@ fn paper(fmu: &Path, out: &Path, profile: &str) -> Result<(), String> {
         .arg(out))
 }
 
+/// The tool-chain study into `target/toolchain`: both systems of
+/// `systems/`, judged by the paper model of `target/paper` (made first if
+/// it is not there).
+fn toolchain() -> Result<(), String> {
+    let fmu = bundle()?;
+    let paper_dir = target_dir().join("paper");
+    let model = paper_dir.join("model.json");
+    if !model.exists() {
+        paper(&fmu, &paper_dir, "release")?;
+    }
+    run(cargo().args(["build", "--release", "--package", "diagnostics"]))?;
+    let systems = target_dir().join("systems");
+    run(Command::new(target_dir().join("release/diagnostics"))
+        .arg("toolchain")
+        .arg("--passive")
+        .arg(systems.join("passive.ssp"))
+        .arg("--closed-loop")
+        .arg(systems.join("closed-loop.ssp"))
+        .arg("--model")
+        .arg(&model)
+        .arg("--out")
+        .arg(target_dir().join("toolchain")))
+}
+
 /// `docs/viewer-*.png`: each tab of the paper recording's layout in the web
 /// viewer, in headless Chromium (Debian's, from `.ci/setup`), from one
 /// recording per tab laid out with that tab alone.
@@ -337,9 +363,11 @@ fn main() -> ExitCode {
         }
         "paper" => bundle().and_then(|fmu| paper(&fmu, &target_dir().join("paper"), "release")),
         "screenshot" => screenshot(),
+        "toolchain" => toolchain(),
         "test" => test(),
         _ => Err(
-            "usage: cargo xtask <bundle | model-description | paper | screenshot | test>".into(),
+            "usage: cargo xtask <bundle | model-description | paper | screenshot | test | toolchain>"
+                .into(),
         ),
     };
     match result {

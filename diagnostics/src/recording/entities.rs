@@ -63,3 +63,9 @@ pub const VERDICT: &str = "diagnosis/verdict";
 /// A recording of one exposure.
 pub const HEALTH: &str = "health";
 pub const HEALTH_FIGURES: &str = "health/figures";
+
+/// The tool-chain study: the seat acceleration of each system, below
+/// `SEAT` then `{speed}ms/{system}`, and its two tables.
+pub const SEAT: &str = "toolchain/seat";
+pub const RIDE_TABLE: &str = "toolchain/ride";
+pub const VERDICT_TABLE: &str = "toolchain/verdicts";

@@ -3,7 +3,8 @@
 //!
 //! - [`paper`]: the paper run, with the default layout;
 //! - [`diagnosis`]: one diagnosis among the model's clusters;
-//! - [`health`]: one exposure to vibration.
+//! - [`health`]: one exposure to vibration;
+//! - [`toolchain`]: the car with and without a controller in the loop.
 
 pub mod blueprint;
 mod clusters;
@@ -11,6 +12,7 @@ pub mod diagnosis;
 pub mod entities;
 pub mod health;
 pub mod paper;
+pub mod toolchain;
 
 use std::path::Path;
 

@@ -1,9 +1,11 @@
 //! Reports as markdown: pure rendering of what a run computed, one module
 //! per kind of run.
 //!
-//! - [`paper`]: Tables 3-5, the validation and the driver's exposure.
+//! - [`paper`]: Tables 3-5, the validation and the driver's exposure;
+//! - [`toolchain`]: the ride and the diagnosis with a controller in the loop.
 
 pub mod paper;
+pub mod toolchain;
 
 use std::fmt::Write;
 
