@@ -173,3 +173,41 @@ def test_a_health_recording_holds_the_signal_its_weighting_and_figures(fmu, tmp_
     assert count_scalars(store, "sim_time", "/health/acc_seat") == 4001
     assert count_scalars(store, "sim_time", "/health/acc_seat_Wk") == 4001
     assert count_scalars(store, "sim_time", "/health/running_rms_Wk") == 1901 - 100 + 1
+
+
+def test_a_toolchain_recording_holds_both_systems_seats_and_the_tables(fmu, paper, tmp_path):
+    binary = os.environ.get("DIAGNOSTICS", str(ROOT / "target/debug/diagnostics"))
+    systems = pathlib.Path(fmu).parent.parent / "systems"
+    out_dir = tmp_path / "toolchain"
+    out = subprocess.run(
+        [
+            binary,
+            "toolchain",
+            "--passive",
+            str(systems / "passive.ssp"),
+            "--closed-loop",
+            str(systems / "closed-loop.ssp"),
+            "--model",
+            str(paper[0].parent / "model.json"),
+            "--speed",
+            "10",
+            "--stop-time",
+            "10",
+            "--out",
+            str(out_dir),
+        ],
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode == 0, out.stderr
+    path = out_dir / "recording.rrd"
+    verify = subprocess.run([rerun_cli(), "rrd", "verify", str(path)], capture_output=True, text=True)
+    assert verify.returncode == 0, verify.stdout + verify.stderr
+    store = rrx.RrdReader(path).stream().collect()
+    paths = set(store.schema().entity_paths())
+    seats = {"/toolchain/seat/10ms/passive", "/toolchain/seat/10ms/closed_loop"}
+    assert seats | {"/toolchain/ride", "/toolchain/verdicts"} <= paths
+    for seat in seats:
+        assert count_scalars(store, "sim_time", seat) == 1001
+    summary = json.load(open(out_dir / "report.json"))["recording"]
+    assert count_scalars(store, "sim_time", "/toolchain/**") == summary["trace_samples"] == 2002
