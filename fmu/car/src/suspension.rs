@@ -6,7 +6,7 @@
 use std::cell::Cell;
 
 use crate::model::{Car, MAX_SUBSTEPS, Outputs, STATES};
-use fmi2_export::{Causality, Model, ModelInfo, StepLimits, Unit, Variable};
+use fmi2_export::{Causality, Model, ModelInfo, StepLimits, Unit, Variable, si};
 
 /// The car plus a cache of its outputs, so that reading 24 outputs after a
 /// step evaluates the model once, not 24 times.
@@ -613,58 +613,19 @@ static VARIABLES: &[Variable<Suspension>] = &[
 ];
 
 static UNITS: &[Unit] = &[
-    Unit {
-        name: "1",
-        base: &[],
-    },
-    Unit {
-        name: "kg",
-        base: &[("kg", 1)],
-    },
-    Unit {
-        name: "kg.m2",
-        base: &[("kg", 1), ("m", 2)],
-    },
-    Unit {
-        name: "m",
-        base: &[("m", 1)],
-    },
-    Unit {
-        name: "m3",
-        base: &[("m", 3)],
-    },
-    Unit {
-        name: "m/s",
-        base: &[("m", 1), ("s", -1)],
-    },
-    Unit {
-        name: "m/s2",
-        base: &[("m", 1), ("s", -2)],
-    },
-    Unit {
-        name: "N",
-        base: &[("kg", 1), ("m", 1), ("s", -2)],
-    },
-    Unit {
-        name: "N/m",
-        base: &[("kg", 1), ("s", -2)],
-    },
-    Unit {
-        name: "N/m3",
-        base: &[("kg", 1), ("m", -2), ("s", -2)],
-    },
-    Unit {
-        name: "N.s/m",
-        base: &[("kg", 1), ("s", -1)],
-    },
-    Unit {
-        name: "rad",
-        base: &[("rad", 1)],
-    },
-    Unit {
-        name: "s",
-        base: &[("s", 1)],
-    },
+    si::ONE,
+    si::KG,
+    si::KG_M2,
+    si::M,
+    si::M3,
+    si::M_PER_S,
+    si::M_PER_S2,
+    si::N,
+    si::N_PER_M,
+    si::N_PER_M3,
+    si::N_S_PER_M,
+    si::RAD,
+    si::S,
 ];
 
 impl Model for Suspension {

@@ -2,7 +2,7 @@
 //! outputs named as the car's inputs they drive. Value references:
 //! parameters from 0, inputs from 100, outputs from 200.
 
-use fmi2_export::{Causality, Model, ModelInfo, StepLimits, Unit, Variable};
+use fmi2_export::{Causality, Model, ModelInfo, StepLimits, Unit, Variable, si};
 
 use crate::{CORNERS, Skyhook};
 
@@ -175,20 +175,7 @@ static VARIABLES: &[Variable<Controller>] = &[
     ),
 ];
 
-static UNITS: &[Unit] = &[
-    Unit {
-        name: "m/s",
-        base: &[("m", 1), ("s", -1)],
-    },
-    Unit {
-        name: "N",
-        base: &[("kg", 1), ("m", 1), ("s", -2)],
-    },
-    Unit {
-        name: "N.s/m",
-        base: &[("kg", 1), ("s", -1)],
-    },
-];
+static UNITS: &[Unit] = &[si::M_PER_S, si::N, si::N_S_PER_M];
 
 /// The longest step one call takes, s: the law has no state, so only the
 /// clock bounds it.

@@ -22,6 +22,7 @@ pub mod description;
 #[allow(unsafe_code)]
 #[doc(hidden)]
 pub mod ffi;
+pub mod si;
 mod slave;
 mod table;
 

@@ -3,7 +3,7 @@
 
 use fmi2_export::{
     Call, Causality, Fail, Mode, Model, ModelInfo, Slave, Snapshot, StepLimits, Table, Unit,
-    Variable, description,
+    Variable, description, si,
 };
 
 /// x'' = -(k / m) x, stepped by its exact propagator, so that after any
@@ -123,24 +123,7 @@ static VARIABLES: &[Variable<Spring>] = &[
     ),
 ];
 
-static UNITS: &[Unit] = &[
-    Unit {
-        name: "m",
-        base: &[("m", 1)],
-    },
-    Unit {
-        name: "N",
-        base: &[("kg", 1), ("m", 1), ("s", -2)],
-    },
-    Unit {
-        name: "N/m",
-        base: &[("kg", 1), ("s", -2)],
-    },
-    Unit {
-        name: "s",
-        base: &[("s", 1)],
-    },
-];
+static UNITS: &[Unit] = &[si::M, si::N, si::N_PER_M, si::S];
 
 const INFO: ModelInfo = ModelInfo {
     model_name: "spring",

@@ -1,7 +1,7 @@
 //! The road as an FMU: parameters as the car names them, outputs
 //! `road1..4`. Value references: parameters from 0, outputs from 200.
 
-use fmi2_export::{Causality, Model, ModelInfo, StepLimits, Unit, Variable};
+use fmi2_export::{Causality, Model, ModelInfo, StepLimits, Unit, Variable, si};
 
 use crate::profile::{Profile, Road};
 
@@ -170,24 +170,7 @@ static VARIABLES: &[Variable<RoadFmu>] = &[
     height!("road4", 203, "Road height under the rear-right wheel", 3),
 ];
 
-static UNITS: &[Unit] = &[
-    Unit {
-        name: "m",
-        base: &[("m", 1)],
-    },
-    Unit {
-        name: "m3",
-        base: &[("m", 3)],
-    },
-    Unit {
-        name: "m/s",
-        base: &[("m", 1), ("s", -1)],
-    },
-    Unit {
-        name: "s",
-        base: &[("s", 1)],
-    },
-];
+static UNITS: &[Unit] = &[si::M, si::M3, si::M_PER_S, si::S];
 
 impl Model for RoadFmu {
     const INFO: ModelInfo = ModelInfo {
