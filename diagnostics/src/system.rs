@@ -76,6 +76,9 @@ impl System {
             read_ssd(&text).with_context(|| format!("{}: SystemStructure.ssd", ssp.display()))?;
         let mut components = Vec::new();
         for c in described.components {
+            if components.iter().any(|o: &Component| o.name == c.name) {
+                bail!("two components are named {}", c.name);
+            }
             let path = unpacked.path().join(&c.source);
             if c.source.contains("..") || !path.is_file() {
                 bail!(
@@ -121,9 +124,13 @@ impl System {
         let mut outputs = Vec::new();
         for (component, connector) in &described.outputs {
             let port = system.port(component, connector)?;
-            if port.var.causality == Causality::Output {
-                outputs.push(format!("{component}.{connector}"));
+            let name = format!("{component}.{connector}");
+            if port.var.causality != Causality::Output {
+                bail!(
+                    "the connector {name} is declared an output, but the FMU's variable is not one"
+                );
             }
+            outputs.push(name);
         }
         Ok(System {
             connections,

@@ -904,7 +904,19 @@ fn system_runs_an_ssp_archive_to_csv() {
 
 #[test]
 fn system_refuses_a_miswired_ssd_in_one_line_and_writes_nothing() {
-    let cases: [(&str, &str, &str, &str); 6] = [
+    let cases: [(&str, &str, &str, &str); 8] = [
+        (
+            "two components of one name",
+            r#"<ssd:Component name="controller""#,
+            r#"<ssd:Component name="car""#,
+            "two components are named car",
+        ),
+        (
+            "a parameter declared an output",
+            r#"<ssd:Connector name="acc_seat" kind="output">"#,
+            r#"<ssd:Connector name="V" kind="output">"#,
+            "the connector car.V is declared an output, but the FMU's variable is not one",
+        ),
         (
             "unknown variable",
             r#"endConnector="road_ext1""#,

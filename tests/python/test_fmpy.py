@@ -247,3 +247,25 @@ def test_instances_on_threads_match_sequential_runs(fmu):
     for a, b in zip(sequential, parallel):
         assert np.array_equal(a, b)
     assert not np.array_equal(sequential[0], sequential[-1])
+
+
+def test_a_damper_fault_weakens_that_corners_damping(fmu):
+    def wheel_rms(**start):
+        result = simulate_fmu(
+            fmu,
+            stop_time=20.0,
+            output_interval=0.01,
+            start_values={"road_class": 3, "fault_time": 0.0, **start},
+            output=["acc_wheel1", "acc_wheel2"],
+        )
+        return [float(np.sqrt(np.mean(result[n][500:] ** 2))) for n in ("acc_wheel1", "acc_wheel2")]
+
+    healthy = wheel_rms()
+    damper = wheel_rms(fault_component=2, fault_reduction=0.8)
+    spring = wheel_rms(fault_component=1, fault_reduction=0.8)
+    # Less damping lets the front-left wheel hop more; the others barely change.
+    assert damper[0] > 1.2 * healthy[0], (damper, healthy)
+    assert abs(damper[1] / healthy[1] - 1) < 0.05, (damper, healthy)
+    assert abs(spring[0] / healthy[0] - 1) < 0.1 < abs(damper[0] / healthy[0] - 1)
+    with pytest.raises(Exception):
+        simulate_fmu(fmu, stop_time=1.0, start_values={"fault_component": 3})

@@ -62,16 +62,49 @@ pub struct Params {
     pub solver_step: f64,
 }
 
-/// A weakened spring: from `time` on, k and kn of `corner` are scaled by
-/// `1 - reduction`.
+/// A weakened spring or damper: from `time` on, `corner`'s spring (k and
+/// kn) or damper (be and bc) is scaled by `1 - reduction`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fault {
     /// Corner index 0..4 (FMI's `fault_corner` 1..4 minus one).
     pub corner: usize,
-    /// Fraction of stiffness lost, 0..1.
+    pub component: Component,
+    /// Fraction of stiffness or damping lost, 0..1.
     pub reduction: f64,
     /// Instant the fault appears, s.
     pub time: f64,
+}
+
+/// What a fault weakens.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Component {
+    Spring,
+    Damper,
+}
+
+impl Component {
+    /// FMI's `fault_component`: 1 spring, 2 damper.
+    pub fn code(self) -> i32 {
+        match self {
+            Component::Spring => 1,
+            Component::Damper => 2,
+        }
+    }
+
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            1 => Some(Component::Spring),
+            2 => Some(Component::Damper),
+            _ => None,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Component::Spring => "spring",
+            Component::Damper => "damper",
+        }
+    }
 }
 
 impl Default for Params {
@@ -97,6 +130,7 @@ impl Default for Params {
             seat_y: 0.35,
             fault: Fault {
                 corner: 0,
+                component: Component::Spring,
                 reduction: 0.0,
                 time: 20.0,
             },
@@ -416,8 +450,8 @@ struct Forces {
     l: [f64; CORNERS],
     k: [f64; CORNERS],
     kn: [f64; CORNERS],
-    be: f64,
-    bc: f64,
+    be: [f64; CORNERS],
+    bc: [f64; CORNERS],
     kt: [f64; CORNERS],
     inv_wheel_mass: [f64; CORNERS],
     inv_body_mass: f64,
@@ -429,18 +463,27 @@ struct Forces {
 impl Forces {
     fn new(p: &Params, inputs: &Inputs, regime: Regime) -> Self {
         let (mut k, mut kn) = (p.k, p.kn);
+        let (mut be, mut bc) = ([p.be; CORNERS], [p.bc; CORNERS]);
         if regime.faulted {
-            let keep = 1.0 - p.fault.reduction;
-            k[p.fault.corner] *= keep;
-            kn[p.fault.corner] *= keep;
+            let (keep, i) = (1.0 - p.fault.reduction, p.fault.corner);
+            match p.fault.component {
+                Component::Spring => {
+                    k[i] *= keep;
+                    kn[i] *= keep;
+                }
+                Component::Damper => {
+                    be[i] *= keep;
+                    bc[i] *= keep;
+                }
+            }
         }
         Forces {
             x: p.lever_x(),
             l: p.lever_l(),
             k,
             kn,
-            be: p.be,
-            bc: p.bc,
+            be,
+            bc,
             kt: p.kt,
             inv_wheel_mass: p.wheel_mass.map(|m| 1.0 / m),
             inv_body_mass: 1.0 / p.body_mass,
@@ -468,7 +511,7 @@ impl Forces {
             let d = body - s[3 + i];
             let rate = body_rate - s[10 + i];
             let spring = self.k[i] * d + self.kn[i] * d * d * d;
-            let damper = if rate > 0.0 { self.be } else { self.bc } * rate;
+            let damper = if rate > 0.0 { self.be[i] } else { self.bc[i] } * rate;
             let on_body = self.force[i] - spring - damper;
             heave += on_body;
             pitch += self.x[i] * on_body;

@@ -5,7 +5,7 @@
 
 use std::cell::Cell;
 
-use crate::model::{Car, MAX_SUBSTEPS, Outputs, STATES};
+use crate::model::{Car, Component, MAX_SUBSTEPS, Outputs, STATES};
 use fmi2_export::{Causality, Model, ModelInfo, StepLimits, Unit, Variable, si};
 
 /// The car plus a cache of its outputs, so that reading 24 outputs after a
@@ -245,7 +245,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "fault_corner",
         26,
         Causality::Parameter,
-        "Corner whose spring weakens: 1 front left, 2 front right, 3 rear left, 4 rear right",
+        "Corner whose spring or damper weakens: 1 front left, 2 front right, 3 rear left, 4 rear right",
         |s: &Suspension| s.car.params.fault.corner as i32 + 1,
         Some(|s: &mut Suspension, v| {
             s.car.params.fault.corner = (v - 1) as usize;
@@ -253,11 +253,24 @@ static VARIABLES: &[Variable<Suspension>] = &[
         }),
     )
     .range(Some(1.0), Some(4.0)),
+    Variable::integer(
+        "fault_component",
+        40,
+        Causality::Parameter,
+        "What weakens: 1 the spring (k and kn), 2 the damper (be and bc)",
+        |s: &Suspension| s.car.params.fault.component.code(),
+        Some(|s: &mut Suspension, v| {
+            // The range admits 1 and 2 only.
+            s.car.params.fault.component = Component::from_code(v).unwrap_or(Component::Spring);
+            s.touch();
+        }),
+    )
+    .range(Some(1.0), Some(2.0)),
     parameter!(
         "fault_reduction",
         27,
         "1",
-        "Fraction of k and kn lost from fault_time on",
+        "Fraction of the spring's k and kn, or the damper's be and bc, lost from fault_time on",
         params.fault.reduction
     )
     .range(Some(0.0), Some(1.0)),
@@ -265,7 +278,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "fault_time",
         28,
         "s",
-        "Instant the spring fault appears",
+        "Instant the fault appears",
         params.fault.time
     )
     .range(NONNEGATIVE, Some(MAX_TIME)),
@@ -632,7 +645,7 @@ impl Model for Suspension {
     const INFO: ModelInfo = ModelInfo {
         model_name: "suspension",
         model_identifier: "suspension",
-        description: "Nonlinear 7-DOF full-car suspension with a spring fault (Table 1 of the paper)",
+        description: "Nonlinear 7-DOF full-car suspension with a spring or damper fault (Table 1 of the paper)",
         version: env!("CARGO_PKG_VERSION"),
         events: "Time events: the fault appears, a wheel reaches the road step",
         units: UNITS,
@@ -673,7 +686,8 @@ impl Model for Suspension {
         let passed = |e: f64| !self.car.reached(before, e) && self.car.reached(after, e);
         if p.fault.reduction > 0.0 && passed(fault) {
             event(format!(
-                "t = {fault} s: the spring of corner {} weakens (fault_reduction = {})",
+                "t = {fault} s: the {} of corner {} weakens (fault_reduction = {})",
+                p.fault.component.name(),
                 p.fault.corner + 1,
                 p.fault.reduction
             ));

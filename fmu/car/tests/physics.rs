@@ -3,7 +3,7 @@
 #![forbid(unsafe_code)]
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
-use suspension::model::{Car, DOF, Params};
+use suspension::model::{Car, Component, DOF, Params};
 
 /// Runs `car` for `duration` at communication step `h`, recording outputs.
 fn run(car: &mut Car, duration: f64, h: f64) -> Vec<suspension::model::Outputs> {
@@ -260,4 +260,45 @@ fn a_variable_communication_step_gives_the_fixed_step_result() {
         let err = (car.outputs().acc_corner[0] - reference.acc_corner[0]).abs();
         assert!(err <= 1e-4 * scale, "at t = {}: {err}", car.time);
     }
+}
+
+/// The wheel accelerations at rest on a flat road but for one wheel moving
+/// down at 0.1 m/s at `corner`, with `fault` of `reduction` there from t = 0.
+fn wheel_accelerations(corner: usize, component: Component, reduction: f64) -> [f64; 4] {
+    let mut p = flat_road();
+    p.fault.corner = corner;
+    p.fault.component = component;
+    p.fault.reduction = reduction;
+    p.fault.time = 0.0;
+    let mut car = Car::new(p);
+    // Deflection rate +0.1 m/s: the damper extends, at be.
+    car.state[DOF + 3 + corner] = -0.1;
+    car.outputs().acc_wheel
+}
+
+#[test]
+fn a_damper_fault_scales_that_corners_damping_alone() {
+    let p = Params::default();
+    for corner in 0..4 {
+        let m = p.wheel_mass[corner];
+        let healthy = wheel_accelerations(corner, Component::Damper, 0.0);
+        let weak = wheel_accelerations(corner, Component::Damper, 0.4);
+        // The wheel feels only its damper: spring and tyre are at rest.
+        assert!((healthy[corner] - p.be * 0.1 / m).abs() < 1e-9, "{healthy:?}");
+        assert!((weak[corner] - 0.6 * p.be * 0.1 / m).abs() < 1e-9, "{weak:?}");
+        // A spring fault leaves the damping alone.
+        let spring = wheel_accelerations(corner, Component::Spring, 0.4);
+        assert_eq!(spring[corner], healthy[corner]);
+    }
+    // In compression the damper works at bc, scaled alike.
+    let mut p = flat_road();
+    p.fault = suspension::model::Fault {
+        corner: 2,
+        component: Component::Damper,
+        reduction: 1.0,
+        time: 0.0,
+    };
+    let mut car = Car::new(p);
+    car.state[DOF + 3 + 2] = 0.1;
+    assert_eq!(car.outputs().acc_wheel[2], 0.0, "a damper that is gone damps nothing");
 }

@@ -350,8 +350,8 @@ impl<M: Model> Slave<M> {
         }
     }
 
-    /// For a function the model does not provide: refused, with `why`, in
-    /// whatever state.
+    /// For a function the model does not provide: refused for the state
+    /// where the state table forbids the call, else with `why`.
     pub fn unsupported(&self, call: Call, why: &str) -> Result<(), Fail> {
         self.require(call)?;
         Err(Fail::Refused(why.to_string()))
