@@ -284,8 +284,14 @@ fn a_damper_fault_scales_that_corners_damping_alone() {
         let healthy = wheel_accelerations(corner, Component::Damper, 0.0);
         let weak = wheel_accelerations(corner, Component::Damper, 0.4);
         // The wheel feels only its damper: spring and tyre are at rest.
-        assert!((healthy[corner] - p.be * 0.1 / m).abs() < 1e-9, "{healthy:?}");
-        assert!((weak[corner] - 0.6 * p.be * 0.1 / m).abs() < 1e-9, "{weak:?}");
+        assert!(
+            (healthy[corner] - p.be * 0.1 / m).abs() < 1e-9,
+            "{healthy:?}"
+        );
+        assert!(
+            (weak[corner] - 0.6 * p.be * 0.1 / m).abs() < 1e-9,
+            "{weak:?}"
+        );
         // A spring fault leaves the damping alone.
         let spring = wheel_accelerations(corner, Component::Spring, 0.4);
         assert_eq!(spring[corner], healthy[corner]);
@@ -300,5 +306,9 @@ fn a_damper_fault_scales_that_corners_damping_alone() {
     };
     let mut car = Car::new(p);
     car.state[DOF + 3 + 2] = 0.1;
-    assert_eq!(car.outputs().acc_wheel[2], 0.0, "a damper that is gone damps nothing");
+    assert_eq!(
+        car.outputs().acc_wheel[2],
+        0.0,
+        "a damper that is gone damps nothing"
+    );
 }
