@@ -4,7 +4,7 @@
 //!
 //! The modules form layers, each using only those above it in this list:
 //! - leaves: [`atomic`], [`progress`], [`noise`], [`series`], [`features`],
-//!   [`health`], [`labels`], [`evaluate`], [`ml`];
+//!   [`health`], [`labels`], [`evaluate`], [`ml`], [`transmissibility`];
 //! - [`cosim`], the co-simulation master, then [`scenario`], all that a run
 //!   of the paper is configured by;
 //! - [`dataset`], [`exposure`] (the driver's exposure study) and [`model`]
@@ -37,3 +37,4 @@ pub mod scenario;
 pub mod series;
 pub mod system;
 pub mod toolchain;
+pub mod transmissibility;
