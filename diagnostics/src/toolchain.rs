@@ -215,6 +215,10 @@ fn judge_ride(series: &TimeSeries, system: &str, speed: f64, p: &RideParams) -> 
     })
 }
 
+/// Added to the scenario's noise seed for the runs at the other corners:
+/// seeds no other run uses.
+const OTHER_CORNERS_SEED_OFFSET: u64 = 3_000_017;
+
 /// Table 4's faults, and the usual road's at the other corners.
 fn fault_runs(scenario: &Scenario) -> Vec<(Run, i32)> {
     let mut runs: Vec<(Run, i32)> = scenario
@@ -225,7 +229,11 @@ fn fault_runs(scenario: &Scenario) -> Vec<(Run, i32)> {
     let usual = Road::ALL[0];
     for corner in (1..=CORNERS as i32).filter(|&c| c != scenario.fault_corner) {
         for (k, reduction) in [60.0, 100.0].into_iter().enumerate() {
-            let mut run = Scenario::run(usual, reduction, 7_000 + 10 * corner as u64 + k as u64);
+            let seed = scenario
+                .noise
+                .seed
+                .wrapping_add(OTHER_CORNERS_SEED_OFFSET + 2 * corner as u64 + k as u64);
+            let mut run = Scenario::run(usual, reduction, seed);
             run.id = format!("corner{corner}/r{reduction:03.0}");
             runs.push((run, corner));
         }
@@ -245,19 +253,24 @@ fn verdicts(
         .context("the passive system's car")?;
     let channel = &scenario.channel;
     let car_parameters = car_fmu.parameters();
-    let mut shared = Vec::new();
-    for system in [systems.passive, systems.closed_loop] {
+    // Table 4's roads are the car's built-in ones: the systems' other
+    // components take the car's own start values for the parameters they
+    // share with it (the road's sine, step and roughness).
+    let shared_with_car = |system: &System| -> Result<Vec<(String, f64)>> {
+        let mut shared = Vec::new();
         for component in system.component_names().filter(|c| *c != CAR) {
-            let fmu = system.fmu_of(component)?;
-            for (name, _) in fmu.parameters() {
+            for (name, _) in system.fmu_of(component)?.parameters() {
                 if let Some((_, start)) = car_parameters.iter().find(|(n, _)| *n == name) {
                     shared.push((format!("{component}.{name}"), *start));
                 }
             }
         }
-    }
-    shared.sort_by(|a, b| a.0.cmp(&b.0));
-    shared.dedup_by(|a, b| a.0 == b.0);
+        Ok(shared)
+    };
+    let shared = [
+        shared_with_car(systems.passive)?,
+        shared_with_car(systems.closed_loop)?,
+    ];
     fault_runs(scenario)
         .par_iter()
         .map(|(run, corner)| {
@@ -270,15 +283,12 @@ fn verdicts(
                 Ok(Judgement::from(&model.diagnose(&signal)?))
             };
             let alone = car_fmu.simulate(&spec, &run.id)?;
-            // Table 4's roads are the car's built-in ones: the systems'
-            // other components take the car's own start values for the
-            // parameters they share with it (the road's sine, step and
-            // roughness), then the run's.
-            let mut overrides = shared.clone();
-            overrides.extend(spec.start_values.iter().cloned());
-            let in_system = |system: &System| -> Result<TimeSeries> {
+            // The car's road, then the run's own start values.
+            let in_system = |system: &System, shared: &[(String, f64)]| -> Result<TimeSeries> {
+                let mut overrides = shared.to_vec();
+                overrides.extend(spec.start_values.iter().cloned());
                 let mut series = system.simulate(&SystemRun {
-                    overrides: overrides.clone(),
+                    overrides,
                     stop_time: spec.stop_time,
                     step: spec.step,
                     exchanges,
@@ -298,8 +308,8 @@ fn verdicts(
                 reduction: run.reduction,
                 truth,
                 car_alone: judge(alone)?,
-                passive: judge(in_system(systems.passive)?)?,
-                closed_loop: judge(in_system(systems.closed_loop)?)?,
+                passive: judge(in_system(systems.passive, &shared[0])?)?,
+                closed_loop: judge(in_system(systems.closed_loop, &shared[1])?)?,
             })
         })
         .collect::<Result<Vec<_>>>()
