@@ -105,14 +105,14 @@ pub struct Variable<M> {
 }
 
 impl<M> Variable<M> {
-    pub const fn real(
+    /// A variable without a range: see [`Variable::range`].
+    pub const fn new(
         name: &'static str,
         vr: u32,
         causality: Causality,
         unit: &'static str,
         description: &'static str,
-        get: fn(&M) -> f64,
-        set: Option<fn(&mut M, f64)>,
+        access: Access<M>,
     ) -> Self {
         Variable {
             name,
@@ -122,8 +122,27 @@ impl<M> Variable<M> {
             min: None,
             max: None,
             description,
-            access: Access::Real { get, set },
+            access,
         }
+    }
+
+    pub const fn real(
+        name: &'static str,
+        vr: u32,
+        causality: Causality,
+        unit: &'static str,
+        description: &'static str,
+        get: fn(&M) -> f64,
+        set: Option<fn(&mut M, f64)>,
+    ) -> Self {
+        Self::new(
+            name,
+            vr,
+            causality,
+            unit,
+            description,
+            Access::Real { get, set },
+        )
     }
 
     pub const fn integer(
@@ -134,16 +153,8 @@ impl<M> Variable<M> {
         get: fn(&M) -> i32,
         set: Option<fn(&mut M, i32)>,
     ) -> Self {
-        Variable {
-            name,
-            vr,
-            causality,
-            unit: "",
-            min: None,
-            max: None,
-            description,
-            access: Access::Integer { get, set },
-        }
+        let access = Access::Integer { get, set };
+        Self::new(name, vr, causality, "", description, access)
     }
 
     pub const fn boolean(
@@ -154,16 +165,8 @@ impl<M> Variable<M> {
         get: fn(&M) -> bool,
         set: Option<fn(&mut M, bool)>,
     ) -> Self {
-        Variable {
-            name,
-            vr,
-            causality,
-            unit: "",
-            min: None,
-            max: None,
-            description,
-            access: Access::Boolean { get, set },
-        }
+        let access = Access::Boolean { get, set };
+        Self::new(name, vr, causality, "", description, access)
     }
 
     /// The range the importer may set; checked on every set.
