@@ -46,8 +46,10 @@ fn last_message(name: &str) -> Option<String> {
 /// The longest run the master steps, s: a day of driving.
 pub const MAX_STOP_TIME: f64 = 86_400.0;
 /// The most samples of one channel a run records (8.6 M is a day at 100 Hz),
-/// which bounds its memory.
+/// which bounds its memory, and the most communication steps it takes.
 pub const MAX_SAMPLES: f64 = 10_000_000.0;
+/// The most communication steps per sample a system run takes.
+pub const MAX_EXCHANGES: usize = 1000;
 
 /// One run: start values, length and the channels to record.
 #[derive(Clone, Debug, PartialEq)]
@@ -62,24 +64,40 @@ impl RunSpec {
     /// A run that ends, in bounded memory, at a communication step the FMU
     /// can take.
     pub fn check(&self) -> Result<()> {
-        let (stop, step) = (self.stop_time, self.step);
-        if !(step.is_finite() && step > 0.0 && step <= 1.0) {
-            bail!("step = {step} s must be in (0, 1]");
-        }
-        if !(stop.is_finite() && stop >= step && stop <= MAX_STOP_TIME) {
-            bail!("stop time = {stop} s must be in [step, {MAX_STOP_TIME}]");
-        }
-        if stop / step > MAX_SAMPLES {
-            bail!(
-                "stop time {stop} s at step {step} s is {:.0} samples, more than {MAX_SAMPLES}",
-                stop / step
-            );
-        }
-        if let Some((name, v)) = self.start_values.iter().find(|(_, v)| !v.is_finite()) {
-            bail!("{name} = {v} is not a finite number");
-        }
-        Ok(())
+        check_timing(self.stop_time, self.step, 1)?;
+        check_finite(&self.start_values)
     }
+}
+
+/// A run to `stop` sampled every `step`, with `exchanges` communication
+/// steps per sample, that ends in bounded time and memory.
+pub fn check_timing(stop: f64, step: f64, exchanges: usize) -> Result<()> {
+    if !(step.is_finite() && step > 0.0 && step <= 1.0) {
+        bail!("step = {step} s must be in (0, 1]");
+    }
+    if !(stop.is_finite() && stop >= step && stop <= MAX_STOP_TIME) {
+        bail!("stop time = {stop} s must be in [step, {MAX_STOP_TIME}]");
+    }
+    if !(1..=MAX_EXCHANGES).contains(&exchanges) {
+        bail!("exchanges = {exchanges} per sample must be 1..{MAX_EXCHANGES}");
+    }
+    let steps = stop / step * exchanges as f64;
+    if steps > MAX_SAMPLES {
+        let what = match exchanges {
+            1 => "samples".to_string(),
+            n => format!("communication steps ({n} per sample)"),
+        };
+        bail!("stop time {stop} s at step {step} s is {steps:.0} {what}, more than {MAX_SAMPLES}");
+    }
+    Ok(())
+}
+
+/// Start values must be numbers.
+pub fn check_finite(values: &[(String, f64)]) -> Result<()> {
+    if let Some((name, v)) = values.iter().find(|(_, v)| !v.is_finite()) {
+        bail!("{name} = {v} is not a finite number");
+    }
+    Ok(())
 }
 
 /// An imported FMU; runs can go in parallel, one instance each.
@@ -207,11 +225,11 @@ impl Fmu {
         }
         let fmu = &mut instance.inner;
         fmu.setup_experiment(None, 0.0, Some(stop_time))
-            .map_err(fmi_error(instance_name, "fmi2SetupExperiment"))?;
+            .map_err(|e| fmi_error(instance_name, "fmi2SetupExperiment", e))?;
         fmu.enter_initialization_mode()
-            .map_err(fmi_error(instance_name, "fmi2EnterInitializationMode"))?;
+            .map_err(|e| fmi_error(instance_name, "fmi2EnterInitializationMode", e))?;
         fmu.exit_initialization_mode()
-            .map_err(fmi_error(instance_name, "fmi2ExitInitializationMode"))?;
+            .map_err(|e| fmi_error(instance_name, "fmi2ExitInitializationMode", e))?;
         Ok(instance)
     }
 
@@ -256,23 +274,19 @@ impl Fmu {
     }
 }
 
-/// Turns an FMI error of instance `name` in `what` into one line, with the
-/// FMU's own message where it logged one.
-fn fmi_error(name: &str, what: &str) -> impl Fn(fmi::fmi2::Fmi2Error) -> anyhow::Error + use<> {
-    let (name, what) = (name.to_string(), what.to_string());
-    move |e| match last_message(&name) {
+/// An FMI error of instance `name` in `what` as one line, with the FMU's
+/// own message where it logged one. Called only on failure, so that the
+/// steps and reads of a run format nothing.
+fn fmi_error(name: &str, what: &str, e: fmi::fmi2::Fmi2Error) -> anyhow::Error {
+    match last_message(name) {
         // The FMU's own message may already name the call.
-        Some(why) if why.starts_with(&what) => anyhow::anyhow!(why),
+        Some(why) if why.starts_with(what) => anyhow::anyhow!(why),
         Some(why) => anyhow::anyhow!("{what}: {why}"),
         None => anyhow::anyhow!("{what}: {e}"),
     }
 }
 
 impl Instance {
-    pub fn name(&self) -> &str {
-        &self.name
-    }
-
     /// Sets `var` to `value`, which must fit its type.
     pub fn set(&mut self, var: &Variable, value: f64) -> Result<()> {
         let (name, vr) = (&var.name, var.vr);
@@ -288,12 +302,12 @@ impl Instance {
             Kind::Boolean => bail!("{name} = {value}: a Boolean variable takes 0 or 1"),
         };
         set.map(drop)
-            .map_err(fmi_error(&self.name, &format!("setting {name} = {value}")))
+            .map_err(|e| fmi_error(&self.name, &format!("setting {name} = {value}"), e))
     }
 
     /// The value of `var`, whatever its type, as a number.
     pub fn get(&mut self, var: &Variable) -> Result<f64> {
-        let fail = fmi_error(&self.name, &format!("reading {}", var.name));
+        let fail = |e| fmi_error(&self.name, &format!("reading {}", var.name), e);
         let fmu = &mut self.inner;
         Ok(match var.kind {
             Kind::Real => {
@@ -318,20 +332,20 @@ impl Instance {
         self.inner
             .get_real(vrs, values)
             .map(drop)
-            .map_err(fmi_error(&self.name, "fmi2GetReal"))
+            .map_err(|e| fmi_error(&self.name, "fmi2GetReal", e))
     }
 
     pub fn step(&mut self, t0: f64, h: f64) -> Result<()> {
         self.inner
             .do_step(t0, h, true)
             .map(drop)
-            .map_err(fmi_error(&self.name, &format!("fmi2DoStep at t = {t0} s")))
+            .map_err(|e| fmi_error(&self.name, &format!("fmi2DoStep at t = {t0} s"), e))
     }
 
     pub fn terminate(&mut self) -> Result<()> {
         self.inner
             .terminate()
             .map(drop)
-            .map_err(fmi_error(&self.name, "fmi2Terminate"))
+            .map_err(|e| fmi_error(&self.name, "fmi2Terminate", e))
     }
 }

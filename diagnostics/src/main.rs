@@ -321,12 +321,9 @@ impl Source {
                     stop_time,
                     step,
                     exchanges: self.exchanges,
-                    channels: vec![format!("{}.{channel}", self.car)],
+                    channels: vec![channel.to_string()],
                 };
-                let mut series = System::open(ssp)?.simulate(&run)?;
-                // The model knows its channel by the car's own name for it.
-                series.channels[0].0 = channel.to_string();
-                Ok(series)
+                System::open(ssp)?.simulate_component(&run, &self.car)
             }
             _ => bail!("give --csv FILE, --fmu FILE or --ssp FILE"),
         }
@@ -384,10 +381,7 @@ struct ReportFile<'a, R> {
 /// `report.md`, `recording.rrd`, then `report.json`: the report comes last,
 /// so its presence means the run is complete.
 fn write_paper(paper: &PaperRun, out: &std::path::Path, params: &TrainParams) -> Result<()> {
-    use std::io::Write;
-    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
-    let done = out.join("report.json");
-    remove_if_present(&done)?;
+    let done = begin_report(out)?;
     let table = &paper.model.labels;
     write_dataset(&paper.dataset, &out.join("dataset.csv"), table, params)?;
     paper.model.save(&out.join("model.json"))?;
@@ -406,36 +400,47 @@ fn write_paper(paper: &PaperRun, out: &std::path::Path, params: &TrainParams) ->
         }
     }
     let md = report::paper::markdown(&paper.report);
-    diagnostics::atomic::write_atomically(&out.join("report.md"), |f| {
-        Ok(f.write_all(md.as_bytes())?)
-    })?;
-    let recording = recording::paper::write(&out.join("recording.rrd"), paper)?;
-    diagnostics::atomic::write_atomically(&done, |f| {
-        let file = ReportFile {
-            report: &paper.report,
-            recording,
-        };
-        serde_json::to_writer_pretty(f, &file)?;
-        Ok(())
+    finish_report(&done, &md, &paper.report, |path| {
+        recording::paper::write(path, paper)
     })
 }
 
+/// `report.md`, `recording.rrd`, then `report.json` of the tool-chain study.
 fn write_toolchain(study: &ToolchainReport, out: &std::path::Path) -> Result<()> {
-    use std::io::Write;
+    let done = begin_report(out)?;
+    let md = report::toolchain::markdown(study);
+    finish_report(&done, &md, study, |path| {
+        recording::toolchain::write(path, study)
+    })
+}
+
+/// Makes `out` and removes its `report.json`, whose path it returns: until
+/// the report is written again, the folder does not look complete.
+fn begin_report(out: &std::path::Path) -> Result<PathBuf> {
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     let done = out.join("report.json");
     remove_if_present(&done)?;
-    let md = report::toolchain::markdown(study);
+    Ok(done)
+}
+
+/// `report.md` beside `done`, the recording by `record`, and last `done`,
+/// the report with what the recording holds.
+fn finish_report<R: Serialize>(
+    done: &std::path::Path,
+    markdown: &str,
+    report: &R,
+    record: impl FnOnce(&std::path::Path) -> Result<RecordingSummary>,
+) -> Result<()> {
+    use std::io::Write;
+    let out = done
+        .parent()
+        .expect("report.json lies in the output folder");
     diagnostics::atomic::write_atomically(&out.join("report.md"), |f| {
-        Ok(f.write_all(md.as_bytes())?)
+        Ok(f.write_all(markdown.as_bytes())?)
     })?;
-    let recording = recording::toolchain::write(&out.join("recording.rrd"), study)?;
-    diagnostics::atomic::write_atomically(&done, |f| {
-        let file = ReportFile {
-            report: study,
-            recording,
-        };
-        serde_json::to_writer_pretty(f, &file)?;
+    let recording = record(&out.join("recording.rrd"))?;
+    diagnostics::atomic::write_atomically(done, |f| {
+        serde_json::to_writer_pretty(f, &ReportFile { report, recording })?;
         Ok(())
     })
 }

@@ -9,7 +9,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result, bail};
 
-use crate::cosim::{Causality, Fmu, Instance, MAX_SAMPLES, MAX_STOP_TIME, Variable};
+use crate::cosim::{Causality, Fmu, Instance, Variable, check_finite, check_timing};
 use crate::series::TimeSeries;
 
 /// The largest SSP archive read, bytes: FMUs are megabytes, not gigabytes.
@@ -237,28 +237,15 @@ impl System {
     /// the connections, as libcosim, ecos and fmpy sample it: an output that
     /// depends directly on an input shows the input of the step just taken.
     pub fn simulate(&self, run: &SystemRun) -> Result<TimeSeries> {
-        let (stop, step) = (run.stop_time, run.step);
-        if !(step.is_finite() && step > 0.0 && step <= 1.0) {
-            bail!("step = {step} s must be in (0, 1]");
-        }
-        if !(stop.is_finite() && stop >= step && stop <= MAX_STOP_TIME) {
-            bail!("stop time = {stop} s must be in [step, {MAX_STOP_TIME}]");
-        }
-        if stop / step * run.exchanges as f64 > MAX_SAMPLES {
-            bail!(
-                "stop time {stop} s at step {step} s with {} exchanges each is more than {MAX_SAMPLES} communication steps",
-                run.exchanges
-            );
-        }
+        let (stop, step, ex) = (run.stop_time, run.step, run.exchanges);
+        check_timing(stop, step, ex)?;
+        check_finite(&run.overrides)?;
         let mut start_values: Vec<Vec<(String, f64)>> = self
             .components
             .iter()
             .map(|c| c.parameters.clone())
             .collect();
         for (name, value) in &run.overrides {
-            if !value.is_finite() {
-                bail!("{name} = {value} is not a finite number");
-            }
             for (component, variable) in self.targets(name)? {
                 start_values[component].push((variable, *value));
             }
@@ -281,11 +268,7 @@ impl System {
             .zip(&start_values)
             .map(|(c, values)| c.fmu.start(&c.name, values, stop))
             .collect::<Result<_>>()?;
-        if run.exchanges == 0 || run.exchanges > 1000 {
-            bail!("exchanges = {} per sample must be 1..1000", run.exchanges);
-        }
         let steps = (stop / step).round() as usize;
-        let ex = run.exchanges;
         // The instant of exchange j: samples fall exactly on multiples of
         // the step, as in a run without exchanges between them.
         let at = |j: usize| {
@@ -302,30 +285,45 @@ impl System {
                 .map(|n| (n.clone(), Vec::with_capacity(steps + 1)))
                 .collect(),
         };
-        self.transfer(&mut instances)?;
-        for i in 0..=steps {
-            let t = i as f64 * step;
-            if i > 0 {
-                for j in (i - 1) * ex + 1..=i * ex {
-                    let (t0, t1) = (at(j - 1), at(j));
-                    for instance in &mut instances {
-                        instance.step(t0, t1 - t0)?;
-                    }
-                    if j < i * ex {
-                        self.transfer(&mut instances)?;
-                    }
-                }
-            }
+        let sample = |instances: &mut [Instance], series: &mut TimeSeries, t: f64| -> Result<()> {
             series.time.push(t);
             for (port, (_, samples)) in channels.iter().zip(&mut series.channels) {
                 samples.push(instances[port.component].get(&port.var)?);
             }
-            if i > 0 {
-                self.transfer(&mut instances)?;
+            Ok(())
+        };
+        self.transfer(&mut instances)?;
+        sample(&mut instances, &mut series, 0.0)?;
+        for j in 1..=steps * ex {
+            for instance in &mut instances {
+                instance.step(at(j - 1), at(j) - at(j - 1))?;
             }
+            if j % ex == 0 {
+                sample(&mut instances, &mut series, at(j))?;
+            }
+            self.transfer(&mut instances)?;
         }
         for instance in &mut instances {
             instance.terminate()?;
+        }
+        Ok(series)
+    }
+
+    /// `run` recording its channels, bare variable names, from `component`,
+    /// and naming them in the series as that component's FMU does: the
+    /// car's channels as a model trained on the car alone knows them.
+    pub fn simulate_component(&self, run: &SystemRun, component: &str) -> Result<TimeSeries> {
+        let prefixed = SystemRun {
+            channels: run
+                .channels
+                .iter()
+                .map(|c| format!("{component}.{c}"))
+                .collect(),
+            ..run.clone()
+        };
+        let mut series = self.simulate(&prefixed)?;
+        for ((name, _), bare) in series.channels.iter_mut().zip(&run.channels) {
+            name.clone_from(bare);
         }
         Ok(series)
     }

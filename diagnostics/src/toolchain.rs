@@ -274,9 +274,11 @@ fn verdicts(
     fault_runs(scenario)
         .par_iter()
         .map(|(run, corner)| {
-            let mut spec = scenario.spec(run);
-            spec.start_values
-                .push(("fault_corner".into(), f64::from(*corner)));
+            let at_corner = Scenario {
+                fault_corner: *corner,
+                ..scenario.clone()
+            };
+            let mut spec = at_corner.spec(run);
             spec.channels = vec![channel.clone()];
             let judge = |series: TimeSeries| -> Result<Judgement> {
                 let signal = scenario.measure(&series, run.noise_seed)?;
@@ -287,15 +289,14 @@ fn verdicts(
             let in_system = |system: &System, shared: &[(String, f64)]| -> Result<TimeSeries> {
                 let mut overrides = shared.to_vec();
                 overrides.extend(spec.start_values.iter().cloned());
-                let mut series = system.simulate(&SystemRun {
+                let run = SystemRun {
                     overrides,
                     stop_time: spec.stop_time,
                     step: spec.step,
                     exchanges,
-                    channels: vec![format!("{CAR}.{channel}")],
-                })?;
-                series.channels[0].0 = channel.clone();
-                Ok(series)
+                    channels: spec.channels.clone(),
+                };
+                system.simulate_component(&run, CAR)
             };
             let truth = model
                 .labels
