@@ -682,8 +682,8 @@ impl Model for Suspension {
         let result = self.car.advance(h).map_err(|e| e.to_string());
         let after = self.car.time;
         let p = &self.car.params;
-        let [fault, front, rear] = self.car.events();
         let passed = |e: f64| !self.car.reached(before, e) && self.car.reached(after, e);
+        let fault = p.fault.time;
         if p.fault.reduction > 0.0 && passed(fault) {
             event(format!(
                 "t = {fault} s: the {} of corner {} weakens (fault_reduction = {})",
@@ -692,19 +692,8 @@ impl Model for Suspension {
                 p.fault.reduction
             ));
         }
-        if p.road.step_height != 0.0 {
-            if passed(front) {
-                event(format!(
-                    "t = {front} s: the front wheels reach the {} m road step",
-                    p.road.step_height
-                ));
-            }
-            if passed(rear) {
-                event(format!(
-                    "t = {rear} s: the rear wheels reach the {} m road step",
-                    p.road.step_height
-                ));
-            }
+        for message in p.road.step_events(p.speed, p.wheelbase(), passed) {
+            event(message);
         }
         result
     }

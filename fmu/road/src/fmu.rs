@@ -209,16 +209,9 @@ impl Model for RoadFmu {
     fn do_step(&mut self, h: f64, event: &mut dyn FnMut(String)) -> Result<(), String> {
         let before = self.time;
         self.time += h;
-        if self.road.step_height != 0.0 {
-            let times = self.road.step_times(self.speed, self.wheelbase);
-            for (axle, at) in ["front", "rear"].into_iter().zip(times) {
-                if !self.reached(before, at) && self.reached(self.time, at) {
-                    event(format!(
-                        "t = {at} s: the {axle} wheels reach the {} m road step",
-                        self.road.step_height
-                    ));
-                }
-            }
+        let passed = |at: f64| !self.reached(before, at) && self.reached(self.time, at);
+        for message in self.road.step_events(self.speed, self.wheelbase, passed) {
+            event(message);
         }
         Ok(())
     }

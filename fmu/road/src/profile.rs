@@ -79,6 +79,25 @@ impl Road {
     pub fn step_times(&self, speed: f64, wheelbase: f64) -> [f64; 2] {
         [self.step_time, self.step_time + wheelbase / speed]
     }
+
+    /// What to log of the step: a message for each axle whose step time
+    /// `passed` says a step went past.
+    pub fn step_events(
+        &self,
+        speed: f64,
+        wheelbase: f64,
+        passed: impl Fn(f64) -> bool,
+    ) -> impl Iterator<Item = String> {
+        let height = self.step_height;
+        let times = self.step_times(speed, wheelbase);
+        ["front", "rear"]
+            .into_iter()
+            .zip(times)
+            .filter(move |(_, at)| height != 0.0 && passed(*at))
+            .map(move |(axle, at)| {
+                format!("t = {at} s: the {axle} wheels reach the {height} m road step")
+            })
+    }
 }
 
 /// A road with its roughness synthesised.
