@@ -175,7 +175,7 @@ fn bundle_systems(fmus: &Path) -> Result<Vec<PathBuf>, String> {
         let ssd = std::fs::read_to_string(&ssd_path)
             .map_err(|e| format!("{}: {e}", ssd_path.display()))?;
         let mut entries = vec![("SystemStructure.ssd".to_string(), ssd.clone().into_bytes())];
-        for source in component_sources(&ssd) {
+        for source in component_sources(&ssd).map_err(|e| format!("{}: {e}", ssd_path.display()))? {
             let file = source.strip_prefix("resources/").ok_or_else(|| {
                 format!("{}: {source} is not under resources/", ssd_path.display())
             })?;
@@ -201,13 +201,15 @@ fn bundle_systems(fmus: &Path) -> Result<Vec<PathBuf>, String> {
 }
 
 /// The `source` attributes of an SSD's components.
-fn component_sources(ssd: &str) -> Vec<String> {
-    ssd.split("<ssd:Component ")
-        .skip(1)
-        .filter_map(|tag| {
-            let start = tag.find("source=\"")? + "source=\"".len();
-            let end = start + tag[start..].find('"')?;
-            Some(tag[start..end].to_string())
+fn component_sources(ssd: &str) -> Result<Vec<String>, String> {
+    const SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+    let doc = roxmltree::Document::parse(ssd).map_err(|e| format!("not well-formed XML: {e}"))?;
+    doc.descendants()
+        .filter(|n| n.has_tag_name((SSD, "Component")))
+        .map(|c| {
+            c.attribute("source")
+                .map(str::to_string)
+                .ok_or_else(|| "a component has no source".to_string())
         })
         .collect()
 }
