@@ -11,8 +11,9 @@
 //!   (the diagnosis models);
 //! - [`system`], systems of FMUs from SSP archives, on the master of
 //!   [`cosim`];
-//! - [`paper`], the paper run end to end, and [`toolchain`], the car with a
-//!   controller in the loop;
+//! - [`paper`], the paper run end to end, [`toolchain`], the car with a
+//!   controller in the loop, and [`field`], the diagnosis on any road and
+//!   at any speed;
 //! - [`report`] and [`recording`], which render a run and know nothing of
 //!   how it was computed.
 
@@ -24,6 +25,7 @@ pub mod dataset;
 pub mod evaluate;
 pub mod exposure;
 pub mod features;
+pub mod field;
 pub mod health;
 pub mod labels;
 pub mod ml;

@@ -9,15 +9,18 @@ use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 use diagnostics::cosim::{Fmu, RunSpec};
 use diagnostics::dataset::{Dataset, Row, measure_runs};
+use diagnostics::field::{FieldPlan, FieldRunOutput};
 use diagnostics::health::{Exposure, HealthParams, Weighting};
 use diagnostics::labels::LabelTable;
+use diagnostics::model::Model;
+use diagnostics::model::field::FieldModel;
 use diagnostics::model::paper::{Learned, PaperModel, Provenance, TrainParams, holdout_mask};
 use diagnostics::noise::{Noise, add_noise};
 use diagnostics::paper::PaperRun;
 use diagnostics::recording::{self, RecordingSummary};
 use diagnostics::report;
 use diagnostics::scenario::Scenario;
-use diagnostics::series::{Measurement, TimeSeries};
+use diagnostics::series::TimeSeries;
 use diagnostics::system::{System, SystemRun};
 use diagnostics::toolchain::{self, RideParams, Systems, ToolchainReport};
 use serde::Serialize;
@@ -160,10 +163,15 @@ enum Command {
         #[arg(long)]
         dataset_out: Option<PathBuf>,
     },
-    /// Diagnose a run from a CSV file or a fresh FMU run.
+    /// Diagnose a run from a CSV file or a fresh FMU run, by a paper model
+    /// or a field model (`field`'s model.json).
     Diagnose {
         #[arg(long)]
         model: PathBuf,
+        /// The car's forward speed during a CSV recording, m/s, which a
+        /// field model needs (a run's speed is its `V`).
+        #[arg(long, allow_negative_numbers = true)]
+        speed: Option<f64>,
         #[command(flatten)]
         source: Source,
         #[command(flatten)]
@@ -213,6 +221,19 @@ enum Command {
         #[arg(long)]
         rrd: Option<PathBuf>,
     },
+    /// Diagnosis in the field: train the field model through the FMU on
+    /// random roads, speeds and noise, and evaluate it on runs it never saw.
+    /// Writes model.json, features.csv, report.md, recording.rrd and
+    /// report.json (last).
+    Field {
+        #[arg(long)]
+        fmu: PathBuf,
+        /// TOML plan; the full study when absent.
+        #[arg(long)]
+        plan: Option<PathBuf>,
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// The whole paper: sweep, train, validate, Tables 3-5, and the driver's
     /// exposure.
     Paper {
@@ -246,10 +267,10 @@ struct SensorNoise {
 }
 
 impl SensorNoise {
-    /// The noise to add to a signal of `measurement`, if any.
-    fn of(&self, measurement: &Measurement) -> Option<Noise> {
+    /// The noise of r.m.s. `rms` (the model's) to add to a signal, if any.
+    fn of(&self, rms: f64) -> Option<Noise> {
         (!self.no_noise).then_some(Noise {
-            rms: measurement.noise_rms,
+            rms,
             seed: self.noise_seed,
         })
     }
@@ -263,9 +284,9 @@ fn signal_of(
     noise: &SensorNoise,
 ) -> Result<(Vec<f64>, Option<Noise>)> {
     let m = &model.measurement;
-    let series = source.series(m.stop_time(), m.step(), &m.channel)?;
+    let series = source.series(m.stop_time(), m.step(), std::slice::from_ref(&m.channel))?;
     let clean = m.analysed(&series).with_context(|| source.name())?;
-    let noise = noise.of(m);
+    let noise = noise.of(m.noise_rms);
     let signal = match &noise {
         Some(n) => add_noise(&clean, n.rms, n.seed),
         None => clean,
@@ -301,9 +322,9 @@ struct Source {
 }
 
 impl Source {
-    /// The CSV file's series, or `channel` of a run to `stop_time` at
+    /// The CSV file's series, or `channels` of a run to `stop_time` at
     /// `step`.
-    fn series(&self, stop_time: f64, step: f64, channel: &str) -> Result<TimeSeries> {
+    fn series(&self, stop_time: f64, step: f64, channels: &[String]) -> Result<TimeSeries> {
         match (&self.csv, &self.fmu, &self.ssp) {
             (Some(csv), None, None) => TimeSeries::read_csv(csv),
             (None, Some(fmu), None) => {
@@ -311,7 +332,7 @@ impl Source {
                     start_values: self.set.clone(),
                     stop_time,
                     step,
-                    channels: vec![channel.to_string()],
+                    channels: channels.to_vec(),
                 };
                 Fmu::open(fmu)?.simulate(&spec, "run")
             }
@@ -321,7 +342,7 @@ impl Source {
                     stop_time,
                     step,
                     exchanges: self.exchanges,
-                    channels: vec![channel.to_string()],
+                    channels: channels.to_vec(),
                 };
                 System::open(ssp)?.simulate_component(&run, &self.car)
             }
@@ -412,6 +433,102 @@ fn write_toolchain(study: &ToolchainReport, out: &std::path::Path) -> Result<()>
     finish_report(&done, &md, study, |path| {
         recording::toolchain::write(path, study)
     })
+}
+
+/// `model.json`, `features.csv`, `report.md`, `recording.rrd`, then
+/// `report.json` of the field study.
+fn write_field(field: &FieldRunOutput, out: &std::path::Path) -> Result<()> {
+    let done = begin_report(out)?;
+    field.model.save(&out.join("model.json"))?;
+    field.write_features(&out.join("features.csv"))?;
+    let md = report::field::markdown(&field.report);
+    finish_report(&done, &md, &field.report, |path| {
+        recording::field::write(path, field, &md)
+    })
+}
+
+/// The forward speed of a run from `source`: its `V` (or a component's
+/// `V` in a system), else the FMU's own.
+fn run_speed(source: &Source) -> Result<f64> {
+    let set = source
+        .set
+        .iter()
+        .rev()
+        .find(|(name, _)| name == "V" || name.rsplit_once('.').is_some_and(|(_, n)| n == "V"));
+    match (set, &source.fmu) {
+        (Some((_, v)), _) => Ok(*v),
+        (None, Some(fmu)) => Fmu::open(fmu)?
+            .parameters()
+            .into_iter()
+            .find(|(name, _)| name == "V")
+            .map(|(_, v)| v)
+            .context("the FMU has no parameter V, the car's forward speed"),
+        (None, None) => {
+            bail!("give --set V=... (m/s): a field model needs the car's forward speed")
+        }
+    }
+}
+
+/// A verdict on stdout: as one JSON object with the sensor noise added
+/// (`where_` says where it went), or as text and a line on the noise.
+fn print_verdict<V: Serialize>(
+    verdict: &V,
+    text: &str,
+    noise: Option<Noise>,
+    where_: &str,
+    json: bool,
+) -> Result<()> {
+    if json {
+        #[derive(Serialize)]
+        struct Out<'a, V> {
+            #[serde(flatten)]
+            verdict: &'a V,
+            /// The sensor noise added, if any.
+            noise: Option<Noise>,
+        }
+        println!("{}", serde_json::to_string_pretty(&Out { verdict, noise })?);
+    } else {
+        print!("{text}");
+        match noise {
+            Some(n) => println!(
+                "sensor noise added: {} r.m.s.{where_}, seed {} (--no-noise for none)",
+                n.rms, n.seed
+            ),
+            None => println!("no sensor noise added"),
+        }
+    }
+    Ok(())
+}
+
+/// A field model's verdict on a recording from `source`.
+fn diagnose_field(
+    model: &FieldModel,
+    source: &Source,
+    noise: &SensorNoise,
+    speed: Option<f64>,
+    json: bool,
+    rrd: Option<&std::path::Path>,
+) -> Result<()> {
+    let speed = match (speed, source.csv.is_some()) {
+        (Some(v), true) => v,
+        (None, true) => bail!(
+            "give --speed V (m/s): a field model needs the car's forward speed, which a CSV does not hold"
+        ),
+        (Some(_), false) => {
+            bail!("--speed is for a CSV; a run's speed is its V (--set V=...)")
+        }
+        (None, false) => run_speed(source)?,
+    };
+    let s = &model.sensors;
+    let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels())?;
+    let noise = noise.of(s.noise_rms);
+    let verdict = model
+        .diagnose(&series, speed, noise.as_ref())
+        .with_context(|| source.name())?;
+    if let Some(path) = rrd {
+        recording::field::write_diagnosis(path, model, &series, &verdict)?;
+    }
+    print_verdict(&verdict, &verdict.text(), noise, " on each channel", json)
 }
 
 /// Makes `out` and removes its `report.json`, whose path it returns: until
@@ -702,39 +819,28 @@ fn run(cli: Cli) -> Result<()> {
         }
         Command::Diagnose {
             model,
+            speed,
             source,
             noise,
             json,
             rrd,
         } => {
-            let model = PaperModel::load(&model)?;
+            let model = match Model::load(&model)? {
+                Model::Paper(model) => model,
+                Model::Field(model) => {
+                    return diagnose_field(&model, &source, &noise, speed, json, rrd.as_deref());
+                }
+            };
+            if speed.is_some() {
+                bail!("--speed is for a field model; a paper model knows its one speed");
+            }
             let (signal, noise) = signal_of(&model, &source, &noise)?;
             let verdict = model.diagnose(&signal).with_context(|| source.name())?;
             if let Some(path) = rrd {
                 recording::diagnosis::write(&path, &model, &signal, &verdict)?;
             }
-            if json {
-                #[derive(Serialize)]
-                struct Out<'a> {
-                    #[serde(flatten)]
-                    verdict: &'a diagnostics::model::paper::Verdict,
-                    /// The sensor noise added, if any.
-                    noise: Option<Noise>,
-                }
-                let out = Out {
-                    verdict: &verdict,
-                    noise,
-                };
-                println!("{}", serde_json::to_string_pretty(&out)?);
-            } else {
-                print!("{}", verdict.text());
-                match noise {
-                    Some(n) => println!(
-                        "sensor noise added: {} r.m.s., seed {} (--no-noise for none)",
-                        n.rms, n.seed
-                    ),
-                    None => println!("no sensor noise added"),
-                }
+            print_verdict(&verdict, &verdict.text(), noise, "", json)?;
+            if !json {
                 for c in &verdict.clusters {
                     println!(
                         "cluster {}: distance {:.4}, boundary {:.4}",
@@ -754,7 +860,7 @@ fn run(cli: Cli) -> Result<()> {
             json,
             rrd,
         } => {
-            let series = source.series(stop_time, step, &channel)?;
+            let series = source.series(stop_time, step, std::slice::from_ref(&channel))?;
             let params = HealthParams {
                 weighting,
                 daily_hours,
@@ -813,6 +919,17 @@ fn run(cli: Cli) -> Result<()> {
             };
             let study = toolchain::study(&systems, &model, &scenario, &ride)?;
             write_toolchain(&study, &out)?;
+            println!("report: {}", out.join("report.md").display());
+        }
+        Command::Field { fmu, plan, out } => {
+            let plan = match plan {
+                Some(path) => FieldPlan::read(&path)?,
+                None => FieldPlan::default(),
+            };
+            let field = diagnostics::field::run(&fmu, &plan)?;
+            write_field(&field, &out)?;
+            println!("field: {}", field.report.cost.summary());
+            println!("recording: {}", out.join("recording.rrd").display());
             println!("report: {}", out.join("report.md").display());
         }
         Command::Paper {

@@ -81,7 +81,7 @@ impl Road {
 
     /// FMU start values that make this road; `step_time` is inside the
     /// analysis window.
-    fn start_values(self, step_time: f64) -> Vec<(String, f64)> {
+    pub fn start_values(self, step_time: f64) -> Vec<(String, f64)> {
         let v = |pairs: &[(&str, f64)]| pairs.iter().map(|(n, x)| (n.to_string(), *x)).collect();
         match self {
             Road::Usual => Vec::new(),

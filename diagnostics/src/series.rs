@@ -1,6 +1,7 @@
 //! Time series as FMUs produce them and as `fmpy simulate --output-file`
 //! writes them: a `time` column plus named channels.
 
+use std::borrow::Cow;
 use std::ops::Range;
 use std::path::Path;
 
@@ -88,21 +89,8 @@ impl Measurement {
     /// model is resampled to its rate first; a slower one lacks the upper
     /// band the features need and is refused, as is an uneven time axis.
     pub fn analysed(&self, series: &TimeSeries) -> Result<Vec<f64>> {
-        let rate = series.sample_rate()?;
-        let resampled;
-        let series = if (rate / self.sample_rate - 1.0).abs() < 1e-6 {
-            series
-        } else if rate > self.sample_rate {
-            resampled = series.resampled(self.sample_rate)?;
-            &resampled
-        } else {
-            bail!(
-                "the series is sampled at {rate} Hz, below the model's {} Hz \
-                 (a faster one is resampled)",
-                self.sample_rate
-            );
-        };
-        let range = self.range(series)?;
+        let series = series.at_rate(self.sample_rate)?;
+        let range = self.range(&series)?;
         Ok(series.channel(&self.channel)?[range].to_vec())
     }
 }
@@ -140,6 +128,24 @@ impl TimeSeries {
             bail!("the time column is not sampled at a constant interval");
         }
         Ok(1.0 / step)
+    }
+
+    /// This series at a model's `rate`, Hz: itself, or resampled when it is
+    /// sampled faster. A slower one lacks the upper band the model's
+    /// features need and is refused, as is an uneven time axis.
+    pub fn at_rate(&self, rate: f64) -> Result<Cow<'_, TimeSeries>> {
+        let own = self.sample_rate()?;
+        if (own / rate - 1.0).abs() < 1e-6 {
+            Ok(Cow::Borrowed(self))
+        } else if own > rate {
+            Ok(Cow::Owned(self.resampled(rate)?))
+        } else {
+            // Rounded: a rate read off a time column carries its rounding.
+            let own = (own * 1e6).round() / 1e6;
+            bail!(
+                "the series is sampled at {own} Hz, below the model's {rate} Hz (a faster one is resampled)"
+            )
+        }
     }
 
     /// The first sample at or after `t`.

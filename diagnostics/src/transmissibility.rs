@@ -10,9 +10,11 @@ use std::f64::consts::PI;
 use anyhow::{Result, bail};
 use realfft::RealFftPlanner;
 use realfft::num_complex::Complex;
+use serde::{Deserialize, Serialize};
 
 /// How the spectra are estimated.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct WelchParams {
     /// Samples per segment (a power of two is fastest).
     pub segment: usize,

@@ -294,6 +294,19 @@ fn toolchain() -> Result<(), String> {
         .arg(target_dir().join("toolchain")))
 }
 
+/// The field study into `target/field`: the field model trained and
+/// evaluated through the bundled car.
+fn field() -> Result<(), String> {
+    let fmu = bundle()?;
+    run(cargo().args(["build", "--release", "--package", "diagnostics"]))?;
+    run(Command::new(target_dir().join("release/diagnostics"))
+        .arg("field")
+        .arg("--fmu")
+        .arg(&fmu)
+        .arg("--out")
+        .arg(target_dir().join("field")))
+}
+
 /// `docs/viewer-*.png`: each tab of the paper recording's layout in the web
 /// viewer, in headless Chromium (Debian's, from `.ci/setup`), from one
 /// recording per tab laid out with that tab alone.
@@ -364,11 +377,12 @@ fn main() -> ExitCode {
             })
         }
         "paper" => bundle().and_then(|fmu| paper(&fmu, &target_dir().join("paper"), "release")),
+        "field" => field(),
         "screenshot" => screenshot(),
         "toolchain" => toolchain(),
         "test" => test(),
         _ => Err(
-            "usage: cargo xtask <bundle | model-description | paper | screenshot | test | toolchain>"
+            "usage: cargo xtask <bundle | field | model-description | paper | screenshot | test | toolchain>"
                 .into(),
         ),
     };

@@ -4,7 +4,10 @@
 //!
 //! - [`paper`]: the paper's pipeline (z-score, PCA, K-means, network) on
 //!   one channel.
+//! - [`field`]: corner, component and severity from eight accelerometers
+//!   and the speed, on any road.
 
+pub mod field;
 pub mod paper;
 
 use std::path::Path;
@@ -42,4 +45,25 @@ pub(crate) fn load<T: DeserializeOwned>(path: &Path, version: u32) -> Result<T> 
     }
     serde_json::from_value(value)
         .with_context(|| format!("{} is not a valid model file", path.display()))
+}
+
+/// A model file of either kind.
+pub enum Model {
+    Paper(Box<paper::PaperModel>),
+    Field(Box<field::FieldModel>),
+}
+
+impl Model {
+    /// Reads a model file: a field model by its `kind`, else a paper model.
+    pub fn load(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("cannot read {}", path.display()))?;
+        let kind = serde_json::from_str::<serde_json::Value>(&text)
+            .ok()
+            .and_then(|v| v.get("kind").and_then(|k| k.as_str().map(String::from)));
+        match kind.as_deref() {
+            Some(field::KIND) => Ok(Model::Field(Box::new(field::FieldModel::load(path)?))),
+            _ => Ok(Model::Paper(Box::new(paper::PaperModel::load(path)?))),
+        }
+    }
 }

@@ -69,3 +69,15 @@ pub const HEALTH_FIGURES: &str = "health/figures";
 pub const SEAT: &str = "toolchain/seat";
 pub const RIDE_TABLE: &str = "toolchain/ride";
 pub const VERDICT_TABLE: &str = "toolchain/verdicts";
+
+/// The field study: its feature space (PCA of the model's scaled inputs),
+/// the training cloud and the held-out runs; corner transmissibility
+/// curves, healthy and faulty, below `TRANSMISSIBILITY` then
+/// `corner{n}/{example}`; the confusion matrix and the report.
+pub const FIELD_TRAINING: &str = "field/feature_space/training";
+pub const FIELD_HELD_OUT: &str = "field/feature_space/held_out";
+pub const FIELD_UNKNOWN: &str = "field/feature_space/unknown";
+pub const TRANSMISSIBILITY: &str = "field/transmissibility";
+pub const FIELD_CONFUSION_IMAGE: &str = "field/confusion_matrix";
+pub const FIELD_CONFUSION_TABLE: &str = "field/confusion_matrix_table";
+pub const FIELD_REPORT: &str = "field/report";

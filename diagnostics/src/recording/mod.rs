@@ -4,12 +4,14 @@
 //! - [`paper`]: the paper run, with the default layout;
 //! - [`diagnosis`]: one diagnosis among the model's clusters;
 //! - [`health`]: one exposure to vibration;
-//! - [`toolchain`]: the car with and without a controller in the loop.
+//! - [`toolchain`]: the car with and without a controller in the loop;
+//! - [`field`]: the field model's feature space, features and confusion.
 
 pub mod blueprint;
 mod clusters;
 pub mod diagnosis;
 pub mod entities;
+pub mod field;
 pub mod health;
 pub mod paper;
 pub mod toolchain;
@@ -91,6 +93,49 @@ impl Writer {
         self.rec
             .log_static(path, &rerun::BarChart::new(values).with_abscissa(at))?;
         Ok(())
+    }
+
+    /// A confusion matrix (rows: true class) as a heat map at `image` and
+    /// a markdown table at `table_path`.
+    fn confusion(
+        &mut self,
+        image: &str,
+        table_path: &str,
+        classes: &[String],
+        confusion_matrix: &[Vec<usize>],
+    ) -> Result<()> {
+        // 40 px cells, white to blue by the share of the true class.
+        let n = confusion_matrix.len();
+        let cell = 40usize;
+        let side = n * cell;
+        let mut rgb = vec![0u8; side * side * 3];
+        for (r, row) in confusion_matrix.iter().enumerate() {
+            let total = row.iter().sum::<usize>().max(1) as f64;
+            for (c, &v) in row.iter().enumerate() {
+                let share = v as f64 / total;
+                let color = [
+                    (255.0 * (1.0 - share)) as u8,
+                    (255.0 * (1.0 - 0.6 * share)) as u8,
+                    255,
+                ];
+                for y in r * cell..(r + 1) * cell {
+                    for x in c * cell..(c + 1) * cell {
+                        rgb[(y * side + x) * 3..(y * side + x) * 3 + 3].copy_from_slice(&color);
+                    }
+                }
+            }
+        }
+        let image = self.entity(image);
+        self.rec.log_static(
+            image,
+            &rerun::Image::from_rgb24(rgb, [side as u32, side as u32]),
+        )?;
+        let mut table = format!(
+            "rows: true class, columns: predicted ({})\n\n",
+            classes.join(", ")
+        );
+        crate::report::confusion(&mut table, classes, confusion_matrix);
+        self.text(table_path, table)
     }
 
     /// A static markdown document.

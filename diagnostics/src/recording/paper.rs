@@ -16,7 +16,7 @@ use crate::exposure::ExposureRow;
 use crate::health::{CAUTION_AW, Exposure};
 use crate::model::paper::PaperModel;
 use crate::paper::PaperRun;
-use crate::report::{confusion, paper as report};
+use crate::report::paper as report;
 use crate::scenario::{Road, Run, Scenario};
 
 /// Writes the recording of a paper run to `path`, with the default layout.
@@ -146,38 +146,12 @@ impl Writer {
             self.bars(chart, &iterations, values)?;
         }
 
-        // 40 px cells, white to blue by the share of the true class.
-        let n = confusion_matrix.len();
-        let cell = 40usize;
-        let side = n * cell;
-        let mut rgb = vec![0u8; side * side * 3];
-        for (r, row) in confusion_matrix.iter().enumerate() {
-            let total = row.iter().sum::<usize>().max(1) as f64;
-            for (c, &v) in row.iter().enumerate() {
-                let share = v as f64 / total;
-                let color = [
-                    (255.0 * (1.0 - share)) as u8,
-                    (255.0 * (1.0 - 0.6 * share)) as u8,
-                    255,
-                ];
-                for y in r * cell..(r + 1) * cell {
-                    for x in c * cell..(c + 1) * cell {
-                        rgb[(y * side + x) * 3..(y * side + x) * 3 + 3].copy_from_slice(&color);
-                    }
-                }
-            }
-        }
-        let image = self.entity(e::CONFUSION_IMAGE);
-        self.rec.log_static(
-            image,
-            &rerun::Image::from_rgb24(rgb, [side as u32, side as u32]),
-        )?;
-        let mut table = format!(
-            "rows: true class, columns: predicted ({})\n\n",
-            classes.join(", ")
-        );
-        confusion(&mut table, classes, confusion_matrix);
-        self.text(e::CONFUSION_TABLE, table)
+        self.confusion(
+            e::CONFUSION_IMAGE,
+            e::CONFUSION_TABLE,
+            classes,
+            confusion_matrix,
+        )
     }
 
     /// Each figure of each road against the fault reduction, as curves on

@@ -2,8 +2,10 @@
 //! per kind of run.
 //!
 //! - [`paper`]: Tables 3-5, the validation and the driver's exposure;
-//! - [`toolchain`]: the ride and the diagnosis with a controller in the loop.
+//! - [`toolchain`]: the ride and the diagnosis with a controller in the loop;
+//! - [`field`]: the field model's held-out evaluation against its targets.
 
+pub mod field;
 pub mod paper;
 pub mod toolchain;
 

@@ -1,0 +1,1016 @@
+//! Diagnosis in the field, end to end: a training sweep through the FMU over
+//! random roads, speeds, sensor noise, corners, components and severities;
+//! the field model fitted on it; and an evaluation on runs it never saw,
+//! held out by road seed, speed, road class and noise level, and on the
+//! paper's roads. What it computes is data, which the report and recording
+//! modules render.
+
+use std::path::Path;
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::cosim::{Fmu, MAX_STOP_TIME, RunSpec};
+use crate::model::field::{
+    CLASSES, Component, Condition, FeatureParams, FieldModel, FieldVerdict, Sample, Sensors,
+    TrainParams, class_names, with_noise,
+};
+use crate::noise::{Noise, seeds};
+use crate::scenario::{Road, Sweep};
+use crate::series::TimeSeries;
+use crate::transmissibility::Curve;
+
+/// A road of the field study.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FieldRoad {
+    /// A random road of ISO 8608 class 1-8 (A-H), a fresh seed each run.
+    Iso(u8),
+    /// One of the paper's roads.
+    Paper(Road),
+}
+
+impl FieldRoad {
+    pub fn name(self) -> String {
+        match self {
+            FieldRoad::Iso(class) => format!("class {}", iso_letter(class)),
+            FieldRoad::Paper(road) => road.label().to_string(),
+        }
+    }
+
+    fn check(self) -> Result<()> {
+        match self {
+            FieldRoad::Iso(class) if !(1..=8).contains(&class) => {
+                bail!("iso = {class} must be an ISO 8608 class 1-8 (A-H)")
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// FMU start values that make this road; `road_seed` picks the random
+    /// road's realisation, and the paper's steps come half way through.
+    fn start_values(self, road_seed: i32, seconds: f64) -> Vec<(String, f64)> {
+        match self {
+            FieldRoad::Iso(class) => vec![
+                ("road_class".into(), f64::from(class)),
+                ("road_amplitude".into(), 0.0),
+                ("road_seed".into(), f64::from(road_seed)),
+            ],
+            FieldRoad::Paper(road) => road.start_values(seconds / 2.0),
+        }
+    }
+}
+
+fn iso_letter(class: u8) -> char {
+    char::from(b'A' + class.saturating_sub(1))
+}
+
+/// Runs of one kind: every condition on every road at every speed,
+/// `repeats` times, the noise levels taken in turn.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunSet {
+    pub name: String,
+    /// What the set holds out, for the report.
+    #[serde(default)]
+    pub description: String,
+    pub roads: Vec<FieldRoad>,
+    /// m/s.
+    pub speeds: Vec<f64>,
+    /// Sensor noise levels, r.m.s., m/s2.
+    pub noise: Vec<f64>,
+    #[serde(default = "one")]
+    pub repeats: usize,
+}
+
+fn one() -> usize {
+    1
+}
+
+impl RunSet {
+    fn new(
+        name: &str,
+        description: &str,
+        roads: &[FieldRoad],
+        speeds: &[f64],
+        noise: &[f64],
+    ) -> Self {
+        RunSet {
+            name: name.into(),
+            description: description.into(),
+            roads: roads.to_vec(),
+            speeds: speeds.to_vec(),
+            noise: noise.to_vec(),
+            repeats: 1,
+        }
+    }
+
+    fn check(&self) -> Result<()> {
+        let name = &self.name;
+        let what = || format!("run set '{name}'");
+        if self.roads.is_empty() || self.speeds.is_empty() || self.noise.is_empty() {
+            bail!(
+                "{}: roads, speeds and noise must each name at least one",
+                what()
+            );
+        }
+        for road in &self.roads {
+            road.check().with_context(what)?;
+        }
+        if let Some(v) = self
+            .speeds
+            .iter()
+            .find(|v| !(v.is_finite() && **v > 0.0 && **v <= 100.0))
+        {
+            bail!("{}: speed {v} m/s must be in (0, 100]", what());
+        }
+        if let Some(n) = self
+            .noise
+            .iter()
+            .find(|n| !(n.is_finite() && **n >= 0.0 && **n <= 10.0))
+        {
+            bail!("{}: noise {n} m/s2 must be in [0, 10]", what());
+        }
+        if self.repeats == 0 {
+            bail!("{}: repeats must be at least 1", what());
+        }
+        Ok(())
+    }
+}
+
+/// What the field study simulates, trains and evaluates; the defaults are
+/// the full study, and a TOML file may change any part.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FieldPlan {
+    /// Length of each run, s, at the sensors' rate.
+    pub seconds: f64,
+    pub seed: u64,
+    /// Fault reductions of every corner and component, percent.
+    pub reductions: Sweep,
+    /// Healthy runs per road, speed and repeat: enough that the false
+    /// alarms are counted on as many healthy cars as faulty ones of one
+    /// component.
+    pub healthy_runs: usize,
+    pub sensors: Sensors,
+    pub features: FeatureParams,
+    pub train: TrainParams,
+    pub training: RunSet,
+    pub evaluation: Vec<RunSet>,
+    /// The population the targets are measured on.
+    pub target: TargetRegion,
+}
+
+/// Where the field targets are measured: held-out runs of these road
+/// classes, speeds and noise levels.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TargetRegion {
+    pub classes: Vec<u8>,
+    pub speed_min: f64,
+    pub speed_max: f64,
+    pub noise_max: f64,
+}
+
+/// The trained speeds, m/s: each about 1.2 times the last. What the road
+/// still moves in the features through the other corners changes with the
+/// time the rear wheels take to reach the front's road, (a + b) / V; a
+/// step of a fifth in speed keeps neighbours alike.
+const TRAINED_SPEEDS: [f64; 11] = [5.0, 6.0, 7.0, 8.5, 10.0, 12.0, 14.5, 17.5, 21.0, 25.0, 30.0];
+
+impl Default for FieldPlan {
+    fn default() -> Self {
+        use FieldRoad::{Iso, Paper};
+        let trained = [Iso(1), Iso(3)];
+        FieldPlan {
+            seconds: 60.0,
+            seed: 8608,
+            reductions: Sweep {
+                from: 10.0,
+                to: 100.0,
+                step: 10.0,
+            },
+            healthy_runs: 40,
+            sensors: Sensors::default(),
+            features: FeatureParams::default(),
+            train: TrainParams::default(),
+            training: RunSet::new(
+                "training",
+                "classes A and C, 5-30 m/s in steps of about a fifth, noise 0.005-0.05 m/s2",
+                &trained,
+                &TRAINED_SPEEDS,
+                &[0.005, 0.02, 0.05],
+            ),
+            evaluation: vec![
+                RunSet::new(
+                    "road seeds",
+                    "the trained classes, speeds and noise levels on road seeds not trained on",
+                    &trained,
+                    &[8.5, 14.5, 21.0],
+                    &[0.005, 0.02],
+                ),
+                RunSet::new(
+                    "speeds between",
+                    "speeds between the trained ones",
+                    &trained,
+                    &[7.7, 9.2, 11.0, 13.2, 16.0, 19.2, 23.0],
+                    &[0.005, 0.02],
+                ),
+                RunSet::new(
+                    "speeds beyond",
+                    "speeds below and above the trained 5-30 m/s",
+                    &trained,
+                    &[3.0, 35.0],
+                    &[0.005, 0.02],
+                ),
+                RunSet::new(
+                    "class between",
+                    "class B, between the trained A and C",
+                    &[Iso(2)],
+                    &[10.0, 20.0],
+                    &[0.005, 0.02],
+                ),
+                RunSet::new(
+                    "classes beyond",
+                    "classes D and E, rougher than any trained",
+                    &[Iso(4), Iso(5)],
+                    &[10.0, 20.0],
+                    &[0.005, 0.02],
+                ),
+                RunSet::new(
+                    "noise",
+                    "noise levels not trained on: 0.01 and 0.035 between, 0.1 beyond",
+                    &trained,
+                    &[15.0],
+                    &[0.01, 0.035, 0.1],
+                ),
+                RunSet {
+                    repeats: 1,
+                    ..RunSet::new(
+                        "paper roads",
+                        "the paper's 5 mm and 15 mm sines and its +/-1 cm steps",
+                        &[
+                            Paper(Road::Usual),
+                            Paper(Road::HighSine),
+                            Paper(Road::StepUp),
+                            Paper(Road::StepDown),
+                        ],
+                        &[10.0],
+                        &[0.01],
+                    )
+                },
+            ],
+            target: TargetRegion {
+                classes: vec![1, 2, 3],
+                speed_min: 8.0,
+                speed_max: 25.0,
+                noise_max: 0.02,
+            },
+        }
+    }
+}
+
+impl FieldPlan {
+    pub fn read(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("cannot read {}", path.display()))?;
+        let plan: FieldPlan = toml::from_str(&text)
+            .with_context(|| format!("{} is not a valid field plan", path.display()))?;
+        plan.check()
+            .with_context(|| format!("{} is not a valid field plan", path.display()))?;
+        Ok(plan)
+    }
+
+    pub fn check(&self) -> Result<()> {
+        if !(self.seconds.is_finite() && self.seconds > 0.0 && self.seconds <= MAX_STOP_TIME) {
+            bail!("seconds = {} must be in (0, {MAX_STOP_TIME}]", self.seconds);
+        }
+        self.sensors.check()?;
+        if self.seconds < self.sensors.min_seconds {
+            bail!(
+                "seconds = {} is shorter than the {} s a diagnosis needs (sensors.min_seconds)",
+                self.seconds,
+                self.sensors.min_seconds
+            );
+        }
+        self.features.check(self.sensors.sample_rate)?;
+        self.train.check()?;
+        self.reductions.check("reductions")?;
+        if self.reductions.values().iter().any(|r| *r <= 0.0) {
+            bail!("reductions must be above 0: the healthy runs are healthy_runs");
+        }
+        if self.healthy_runs == 0 {
+            bail!("healthy_runs must be at least 1");
+        }
+        self.training.check()?;
+        for set in &self.evaluation {
+            set.check()?;
+        }
+        if self
+            .training
+            .roads
+            .iter()
+            .any(|r| matches!(r, FieldRoad::Paper(_)))
+        {
+            bail!("the training set takes random ISO 8608 roads only");
+        }
+        let t = &self.target;
+        if !(t.speed_min.is_finite() && t.speed_min <= t.speed_max && t.noise_max >= 0.0) {
+            bail!("target: speed_min <= speed_max and noise_max >= 0 are needed");
+        }
+        if let Some(c) = t.classes.iter().find(|c| !(1..=8).contains(*c)) {
+            bail!("target.classes: {c} is not an ISO 8608 class 1-8 (A-H)");
+        }
+        Ok(())
+    }
+
+    /// Every condition a set runs, healthy ones first.
+    fn conditions(&self) -> Vec<Condition> {
+        let mut all = vec![Condition::HEALTHY; self.healthy_runs];
+        for corner in 1..=4 {
+            for component in Component::ALL {
+                for r in self.reductions.values() {
+                    all.push(Condition::fault(corner, component, r));
+                }
+            }
+        }
+        all
+    }
+
+    /// The runs of `set`, each with its own road and noise seeds, drawn in
+    /// order from the plan's seed and the set's place, so that any thread
+    /// count makes the same runs.
+    pub fn runs(&self, set: &RunSet, place: usize) -> Vec<FieldRun> {
+        let mut draws = seeds(self.seed.wrapping_add(place as u64 * 1_000_003));
+        let mut runs = Vec::new();
+        for road in &set.roads {
+            for &speed in &set.speeds {
+                for repeat in 0..set.repeats {
+                    for condition in self.conditions() {
+                        let noise = set.noise[runs.len() % set.noise.len()];
+                        let id = format!(
+                            "{}/{}/{speed}/{}/{}",
+                            set.name,
+                            road.name(),
+                            repeat,
+                            runs.len()
+                        );
+                        runs.push(FieldRun {
+                            id,
+                            set: set.name.clone(),
+                            road: *road,
+                            speed,
+                            noise,
+                            // The FMU's seed is a 31-bit Integer.
+                            road_seed: (draws.next().expect("endless") >> 33) as i32,
+                            noise_seed: draws.next().expect("endless"),
+                            condition,
+                        });
+                    }
+                }
+            }
+        }
+        runs
+    }
+}
+
+/// One simulated recording of the field study.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FieldRun {
+    pub id: String,
+    pub set: String,
+    pub road: FieldRoad,
+    pub speed: f64,
+    pub noise: f64,
+    pub road_seed: i32,
+    pub noise_seed: u64,
+    pub condition: Condition,
+}
+
+impl FieldRun {
+    /// The FMU run: the condition held from the start.
+    pub fn spec(&self, plan: &FieldPlan) -> RunSpec {
+        let mut start_values = self.road.start_values(self.road_seed, plan.seconds);
+        start_values.push(("V".into(), self.speed));
+        start_values.push(("fault_time".into(), 0.0));
+        if let Condition {
+            corner: Some(corner),
+            component: Some(component),
+            reduction,
+        } = self.condition
+        {
+            start_values.push(("fault_corner".into(), corner as f64));
+            start_values.push(("fault_component".into(), f64::from(component.code())));
+            start_values.push(("fault_reduction".into(), reduction / 100.0));
+        }
+        RunSpec {
+            start_values,
+            stop_time: plan.seconds,
+            step: 1.0 / plan.sensors.sample_rate,
+            channels: plan.sensors.channels(),
+        }
+    }
+
+    /// The run's analysed channels with its sensor noise, each channel's
+    /// noise drawn from its own seed.
+    pub fn measure(&self, plan: &FieldPlan, series: &TimeSeries) -> Result<Vec<Vec<f64>>> {
+        let clean = plan.sensors.analysed(series)?;
+        Ok(with_noise(&clean, self.noise, self.noise_seed))
+    }
+
+    /// The sample the model learns from or is tested on.
+    fn sample(&self, plan: &FieldPlan, fmu: &Fmu) -> Result<Sample> {
+        let series = fmu
+            .simulate(&self.spec(plan), &self.id)
+            .with_context(|| format!("run {}", self.id))?;
+        let channels = self.measure(plan, &series)?;
+        Ok(Sample {
+            features: plan
+                .features
+                .extract(&channels, plan.sensors.sample_rate)
+                .with_context(|| format!("run {}", self.id))?,
+            speed: self.speed,
+            condition: self.condition,
+        })
+    }
+}
+
+/// Every run simulated and its features extracted, in parallel, one FMU
+/// instance per run.
+fn sample_runs(plan: &FieldPlan, fmu: &Fmu, runs: &[FieldRun], what: &str) -> Result<Vec<Sample>> {
+    let bar = crate::progress::bar(runs.len(), what);
+    let samples = runs
+        .par_iter()
+        .map(|run| {
+            let s = run.sample(plan, fmu);
+            bar.inc(1);
+            s
+        })
+        .collect::<Result<Vec<_>>>();
+    bar.finish_and_clear();
+    samples
+}
+
+/// A held-out run and what the model said of it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Judged {
+    pub run: FieldRun,
+    pub predicted: Condition,
+    pub unknown: bool,
+    pub confidence: f64,
+    pub novelty: f64,
+}
+
+impl Judged {
+    fn truth(&self) -> usize {
+        self.run.condition.class()
+    }
+
+    /// Healthy called healthy, or the faulty corner and component named.
+    pub fn right(&self) -> bool {
+        self.predicted.class() == self.truth()
+    }
+}
+
+/// The figures of a group of judged runs.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Metrics {
+    pub runs: usize,
+    /// Truth by row, prediction by column, in class order (healthy, then
+    /// corner by corner, spring before damper).
+    pub confusion: Vec<Vec<usize>>,
+    /// Share of runs right: the class named.
+    pub right: f64,
+    pub unknown: f64,
+    /// Share of runs wrong and not flagged unknown: confidently wrong.
+    pub wrong_trusted: f64,
+    /// Corner and component right, among faults of 30 % or more.
+    pub located_30: Option<f64>,
+    pub faults_30: usize,
+    /// Healthy cars called faulty (flagged unknown or not).
+    pub false_alarms: Option<f64>,
+    pub healthy_runs: usize,
+    /// Mean absolute error of the reduction, percentage points, among
+    /// faults of 30 % or more whose corner and component are right.
+    pub severity_mae_30: Option<f64>,
+    /// Faults of 50 % or more called healthy without being flagged unknown.
+    pub missed_50: usize,
+    /// Share of faults detected (called faulty), by component and reduction.
+    pub detection: Vec<Detection>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Detection {
+    pub component: Component,
+    pub reduction: f64,
+    pub runs: usize,
+    pub detected: f64,
+    /// The corner and component named right.
+    pub located: f64,
+}
+
+fn share(n: usize, of: usize) -> Option<f64> {
+    (of > 0).then(|| n as f64 / of as f64)
+}
+
+impl Metrics {
+    pub fn of(judged: &[&Judged]) -> Self {
+        let mut confusion = vec![vec![0; CLASSES]; CLASSES];
+        for j in judged {
+            confusion[j.truth()][j.predicted.class()] += 1;
+        }
+        let n = judged.len();
+        let count = |f: &dyn Fn(&Judged) -> bool| judged.iter().filter(|j| f(j)).count();
+        let faults_30: Vec<&&Judged> = judged
+            .iter()
+            .filter(|j| !j.run.condition.is_healthy() && j.run.condition.reduction >= 30.0 - 1e-9)
+            .collect();
+        let located: Vec<&&&Judged> = faults_30.iter().filter(|j| j.right()).collect();
+        let healthy = count(&|j| j.run.condition.is_healthy());
+        let errors: Vec<f64> = located
+            .iter()
+            .map(|j| (j.predicted.reduction - j.run.condition.reduction).abs())
+            .collect();
+        let mut detection = Vec::new();
+        for component in Component::ALL {
+            let mut reductions: Vec<f64> = judged
+                .iter()
+                .filter(|j| j.run.condition.component == Some(component))
+                .map(|j| j.run.condition.reduction)
+                .collect();
+            reductions.sort_by(f64::total_cmp);
+            reductions.dedup();
+            for reduction in reductions {
+                let runs: Vec<&&Judged> = judged
+                    .iter()
+                    .filter(|j| {
+                        j.run.condition.component == Some(component)
+                            && j.run.condition.reduction == reduction
+                    })
+                    .collect();
+                let detected = runs.iter().filter(|j| !j.predicted.is_healthy()).count();
+                let right = runs.iter().filter(|j| j.right()).count();
+                detection.push(Detection {
+                    component,
+                    reduction,
+                    runs: runs.len(),
+                    detected: detected as f64 / runs.len() as f64,
+                    located: right as f64 / runs.len() as f64,
+                });
+            }
+        }
+        Metrics {
+            runs: n,
+            confusion,
+            right: share(count(&|j| j.right()), n).unwrap_or(0.0),
+            unknown: share(count(&|j| j.unknown), n).unwrap_or(0.0),
+            wrong_trusted: share(count(&|j| !j.right() && !j.unknown), n).unwrap_or(0.0),
+            located_30: share(located.len(), faults_30.len()),
+            faults_30: faults_30.len(),
+            false_alarms: share(
+                count(&|j| j.run.condition.is_healthy() && !j.predicted.is_healthy()),
+                healthy,
+            ),
+            healthy_runs: healthy,
+            severity_mae_30: (!errors.is_empty())
+                .then(|| errors.iter().sum::<f64>() / errors.len() as f64),
+            missed_50: count(&|j| {
+                j.run.condition.reduction >= 50.0 - 1e-9
+                    && !j.run.condition.is_healthy()
+                    && j.predicted.is_healthy()
+                    && !j.unknown
+            }),
+            detection,
+        }
+    }
+}
+
+/// A group's figures under its name (a set, a road, a speed).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Group {
+    pub name: String,
+    #[serde(default)]
+    pub description: String,
+    #[serde(flatten)]
+    pub metrics: Metrics,
+}
+
+/// A target of the field diagnosis and what was measured.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Target {
+    pub name: String,
+    pub goal: String,
+    pub measured: String,
+    pub met: bool,
+}
+
+/// What the run cost, s.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Cost {
+    pub runs: usize,
+    pub simulate_training: f64,
+    pub fit: f64,
+    pub simulate_evaluation: f64,
+    /// One diagnosis of one recording (features and verdict, from its
+    /// channels), the median over the evaluation runs, ms.
+    pub diagnosis_ms: f64,
+    pub total: f64,
+    pub threads: usize,
+}
+
+impl Cost {
+    /// One line: what the run cost and where the time went.
+    pub fn summary(&self) -> String {
+        format!(
+            "{} runs on {} threads in {:.0} s (training sweep {:.0} s, fit {:.0} s, \
+             evaluation sweep {:.0} s); one diagnosis {:.1} ms (median)",
+            self.runs,
+            self.threads,
+            self.total,
+            self.simulate_training,
+            self.fit,
+            self.simulate_evaluation,
+            self.diagnosis_ms
+        )
+    }
+}
+
+/// An example of the features: a corner's transmissibility, healthy and
+/// faulty, on one road at one speed.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Example {
+    /// Names its entity in the recording.
+    pub name: String,
+    pub label: String,
+    pub condition: Condition,
+    /// Corner by corner.
+    pub frequency: Vec<f64>,
+    pub magnitude: Vec<Vec<f64>>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FieldReport {
+    pub plan: FieldPlan,
+    pub fmu_guid: String,
+    pub classes: Vec<String>,
+    pub training_runs: usize,
+    pub novelty_radius: f64,
+    pub alarm_threshold: f64,
+    pub speed_range: [f64; 2],
+    /// Every held-out run in the target region.
+    pub target: Group,
+    pub targets: Vec<Target>,
+    /// The runs outside training: a road class or a speed not trained on.
+    pub outside: Group,
+    pub sets: Vec<Group>,
+    pub by_road: Vec<Group>,
+    pub by_speed: Vec<Group>,
+    pub cost: Cost,
+}
+
+/// The field study's products: the model, the report, every judged run,
+/// the training samples and held-out samples (for the feature table), and
+/// examples of the features.
+pub struct FieldRunOutput {
+    pub model: FieldModel,
+    pub report: FieldReport,
+    pub training: (Vec<FieldRun>, Vec<Sample>),
+    pub judged: Vec<Judged>,
+    pub held_out: Vec<Sample>,
+    pub examples: Vec<Example>,
+}
+
+impl TargetRegion {
+    fn holds(&self, run: &FieldRun) -> bool {
+        matches!(run.road, FieldRoad::Iso(c) if self.classes.contains(&c))
+            && run.speed >= self.speed_min - 1e-9
+            && run.speed <= self.speed_max + 1e-9
+            && run.noise <= self.noise_max + 1e-12
+    }
+}
+
+/// Trains and evaluates the field model through `fmu` as `plan` says.
+pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
+    plan.check()?;
+    let start = Instant::now();
+    let fmu = Fmu::open(fmu_path)?;
+    let training_runs = plan.runs(&plan.training, 0);
+    let training = sample_runs(plan, &fmu, &training_runs, "training")?;
+    let simulate_training = start.elapsed().as_secs_f64();
+
+    let fit_start = Instant::now();
+    let provenance = serde_json::json!({
+        "fmu_guid": fmu.guid(),
+        "plan": plan,
+        "tool": format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
+    });
+    let model = FieldModel::fit(
+        &training,
+        plan.seconds,
+        plan.sensors.clone(),
+        plan.features.clone(),
+        &plan.train,
+        provenance,
+    )?;
+    let fit = fit_start.elapsed().as_secs_f64();
+
+    let eval_start = Instant::now();
+    let runs: Vec<FieldRun> = plan
+        .evaluation
+        .iter()
+        .enumerate()
+        .flat_map(|(i, set)| plan.runs(set, i + 1))
+        .collect();
+    let held_out = sample_runs(plan, &fmu, &runs, "evaluation")?;
+    let simulate_evaluation = eval_start.elapsed().as_secs_f64();
+    let judged = runs
+        .iter()
+        .zip(&held_out)
+        .map(|(run, s)| {
+            let v: FieldVerdict = model.judge(&s.features, s.speed)?;
+            Ok(Judged {
+                run: run.clone(),
+                predicted: v.condition(),
+                unknown: v.unknown,
+                confidence: v.confidence,
+                novelty: v.novelty,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let diagnosis_ms = diagnosis_cost(plan, &fmu, &model, &runs)?;
+    let examples = examples(plan, &fmu)?;
+
+    let groups = |key: &dyn Fn(&Judged) -> String| -> Vec<Group> {
+        let mut names: Vec<String> = Vec::new();
+        for j in &judged {
+            let name = key(j);
+            if !names.contains(&name) {
+                names.push(name);
+            }
+        }
+        names
+            .into_iter()
+            .map(|name| {
+                let members: Vec<&Judged> = judged.iter().filter(|j| key(j) == name).collect();
+                Group {
+                    name,
+                    description: String::new(),
+                    metrics: Metrics::of(&members),
+                }
+            })
+            .collect()
+    };
+    let mut sets = groups(&|j| j.run.set.clone());
+    for g in &mut sets {
+        if let Some(set) = plan.evaluation.iter().find(|s| s.name == g.name) {
+            g.description = set.description.clone();
+        }
+    }
+    let in_target: Vec<&Judged> = judged
+        .iter()
+        .filter(|j| plan.target.holds(&j.run))
+        .collect();
+    let trained_road = |r: &FieldRoad| plan.training.roads.contains(r);
+    let outside: Vec<&Judged> = judged
+        .iter()
+        .filter(|j| {
+            matches!(j.run.road, FieldRoad::Iso(_))
+                && (!trained_road(&j.run.road)
+                    || j.run.speed < model.speed_min
+                    || j.run.speed > model.speed_max)
+        })
+        .collect();
+    let t = &plan.target;
+    let target = Group {
+        name: "target region".into(),
+        description: format!(
+            "held-out runs on classes {}, {}-{} m/s, noise up to {} m/s2",
+            t.classes
+                .iter()
+                .map(|c| iso_letter(*c).to_string())
+                .collect::<Vec<_>>()
+                .join(", "),
+            t.speed_min,
+            t.speed_max,
+            t.noise_max
+        ),
+        metrics: Metrics::of(&in_target),
+    };
+    let all: Vec<&Judged> = judged.iter().collect();
+    let targets = targets(&target.metrics, &Metrics::of(&all));
+    let mut by_speed = groups(&|j| format!("{} m/s", j.run.speed));
+    by_speed.sort_by(|a, b| speed_of(&a.name).total_cmp(&speed_of(&b.name)));
+    let report = FieldReport {
+        fmu_guid: fmu.guid().to_string(),
+        classes: class_names(),
+        training_runs: training.len(),
+        novelty_radius: model.novelty_radius,
+        alarm_threshold: model.alarm_threshold,
+        speed_range: [model.speed_min, model.speed_max],
+        target,
+        targets,
+        outside: Group {
+            name: "outside training".into(),
+            description: "random roads of a class or at a speed not trained on".into(),
+            metrics: Metrics::of(&outside),
+        },
+        sets,
+        by_road: groups(&|j| j.run.road.name()),
+        by_speed,
+        cost: Cost {
+            runs: training.len() + runs.len(),
+            simulate_training,
+            fit,
+            simulate_evaluation,
+            diagnosis_ms,
+            total: start.elapsed().as_secs_f64(),
+            threads: rayon::current_num_threads(),
+        },
+        plan: plan.clone(),
+    };
+    Ok(FieldRunOutput {
+        model,
+        report,
+        training: (training_runs, training),
+        judged,
+        held_out,
+        examples,
+    })
+}
+
+fn speed_of(name: &str) -> f64 {
+    name.trim_end_matches(" m/s").parse().unwrap_or(f64::NAN)
+}
+
+/// The issue's targets against the figures of the target region, and of
+/// every held-out run for the misses.
+fn targets(region: &Metrics, all: &Metrics) -> Vec<Target> {
+    let percent = |v: Option<f64>| v.map_or("no runs".into(), |v| format!("{:.1} %", 100.0 * v));
+    vec![
+        Target {
+            name: "corner and component right, faults >= 30 %".into(),
+            goal: ">= 95 %".into(),
+            measured: format!("{} of {}", percent(region.located_30), region.faults_30),
+            met: region.located_30.is_some_and(|v| v >= 0.95),
+        },
+        Target {
+            name: "false alarms on healthy cars".into(),
+            goal: "<= 2 %".into(),
+            measured: format!(
+                "{} of {}",
+                percent(region.false_alarms),
+                region.healthy_runs
+            ),
+            met: region.false_alarms.is_some_and(|v| v <= 0.02),
+        },
+        Target {
+            name: "severity error (mean absolute), faults >= 30 %".into(),
+            goal: "<= 8 points".into(),
+            measured: region
+                .severity_mae_30
+                .map_or("no runs".into(), |v| format!("{v:.1} points")),
+            met: region.severity_mae_30.is_some_and(|v| v <= 8.0),
+        },
+        Target {
+            name: "faults >= 50 % called healthy, not flagged unknown, anywhere".into(),
+            goal: "0".into(),
+            measured: format!("{} of {} runs", all.missed_50, all.runs),
+            met: all.missed_50 == 0,
+        },
+    ]
+}
+
+/// The median time of one diagnosis (features and verdict from the
+/// recording's channels) over up to 50 evaluation runs, ms.
+fn diagnosis_cost(
+    plan: &FieldPlan,
+    fmu: &Fmu,
+    model: &FieldModel,
+    runs: &[FieldRun],
+) -> Result<f64> {
+    let stride = (runs.len() / 50).max(1);
+    let mut times = Vec::new();
+    for run in runs.iter().step_by(stride) {
+        let series = fmu.simulate(&run.spec(plan), &run.id)?;
+        let begin = Instant::now();
+        let noise = Noise {
+            rms: run.noise,
+            seed: run.noise_seed,
+        };
+        std::hint::black_box(model.diagnose(&series, run.speed, Some(&noise))?);
+        times.push(begin.elapsed().as_secs_f64() * 1e3);
+    }
+    times.sort_by(f64::total_cmp);
+    Ok(times[times.len() / 2])
+}
+
+/// Corner 1's transmissibility healthy and with half its spring or damper
+/// gone, on the first trained road at a middle trained speed.
+fn examples(plan: &FieldPlan, fmu: &Fmu) -> Result<Vec<Example>> {
+    let speeds = &plan.training.speeds;
+    let speed = speeds[speeds.len() / 2];
+    let conditions = [
+        ("healthy", "healthy", Condition::HEALTHY),
+        (
+            "spring_50",
+            "corner 1 spring -50 %",
+            Condition::fault(1, Component::Spring, 50.0),
+        ),
+        (
+            "damper_50",
+            "corner 1 damper -50 %",
+            Condition::fault(1, Component::Damper, 50.0),
+        ),
+    ];
+    conditions
+        .iter()
+        .map(|(name, label, condition)| {
+            let run = FieldRun {
+                id: format!("example/{label}"),
+                set: "example".into(),
+                road: plan.training.roads[0],
+                speed,
+                noise: plan.sensors.noise_rms,
+                road_seed: 1,
+                noise_seed: 1,
+                condition: *condition,
+            };
+            let series = fmu.simulate(&run.spec(plan), &run.id)?;
+            let channels = run.measure(plan, &series)?;
+            let curves: Vec<Curve> = plan.features.curves(&channels, plan.sensors.sample_rate)?;
+            Ok(Example {
+                name: name.to_string(),
+                label: format!("{label}, {} at {speed} m/s", run.road.name()),
+                condition: *condition,
+                frequency: curves[0].frequency.clone(),
+                magnitude: curves.into_iter().map(|c| c.magnitude).collect(),
+            })
+        })
+        .collect()
+}
+
+impl FieldRunOutput {
+    /// The feature table: the model's inputs (features, then `ln_speed`),
+    /// the true `class` and `reduction`, where the run comes from (`set`,
+    /// `road`, `speed`, `noise`, `run`), and for a held-out run the model's
+    /// `predicted` class and `unknown` (empty for a training run), so that
+    /// another learner can be trained and tested on the same runs.
+    pub fn write_features(&self, path: &Path) -> Result<()> {
+        let (training_runs, training) = &self.training;
+        crate::atomic::write_atomically(path, |file| {
+            let mut w = csv::Writer::from_writer(file);
+            let mut header = self.model.input_names.clone();
+            header.extend(
+                [
+                    "class",
+                    "reduction",
+                    "set",
+                    "road",
+                    "speed",
+                    "noise",
+                    "run",
+                    "predicted",
+                    "unknown",
+                ]
+                .map(String::from),
+            );
+            w.write_record(&header)?;
+            let judged = self.judged.iter().map(Some);
+            let rows = training_runs
+                .iter()
+                .zip(training)
+                .zip(std::iter::repeat(None))
+                .chain(
+                    self.judged
+                        .iter()
+                        .map(|j| &j.run)
+                        .zip(&self.held_out)
+                        .zip(judged),
+                );
+            for ((run, sample), judged) in rows {
+                let mut record: Vec<String> =
+                    sample.features.iter().map(|v| v.to_string()).collect();
+                record.push(sample.speed.ln().to_string());
+                record.push(run.condition.class().to_string());
+                record.push(run.condition.reduction.to_string());
+                record.push(run.set.clone());
+                record.push(run.road.name());
+                record.push(run.speed.to_string());
+                record.push(run.noise.to_string());
+                record.push(run.id.clone());
+                match judged {
+                    Some(j) => {
+                        record.push(j.predicted.class().to_string());
+                        record.push((j.unknown as u8).to_string());
+                    }
+                    None => record.extend([String::new(), String::new()]),
+                }
+                w.write_record(&record)?;
+            }
+            w.flush()?;
+            Ok(())
+        })
+    }
+}

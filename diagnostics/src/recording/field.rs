@@ -1,0 +1,154 @@
+//! A recording of the field study (`field`): the feature space with the
+//! training cloud and every held-out run, each corner's transmissibility
+//! healthy against faulty, the confusion matrix and the report.
+
+use std::path::Path;
+
+use anyhow::Result;
+use nalgebra::DMatrix;
+
+use super::entities as e;
+use super::{RecordingSummary, save};
+use crate::field::FieldRunOutput;
+use crate::ml::PcaParams;
+use crate::model::field::{FieldModel, FieldVerdict};
+use crate::series::TimeSeries;
+
+/// One colour per class: grey for healthy, then a hue per corner, light for
+/// the spring and dark for the damper.
+const COLORS: [[u8; 3]; 9] = [
+    [150, 150, 150],
+    [120, 170, 255],
+    [20, 60, 200],
+    [255, 170, 110],
+    [210, 80, 0],
+    [130, 220, 130],
+    [20, 140, 40],
+    [230, 140, 230],
+    [150, 30, 150],
+];
+
+fn color(class: usize) -> rerun::Color {
+    let [r, g, b] = COLORS[class % COLORS.len()];
+    rerun::Color::from_rgb(r, g, b)
+}
+
+pub fn write(path: &Path, out: &FieldRunOutput, markdown: &str) -> Result<RecordingSummary> {
+    save(path, "suspension_field", None, |w| {
+        let model = &out.model;
+        let z = DMatrix::from_fn(model.references.len(), model.input_names.len(), |r, c| {
+            model.references[r].inputs[c]
+        });
+        let pca = PcaParams { components: 3 }.fit(&z)?;
+        let point =
+            |m: &DMatrix<f64>, i: usize| [m[(i, 0)] as f32, m[(i, 1)] as f32, m[(i, 2)] as f32];
+        let train = pca.transform(&z);
+        let path = w.entity(e::FIELD_TRAINING);
+        w.rec.log_static(
+            path,
+            &rerun::Points3D::new((0..train.nrows()).map(|i| point(&train, i)))
+                .with_colors(model.references.iter().map(|r| color(r.class)))
+                .with_radii([0.03]),
+        )?;
+        let held: Vec<Vec<f64>> = out
+            .held_out
+            .iter()
+            .map(|s| model.scaled(&s.features, s.speed))
+            .collect();
+        let h = DMatrix::from_fn(held.len(), model.input_names.len(), |r, c| held[r][c]);
+        let scores = pca.transform(&h);
+        for (entity, unknown) in [(e::FIELD_HELD_OUT, false), (e::FIELD_UNKNOWN, true)] {
+            let rows: Vec<usize> = (0..out.judged.len())
+                .filter(|&i| out.judged[i].unknown == unknown)
+                .collect();
+            let path = w.entity(entity);
+            let labels = rows.iter().map(|&i| {
+                let j = &out.judged[i];
+                format!(
+                    "{}: {}",
+                    j.run.id,
+                    if j.right() { "right" } else { "wrong" }
+                )
+            });
+            w.rec.log_static(
+                path,
+                &rerun::Points3D::new(rows.iter().map(|&i| point(&scores, i)))
+                    .with_colors(
+                        rows.iter()
+                            .map(|&i| color(out.judged[i].run.condition.class())),
+                    )
+                    .with_radii([if unknown { 0.09 } else { 0.06 }])
+                    .with_labels(labels)
+                    .with_show_labels(false),
+            )?;
+            w.summary.pca_points += rows.len();
+        }
+        w.summary.pca_points += train.nrows();
+        for example in &out.examples {
+            for (corner, magnitude) in example.magnitude.iter().enumerate() {
+                let path = w.entity(&format!(
+                    "{}/corner{}/{}",
+                    e::TRANSMISSIBILITY,
+                    corner + 1,
+                    example.name
+                ));
+                let strip = log_curve(&example.frequency, magnitude);
+                w.rec.log_static(
+                    path,
+                    &rerun::LineStrips2D::new([strip])
+                        .with_colors([color(example.condition.class())])
+                        .with_labels([example.label.clone()]),
+                )?;
+            }
+        }
+        let r = &out.report;
+        w.confusion(
+            e::FIELD_CONFUSION_IMAGE,
+            e::FIELD_CONFUSION_TABLE,
+            &r.classes,
+            &r.target.metrics.confusion,
+        )?;
+        w.text(e::FIELD_REPORT, markdown)
+    })
+}
+
+/// A recording of one field diagnosis: the analysed channels, each
+/// corner's transmissibility and the verdict.
+pub fn write_diagnosis(
+    path: &Path,
+    model: &FieldModel,
+    series: &TimeSeries,
+    verdict: &FieldVerdict,
+) -> Result<RecordingSummary> {
+    save(path, "suspension_field_diagnosis", None, |w| {
+        for name in model.sensors.channels() {
+            w.trace(
+                &format!("{}/{name}", e::DIAGNOSIS),
+                &series.time,
+                series.channel(&name)?,
+            )?;
+        }
+        let channels = model.sensors.analysed(series)?;
+        let curves = model
+            .features
+            .curves(&channels, model.sensors.sample_rate)?;
+        for (corner, curve) in curves.iter().enumerate() {
+            let path = w.entity(&format!("{}/corner{}", e::TRANSMISSIBILITY, corner + 1));
+            w.rec.log_static(
+                path,
+                &rerun::LineStrips2D::new([log_curve(&curve.frequency, &curve.magnitude)]),
+            )?;
+        }
+        w.text(e::VERDICT, verdict.text())
+    })
+}
+
+/// (f, log10 |H|) above 0 Hz.
+fn log_curve(frequency: &[f64], magnitude: &[f64]) -> Vec<[f32; 2]> {
+    frequency
+        .iter()
+        .zip(magnitude)
+        .filter(|(f, _)| **f > 0.0)
+        .map(|(f, m)| [*f as f32, m.max(1e-12).log10() as f32])
+        .collect()
+}

@@ -1,0 +1,129 @@
+//! The field study as markdown: the targets and what was measured, the
+//! confusion matrix, the severity error and detection by severity, then
+//! every figure by held-out set, road and speed.
+
+use std::fmt::Write;
+
+use super::{confusion, pct};
+use crate::field::{FieldReport, Group, Metrics};
+use crate::model::field::Component;
+
+pub fn markdown(r: &FieldReport) -> String {
+    let mut s = String::new();
+    let p = &r.plan;
+    let _ = writeln!(s, "# Diagnosis in the field\n");
+    let _ = writeln!(
+        s,
+        "The field model reads the four body accelerometers above the wheels, the four wheel accelerometers and the speed, never the road. It was trained on {} runs of {} s ({}) and is tested on {} runs it never saw. A run is *unknown* when its speed is outside the trained {}-{} m/s or it lies farther than {:.2} (scaled inputs) from every training run. A fault is named only when the network gives one a probability above {:.3}, which {} of the healthy training runs exceed when held out of training (5 folds).\n",
+        r.training_runs,
+        p.seconds,
+        p.training.description,
+        r.sets.iter().map(|g| g.metrics.runs).sum::<usize>(),
+        r.speed_range[0],
+        r.speed_range[1],
+        r.novelty_radius,
+        r.alarm_threshold,
+        pct(p.train.false_alarm_rate)
+    );
+    let _ = writeln!(s, "## Targets\n");
+    let _ = writeln!(s, "Measured on the {}.\n", r.target.description);
+    let _ = writeln!(s, "| target | goal | measured | met |\n|---|---|---|---|");
+    for t in &r.targets {
+        let met = if t.met { "yes" } else { "**no**" };
+        let _ = writeln!(s, "| {} | {} | {} | {met} |", t.name, t.goal, t.measured);
+    }
+    let o = &r.outside.metrics;
+    let _ = writeln!(
+        s,
+        "\nOutside training ({}): {} runs, right {}, flagged unknown {}, wrong and not flagged {}.\n",
+        r.outside.description,
+        o.runs,
+        pct(o.right),
+        pct(o.unknown),
+        pct(o.wrong_trusted)
+    );
+    let _ = writeln!(
+        s,
+        "Cost: {}, of a {} s recording.\n",
+        r.cost.summary(),
+        p.seconds
+    );
+    let _ = writeln!(s, "## Confusion matrix, target region\n");
+    let _ = writeln!(
+        s,
+        "Rows: the true condition; columns: the verdict (unknown or not).\n"
+    );
+    confusion(&mut s, &r.classes, &r.target.metrics.confusion);
+    s.push('\n');
+    let _ = writeln!(s, "## Detection against severity, target region\n");
+    detection(&mut s, &r.target.metrics);
+    let _ = writeln!(s, "## By held-out set\n");
+    groups(&mut s, &r.sets, true);
+    let _ = writeln!(s, "## By road\n");
+    groups(&mut s, &r.by_road, false);
+    let _ = writeln!(s, "## By speed\n");
+    groups(&mut s, &r.by_speed, false);
+    s
+}
+
+fn detection(s: &mut String, m: &Metrics) {
+    let _ = writeln!(
+        s,
+        "Detected: called faulty at all; located: the corner and component right.\n"
+    );
+    let _ = writeln!(
+        s,
+        "| reduction | spring detected | spring located | damper detected | damper located |\n|---|---|---|---|---|"
+    );
+    let mut reductions: Vec<f64> = m.detection.iter().map(|d| d.reduction).collect();
+    reductions.sort_by(f64::total_cmp);
+    reductions.dedup();
+    for reduction in reductions {
+        let cell = |component: Component| {
+            m.detection
+                .iter()
+                .find(|d| d.component == component && d.reduction == reduction)
+                .map_or(" | ".to_string(), |d| {
+                    format!("{} | {}", pct(d.detected), pct(d.located))
+                })
+        };
+        let _ = writeln!(
+            s,
+            "| {reduction} % | {} | {} |",
+            cell(Component::Spring),
+            cell(Component::Damper)
+        );
+    }
+    s.push('\n');
+}
+
+fn groups(s: &mut String, groups: &[Group], described: bool) {
+    let _ = writeln!(
+        s,
+        "| {} | runs | right | unknown | wrong, not flagged | located (>= 30 %) | false alarms | severity error (>= 30 %) | >= 50 % missed |\n|---|---|---|---|---|---|---|---|---|",
+        if described { "set" } else { "group" }
+    );
+    let opt = |v: Option<f64>| v.map_or("-".to_string(), pct);
+    for g in groups {
+        let m = &g.metrics;
+        let name = if described && !g.description.is_empty() {
+            format!("{} ({})", g.name, g.description)
+        } else {
+            g.name.clone()
+        };
+        let _ = writeln!(
+            s,
+            "| {name} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            m.runs,
+            pct(m.right),
+            pct(m.unknown),
+            pct(m.wrong_trusted),
+            opt(m.located_30),
+            opt(m.false_alarms),
+            m.severity_mae_30
+                .map_or("-".to_string(), |v| format!("{v:.1} pts")),
+            m.missed_50
+        );
+    }
+    s.push('\n');
+}

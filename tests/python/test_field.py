@@ -1,0 +1,249 @@
+"""The field diagnosis end to end: `diagnostics field` at a reduced size, its
+report, feature table and recording; a recording made by fmpy diagnosed by
+the CLI; and every kind of bad input refused in one line with nothing left
+behind. scikit-learn is trained on the same feature table for comparison."""
+
+import csv
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import rerun.experimental as rrx
+from fmpy import simulate_fmu
+from fmpy.util import write_csv
+from sklearn.neural_network import MLPClassifier
+from sklearn.preprocessing import StandardScaler
+
+from conftest import ROOT
+
+BINARY = os.environ.get("DIAGNOSTICS", str(ROOT / "target/debug/diagnostics"))
+PLAN = ROOT / "tests/data/field-small.toml"
+CHANNELS = [f"acc_corner{i}" for i in range(1, 5)] + [f"acc_wheel{i}" for i in range(1, 5)]
+
+
+def diagnostics(*args):
+    return subprocess.run([BINARY, *map(str, args)], capture_output=True, text=True)
+
+
+@pytest.fixture(scope="module")
+def field(fmu, tmp_path_factory):
+    out = tmp_path_factory.mktemp("field")
+    run = diagnostics("field", "--fmu", fmu, "--plan", PLAN, "--out", out)
+    assert run.returncode == 0, run.stderr
+    return out
+
+
+def test_the_field_run_writes_everything_and_its_figures_are_sane(field):
+    names = {p.name for p in field.iterdir()}
+    assert {"model.json", "features.csv", "report.md", "recording.rrd", "report.json"} <= names
+    report = json.load(open(field / "report.json"))
+    assert report["classes"][0] == "healthy" and len(report["classes"]) == 9
+    # 8 healthy + 4 corners x 2 components x 5 severities, on 2 roads at 2 speeds.
+    assert report["training_runs"] == 2 * 2 * 48
+    sets = {s["name"]: s for s in report["sets"]}
+    assert set(sets) == {"road seeds", "class between", "speeds beyond", "paper roads"}
+    for group in report["sets"] + report["by_road"] + report["by_speed"] + [report["target"]]:
+        m = group
+        assert sum(map(sum, m["confusion"])) == m["runs"] > 0
+        for key in ["right", "unknown", "wrong_trusted"]:
+            assert 0 <= m[key] <= 1
+        assert m["right"] + m["wrong_trusted"] <= 1 + m["unknown"] + 1e-12
+    target = report["target"]
+    # The target region here: the held-out seeds at 8 and 20 m/s and class B.
+    assert target["runs"] == sets["road seeds"]["runs"] + sets["class between"]["runs"]
+    assert target["healthy_runs"] == 8 * 5
+    # Even this small a model locates most faults on held-out roads.
+    assert target["located_30"] > 0.8, target["located_30"]
+    assert target["severity_mae_30"] < 20
+    # Every speed beyond the trained ones is flagged unknown.
+    assert sets["speeds beyond"]["unknown"] == 1.0
+    assert {t["name"] for t in report["targets"]} >= {"false alarms on healthy cars"}
+    assert report["cost"]["diagnosis_ms"] > 0
+    md = (field / "report.md").read_text()
+    assert "## Confusion matrix" in md and "| corner 4 damper |" in md
+
+
+def test_the_field_recording_holds_feature_space_curves_and_confusion(field):
+    path = field / "recording.rrd"
+    rerun_cli = str(pathlib.Path(sys.executable).parent / "rerun")
+    verify = subprocess.run([rerun_cli, "rrd", "verify", str(path)], capture_output=True, text=True)
+    assert verify.returncode == 0, verify.stdout + verify.stderr
+    store = rrx.RrdReader(path).stream().collect()
+    paths = set(store.schema().entity_paths())
+    summary = json.load(open(field / "report.json"))["recording"]
+    assert {"/" + e for e in summary["entities"]} <= paths
+    for entity in [
+        "/field/feature_space/training",
+        "/field/feature_space/held_out",
+        "/field/transmissibility/corner1/healthy",
+        "/field/transmissibility/corner4/damper_50",
+        "/field/confusion_matrix",
+        "/field/report",
+    ]:
+        assert entity in paths, entity
+    table = store.reader(index=None, contents="/field/feature_space/**").to_arrow_table()
+    import pyarrow.compute as pc
+
+    points = sum(
+        pc.sum(pc.list_value_length(table.column(c))).as_py() or 0
+        for c in table.column_names
+        if c.endswith(":positions")
+    )
+    report = json.load(open(field / "report.json"))
+    held_out = sum(s["runs"] for s in report["sets"])
+    assert points == summary["pca_points"] == report["training_runs"] + held_out
+
+
+def simulated_csv(fmu, path, interval=0.01, seconds=30.0, **start):
+    values = {"road_class": 2, "road_amplitude": 0.0, "road_seed": 4242, "V": 14.0, "fault_time": 0.0}
+    values.update(start)
+    result = simulate_fmu(
+        fmu,
+        fmi_type="CoSimulation",
+        stop_time=seconds,
+        output_interval=interval,
+        start_values=values,
+        output=CHANNELS,
+    )
+    write_csv(str(path), result)
+    return path
+
+
+def diagnose_json(model, csv_path, *extra):
+    speed = [] if "--speed" in extra else ["--speed", 14]
+    run = diagnostics("diagnose", "--model", model, "--csv", csv_path, *speed, "--json", *extra)
+    assert run.returncode == 0, run.stderr
+    return json.loads(run.stdout)
+
+
+def test_a_csv_written_by_fmpy_is_diagnosed_with_the_verdicts_keys(field, fmu, tmp_path):
+    model = field / "model.json"
+    faulty = simulated_csv(fmu, tmp_path / "faulty.csv", fault_corner=2, fault_component=2, fault_reduction=0.8)
+    v = diagnose_json(model, faulty)
+    assert {"healthy", "corner", "component", "reduction", "unknown", "confidence"} <= set(v)
+    assert (v["healthy"], v["corner"], v["component"]) == (False, 2, "damper"), v
+    assert 50 <= v["reduction"] <= 100 and 0 < v["confidence"] <= 1
+    # A healthy car on a trained road class at a trained speed, new seed.
+    healthy = diagnose_json(
+        model, simulated_csv(fmu, tmp_path / "healthy.csv", road_class=3, V=20.0), "--speed", 20
+    )
+    assert healthy["healthy"] and not healthy["unknown"], healthy
+    assert (healthy["corner"], healthy["component"], healthy["reduction"]) == (None, None, 0)
+    # Between the small model's two trained speeds a healthy car is either
+    # called healthy or flagged unknown, never confidently faulty.
+    between = diagnose_json(model, simulated_csv(fmu, tmp_path / "between.csv"))
+    assert between["healthy"] or between["unknown"], between
+
+
+def test_a_faster_csv_is_resampled_and_a_slower_one_refused(field, fmu, tmp_path):
+    model = field / "model.json"
+    start = dict(fault_corner=3, fault_component=1, fault_reduction=0.8)
+    at_100 = diagnose_json(model, simulated_csv(fmu, tmp_path / "100.csv", **start))
+    at_200 = diagnose_json(model, simulated_csv(fmu, tmp_path / "200.csv", interval=0.005, **start))
+    assert (at_200["corner"], at_200["component"]) == (at_100["corner"], at_100["component"]) == (3, "spring")
+    assert abs(at_200["reduction"] - at_100["reduction"]) <= 20
+    slow = simulated_csv(fmu, tmp_path / "50.csv", interval=0.02, **start)
+    run = diagnostics("diagnose", "--model", model, "--csv", slow, "--speed", 14)
+    assert run.returncode != 0
+    assert "below the model's 100 Hz" in run.stderr and run.stderr.count("\n") == 1, run.stderr
+
+
+def rewrite(source, target, edit):
+    rows = list(csv.reader(open(source)))
+    rows = edit(rows)
+    with open(target, "w", newline="") as f:
+        csv.writer(f).writerows(rows)
+    return target
+
+
+def test_bad_input_is_one_line_a_failure_and_leaves_nothing(field, fmu, tmp_path):
+    model = field / "model.json"
+    good = simulated_csv(fmu, tmp_path / "good.csv")
+    drop = lambda rows: [r[:7] + r[8:] for r in rows]  # acc_wheel3
+
+    def nan(rows):
+        rows[100][3] = "nan"
+        return rows
+
+    cases = {
+        "no channel 'acc_wheel3'": (rewrite(good, tmp_path / "missing.csv", drop), ["--speed", 14]),
+        "is not a finite number": (rewrite(good, tmp_path / "nan.csv", nan), ["--speed", 14]),
+        "the model needs at least 20 s": (
+            rewrite(good, tmp_path / "short.csv", lambda rows: rows[:1001]),
+            ["--speed", 14],
+        ),
+        "give --speed": (good, []),
+        "speed = -3 m/s must be a positive number": (good, ["--speed", -3]),
+    }
+    for expected, (path, extra) in cases.items():
+        rrd = tmp_path / "verdict.rrd"
+        run = diagnostics("diagnose", "--model", model, "--csv", path, "--rrd", rrd, "--json", *extra)
+        assert run.returncode != 0, expected
+        assert expected in run.stderr, (expected, run.stderr)
+        assert run.stderr.count("\n") == 1 and run.stdout == "", run.stderr
+        assert not rrd.exists()
+
+
+def test_a_bad_plan_is_refused_by_name_and_writes_nothing(fmu, tmp_path):
+    plan = tmp_path / "plan.toml"
+    plan.write_text(PLAN.read_text().replace("speeds = [8.0, 20.0]", "speeds = [8.0, -20.0]", 1))
+    out = tmp_path / "out"
+    run = diagnostics("field", "--fmu", fmu, "--plan", plan, "--out", out)
+    assert run.returncode != 0
+    assert "run set 'training': speed -20 m/s must be in (0, 100]" in run.stderr, run.stderr
+    assert run.stderr.count("\n") == 1
+    assert not out.exists()
+
+
+def test_our_network_is_within_five_points_of_scikit_learn_on_the_same_features(field):
+    rows = list(csv.DictReader(open(field / "features.csv")))
+    inputs = list(rows[0])[: list(rows[0]).index("class")]
+    assert inputs[-1] == "ln_speed" and len(inputs) == 4 * 8 + 1
+    x = np.array([[float(r[c]) for c in inputs] for r in rows])
+    y = np.array([int(r["class"]) for r in rows])
+    train = np.array([r["set"] == "training" for r in rows])
+    test = np.array([r["set"] in ("road seeds", "class between") for r in rows])
+    ours = np.array([int(r["predicted"]) if r["predicted"] else -1 for r in rows])
+    scaler = StandardScaler().fit(x[train])
+    theirs = MLPClassifier((32, 16), max_iter=2000, random_state=0).fit(scaler.transform(x[train]), y[train])
+    their_accuracy = (theirs.predict(scaler.transform(x[test])) == y[test]).mean()
+    our_accuracy = (ours[test] == y[test]).mean()
+    print(f"held-out accuracy: ours {our_accuracy:.3f}, scikit-learn {their_accuracy:.3f}")
+    assert our_accuracy >= their_accuracy - 0.05, (our_accuracy, their_accuracy)
+
+
+def test_a_fresh_fmu_run_is_diagnosed_at_its_own_speed(field, fmu):
+    model = field / "model.json"
+    sets = ["V=14", "road_class=2", "road_amplitude=0", "road_seed=77", "fault_time=0",
+            "fault_corner=4", "fault_component=1", "fault_reduction=0.9"]
+    args = ["diagnose", "--model", model, "--fmu", fmu, "--json"]
+    for s in sets:
+        args += ["--set", s]
+    run = diagnostics(*args)
+    assert run.returncode == 0, run.stderr
+    v = json.loads(run.stdout)
+    assert (v["corner"], v["component"], v["speed"]) == (4, "spring", 14.0), v
+    refused = diagnostics(*args, "--speed", 20)
+    assert refused.returncode != 0 and "a run's speed is its V" in refused.stderr, refused.stderr
+
+
+def test_the_field_run_is_the_same_on_one_thread(field, fmu, tmp_path):
+    out = tmp_path / "one-thread"
+    run = subprocess.run(
+        [BINARY, "field", "--fmu", fmu, "--plan", PLAN, "--out", out],
+        capture_output=True,
+        text=True,
+        env={**os.environ, "RAYON_NUM_THREADS": "1"},
+    )
+    assert run.returncode == 0, run.stderr
+    assert "on 1 threads" in run.stdout, run.stdout
+    for name in ["features.csv", "model.json", "report.md"]:
+        ours, theirs = (out / name).read_text(), (field / name).read_text()
+        if name == "report.md":
+            # The cost line differs; every figure must not.
+            ours, theirs = ([l for l in t.splitlines() if not l.startswith("Cost:")] for t in (ours, theirs))
+        assert ours == theirs, name
