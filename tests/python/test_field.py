@@ -11,6 +11,7 @@ import subprocess
 import sys
 
 import numpy as np
+import pyarrow.compute as pc
 import pytest
 import rerun.experimental as rrx
 from fmpy import simulate_fmu
@@ -18,7 +19,7 @@ from fmpy.util import write_csv
 from sklearn.neural_network import MLPClassifier
 from sklearn.preprocessing import StandardScaler
 
-from conftest import ROOT
+from conftest import ROOT, blueprint_of, count_scalars
 
 BINARY = os.environ.get("DIAGNOSTICS", str(ROOT / "target/debug/diagnostics"))
 PLAN = ROOT / "tests/data/field-small.toml"
@@ -86,8 +87,6 @@ def test_the_field_recording_holds_feature_space_curves_and_confusion(field):
     ]:
         assert entity in paths, entity
     table = store.reader(index=None, contents="/field/feature_space/**").to_arrow_table()
-    import pyarrow.compute as pc
-
     points = sum(
         pc.sum(pc.list_value_length(table.column(c))).as_py() or 0
         for c in table.column_names
@@ -96,6 +95,26 @@ def test_the_field_recording_holds_feature_space_curves_and_confusion(field):
     report = json.load(open(field / "report.json"))
     held_out = sum(s["runs"] for s in report["sets"])
     assert points == summary["pca_points"] == report["training_runs"] + held_out
+
+
+def test_the_field_recording_opens_on_a_tab_per_topic_and_every_view_shows_data(field):
+    path = field / "recording.rrd"
+    views, containers, timeline = blueprint_of(path, "suspension_field")
+    assert {"Feature space", "Transmissibility", "Confusion", "Report"} <= set(containers)
+    # The feature space in 3-D, a curve plot per corner, the confusion
+    # image, two documents.
+    kinds = sorted(kind for kind, _, _ in views)
+    assert kinds == ["2D", "3D"] + ["TextDocument"] * 2 + ["TimeSeries"] * 4, views
+    assert timeline == "frequency_centihertz"
+    store = rrx.RrdReader(path).stream().collect()
+    paths = set(store.schema().entity_paths())
+    for kind, name, origin in views:
+        assert any(p == origin or p.startswith(origin + "/") for p in paths), f"'{name}' shows nothing"
+        if kind == "TimeSeries":
+            assert count_scalars(store, timeline, origin + "/**") > 0, name
+    summary = json.load(open(field / "report.json"))["recording"]
+    # Three examples of four corners, 128 bins above 0 Hz each.
+    assert count_scalars(store, timeline, "/field/**") == summary["spectrum_samples"] == 3 * 4 * 128
 
 
 def simulated_csv(fmu, path, interval=0.01, seconds=30.0, **start):

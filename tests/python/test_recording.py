@@ -11,7 +11,7 @@ import pyarrow.compute as pc
 import pytest
 import rerun.experimental as rrx
 
-from conftest import ROOT
+from conftest import ROOT, blueprint_of, count_scalars
 
 
 @pytest.fixture(scope="module")
@@ -78,15 +78,6 @@ def test_every_named_entity_is_there(paper):
         assert entity in paths, entity
 
 
-def count_scalars(store, index, contents):
-    table = store.reader(index=index, contents=contents).to_arrow_table()
-    total = 0
-    for name in table.column_names:
-        if name.endswith(":Scalars:scalars"):
-            total += pc.sum(pc.list_value_length(table.column(name))).as_py() or 0
-    return total
-
-
 def test_nothing_written_is_lost(paper):
     _, summary, store = paper
     assert summary["trace_samples"] > 54 * 4001
@@ -103,43 +94,9 @@ def test_nothing_written_is_lost(paper):
     assert points == summary["pca_points"]
 
 
-def blueprint_of(path):
-    """The blueprint's views as (kind, name, origin), its named containers
-    and the timeline it opens on, read back by rerun's own reader."""
-    reader = rrx.RrdReader(path)
-    (blueprint,) = reader.blueprints()
-    assert blueprint.application_id == "suspension_diagnostics"
-    store = reader.stream(store=blueprint).collect()
-    parts = ["class_identifier", "display_name", "space_origin"]
-    table = store.reader(
-        index="blueprint", contents={"/view/**": [f"ViewBlueprint:{p}" for p in parts]}
-    ).to_arrow_table()
-    views = {}
-    for name in table.column_names:
-        if ":ViewBlueprint:" in name:
-            entity, _, part = name.split(":", 2)
-            value = next(v for v in table.column(name).to_pylist() if v)
-            views.setdefault(entity, {})[part] = value[0]
-    containers = store.reader(
-        index="blueprint", contents={"/container/**": ["ContainerBlueprint:display_name"]}
-    ).to_arrow_table()
-    names = [
-        next(v for v in containers.column(c).to_pylist() if v)[0]
-        for c in containers.column_names
-        if c.endswith("ContainerBlueprint:display_name")
-    ]
-    panel = store.reader(index="blueprint", contents="/time_panel").to_arrow_table()
-    timeline = next(
-        next(v for v in panel.column(c).to_pylist() if v)[0]
-        for c in panel.column_names
-        if c.endswith("TimePanelBlueprint:timeline")
-    )
-    return [tuple(v[p] for p in parts) for v in views.values()], names, timeline
-
-
 def test_the_blueprint_has_a_tab_per_topic_and_every_view_shows_data(paper):
     path, _, store = paper
-    views, containers, timeline = blueprint_of(path)
+    views, containers, timeline = blueprint_of(path, "suspension_diagnostics")
     assert {"Traces", "Clusters and outliers", "Training", "Health", "Tables"} <= set(containers)
     assert timeline == "sim_time"
     kinds = sorted(kind for kind, _, _ in views)

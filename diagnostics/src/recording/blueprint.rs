@@ -128,15 +128,65 @@ fn paper_tabs(scenario: &Scenario) -> Vec<ContainerLike> {
     ]
 }
 
+/// The tabs of the field recording, in order.
+pub const FIELD_TABS: [&str; 4] = ["Feature space", "Transmissibility", "Confusion", "Report"];
+
+/// The field recording's layout: the feature space, each corner's
+/// transmissibility healthy against faulty, the confusion matrix and the
+/// report.
+pub fn field() -> Blueprint {
+    let [space, curves, confusion, report] = FIELD_TABS;
+    let corners = (1..=4).map(|c| {
+        TimeSeriesView::new(format!(
+            "corner {c}: log10 |transmissibility|, wheel to body, against frequency (0.01 Hz)"
+        ))
+        .with_origin(format!("{}/corner{c}", e::TRANSMISSIBILITY))
+        .into()
+    });
+    layout_on(
+        [
+        Horizontal::new([Spatial3DView::new(
+            "principal axes 1-3 of the scaled inputs: training runs, and the held-out runs (the unknown ones larger), by true class",
+        )
+        .with_origin(e::FIELD_SPACE)
+        .into()])
+        .with_name(space)
+        .into(),
+        Grid::new(corners).with_name(curves).into(),
+        Horizontal::new([
+            Spatial2DView::new("target region (rows: true class)")
+                .with_origin(e::FIELD_CONFUSION_IMAGE)
+                .into(),
+            TextDocumentView::new("confusion matrix")
+                .with_origin(e::FIELD_CONFUSION_TABLE)
+                .into(),
+        ])
+        .with_name(confusion)
+        .into(),
+        Horizontal::new([TextDocumentView::new("report")
+            .with_origin(e::FIELD_REPORT)
+            .into()])
+        .with_name(report)
+        .into(),
+        ],
+        e::FREQUENCY,
+    )
+}
+
 /// `tabs` as the viewport, opening on `sim_time`, paused.
 fn layout(tabs: impl IntoIterator<Item = ContainerLike>) -> Blueprint {
+    layout_on(tabs, "sim_time")
+}
+
+/// `tabs` as the viewport, opening on `timeline`, paused.
+fn layout_on(tabs: impl IntoIterator<Item = ContainerLike>, timeline: &str) -> Blueprint {
     Blueprint::new(Tabs::new(tabs))
         // The side panels folded away, so the views have the window.
         .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
         .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
         .with_time_panel(
             TimePanel::new()
-                .with_timeline("sim_time")
+                .with_timeline(timeline)
                 .with_play_state(PlayState::Paused)
                 .with_state(PanelState::Collapsed),
         )

@@ -74,10 +74,14 @@ pub const VERDICT_TABLE: &str = "toolchain/verdicts";
 /// the training cloud and the held-out runs; corner transmissibility
 /// curves, healthy and faulty, below `TRANSMISSIBILITY` then
 /// `corner{n}/{example}`; the confusion matrix and the report.
+pub const FIELD_SPACE: &str = "field/feature_space";
 pub const FIELD_TRAINING: &str = "field/feature_space/training";
 pub const FIELD_HELD_OUT: &str = "field/feature_space/held_out";
 pub const FIELD_UNKNOWN: &str = "field/feature_space/unknown";
 pub const TRANSMISSIBILITY: &str = "field/transmissibility";
+/// The timeline the transmissibility curves lie on: frequency in units of
+/// 0.01 Hz, so that a time-series view plots them with the value upwards.
+pub const FREQUENCY: &str = "frequency_centihertz";
 pub const FIELD_CONFUSION_IMAGE: &str = "field/confusion_matrix";
 pub const FIELD_CONFUSION_TABLE: &str = "field/confusion_matrix_table";
 pub const FIELD_REPORT: &str = "field/report";

@@ -34,82 +34,81 @@ fn color(class: usize) -> rerun::Color {
 }
 
 pub fn write(path: &Path, out: &FieldRunOutput, markdown: &str) -> Result<RecordingSummary> {
-    save(path, "suspension_field", None, |w| {
-        let model = &out.model;
-        let z = DMatrix::from_fn(model.references.len(), model.input_names.len(), |r, c| {
-            model.references[r].inputs[c]
-        });
-        let pca = PcaParams { components: 3 }.fit(&z)?;
-        let point =
-            |m: &DMatrix<f64>, i: usize| [m[(i, 0)] as f32, m[(i, 1)] as f32, m[(i, 2)] as f32];
-        let train = pca.transform(&z);
-        let path = w.entity(e::FIELD_TRAINING);
-        w.rec.log_static(
-            path,
-            &rerun::Points3D::new((0..train.nrows()).map(|i| point(&train, i)))
-                .with_colors(model.references.iter().map(|r| color(r.class)))
-                .with_radii([0.03]),
-        )?;
-        let held: Vec<Vec<f64>> = out
-            .held_out
-            .iter()
-            .map(|s| model.scaled(&s.features, s.speed))
-            .collect();
-        let h = DMatrix::from_fn(held.len(), model.input_names.len(), |r, c| held[r][c]);
-        let scores = pca.transform(&h);
-        for (entity, unknown) in [(e::FIELD_HELD_OUT, false), (e::FIELD_UNKNOWN, true)] {
-            let rows: Vec<usize> = (0..out.judged.len())
-                .filter(|&i| out.judged[i].unknown == unknown)
-                .collect();
-            let path = w.entity(entity);
-            let labels = rows.iter().map(|&i| {
-                let j = &out.judged[i];
-                format!(
-                    "{}: {}",
-                    j.run.id,
-                    if j.right() { "right" } else { "wrong" }
-                )
+    save(
+        path,
+        "suspension_field",
+        Some(super::blueprint::field()),
+        |w| {
+            let model = &out.model;
+            let z = DMatrix::from_fn(model.references.len(), model.input_names.len(), |r, c| {
+                model.references[r].inputs[c]
             });
+            let pca = PcaParams { components: 3 }.fit(&z)?;
+            let point =
+                |m: &DMatrix<f64>, i: usize| [m[(i, 0)] as f32, m[(i, 1)] as f32, m[(i, 2)] as f32];
+            let train = pca.transform(&z);
+            let path = w.entity(e::FIELD_TRAINING);
             w.rec.log_static(
                 path,
-                &rerun::Points3D::new(rows.iter().map(|&i| point(&scores, i)))
-                    .with_colors(
-                        rows.iter()
-                            .map(|&i| color(out.judged[i].run.condition.class())),
-                    )
-                    .with_radii([if unknown { 0.09 } else { 0.06 }])
-                    .with_labels(labels)
-                    .with_show_labels(false),
+                &rerun::Points3D::new((0..train.nrows()).map(|i| point(&train, i)))
+                    .with_colors(model.references.iter().map(|r| color(r.class)))
+                    .with_radii([0.03]),
             )?;
-            w.summary.pca_points += rows.len();
-        }
-        w.summary.pca_points += train.nrows();
-        for example in &out.examples {
-            for (corner, magnitude) in example.magnitude.iter().enumerate() {
-                let path = w.entity(&format!(
-                    "{}/corner{}/{}",
-                    e::TRANSMISSIBILITY,
-                    corner + 1,
-                    example.name
-                ));
-                let strip = log_curve(&example.frequency, magnitude);
+            let held: Vec<Vec<f64>> = out
+                .held_out
+                .iter()
+                .map(|s| model.scaled(&s.features, s.speed))
+                .collect();
+            let h = DMatrix::from_fn(held.len(), model.input_names.len(), |r, c| held[r][c]);
+            let scores = pca.transform(&h);
+            for (entity, unknown) in [(e::FIELD_HELD_OUT, false), (e::FIELD_UNKNOWN, true)] {
+                let rows: Vec<usize> = (0..out.judged.len())
+                    .filter(|&i| out.judged[i].unknown == unknown)
+                    .collect();
+                let path = w.entity(entity);
+                let labels = rows.iter().map(|&i| {
+                    let j = &out.judged[i];
+                    format!(
+                        "{}: {}",
+                        j.run.id,
+                        if j.right() { "right" } else { "wrong" }
+                    )
+                });
                 w.rec.log_static(
                     path,
-                    &rerun::LineStrips2D::new([strip])
-                        .with_colors([color(example.condition.class())])
-                        .with_labels([example.label.clone()]),
+                    &rerun::Points3D::new(rows.iter().map(|&i| point(&scores, i)))
+                        .with_colors(
+                            rows.iter()
+                                .map(|&i| color(out.judged[i].run.condition.class())),
+                        )
+                        .with_radii([if unknown { 0.09 } else { 0.06 }])
+                        .with_labels(labels)
+                        .with_show_labels(false),
                 )?;
+                w.summary.pca_points += rows.len();
             }
-        }
-        let r = &out.report;
-        w.confusion(
-            e::FIELD_CONFUSION_IMAGE,
-            e::FIELD_CONFUSION_TABLE,
-            &r.classes,
-            &r.target.metrics.confusion,
-        )?;
-        w.text(e::FIELD_REPORT, markdown)
-    })
+            w.summary.pca_points += train.nrows();
+            for example in &out.examples {
+                for (corner, magnitude) in example.magnitude.iter().enumerate() {
+                    let path = format!(
+                        "{}/corner{}/{}",
+                        e::TRANSMISSIBILITY,
+                        corner + 1,
+                        example.name
+                    );
+                    w.curve(&path, &example.frequency, magnitude)?;
+                }
+            }
+            let r = &out.report;
+            w.confusion(
+                e::FIELD_CONFUSION_IMAGE,
+                e::FIELD_CONFUSION_TABLE,
+                &r.classes,
+                &r.target.metrics.confusion,
+            )?;
+            w.text(e::FIELD_REPORT, markdown)
+        },
+    )
 }
 
 /// A recording of one field diagnosis: the analysed channels, each
@@ -133,22 +132,24 @@ pub fn write_diagnosis(
             .features
             .curves(&channels, model.sensors.sample_rate)?;
         for (corner, curve) in curves.iter().enumerate() {
-            let path = w.entity(&format!("{}/corner{}", e::TRANSMISSIBILITY, corner + 1));
-            w.rec.log_static(
-                path,
-                &rerun::LineStrips2D::new([log_curve(&curve.frequency, &curve.magnitude)]),
-            )?;
+            let path = format!("{}/corner{}", e::TRANSMISSIBILITY, corner + 1);
+            w.curve(&path, &curve.frequency, &curve.magnitude)?;
         }
         w.text(e::VERDICT, verdict.text())
     })
 }
 
-/// (f, log10 |H|) above 0 Hz.
-fn log_curve(frequency: &[f64], magnitude: &[f64]) -> Vec<[f32; 2]> {
-    frequency
-        .iter()
-        .zip(magnitude)
-        .filter(|(f, _)| **f > 0.0)
-        .map(|(f, m)| [*f as f32, m.max(1e-12).log10() as f32])
-        .collect()
+impl super::Writer {
+    /// log10 |H| against frequency on the [`e::FREQUENCY`] timeline, above
+    /// 0 Hz.
+    fn curve(&mut self, path: &str, frequency: &[f64], magnitude: &[f64]) -> Result<()> {
+        let (at, values): (Vec<i64>, Vec<f64>) = frequency
+            .iter()
+            .zip(magnitude)
+            .filter(|(f, _)| **f > 0.0)
+            .map(|(f, m)| ((100.0 * f).round() as i64, m.max(1e-12).log10()))
+            .unzip();
+        self.summary.spectrum_samples += self.sequence(path, e::FREQUENCY, &at, &values)?;
+        Ok(())
+    }
 }

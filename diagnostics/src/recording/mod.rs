@@ -34,6 +34,9 @@ pub struct RecordingSummary {
     pub pca_points: usize,
     /// Scalar samples logged on the `reduction_pct` timeline.
     pub exposure_samples: usize,
+    /// Scalar samples logged on the `frequency_centihertz` timeline.
+    #[serde(default)]
+    pub spectrum_samples: usize,
     /// Every entity path logged to.
     pub entities: Vec<String>,
 }
