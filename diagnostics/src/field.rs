@@ -344,11 +344,12 @@ impl FieldPlan {
     /// count makes the same runs.
     pub fn runs(&self, set: &RunSet, place: usize) -> Vec<FieldRun> {
         let mut draws = seeds(self.seed.wrapping_add(place as u64 * 1_000_003));
+        let conditions = self.conditions();
         let mut runs = Vec::new();
         for road in &set.roads {
             for &speed in &set.speeds {
                 for repeat in 0..set.repeats {
-                    for condition in self.conditions() {
+                    for &condition in &conditions {
                         let noise = set.noise[runs.len() % set.noise.len()];
                         let id = format!(
                             "{}/{}/{speed}/{}/{}",
