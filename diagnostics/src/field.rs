@@ -15,11 +15,10 @@ use serde::{Deserialize, Serialize};
 use crate::cosim::{Fmu, MAX_STOP_TIME, RunSpec};
 use crate::model::field::{
     CLASSES, Component, Condition, FeatureParams, FieldModel, FieldVerdict, Sample, Sensors,
-    TrainParams, class_names, with_noise,
+    TrainParams, class_names, inputs,
 };
 use crate::noise::{Noise, seeds};
 use crate::scenario::{Road, Sweep};
-use crate::series::TimeSeries;
 use crate::transmissibility::Curve;
 
 /// A road of the field study.
@@ -350,7 +349,7 @@ impl FieldPlan {
             for &speed in &set.speeds {
                 for repeat in 0..set.repeats {
                     for &condition in &conditions {
-                        let noise = set.noise[runs.len() % set.noise.len()];
+                        let rms = set.noise[runs.len() % set.noise.len()];
                         let id = format!(
                             "{}/{}/{speed}/{}/{}",
                             set.name,
@@ -363,10 +362,12 @@ impl FieldPlan {
                             set: set.name.clone(),
                             road: *road,
                             speed,
-                            noise,
                             // The FMU's seed is a 31-bit Integer.
                             road_seed: (draws.next().expect("endless") >> 33) as i32,
-                            noise_seed: draws.next().expect("endless"),
+                            noise: Noise {
+                                rms,
+                                seed: draws.next().expect("endless"),
+                            },
                             condition,
                         });
                     }
@@ -384,9 +385,9 @@ pub struct FieldRun {
     pub set: String,
     pub road: FieldRoad,
     pub speed: f64,
-    pub noise: f64,
+    /// Its sensor noise, on every channel.
+    pub noise: Noise,
     pub road_seed: i32,
-    pub noise_seed: u64,
     pub condition: Condition,
 }
 
@@ -414,19 +415,12 @@ impl FieldRun {
         }
     }
 
-    /// The run's analysed channels with its sensor noise, each channel's
-    /// noise drawn from its own seed.
-    pub fn measure(&self, plan: &FieldPlan, series: &TimeSeries) -> Result<Vec<Vec<f64>>> {
-        let clean = plan.sensors.analysed(series)?;
-        Ok(with_noise(&clean, self.noise, self.noise_seed))
-    }
-
     /// The sample the model learns from or is tested on.
     fn sample(&self, plan: &FieldPlan, fmu: &Fmu) -> Result<Sample> {
         let series = fmu
             .simulate(&self.spec(plan), &self.id)
             .with_context(|| format!("run {}", self.id))?;
-        let channels = self.measure(plan, &series)?;
+        let channels = plan.sensors.measured(&series, Some(&self.noise))?;
         Ok(Sample {
             features: plan
                 .features
@@ -688,7 +682,7 @@ impl TargetRegion {
         matches!(run.road, FieldRoad::Iso(c) if self.classes.contains(&c))
             && run.speed >= self.speed_min - 1e-9
             && run.speed <= self.speed_max + 1e-9
-            && run.noise <= self.noise_max + 1e-12
+            && run.noise.rms <= self.noise_max + 1e-12
     }
 }
 
@@ -896,11 +890,7 @@ fn diagnosis_cost(
     for run in runs.iter().step_by(stride) {
         let series = fmu.simulate(&run.spec(plan), &run.id)?;
         let begin = Instant::now();
-        let noise = Noise {
-            rms: run.noise,
-            seed: run.noise_seed,
-        };
-        std::hint::black_box(model.diagnose(&series, run.speed, Some(&noise))?);
+        std::hint::black_box(model.diagnose(&series, run.speed, Some(&run.noise))?);
         times.push(begin.elapsed().as_secs_f64() * 1e3);
     }
     times.sort_by(f64::total_cmp);
@@ -933,13 +923,15 @@ fn examples(plan: &FieldPlan, fmu: &Fmu) -> Result<Vec<Example>> {
                 set: "example".into(),
                 road: plan.training.roads[0],
                 speed,
-                noise: plan.sensors.noise_rms,
+                noise: Noise {
+                    rms: plan.sensors.noise_rms,
+                    seed: 1,
+                },
                 road_seed: 1,
-                noise_seed: 1,
                 condition: *condition,
             };
             let series = fmu.simulate(&run.spec(plan), &run.id)?;
-            let channels = run.measure(plan, &series)?;
+            let channels = plan.sensors.measured(&series, Some(&run.noise))?;
             let curves: Vec<Curve> = plan.features.curves(&channels, plan.sensors.sample_rate)?;
             Ok(Example {
                 name: name.to_string(),
@@ -991,15 +983,16 @@ impl FieldRunOutput {
                         .zip(judged),
                 );
             for ((run, sample), judged) in rows {
-                let mut record: Vec<String> =
-                    sample.features.iter().map(|v| v.to_string()).collect();
-                record.push(sample.speed.ln().to_string());
+                let mut record: Vec<String> = inputs(&sample.features, sample.speed)
+                    .iter()
+                    .map(|v| v.to_string())
+                    .collect();
                 record.push(run.condition.class().to_string());
                 record.push(run.condition.reduction.to_string());
                 record.push(run.set.clone());
                 record.push(run.road.name());
                 record.push(run.speed.to_string());
-                record.push(run.noise.to_string());
+                record.push(run.noise.rms.to_string());
                 record.push(run.id.clone());
                 match judged {
                     Some(j) => {

@@ -193,6 +193,20 @@ impl Sensors {
         Ok(())
     }
 
+    /// The analysed channels ([`Sensors::analysed`]) with `noise` added if
+    /// any, each channel's drawn from its own seed.
+    pub fn measured(&self, series: &TimeSeries, noise: Option<&Noise>) -> Result<Vec<Vec<f64>>> {
+        let clean = self.analysed(series)?;
+        Ok(match noise {
+            Some(n) => clean
+                .iter()
+                .zip(seeds(n.seed))
+                .map(|(channel, seed)| add_noise(channel, n.rms, seed))
+                .collect(),
+            None => clean,
+        })
+    }
+
     /// Every channel: the body's, then the wheels'.
     pub fn channels(&self) -> Vec<String> {
         self.body.iter().chain(&self.wheel).cloned().collect()
@@ -495,20 +509,10 @@ impl FieldVerdict {
     }
 }
 
-/// `channels` with white sensor noise of r.m.s. `rms`, each channel's
-/// drawn from its own seed of `seed`.
-pub fn with_noise(channels: &[Vec<f64>], rms: f64, seed: u64) -> Vec<Vec<f64>> {
-    channels
-        .iter()
-        .zip(seeds(seed))
-        .map(|(channel, seed)| add_noise(channel, rms, seed))
-        .collect()
-}
-
-/// A sample's inputs: its features and the log of its speed.
-fn inputs(sample: &Sample) -> Vec<f64> {
-    let mut v = sample.features.clone();
-    v.push(sample.speed.ln());
+/// The model's inputs, unscaled: the features, then the log of the speed.
+pub fn inputs(features: &[f64], speed: f64) -> Vec<f64> {
+    let mut v = features.to_vec();
+    v.push(speed.ln());
     v
 }
 
@@ -539,7 +543,11 @@ impl FieldModel {
                 bail!("no training run is of the class '{}'", class_names()[c]);
             }
         }
-        let x = DMatrix::from_fn(samples.len(), n + 1, |r, c| inputs(samples[r])[c]);
+        let rows: Vec<Vec<f64>> = samples
+            .iter()
+            .map(|s| inputs(&s.features, s.speed))
+            .collect();
+        let x = DMatrix::from_fn(rows.len(), n + 1, |r, c| rows[r][c]);
         let alarm_threshold = alarm_threshold(&x, &classes, params)?;
         let scaler = Scaler::fit(&x);
         let z = scaler.transform(&x);
@@ -576,12 +584,6 @@ impl FieldModel {
         })
     }
 
-    /// The features of a recording, its channels as [`Sensors::analysed`]
-    /// gives them.
-    pub fn features_of(&self, channels: &[Vec<f64>]) -> Result<Vec<f64>> {
-        self.features.extract(channels, self.sensors.sample_rate)
-    }
-
     /// The verdict on a recording at `speed` m/s, with `noise` added to its
     /// analysed channels if any.
     pub fn diagnose(
@@ -590,21 +592,16 @@ impl FieldModel {
         speed: f64,
         noise: Option<&Noise>,
     ) -> Result<FieldVerdict> {
-        let mut channels = self.sensors.analysed(series)?;
-        if let Some(n) = noise {
-            channels = with_noise(&channels, n.rms, n.seed);
-        }
-        self.judge(&self.features_of(&channels)?, speed)
+        let channels = self.sensors.measured(series, noise)?;
+        let features = self.features.extract(&channels, self.sensors.sample_rate)?;
+        self.judge(&features, speed)
     }
 
     /// The scaled inputs of `features` at `speed`.
     pub fn scaled(&self, features: &[f64], speed: f64) -> Vec<f64> {
-        let mut v = features.to_vec();
-        v.push(speed.ln());
-        v.iter()
-            .zip(self.scaler.mean.iter().zip(&self.scaler.scale))
-            .map(|(x, (m, s))| (x - m) / s)
-            .collect()
+        let x = inputs(features, speed);
+        let x = DMatrix::from_row_slice(1, x.len(), &x);
+        self.scaler.transform(&x).iter().copied().collect()
     }
 
     /// The verdict on a recording's features at `speed` m/s.
