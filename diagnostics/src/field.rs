@@ -18,7 +18,7 @@ use crate::model::field::{
     TrainParams, class_names, inputs,
 };
 use crate::noise::{Noise, seeds};
-use crate::scenario::{Road, Sweep};
+use crate::scenario::{Road, Sweep, read_toml};
 use crate::transmissibility::Curve;
 
 /// A road of the field study.
@@ -245,21 +245,18 @@ impl Default for FieldPlan {
                     &[15.0],
                     &[0.01, 0.035, 0.1],
                 ),
-                RunSet {
-                    repeats: 1,
-                    ..RunSet::new(
-                        "paper roads",
-                        "the paper's 5 mm and 15 mm sines and its +/-1 cm steps",
-                        &[
-                            Paper(Road::Usual),
-                            Paper(Road::HighSine),
-                            Paper(Road::StepUp),
-                            Paper(Road::StepDown),
-                        ],
-                        &[10.0],
-                        &[0.01],
-                    )
-                },
+                RunSet::new(
+                    "paper roads",
+                    "the paper's 5 mm and 15 mm sines and its +/-1 cm steps",
+                    &[
+                        Paper(Road::Usual),
+                        Paper(Road::HighSine),
+                        Paper(Road::StepUp),
+                        Paper(Road::StepDown),
+                    ],
+                    &[10.0],
+                    &[0.01],
+                ),
             ],
             target: TargetRegion {
                 classes: vec![1, 2, 3],
@@ -273,13 +270,7 @@ impl Default for FieldPlan {
 
 impl FieldPlan {
     pub fn read(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("cannot read {}", path.display()))?;
-        let plan: FieldPlan = toml::from_str(&text)
-            .with_context(|| format!("{} is not a valid field plan", path.display()))?;
-        plan.check()
-            .with_context(|| format!("{} is not a valid field plan", path.display()))?;
-        Ok(plan)
+        read_toml(path, "field plan", FieldPlan::check)
     }
 
     pub fn check(&self) -> Result<()> {
@@ -454,8 +445,6 @@ pub struct Judged {
     pub run: FieldRun,
     pub predicted: Condition,
     pub unknown: bool,
-    pub confidence: f64,
-    pub novelty: f64,
 }
 
 impl Judged {
@@ -729,8 +718,6 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
                 run: run.clone(),
                 predicted: v.condition(),
                 unknown: v.unknown,
-                confidence: v.confidence,
-                novelty: v.novelty,
             })
         })
         .collect::<Result<Vec<_>>>()?;

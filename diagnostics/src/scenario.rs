@@ -249,6 +249,21 @@ impl Default for Scenario {
     }
 }
 
+/// Reads a TOML file of `what` and checks it with `check`; an error names
+/// the file and what it should have been.
+pub fn read_toml<T: serde::de::DeserializeOwned>(
+    path: &Path,
+    what: &str,
+    check: impl FnOnce(&T) -> Result<()>,
+) -> Result<T> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let value: T = toml::from_str(&text)
+        .with_context(|| format!("{} is not a valid {what}", path.display()))?;
+    check(&value).with_context(|| format!("{} is not a valid {what}", path.display()))?;
+    Ok(value)
+}
+
 /// Added to the noise seed for the test sets, so that their noise is unseen
 /// in training.
 const TEST_SEED_OFFSET: u64 = 1_000_003;
@@ -259,14 +274,7 @@ impl Scenario {
     /// Reads and checks a scenario file; an error names the file and the
     /// field.
     pub fn read(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("cannot read {}", path.display()))?;
-        let scenario: Scenario = toml::from_str(&text)
-            .with_context(|| format!("{} is not a valid scenario", path.display()))?;
-        scenario
-            .check()
-            .with_context(|| format!("{} is not a valid scenario", path.display()))?;
-        Ok(scenario)
+        read_toml(path, "scenario", Scenario::check)
     }
 
     /// Every number within its meaningful range, and the parts consistent.
