@@ -802,11 +802,15 @@ impl FieldModel {
 
     /// Reads and checks a field model file.
     pub fn load(path: &Path) -> Result<Self> {
-        let model: FieldModel = super::load(path, SCHEMA_VERSION)?;
-        model
-            .check()
-            .map_err(|e| anyhow::anyhow!("{} is not a valid model file: {e}", path.display()))?;
-        Ok(model)
+        super::load(path)
+    }
+}
+
+impl super::ModelFile for FieldModel {
+    const SCHEMA_VERSION: u32 = SCHEMA_VERSION;
+
+    fn check(&self) -> Result<()> {
+        FieldModel::check(self)
     }
 }
 

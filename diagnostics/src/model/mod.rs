@@ -24,17 +24,30 @@ pub(crate) fn save<T: Serialize>(path: &Path, model: &T) -> Result<()> {
     })
 }
 
-/// Reads a model file of schema `version`; a file of another version, a
-/// damaged file or one with unknown keys is an error naming the file.
-pub(crate) fn load<T: DeserializeOwned>(path: &Path, version: u32) -> Result<T> {
+/// What a model file holds: its schema version, and the check that its
+/// parts fit together and its numbers mean something.
+pub(crate) trait ModelFile: DeserializeOwned {
+    const SCHEMA_VERSION: u32;
+    fn check(&self) -> Result<()>;
+}
+
+/// A model file's JSON, read once.
+fn read(path: &Path) -> Result<serde_json::Value> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-    let value: serde_json::Value = serde_json::from_str(&text).with_context(|| {
+    serde_json::from_str(&text).with_context(|| {
         format!(
             "{} is not a model file (invalid or truncated JSON)",
             path.display()
         )
-    })?;
+    })
+}
+
+/// The model in `value`, read from `path`; a file of another schema
+/// version, with unknown keys or whose parts do not fit together is an
+/// error naming the file.
+fn parse<T: ModelFile>(path: &Path, value: serde_json::Value) -> Result<T> {
+    let version = T::SCHEMA_VERSION;
     match value.get("schema_version").and_then(|v| v.as_u64()) {
         Some(v) if v == u64::from(version) => {}
         Some(v) => bail!(
@@ -43,8 +56,17 @@ pub(crate) fn load<T: DeserializeOwned>(path: &Path, version: u32) -> Result<T> 
         ),
         None => bail!("{} is not a model file (no schema_version)", path.display()),
     }
-    serde_json::from_value(value)
-        .with_context(|| format!("{} is not a valid model file", path.display()))
+    let model: T = serde_json::from_value(value)
+        .with_context(|| format!("{} is not a valid model file", path.display()))?;
+    model
+        .check()
+        .map_err(|e| anyhow::anyhow!("{} is not a valid model file: {e}", path.display()))?;
+    Ok(model)
+}
+
+/// Reads and checks a model file of kind `T`.
+pub(crate) fn load<T: ModelFile>(path: &Path) -> Result<T> {
+    parse(path, read(path)?)
 }
 
 /// A model file of either kind.
@@ -56,14 +78,10 @@ pub enum Model {
 impl Model {
     /// Reads a model file: a field model by its `kind`, else a paper model.
     pub fn load(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("cannot read {}", path.display()))?;
-        let kind = serde_json::from_str::<serde_json::Value>(&text)
-            .ok()
-            .and_then(|v| v.get("kind").and_then(|k| k.as_str().map(String::from)));
-        match kind.as_deref() {
-            Some(field::KIND) => Ok(Model::Field(Box::new(field::FieldModel::load(path)?))),
-            _ => Ok(Model::Paper(Box::new(paper::PaperModel::load(path)?))),
-        }
+        let value = read(path)?;
+        Ok(match value.get("kind").and_then(|k| k.as_str()) {
+            Some(field::KIND) => Model::Field(Box::new(parse(path, value)?)),
+            _ => Model::Paper(Box::new(parse(path, value)?)),
+        })
     }
 }

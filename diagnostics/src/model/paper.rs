@@ -786,11 +786,15 @@ impl PaperModel {
     /// Reads and checks a model file; a wrong version, a damaged file or
     /// inconsistent contents are an error naming the file.
     pub fn load(path: &Path) -> Result<Self> {
-        let model: PaperModel = super::load(path, SCHEMA_VERSION)?;
-        model
-            .check()
-            .map_err(|e| anyhow::anyhow!("{} is not a valid model file: {e}", path.display()))?;
-        Ok(model)
+        super::load(path)
+    }
+}
+
+impl super::ModelFile for PaperModel {
+    const SCHEMA_VERSION: u32 = SCHEMA_VERSION;
+
+    fn check(&self) -> Result<()> {
+        PaperModel::check(self)
     }
 }
 
