@@ -522,11 +522,11 @@ fn diagnose_field(
     let s = &model.sensors;
     let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels())?;
     let noise = noise.of(s.noise_rms);
-    let verdict = model
-        .diagnose(&series, speed, noise.as_ref())
+    let (verdict, curves) = model
+        .diagnose_traced(&series, speed, noise.as_ref())
         .with_context(|| source.name())?;
     if let Some(path) = rrd {
-        recording::field::write_diagnosis(path, model, &series, &verdict)?;
+        recording::field::write_diagnosis(path, model, &series, (&verdict, &curves))?;
     }
     print_verdict(&verdict, &verdict.text(), noise, " on each channel", json)
 }

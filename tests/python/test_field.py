@@ -266,3 +266,20 @@ def test_the_field_run_is_the_same_on_one_thread(field, fmu, tmp_path):
             # The cost line differs; every figure must not.
             ours, theirs = ([l for l in t.splitlines() if not l.startswith("Cost:")] for t in (ours, theirs))
         assert ours == theirs, name
+
+
+def test_a_diagnosis_recording_holds_the_channels_curves_and_verdict(field, fmu, tmp_path):
+    recording = simulated_csv(fmu, tmp_path / "run.csv", fault_corner=1, fault_component=2, fault_reduction=0.6)
+    rrd = tmp_path / "diagnosis.rrd"
+    run = diagnostics("diagnose", "--model", field / "model.json", "--csv", recording, "--speed", 14, "--rrd", rrd)
+    assert run.returncode == 0, run.stderr
+    rerun_cli = str(pathlib.Path(sys.executable).parent / "rerun")
+    verify = subprocess.run([rerun_cli, "rrd", "verify", str(rrd)], capture_output=True, text=True)
+    assert verify.returncode == 0, verify.stdout + verify.stderr
+    store = rrx.RrdReader(rrd).stream().collect()
+    paths = set(store.schema().entity_paths())
+    assert {f"/diagnosis/{c}" for c in CHANNELS} | {"/diagnosis/verdict"} <= paths
+    # 30 s at 100 Hz, time 0 included, for each of the eight channels.
+    assert count_scalars(store, "sim_time", "/diagnosis/**") == 8 * 3001
+    for corner in range(1, 5):
+        assert count_scalars(store, "frequency_centihertz", f"/field/transmissibility/corner{corner}") == 128

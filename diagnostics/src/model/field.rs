@@ -299,8 +299,13 @@ impl FeatureParams {
 
     /// log10 of each band's mean transmissibility, corner by corner.
     pub fn extract(&self, channels: &[Vec<f64>], rate: f64) -> Result<Vec<f64>> {
+        self.of_curves(&self.curves(channels, rate)?)
+    }
+
+    /// The features of the corners' `curves`.
+    pub fn of_curves(&self, curves: &[transmissibility::Curve]) -> Result<Vec<f64>> {
         let mut features = Vec::with_capacity(CORNERS * self.bands.len());
-        for curve in self.curves(channels, rate)? {
+        for curve in curves {
             for &[low, high] in &self.bands {
                 // A silent band (no input there) is the floor, not -inf.
                 features.push(curve.band_mean(low, high)?.max(1e-12).log10());
@@ -592,9 +597,21 @@ impl FieldModel {
         speed: f64,
         noise: Option<&Noise>,
     ) -> Result<FieldVerdict> {
+        Ok(self.diagnose_traced(series, speed, noise)?.0)
+    }
+
+    /// [`FieldModel::diagnose`], with each corner's transmissibility the
+    /// verdict was read from.
+    pub fn diagnose_traced(
+        &self,
+        series: &TimeSeries,
+        speed: f64,
+        noise: Option<&Noise>,
+    ) -> Result<(FieldVerdict, Vec<transmissibility::Curve>)> {
         let channels = self.sensors.measured(series, noise)?;
-        let features = self.features.extract(&channels, self.sensors.sample_rate)?;
-        self.judge(&features, speed)
+        let curves = self.features.curves(&channels, self.sensors.sample_rate)?;
+        let verdict = self.judge(&self.features.of_curves(&curves)?, speed)?;
+        Ok((verdict, curves))
     }
 
     /// The scaled inputs of `features` at `speed`.

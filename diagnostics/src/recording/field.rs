@@ -13,6 +13,7 @@ use crate::field::FieldRunOutput;
 use crate::ml::PcaParams;
 use crate::model::field::{FieldModel, FieldVerdict};
 use crate::series::TimeSeries;
+use crate::transmissibility::Curve;
 
 /// One colour per class: grey for healthy, then a hue per corner, light for
 /// the spring and dark for the damper.
@@ -111,13 +112,14 @@ pub fn write(path: &Path, out: &FieldRunOutput, markdown: &str) -> Result<Record
     )
 }
 
-/// A recording of one field diagnosis: the analysed channels, each
-/// corner's transmissibility and the verdict.
+/// A recording of one field diagnosis: the channels, each corner's
+/// transmissibility the verdict was read from (sensor noise included), and
+/// the verdict.
 pub fn write_diagnosis(
     path: &Path,
     model: &FieldModel,
     series: &TimeSeries,
-    verdict: &FieldVerdict,
+    (verdict, curves): (&FieldVerdict, &[Curve]),
 ) -> Result<RecordingSummary> {
     save(path, "suspension_field_diagnosis", None, |w| {
         for name in model.sensors.channels() {
@@ -127,10 +129,6 @@ pub fn write_diagnosis(
                 series.channel(&name)?,
             )?;
         }
-        let channels = model.sensors.analysed(series)?;
-        let curves = model
-            .features
-            .curves(&channels, model.sensors.sample_rate)?;
         for (corner, curve) in curves.iter().enumerate() {
             let path = format!("{}/corner{}", e::TRANSMISSIBILITY, corner + 1);
             w.curve(&path, &curve.frequency, &curve.magnitude)?;
