@@ -256,8 +256,9 @@ enum Command {
 /// and a model trained on noisy signals finds a clean one unknown.
 #[derive(clap::Args)]
 struct SensorNoise {
-    /// Seed of the sensor noise added to the signal: the model's own
-    /// r.m.s., which it was trained with.
+    /// Seed of the sensor noise added to the signal, of the model's r.m.s.:
+    /// a paper model's training noise, a field model's `sensors.noise_rms`
+    /// on each channel.
     #[arg(long, default_value_t = 0, conflicts_with = "no_noise")]
     noise_seed: u64,
     /// Read the signal as it is, without the model's sensor noise (a
