@@ -2,8 +2,8 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="suspension"
-  guid="{538b0fc3-c7ec-5556-a560-bbf888d6b5ea}"
-  description="Nonlinear 7-DOF full-car suspension with a spring or damper fault (Table 1 of the paper)"
+  guid="{c1ca8c31-5ebd-5d7e-9964-c3b73bce63d9}"
+  description="Nonlinear 7-DOF full-car suspension with a spring, damper or tyre fault (Table 1 of the paper)"
   version="0.1.0"
   generationTool="fmi2-export 0.1.0"
   variableNamingConvention="flat"
@@ -103,282 +103,300 @@
       <Real unit="N/m3" start="17000" min="0" max="1000000000000"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="be" valueReference="15" description="Damping in extension (deflection rate &gt; 0), all corners" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="be1" valueReference="15" description="Damping in extension (deflection rate &gt; 0), front left" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="1500" min="0" max="1000000"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="bc" valueReference="16" description="Damping in compression (deflection rate &lt;= 0), all corners" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1000" min="0" max="1000000"/>
+    <ScalarVariable name="be2" valueReference="41" description="Damping in extension (deflection rate &gt; 0), front right" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1500" min="0" max="1000000"/>
     </ScalarVariable>
     <!-- index 18 -->
+    <ScalarVariable name="be3" valueReference="42" description="Damping in extension (deflection rate &gt; 0), rear left" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1500" min="0" max="1000000"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="be4" valueReference="43" description="Damping in extension (deflection rate &gt; 0), rear right" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1500" min="0" max="1000000"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="bc1" valueReference="16" description="Damping in compression (deflection rate &lt;= 0), front left" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1000" min="0" max="1000000"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="bc2" valueReference="44" description="Damping in compression (deflection rate &lt;= 0), front right" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1000" min="0" max="1000000"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="bc3" valueReference="45" description="Damping in compression (deflection rate &lt;= 0), rear left" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1000" min="0" max="1000000"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="bc4" valueReference="46" description="Damping in compression (deflection rate &lt;= 0), rear right" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1000" min="0" max="1000000"/>
+    </ScalarVariable>
+    <!-- index 24 -->
     <ScalarVariable name="kt1" valueReference="17" description="Tyre stiffness, front left" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="250000" min="0" max="100000000"/>
     </ScalarVariable>
-    <!-- index 19 -->
+    <!-- index 25 -->
     <ScalarVariable name="kt2" valueReference="18" description="Tyre stiffness, front right" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="250000" min="0" max="100000000"/>
     </ScalarVariable>
-    <!-- index 20 -->
+    <!-- index 26 -->
     <ScalarVariable name="kt3" valueReference="19" description="Tyre stiffness, rear left" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="250000" min="0" max="100000000"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 27 -->
     <ScalarVariable name="kt4" valueReference="20" description="Tyre stiffness, rear right" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="250000" min="0" max="100000000"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 28 -->
     <ScalarVariable name="a" valueReference="21" description="Centre of gravity to front axle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.2" min="0" max="10"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 29 -->
     <ScalarVariable name="b" valueReference="22" description="Centre of gravity to rear axle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.4" min="0" max="10"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 30 -->
     <ScalarVariable name="c" valueReference="23" description="Centre of gravity to left wheels" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.7" min="0" max="10"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 31 -->
     <ScalarVariable name="d" valueReference="24" description="Centre of gravity to right wheels" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.8" min="0" max="10"/>
     </ScalarVariable>
-    <!-- index 26 -->
-    <ScalarVariable name="V" valueReference="25" description="Forward speed" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="10" min="0.1" max="100"/>
-    </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 32 -->
     <ScalarVariable name="fault_corner" valueReference="26" description="Corner whose spring or damper weakens: 1 front left, 2 front right, 3 rear left, 4 rear right" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="4"/>
     </ScalarVariable>
-    <!-- index 28 -->
-    <ScalarVariable name="fault_component" valueReference="40" description="What weakens: 1 the spring (k and kn), 2 the damper (be and bc)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1" min="1" max="2"/>
+    <!-- index 33 -->
+    <ScalarVariable name="fault_component" valueReference="40" description="What weakens: 1 the spring (k and kn), 2 the damper (be and bc), 3 the tyre (kt)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="3"/>
     </ScalarVariable>
-    <!-- index 29 -->
-    <ScalarVariable name="fault_reduction" valueReference="27" description="Fraction of the spring's k and kn, or the damper's be and bc, lost from fault_time on" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 34 -->
+    <ScalarVariable name="fault_reduction" valueReference="27" description="Fraction of the spring's k and kn, the damper's be and bc, or the tyre's kt lost from fault_time on" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0" min="0" max="1"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 35 -->
     <ScalarVariable name="fault_time" valueReference="28" description="Instant the fault appears" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="20" min="0" max="10000000"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 36 -->
     <ScalarVariable name="road_amplitude" valueReference="29" description="Amplitude of the sine road" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.005" min="0" max="1"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 37 -->
     <ScalarVariable name="road_wavelength" valueReference="30" description="Wavelength of the sine road" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="5" min="0.01" max="10000"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 38 -->
     <ScalarVariable name="step_height" valueReference="31" description="Height of the road step (negative: a step down)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- index 34 -->
-    <ScalarVariable name="step_time" valueReference="32" description="Instant the front wheels reach the step; the rear ones (a + b) / V later" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 39 -->
+    <ScalarVariable name="step_time" valueReference="32" description="Instant the front wheels reach the step; the rear ones meet it a + b further along the road" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="22" min="0" max="10000000"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 40 -->
     <ScalarVariable name="solver_step" valueReference="33" description="Fixed internal RK4 step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.001" min="0.000001" max="1"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 41 -->
     <ScalarVariable name="road_class" valueReference="34" description="ISO 8608 roughness added to the road: 0 none, 1..8 classes A-H (Gd(n0) = 16e-6 * 4^(class - 1) m3)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="8"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 42 -->
     <ScalarVariable name="road_gd0" valueReference="35" description="ISO 8608 roughness by its displacement PSD at n0 = 0.1 cycles/m, used when road_class = 0; 0: none" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" start="0" min="0" max="1"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 43 -->
     <ScalarVariable name="road_seed" valueReference="36" description="Seed of the roughness' random phases; the left and right tracks are independent" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 44 -->
     <ScalarVariable name="road_built_in" valueReference="39" description="Whether the built-in road (sine, step, roughness) is under the wheels; false: only the road_ext inputs, a road from outside" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 45 -->
     <ScalarVariable name="seat_x" valueReference="37" description="Driver's seat ahead of the centre of gravity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.3" min="-10" max="10"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 46 -->
     <ScalarVariable name="seat_y" valueReference="38" description="Driver's seat to the left of the centre of gravity (negative: to the right)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.35" min="-10" max="10"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 47 -->
+    <ScalarVariable name="V" valueReference="108" description="Forward speed; the road is read at the distance travelled, the rear wheels a + b behind the front ones" causality="input" variability="continuous">
+      <Real unit="m/s" start="10" min="0.1" max="100"/>
+    </ScalarVariable>
+    <!-- index 48 -->
     <ScalarVariable name="road_ext1" valueReference="100" description="Added to the road height under the front-left wheel" causality="input" variability="continuous">
       <Real unit="m" start="0" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 49 -->
     <ScalarVariable name="road_ext2" valueReference="101" description="Added to the road height under the front-right wheel" causality="input" variability="continuous">
       <Real unit="m" start="0" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 50 -->
     <ScalarVariable name="road_ext3" valueReference="102" description="Added to the road height under the rear-left wheel" causality="input" variability="continuous">
       <Real unit="m" start="0" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 51 -->
     <ScalarVariable name="road_ext4" valueReference="103" description="Added to the road height under the rear-right wheel" causality="input" variability="continuous">
       <Real unit="m" start="0" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 52 -->
     <ScalarVariable name="f1" valueReference="104" description="Actuator force, front left (pushes body up, wheel down)" causality="input" variability="continuous">
       <Real unit="N" start="0" min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 53 -->
     <ScalarVariable name="f2" valueReference="105" description="Actuator force, front right" causality="input" variability="continuous">
       <Real unit="N" start="0" min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 54 -->
     <ScalarVariable name="f3" valueReference="106" description="Actuator force, rear left" causality="input" variability="continuous">
       <Real unit="N" start="0" min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 55 -->
     <ScalarVariable name="f4" valueReference="107" description="Actuator force, rear right" causality="input" variability="continuous">
       <Real unit="N" start="0" min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 56 -->
     <ScalarVariable name="z" valueReference="200" description="Body heave at the centre of gravity, up positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 57 -->
     <ScalarVariable name="theta" valueReference="201" description="Body pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 58 -->
     <ScalarVariable name="phi" valueReference="202" description="Body roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 59 -->
     <ScalarVariable name="y1" valueReference="203" description="Unsprung height, front left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 60 -->
     <ScalarVariable name="y2" valueReference="204" description="Unsprung height, front right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 61 -->
     <ScalarVariable name="y3" valueReference="205" description="Unsprung height, rear left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 62 -->
     <ScalarVariable name="y4" valueReference="206" description="Unsprung height, rear right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 63 -->
     <ScalarVariable name="acc_body" valueReference="207" description="Body heave acceleration z''" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 64 -->
     <ScalarVariable name="acc_corner1" valueReference="208" description="Sprung-mass acceleration above the front-left wheel (the paper's measured signal)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 65 -->
     <ScalarVariable name="acc_corner2" valueReference="209" description="Sprung-mass acceleration above the front-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 66 -->
     <ScalarVariable name="acc_corner3" valueReference="210" description="Sprung-mass acceleration above the rear-left wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 67 -->
     <ScalarVariable name="acc_corner4" valueReference="211" description="Sprung-mass acceleration above the rear-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 68 -->
     <ScalarVariable name="acc_wheel1" valueReference="212" description="Unsprung-mass acceleration, front left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 69 -->
     <ScalarVariable name="acc_wheel2" valueReference="213" description="Unsprung-mass acceleration, front right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 70 -->
     <ScalarVariable name="acc_wheel3" valueReference="214" description="Unsprung-mass acceleration, rear left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 71 -->
     <ScalarVariable name="acc_wheel4" valueReference="215" description="Unsprung-mass acceleration, rear right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 72 -->
     <ScalarVariable name="defl1" valueReference="216" description="Suspension deflection D1 = body corner height - wheel height, front left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 73 -->
     <ScalarVariable name="defl2" valueReference="217" description="Suspension deflection, front right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 74 -->
     <ScalarVariable name="defl3" valueReference="218" description="Suspension deflection, rear left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 75 -->
     <ScalarVariable name="defl4" valueReference="219" description="Suspension deflection, rear right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 76 -->
     <ScalarVariable name="road1" valueReference="220" description="Road height under the front-left wheel, input included" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 77 -->
     <ScalarVariable name="road2" valueReference="221" description="Road height under the front-right wheel, input included" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 78 -->
     <ScalarVariable name="road3" valueReference="222" description="Road height under the rear-left wheel, input included" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 79 -->
     <ScalarVariable name="road4" valueReference="223" description="Road height under the rear-right wheel, input included" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 80 -->
     <ScalarVariable name="acc_seat" valueReference="224" description="Vertical body acceleration under the driver's seat (seat_x, seat_y), for ISO 2631-1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 81 -->
     <ScalarVariable name="vel_corner1" valueReference="225" description="Vertical velocity of the body above the wheel, front left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 82 -->
     <ScalarVariable name="vel_corner2" valueReference="226" description="Vertical velocity of the body above the wheel, front right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 83 -->
     <ScalarVariable name="vel_corner3" valueReference="227" description="Vertical velocity of the body above the wheel, rear left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 84 -->
     <ScalarVariable name="vel_corner4" valueReference="228" description="Vertical velocity of the body above the wheel, rear right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 85 -->
     <ScalarVariable name="defl_rate1" valueReference="229" description="Suspension deflection rate (body corner velocity - wheel velocity), front left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 86 -->
     <ScalarVariable name="defl_rate2" valueReference="230" description="Suspension deflection rate (body corner velocity - wheel velocity), front right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 87 -->
     <ScalarVariable name="defl_rate3" valueReference="231" description="Suspension deflection rate (body corner velocity - wheel velocity), rear left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 88 -->
     <ScalarVariable name="defl_rate4" valueReference="232" description="Suspension deflection rate (body corner velocity - wheel velocity), rear right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
       <Unknown index="56"/>
       <Unknown index="57"/>
       <Unknown index="58"/>
@@ -406,14 +424,14 @@
       <Unknown index="80"/>
       <Unknown index="81"/>
       <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
       <Unknown index="56"/>
       <Unknown index="57"/>
       <Unknown index="58"/>
@@ -441,6 +459,12 @@
       <Unknown index="80"/>
       <Unknown index="81"/>
       <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -268,4 +268,71 @@ def test_a_damper_fault_weakens_that_corners_damping(fmu):
     assert abs(damper[1] / healthy[1] - 1) < 0.05, (damper, healthy)
     assert abs(spring[0] / healthy[0] - 1) < 0.1 < abs(damper[0] / healthy[0] - 1)
     with pytest.raises(Exception):
-        simulate_fmu(fmu, stop_time=1.0, start_values={"fault_component": 3})
+        simulate_fmu(fmu, stop_time=1.0, start_values={"fault_component": 4})
+
+
+def hop_frequency(time, road, wheel):
+    """The frequency (Hz) at which the wheel moves most against the road
+    that drives it: the peak of the H1 transmissibility |P_rw / P_rr|."""
+    from scipy.signal import csd, welch
+
+    fs = 1.0 / (time[1] - time[0])
+    f, p_rr = welch(road, fs=fs, nperseg=1024)
+    _, p_rw = csd(road, wheel, fs=fs, nperseg=1024)
+    gain = np.abs(p_rw / p_rr)
+    # Within the rough road's band (0.11-28 Hz at 10 m/s).
+    band = (f > 3.0) & (f < 25.0)
+    return float(f[band][np.argmax(gain[band])])
+
+
+def test_a_tyre_fault_lowers_that_wheels_hop_mode(fmu):
+    def hops(**start):
+        result = simulate_fmu(
+            fmu,
+            stop_time=120.0,
+            output_interval=0.01,
+            start_values={"road_class": 3, "road_amplitude": 0.0, "fault_time": 0.0, **start},
+            output=["road1", "road2", "y1", "y2"],
+        )
+        t = result["time"]
+        return [hop_frequency(t, result[f"road{i}"], result[f"y{i}"]) for i in (1, 2)]
+
+    # The wheel hops on spring and tyre in parallel, at sqrt((k + kt) / m) / 2 pi
+    # undamped (16.4 Hz); its damper puts the peak about a tenth lower.
+    k, kt, m = 15000.0, 250000.0, 25.0
+    nominal = math.sqrt((k + kt) / m) / (2 * math.pi)
+    healthy = hops()
+    punctured = hops(fault_component=3, fault_reduction=0.5)
+    assert all(0.8 < f / nominal < 1.0 for f in healthy), (healthy, nominal)
+    # Half the tyre's stiffness: the hop falls by sqrt((k + kt / 2) / (k + kt)).
+    expected = math.sqrt((k + 0.5 * kt) / (k + kt))
+    assert abs(punctured[0] / healthy[0] / expected - 1) < 0.05, (punctured, healthy, expected)
+    assert punctured[1] == healthy[1], (punctured, healthy)
+
+
+def test_a_speed_ramp_meets_the_road_of_a_constant_speed_at_the_same_distance(fmu, model, vr):
+    """V is an input: the road is read at the distance travelled."""
+    roads = [vr[f"road{i}"] for i in range(1, 5)]
+    rough = {"road_class": 3, "road_seed": 11}
+    ramp, constant = slave(fmu, model, "ramp"), slave(fmu, model, "constant")
+    for s in (ramp, constant):
+        s.instantiate()
+        s.setInteger([vr["road_class"], vr["road_seed"]], [rough["road_class"], rough["road_seed"]])
+        start(s)
+    h, distance, t_constant = 0.01, 0.0, 0.0
+    for n in range(6000):
+        speed = 8.0 + 17.0 * n / 6000
+        ramp.setReal([vr["V"]], [speed])
+        ramp.doStep(currentCommunicationPoint=n * h, communicationStepSize=h)
+        distance += speed * h
+        # The constant-speed car (10 m/s) steps to where the ramp is.
+        step = distance / 10.0 - t_constant
+        constant.doStep(currentCommunicationPoint=t_constant, communicationStepSize=step)
+        t_constant += step
+        if n % 50 == 0 or n == 5999:
+            a, b = ramp.getReal(roads), constant.getReal(roads)
+            assert np.allclose(a, b, rtol=0, atol=1e-9), (n, distance, a, b)
+    assert abs(distance - 990.0) < 1.0
+    for s in (ramp, constant):
+        s.terminate()
+        s.freeInstance()

@@ -6,7 +6,7 @@
 //! 0..4 here). Heights are measured from static equilibrium, so gravity drops
 //! out, as in the paper.
 
-pub use road::{Profile, Road};
+pub use road::{Profile, Road, Travel};
 
 /// Number of wheels.
 pub const CORNERS: usize = 4;
@@ -33,10 +33,10 @@ pub struct Params {
     pub k: [f64; CORNERS],
     /// Cubic spring stiffness kn1..kn4, N/m3.
     pub kn: [f64; CORNERS],
-    /// Damping in extension (deflection rate > 0), N s/m.
-    pub be: f64,
-    /// Damping in compression, N s/m.
-    pub bc: f64,
+    /// Damping in extension (deflection rate > 0) be1..be4, N s/m.
+    pub be: [f64; CORNERS],
+    /// Damping in compression bc1..bc4, N s/m.
+    pub bc: [f64; CORNERS],
     /// Tyre stiffness kt1..kt4, N/m.
     pub kt: [f64; CORNERS],
     /// CG to front axle, m.
@@ -47,8 +47,6 @@ pub struct Params {
     pub c: f64,
     /// CG to right track, m.
     pub d: f64,
-    /// Forward speed V, m/s.
-    pub speed: f64,
     /// The driver's seat: ahead of the centre of gravity, m.
     pub seat_x: f64,
     /// The driver's seat: to the left of the centre of gravity, m.
@@ -62,8 +60,8 @@ pub struct Params {
     pub solver_step: f64,
 }
 
-/// A weakened spring or damper: from `time` on, `corner`'s spring (k and
-/// kn) or damper (be and bc) is scaled by `1 - reduction`.
+/// A weakened spring, damper or tyre: from `time` on, `corner`'s spring (k
+/// and kn), damper (be and bc) or tyre (kt) is scaled by `1 - reduction`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fault {
     /// Corner index 0..4 (FMI's `fault_corner` 1..4 minus one).
@@ -80,32 +78,37 @@ pub struct Fault {
 pub enum Component {
     Spring,
     Damper,
+    /// A soft or punctured tyre.
+    Tyre,
 }
 
 impl Component {
-    /// FMI's `fault_component`: 1 spring, 2 damper.
+    pub const ALL: [Component; 3] = [Component::Spring, Component::Damper, Component::Tyre];
+
+    /// FMI's `fault_component`: 1 spring, 2 damper, 3 tyre.
     pub fn code(self) -> i32 {
         match self {
             Component::Spring => 1,
             Component::Damper => 2,
+            Component::Tyre => 3,
         }
     }
 
     pub fn from_code(code: i32) -> Option<Self> {
-        match code {
-            1 => Some(Component::Spring),
-            2 => Some(Component::Damper),
-            _ => None,
-        }
+        Self::ALL.into_iter().find(|c| c.code() == code)
     }
 
     pub fn name(self) -> &'static str {
         match self {
             Component::Spring => "spring",
             Component::Damper => "damper",
+            Component::Tyre => "tyre",
         }
     }
 }
+
+/// The speed a car drives at until it is told another, m/s.
+pub const DEFAULT_SPEED: f64 = 10.0;
 
 impl Default for Params {
     /// Table 1 of the paper on a 5 mm, 5 m sine road at 10 m/s; no fault
@@ -118,14 +121,13 @@ impl Default for Params {
             pitch_inertia: 1848.0,
             k: [15000.0, 15000.0, 17000.0, 17000.0],
             kn: [15000.0, 15000.0, 17000.0, 17000.0],
-            be: 1500.0,
-            bc: 1000.0,
+            be: [1500.0; CORNERS],
+            bc: [1000.0; CORNERS],
             kt: [250_000.0; CORNERS],
             a: 1.2,
             b: 1.4,
             c: 0.7,
             d: 0.8,
-            speed: 10.0,
             seat_x: 0.3,
             seat_y: 0.35,
             fault: Fault {
@@ -163,7 +165,6 @@ impl Params {
             ("M", self.body_mass),
             ("Ix", self.roll_inertia),
             ("Iy", self.pitch_inertia),
-            ("V", self.speed),
             ("solver_step", self.solver_step),
         ];
         for (name, value) in positive {
@@ -255,12 +256,15 @@ struct Regime {
     rear_step: bool,
 }
 
-/// The car: parameters, inputs, time and the 14 continuous states
-/// `[z, theta, phi, y1..y4, z', theta', phi', y1'..y4']`.
+/// The car: parameters, inputs, its travel along the road, time and the 14
+/// continuous states `[z, theta, phi, y1..y4, z', theta', phi', y1'..y4']`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Car {
     pub params: Params,
     pub inputs: Inputs,
+    /// The forward speed (an input, held over a step) and the distance it
+    /// has taken the car; change the speed with [`Car::set_speed`].
+    pub travel: Travel,
     pub time: f64,
     pub state: [f64; STATES],
     /// The road made from `params.road`; [`Car::advance`] and
@@ -280,12 +284,34 @@ impl Car {
         let mut car = Car {
             params,
             inputs: Inputs::default(),
+            travel: Travel::new(DEFAULT_SPEED),
             time: 0.0,
             state: [0.0; STATES],
             profile: Profile::default(),
         };
         car.sync_road();
         car
+    }
+
+    /// From now on the car drives at `speed`, m/s.
+    pub fn set_speed(&mut self, speed: f64) {
+        let step_time = self.params.road.step_time;
+        self.travel.set_speed(speed, self.time, step_time);
+    }
+
+    /// Starts a run at the current time: the car has driven at its speed
+    /// since t = 0.
+    pub fn start(&mut self) {
+        self.travel.start(self.time);
+    }
+
+    /// The parameters and the speed are ones the model is defined for.
+    pub fn validate(&self) -> Result<(), String> {
+        let speed = self.travel.speed;
+        if !is_positive(speed) {
+            return Err(format!("V must be > 0, got {speed}"));
+        }
+        self.params.validate()
     }
 
     /// Remakes the road's roughness if its parameters changed.
@@ -304,7 +330,7 @@ impl Car {
     /// the rear wheels reach it.
     pub fn events(&self) -> [f64; 3] {
         let p = &self.params;
-        let [front, rear] = p.road.step_times(p.speed, p.wheelbase());
+        let [front, rear] = p.road.step_times(&self.travel, p.wheelbase());
         [p.fault.time, front, rear]
     }
 
@@ -329,7 +355,7 @@ impl Car {
         let steps = [regime.front_step, regime.rear_step];
         let built_in = if p.built_in_road {
             self.profile
-                .heights(&p.road, p.speed, p.wheelbase(), t, steps)
+                .heights(&p.road, &self.travel, p.wheelbase(), t, steps)
         } else {
             [0.0; CORNERS]
         };
@@ -462,8 +488,8 @@ struct Forces {
 
 impl Forces {
     fn new(p: &Params, inputs: &Inputs, regime: Regime) -> Self {
-        let (mut k, mut kn) = (p.k, p.kn);
-        let (mut be, mut bc) = ([p.be; CORNERS], [p.bc; CORNERS]);
+        let (mut k, mut kn, mut kt) = (p.k, p.kn, p.kt);
+        let (mut be, mut bc) = (p.be, p.bc);
         if regime.faulted {
             let (keep, i) = (1.0 - p.fault.reduction, p.fault.corner);
             match p.fault.component {
@@ -475,6 +501,7 @@ impl Forces {
                     be[i] *= keep;
                     bc[i] *= keep;
                 }
+                Component::Tyre => kt[i] *= keep,
             }
         }
         Forces {
@@ -484,7 +511,7 @@ impl Forces {
             kn,
             be,
             bc,
-            kt: p.kt,
+            kt,
             inv_wheel_mass: p.wheel_mass.map(|m| 1.0 / m),
             inv_body_mass: 1.0 / p.body_mass,
             inv_pitch_inertia: 1.0 / p.pitch_inertia,

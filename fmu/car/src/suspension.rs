@@ -202,19 +202,67 @@ static VARIABLES: &[Variable<Suspension>] = &[
     )
     .range(NONNEGATIVE, Some(1e12)),
     parameter!(
-        "be",
+        "be1",
         15,
         "N.s/m",
-        "Damping in extension (deflection rate > 0), all corners",
-        params.be
+        "Damping in extension (deflection rate > 0), front left",
+        params.be[0]
     )
     .range(NONNEGATIVE, Some(1e6)),
     parameter!(
-        "bc",
+        "be2",
+        41,
+        "N.s/m",
+        "Damping in extension (deflection rate > 0), front right",
+        params.be[1]
+    )
+    .range(NONNEGATIVE, Some(1e6)),
+    parameter!(
+        "be3",
+        42,
+        "N.s/m",
+        "Damping in extension (deflection rate > 0), rear left",
+        params.be[2]
+    )
+    .range(NONNEGATIVE, Some(1e6)),
+    parameter!(
+        "be4",
+        43,
+        "N.s/m",
+        "Damping in extension (deflection rate > 0), rear right",
+        params.be[3]
+    )
+    .range(NONNEGATIVE, Some(1e6)),
+    parameter!(
+        "bc1",
         16,
         "N.s/m",
-        "Damping in compression (deflection rate <= 0), all corners",
-        params.bc
+        "Damping in compression (deflection rate <= 0), front left",
+        params.bc[0]
+    )
+    .range(NONNEGATIVE, Some(1e6)),
+    parameter!(
+        "bc2",
+        44,
+        "N.s/m",
+        "Damping in compression (deflection rate <= 0), front right",
+        params.bc[1]
+    )
+    .range(NONNEGATIVE, Some(1e6)),
+    parameter!(
+        "bc3",
+        45,
+        "N.s/m",
+        "Damping in compression (deflection rate <= 0), rear left",
+        params.bc[2]
+    )
+    .range(NONNEGATIVE, Some(1e6)),
+    parameter!(
+        "bc4",
+        46,
+        "N.s/m",
+        "Damping in compression (deflection rate <= 0), rear right",
+        params.bc[3]
     )
     .range(NONNEGATIVE, Some(1e6)),
     parameter!("kt1", 17, "N/m", "Tyre stiffness, front left", params.kt[0])
@@ -239,8 +287,6 @@ static VARIABLES: &[Variable<Suspension>] = &[
     .range(NONNEGATIVE, Some(10.0)),
     parameter!("d", 24, "m", "Centre of gravity to right wheels", params.d)
     .range(NONNEGATIVE, Some(10.0)),
-    parameter!("V", 25, "m/s", "Forward speed", params.speed)
-    .range(Some(0.1), Some(100.0)),
     Variable::integer(
         "fault_corner",
         26,
@@ -257,20 +303,20 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "fault_component",
         40,
         Causality::Parameter,
-        "What weakens: 1 the spring (k and kn), 2 the damper (be and bc)",
+        "What weakens: 1 the spring (k and kn), 2 the damper (be and bc), 3 the tyre (kt)",
         |s: &Suspension| s.car.params.fault.component.code(),
         Some(|s: &mut Suspension, v| {
-            // The range admits 1 and 2 only.
+            // The range admits the codes of Component::ALL only.
             s.car.params.fault.component = Component::from_code(v).unwrap_or(Component::Spring);
             s.touch();
         }),
     )
-    .range(Some(1.0), Some(2.0)),
+    .range(Some(1.0), Some(Component::ALL.len() as f64)),
     parameter!(
         "fault_reduction",
         27,
         "1",
-        "Fraction of the spring's k and kn, or the damper's be and bc, lost from fault_time on",
+        "Fraction of the spring's k and kn, the damper's be and bc, or the tyre's kt lost from fault_time on",
         params.fault.reduction
     )
     .range(Some(0.0), Some(1.0)),
@@ -310,7 +356,7 @@ static VARIABLES: &[Variable<Suspension>] = &[
         "step_time",
         32,
         "s",
-        "Instant the front wheels reach the step; the rear ones (a + b) / V later",
+        "Instant the front wheels reach the step; the rear ones meet it a + b further along the road",
         params.road.step_time
     )
     .range(NONNEGATIVE, Some(MAX_TIME)),
@@ -382,6 +428,19 @@ static VARIABLES: &[Variable<Suspension>] = &[
         params.seat_y
     )
     .range(Some(-10.0), Some(10.0)),
+    Variable::real(
+        "V",
+        108,
+        Causality::Input,
+        "m/s",
+        "Forward speed; the road is read at the distance travelled, the rear wheels a + b behind the front ones",
+        |s: &Suspension| s.car.travel.speed,
+        Some(|s: &mut Suspension, v| {
+            s.car.set_speed(v);
+            s.touch();
+        }),
+    )
+    .range(Some(0.1), Some(100.0)),
     input!(
         "road_ext1",
         100,
@@ -645,7 +704,7 @@ impl Model for Suspension {
     const INFO: ModelInfo = ModelInfo {
         model_name: "suspension",
         model_identifier: "suspension",
-        description: "Nonlinear 7-DOF full-car suspension with a spring or damper fault (Table 1 of the paper)",
+        description: "Nonlinear 7-DOF full-car suspension with a spring, damper or tyre fault (Table 1 of the paper)",
         version: env!("CARGO_PKG_VERSION"),
         events: "Time events: the fault appears, a wheel reaches the road step",
         units: UNITS,
@@ -669,7 +728,12 @@ impl Model for Suspension {
     }
 
     fn validate(&self) -> Result<(), String> {
-        self.car.params.validate()
+        self.car.validate()
+    }
+
+    fn start(&mut self) {
+        self.car.start();
+        self.touch();
     }
 
     fn time(&self) -> f64 {
@@ -692,29 +756,37 @@ impl Model for Suspension {
                 p.fault.reduction
             ));
         }
-        for message in p.road.step_events(p.speed, p.wheelbase(), passed) {
+        for message in p.road.step_events(&self.car.travel, p.wheelbase(), passed) {
             event(message);
         }
         result
     }
 
+    /// The time, the 14 states and where the car is along the road.
     fn hidden_state(&self) -> Vec<f64> {
         std::iter::once(self.car.time)
             .chain(self.car.state)
+            .chain(self.car.travel.hidden())
             .collect()
     }
 
     fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String> {
-        let [time, state @ ..] = values else {
-            return Err("empty hidden state".into());
-        };
-        if !values.iter().all(|v| v.is_finite()) {
-            return Err("non-finite time or state".into());
+        let expected = 1 + STATES + 3;
+        if values.len() != expected {
+            return Err(format!(
+                "expected {expected} numbers (time, {STATES} states, travel), got {}",
+                values.len()
+            ));
         }
-        self.car.state = state
-            .try_into()
-            .map_err(|_| format!("expected {STATES} states, got {}", state.len()))?;
-        self.car.time = *time;
+        if !values.iter().all(|v| v.is_finite()) {
+            return Err("non-finite time, state or travel".into());
+        }
+        let (state, travel) = values[1..].split_at(STATES);
+        self.car.state = state.try_into().expect("length checked");
+        self.car
+            .travel
+            .set_hidden(travel.try_into().expect("length checked"));
+        self.car.time = values[0];
         self.touch();
         Ok(())
     }

@@ -70,8 +70,8 @@ fn variable_table_is_consistent() {
         "Iy",
         "k1",
         "kn4",
-        "be",
-        "bc",
+        "be1",
+        "bc4",
         "kt3",
         "a",
         "b",
@@ -405,7 +405,7 @@ fn offset_of(bytes: &[u8], name: &str) -> usize {
         .filter(|v| v.is_settable())
         .collect();
     let position = settable.iter().position(|v| v.name == name).unwrap();
-    let hidden = 1 + 14;
+    let hidden = 1 + 14 + 3;
     bytes.len() - 8 * (hidden + settable.len() - position) - 4
 }
 
@@ -452,7 +452,7 @@ fn a_deserialized_state_meets_every_check_of_the_setters() {
         "not both",
     );
     // The hidden state's time, where 0.01 s steps cannot be resolved.
-    refused(&|b| put(b, b.len() - 8 * 15, 1e16), "cannot resolve");
+    refused(&|b| put(b, b.len() - 8 * 18, 1e16), "cannot resolve");
 
     // An instance in the error state has no state to save.
     let (mut broken, fail, _) = diverging();

@@ -103,8 +103,8 @@ fn linear_model(p: &Params) -> (DVector<f64>, DMatrix<f64>) {
 #[test]
 fn free_response_has_the_natural_frequencies_of_the_linearised_model() {
     let mut p = flat_road();
-    p.be = 0.0;
-    p.bc = 0.0;
+    p.be = [0.0; 4];
+    p.bc = [0.0; 4];
     let (mass, k) = linear_model(&p);
     // Mass-normalised: A = M^-1/2 K M^-1/2, eigenvalues omega^2.
     let inv_sqrt = mass.map(|m| 1.0 / m.sqrt());
@@ -285,11 +285,11 @@ fn a_damper_fault_scales_that_corners_damping_alone() {
         let weak = wheel_accelerations(corner, Component::Damper, 0.4);
         // The wheel feels only its damper: spring and tyre are at rest.
         assert!(
-            (healthy[corner] - p.be * 0.1 / m).abs() < 1e-9,
+            (healthy[corner] - p.be[corner] * 0.1 / m).abs() < 1e-9,
             "{healthy:?}"
         );
         assert!(
-            (weak[corner] - 0.6 * p.be * 0.1 / m).abs() < 1e-9,
+            (weak[corner] - 0.6 * p.be[corner] * 0.1 / m).abs() < 1e-9,
             "{weak:?}"
         );
         // A spring fault leaves the damping alone.
@@ -311,4 +311,105 @@ fn a_damper_fault_scales_that_corners_damping_alone() {
         0.0,
         "a damper that is gone damps nothing"
     );
+}
+
+#[test]
+fn a_tyre_fault_scales_that_corners_tyre_alone() {
+    for corner in 0..4 {
+        let wheel_acceleration = |component: Component, reduction: f64| {
+            let mut p = flat_road();
+            p.fault = suspension::model::Fault {
+                corner,
+                component,
+                reduction,
+                time: 0.0,
+            };
+            let mut car = Car::new(p);
+            // The road rises 1 cm under every wheel; body and wheels at rest,
+            // so only the tyres push.
+            car.inputs.road_ext = [0.01; 4];
+            car.outputs().acc_wheel
+        };
+        let p = Params::default();
+        let healthy = wheel_acceleration(Component::Tyre, 0.0);
+        let soft = wheel_acceleration(Component::Tyre, 0.4);
+        for i in 0..4 {
+            let tyre = p.kt[i] * 0.01 / p.wheel_mass[i];
+            assert!((healthy[i] - tyre).abs() < 1e-9, "{healthy:?}");
+            let expected = if i == corner { 0.6 * tyre } else { tyre };
+            assert!(
+                (soft[i] - expected).abs() < 1e-9,
+                "corner {corner}: {soft:?}"
+            );
+        }
+        // Spring and damper faults leave the tyre alone.
+        for component in [Component::Spring, Component::Damper] {
+            assert_eq!(wheel_acceleration(component, 0.4), healthy);
+        }
+    }
+}
+
+#[test]
+fn the_rear_wheels_meet_the_step_where_the_front_ones_did_at_any_speed() {
+    let mut p = flat_road();
+    p.road.step_height = 0.01;
+    p.road.step_time = 1.0;
+    let mut car = Car::new(p);
+    let wheelbase = car.params.wheelbase();
+    // 10 m/s to the step, then 4 m/s: the rear wheels get there after
+    // the 10 m/s's 0.26 s, at (2.6 - 10 * 0.1) / 4 = 0.4 s after the change.
+    let (mut front_step, mut rear_step) = (None, None);
+    let h = 0.001;
+    for n in 1..=3000 {
+        if n == 1101 {
+            car.set_speed(4.0);
+        }
+        car.advance(h).expect("finite");
+        let road = car.outputs().road;
+        if front_step.is_none() && road[0] != 0.0 {
+            front_step = Some(car.travel.front(car.time));
+        }
+        if rear_step.is_none() && road[2] != 0.0 {
+            rear_step = Some((car.time, car.travel.rear(car.time, wheelbase)));
+        }
+    }
+    let front_step = front_step.expect("the front wheels reach the step");
+    let (time, rear_step) = rear_step.expect("the rear wheels reach the step");
+    assert!((front_step - 10.0).abs() < 1e-9, "{front_step}");
+    assert!((rear_step - front_step).abs() < 1e-9, "{rear_step}");
+    assert!((time - 1.5).abs() < 1e-9, "{time}");
+}
+
+#[test]
+fn at_a_changing_speed_the_road_is_the_one_at_the_distance_travelled() {
+    let mut p = Params::default();
+    p.road.class = 3;
+    p.road.seed = 7;
+    let wheelbase = p.wheelbase();
+    let mut ramp = Car::new(p.clone());
+    // The same road profile read at 1 m/s: at time s the car is at s metres.
+    let mut crawl = Car::new(p);
+    crawl.set_speed(1.0);
+    let (h, mut front) = (0.01, 0.0);
+    for n in 0..6000 {
+        let speed = 8.0 + 17.0 * n as f64 / 6000.0;
+        ramp.set_speed(speed);
+        ramp.advance(h).expect("finite");
+        front += speed * h;
+        let rear = front - wheelbase;
+        let road = ramp.outputs().road;
+        crawl.time = front;
+        let ahead = crawl.outputs().road;
+        crawl.time = rear + wheelbase;
+        let behind = crawl.outputs().road;
+        for i in 0..2 {
+            assert!((road[i] - ahead[i]).abs() < 1e-9, "front at {front} m");
+            assert!(
+                (road[2 + i] - behind[2 + i]).abs() < 1e-9,
+                "rear at {rear} m"
+            );
+        }
+    }
+    // 8 -> 25 m/s over a minute: about 990 m.
+    assert!((front - 990.0).abs() < 1.0, "{front}");
 }

@@ -169,7 +169,7 @@ fn the_rear_wheels_follow_the_front_track_and_the_sides_differ() {
     p.road.amplitude = 0.0;
     let mut car = Car::new(p);
     // (a + b) / V = 0.26 s, an exact number of 0.01 s steps.
-    let lag = ((car.params.wheelbase() / car.params.speed) / 0.01).round() as usize;
+    let lag = ((car.params.wheelbase() / car.travel.speed) / 0.01).round() as usize;
     let mut roads = vec![car.outputs().road];
     for _ in 0..1000 {
         car.advance(0.01).unwrap();

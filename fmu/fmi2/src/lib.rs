@@ -226,6 +226,11 @@ pub trait Model: Clone + Default + Send + 'static {
     /// Checks the parameters before the run (fmi2ExitInitializationMode).
     fn validate(&self) -> Result<(), String>;
 
+    /// Starts the run once [`Model::validate`] passed
+    /// (fmi2ExitInitializationMode): what the start values fix for the run.
+    /// Not called when an FMU state is restored, which holds it.
+    fn start(&mut self) {}
+
     /// The model's current time.
     fn time(&self) -> f64;
 

@@ -434,6 +434,7 @@ impl<M: Model> Slave<M> {
                 self.start_time, limits.resolution
             )));
         }
+        self.model.start();
         self.mode = Mode::StepComplete;
         Ok(())
     }

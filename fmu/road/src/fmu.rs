@@ -1,9 +1,11 @@
-//! The road as an FMU: parameters as the car names them, outputs
-//! `road1..4`. Value references: parameters from 0, outputs from 200.
+//! The road as an FMU: parameters as the car names them, the speed an
+//! input, outputs `road1..4`. Value references: parameters from 0, inputs
+//! from 100, outputs from 200.
 
 use fmi2_export::{Causality, Model, ModelInfo, StepLimits, Unit, Variable, si};
 
 use crate::profile::{Profile, Road};
+use crate::travel::Travel;
 
 /// Within this of a step's time, a wheel has reached it, s: the rounding of
 /// masters that add up step sizes (the car's, at its default solver step).
@@ -15,8 +17,8 @@ const MAX_TIME: f64 = 1e7;
 #[derive(Clone, Debug, PartialEq)]
 pub struct RoadFmu {
     pub road: Road,
-    /// Forward speed of the car, m/s.
-    pub speed: f64,
+    /// The car's speed and where it is along the road.
+    pub travel: Travel,
     /// Front axle to rear axle of the car, m.
     pub wheelbase: f64,
     pub time: f64,
@@ -32,7 +34,7 @@ impl Default for RoadFmu {
         RoadFmu {
             profile: Profile::new(&road),
             road,
-            speed: 10.0,
+            travel: Travel::new(10.0),
             wheelbase: 1.2 + 1.4,
             time: 0.0,
         }
@@ -46,13 +48,13 @@ impl RoadFmu {
 
     /// Height under each wheel now, m.
     pub fn heights(&self) -> [f64; 4] {
-        let [front, rear] = self.road.step_times(self.speed, self.wheelbase);
+        let [front, rear] = self.road.step_times(&self.travel, self.wheelbase);
         let steps = [
             self.reached(self.time, front),
             self.reached(self.time, rear),
         ];
         self.profile
-            .heights(&self.road, self.speed, self.wheelbase, self.time, steps)
+            .heights(&self.road, &self.travel, self.wheelbase, self.time, steps)
     }
 
     fn touch(&mut self) {
@@ -92,12 +94,21 @@ macro_rules! height {
 }
 
 static VARIABLES: &[Variable<RoadFmu>] = &[
-    parameter!("V", 0, "m/s", "Forward speed of the car", speed).range(Some(0.01), Some(100.0)),
+    Variable::real(
+        "V",
+        100,
+        Causality::Input,
+        "m/s",
+        "Forward speed of the car; the road is read at the distance travelled",
+        |r: &RoadFmu| r.travel.speed,
+        Some(|r: &mut RoadFmu, v| r.travel.set_speed(v, r.time, r.road.step_time)),
+    )
+    .range(Some(0.01), Some(100.0)),
     parameter!(
         "wheelbase",
         1,
         "m",
-        "Front axle to rear axle: the rear wheels see the front's road wheelbase / V later",
+        "Front axle to rear axle: the rear wheels meet the front's road a wheelbase further on",
         wheelbase
     )
     .range(Some(0.1), Some(20.0)),
@@ -129,7 +140,7 @@ static VARIABLES: &[Variable<RoadFmu>] = &[
         "step_time",
         5,
         "s",
-        "Instant the front wheels reach the step; the rear ones wheelbase / V later",
+        "Instant the front wheels reach the step; the rear ones meet it a wheelbase further on",
         road.step_time
     )
     .range(Some(0.0), Some(MAX_TIME)),
@@ -195,6 +206,10 @@ impl Model for RoadFmu {
         self.road.validate()
     }
 
+    fn start(&mut self) {
+        self.travel.start(self.time);
+    }
+
     fn time(&self) -> f64 {
         self.time
     }
@@ -210,24 +225,30 @@ impl Model for RoadFmu {
         let before = self.time;
         self.time += h;
         let passed = |at: f64| !self.reached(before, at) && self.reached(self.time, at);
-        for message in self.road.step_events(self.speed, self.wheelbase, passed) {
+        for message in self.road.step_events(&self.travel, self.wheelbase, passed) {
             event(message);
         }
         Ok(())
     }
 
     fn hidden_state(&self) -> Vec<f64> {
-        vec![self.time]
+        std::iter::once(self.time)
+            .chain(self.travel.hidden())
+            .collect()
     }
 
     fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String> {
         match values {
-            [time] if time.is_finite() => {
+            [time, travel @ ..] if values.iter().all(|v| v.is_finite()) => {
+                let travel = travel
+                    .try_into()
+                    .map_err(|_| format!("expected 4 numbers, got {}", values.len()))?;
                 self.time = *time;
+                self.travel.set_hidden(travel);
                 self.touch();
                 Ok(())
             }
-            _ => Err("expected one finite time".into()),
+            _ => Err("expected a finite time and travel".into()),
         }
     }
 }

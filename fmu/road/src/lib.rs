@@ -3,6 +3,7 @@
 //!
 //! - [`profile`]: the road (sine, step, wheelbase delay) on the ISO 8608
 //!   roughness of [`roughness`]; pure physics, also the car's built-in road;
+//! - [`travel`]: where the car is along the road as its speed changes;
 //! - [`fmu`]: the variable table that makes it an FMU.
 
 #![deny(unsafe_code)]
@@ -10,7 +11,9 @@
 pub mod fmu;
 pub mod profile;
 pub mod roughness;
+pub mod travel;
 
 pub use profile::{Profile, Road};
+pub use travel::Travel;
 
 fmi2_export::export_fmi2!(fmu::RoadFmu);

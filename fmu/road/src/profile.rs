@@ -1,12 +1,13 @@
 //! The road under a car's four wheels: a sine, a step and ISO 8608
-//! roughness (independent on the left and the right) at the front wheels;
-//! the rear wheels see the same profile `wheelbase / speed` later. Pure
+//! roughness (independent on the left and the right) along the road; the
+//! rear wheels meet it a wheelbase after the front ones (see [`Travel`]). Pure
 //! physics: the car's built-in road and the road FMU both read it here, so
 //! the same parameters give the same road bit for bit.
 
 use std::f64::consts::PI;
 
 use crate::roughness::{self, Surface};
+use crate::travel::Travel;
 
 /// The road's parameters.
 #[derive(Clone, Debug, PartialEq)]
@@ -75,21 +76,25 @@ impl Road {
         Ok(())
     }
 
-    /// When the front and the rear wheels reach the step, s.
-    pub fn step_times(&self, speed: f64, wheelbase: f64) -> [f64; 2] {
-        [self.step_time, self.step_time + wheelbase / speed]
+    /// When the front and the rear wheels reach the step, s: the rear ones
+    /// where the front ones did, a wheelbase further on.
+    pub fn step_times(&self, travel: &Travel, wheelbase: f64) -> [f64; 2] {
+        [
+            self.step_time,
+            travel.rear_step_time(self.step_time, wheelbase),
+        ]
     }
 
     /// What to log of the step: a message for each axle whose step time
     /// `passed` says a step went past.
     pub fn step_events(
         &self,
-        speed: f64,
+        travel: &Travel,
         wheelbase: f64,
         passed: impl Fn(f64) -> bool,
     ) -> impl Iterator<Item = String> {
         let height = self.step_height;
-        let times = self.step_times(speed, wheelbase);
+        let times = self.step_times(travel, wheelbase);
         ["front", "rear"]
             .into_iter()
             .zip(times)
@@ -123,21 +128,22 @@ impl Profile {
     }
 
     /// Height under each wheel (front left, front right, rear left, rear
-    /// right) at `t`, m, for a car at `speed` with `wheelbase`; `steps`
+    /// right) at `t`, m, for a car travelling as `travel` says with
+    /// `wheelbase`; `steps`
     /// tells whether the front and the rear wheels have reached the step
     /// (the caller decides, so that an integrator's substeps can end exactly
     /// there).
     pub fn heights(
         &self,
         road: &Road,
-        speed: f64,
+        travel: &Travel,
         wheelbase: f64,
         t: f64,
         steps: [bool; 2],
     ) -> [f64; 4] {
         let step = |reached: bool| if reached { road.step_height } else { 0.0 };
         let k = 2.0 * PI / road.wavelength;
-        let (front, rear) = (speed * t, speed * (t - wheelbase / speed));
+        let (front, rear) = (travel.front(t), travel.rear(t, wheelbase));
         let front_height = road.amplitude * (k * front).sin() + step(steps[0]);
         let rear_height = road.amplitude * (k * rear).sin() + step(steps[1]);
         let ([fl, fr], [rl, rr]) = (self.surface.at(front), self.surface.at(rear));
