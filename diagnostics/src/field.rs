@@ -1,5 +1,6 @@
 //! Diagnosis in the field, end to end: a training sweep through the FMU over
-//! random roads, speeds, sensor noise, corners, components and severities;
+//! a population of cars, random roads, speeds, sensor noise, corners,
+//! components and severities;
 //! the field model fitted on it; and an evaluation on runs it never saw,
 //! held out by road seed, speed, road class and noise level, and on the
 //! paper's roads. What it computes is data, which the report and recording
@@ -18,6 +19,7 @@ use crate::model::field::{
     TrainParams, class_names, inputs,
 };
 use crate::noise::{Noise, seeds};
+use crate::population::{CarDraw, Nominal, Population};
 use crate::scenario::{Road, Sweep, read_toml};
 use crate::transmissibility::Curve;
 
@@ -82,6 +84,9 @@ pub struct RunSet {
     pub noise: Vec<f64>,
     #[serde(default = "one")]
     pub repeats: usize,
+    /// The cars of this set, if not the plan's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub population: Option<Population>,
 }
 
 fn one() -> usize {
@@ -103,6 +108,7 @@ impl RunSet {
             speeds: speeds.to_vec(),
             noise: noise.to_vec(),
             repeats: 1,
+            population: None,
         }
     }
 
@@ -135,6 +141,9 @@ impl RunSet {
         if self.repeats == 0 {
             bail!("{}: repeats must be at least 1", what());
         }
+        if let Some(p) = &self.population {
+            p.check().with_context(what)?;
+        }
         Ok(())
     }
 }
@@ -153,6 +162,8 @@ pub struct FieldPlan {
     /// alarms are counted on as many healthy cars as faulty ones of one
     /// component.
     pub healthy_runs: usize,
+    /// The cars every run draws its own from, unless its set names others.
+    pub population: Population,
     pub sensors: Sensors,
     pub features: FeatureParams,
     pub train: TrainParams,
@@ -192,6 +203,7 @@ impl Default for FieldPlan {
                 step: 10.0,
             },
             healthy_runs: 40,
+            population: Population::default(),
             sensors: Sensors::default(),
             features: FeatureParams::default(),
             train: TrainParams::default(),
@@ -277,6 +289,7 @@ impl FieldPlan {
         if !(self.seconds.is_finite() && self.seconds > 0.0 && self.seconds <= MAX_STOP_TIME) {
             bail!("seconds = {} must be in (0, {MAX_STOP_TIME}]", self.seconds);
         }
+        self.population.check()?;
         self.sensors.check()?;
         if self.seconds < self.sensors.min_seconds {
             bail!(
@@ -329,11 +342,20 @@ impl FieldPlan {
         all
     }
 
-    /// The runs of `set`, each with its own road and noise seeds, drawn in
-    /// order from the plan's seed and the set's place, so that any thread
-    /// count makes the same runs.
+    /// The cars of `set`.
+    pub fn population_of<'a>(&'a self, set: &'a RunSet) -> &'a Population {
+        set.population.as_ref().unwrap_or(&self.population)
+    }
+
+    /// The runs of `set`, each with its own road and noise seeds and its own
+    /// car, drawn in order from the plan's seed and the set's place, so that
+    /// any thread count makes the same runs. The cars come from a stream of
+    /// their own: the roads and noise of a plan do not depend on its
+    /// population.
     pub fn runs(&self, set: &RunSet, place: usize) -> Vec<FieldRun> {
         let mut draws = seeds(self.seed.wrapping_add(place as u64 * 1_000_003));
+        let mut cars = seeds(self.seed.wrapping_add(place as u64 * 1_000_003) ^ CAR_STREAM);
+        let population = self.population_of(set);
         let conditions = self.conditions();
         let mut runs = Vec::new();
         for road in &set.roads {
@@ -360,6 +382,7 @@ impl FieldPlan {
                                 seed: draws.next().expect("endless"),
                             },
                             condition,
+                            car: population.draw(cars.next().expect("endless")),
                         });
                     }
                 }
@@ -380,12 +403,19 @@ pub struct FieldRun {
     pub noise: Noise,
     pub road_seed: i32,
     pub condition: Condition,
+    /// The car, as fractions off the nominal one.
+    pub car: CarDraw,
 }
 
+/// Told apart from the roads' and noise's stream, the cars' seeds.
+const CAR_STREAM: u64 = 0x9E37_79B9_7F4A_7C15;
+
 impl FieldRun {
-    /// The FMU run: the condition held from the start.
-    pub fn spec(&self, plan: &FieldPlan) -> RunSpec {
-        let mut start_values = self.road.start_values(self.road_seed, plan.seconds);
+    /// The FMU run on `nominal`'s car as drawn: the condition held from the
+    /// start.
+    pub fn spec(&self, plan: &FieldPlan, nominal: &Nominal) -> RunSpec {
+        let mut start_values = self.car.start_values(nominal);
+        start_values.extend(self.road.start_values(self.road_seed, plan.seconds));
         start_values.push(("V".into(), self.speed));
         start_values.push(("fault_time".into(), 0.0));
         if let Condition {
@@ -407,9 +437,9 @@ impl FieldRun {
     }
 
     /// The sample the model learns from or is tested on.
-    fn sample(&self, plan: &FieldPlan, fmu: &Fmu) -> Result<Sample> {
+    fn sample(&self, plan: &FieldPlan, fmu: &Fmu, nominal: &Nominal) -> Result<Sample> {
         let series = fmu
-            .simulate(&self.spec(plan), &self.id)
+            .simulate(&self.spec(plan, nominal), &self.id)
             .with_context(|| format!("run {}", self.id))?;
         let channels = plan.sensors.measured(&series, Some(&self.noise))?;
         Ok(Sample {
@@ -425,12 +455,18 @@ impl FieldRun {
 
 /// Every run simulated and its features extracted, in parallel, one FMU
 /// instance per run.
-fn sample_runs(plan: &FieldPlan, fmu: &Fmu, runs: &[FieldRun], what: &str) -> Result<Vec<Sample>> {
+fn sample_runs(
+    plan: &FieldPlan,
+    fmu: &Fmu,
+    nominal: &Nominal,
+    runs: &[FieldRun],
+    what: &str,
+) -> Result<Vec<Sample>> {
     let bar = crate::progress::bar(runs.len(), what);
     let samples = runs
         .par_iter()
         .map(|run| {
-            let s = run.sample(plan, fmu);
+            let s = run.sample(plan, fmu, nominal);
             bar.inc(1);
             s
         })
@@ -445,6 +481,8 @@ pub struct Judged {
     pub run: FieldRun,
     pub predicted: Condition,
     pub unknown: bool,
+    /// The verdict's confidence, which the reliability table checks.
+    pub confidence: f64,
 }
 
 impl Judged {
@@ -473,8 +511,10 @@ pub struct Metrics {
     /// Corner and component right, among faults of 30 % or more.
     pub located_30: Option<f64>,
     pub faults_30: usize,
-    /// Healthy cars called faulty (flagged unknown or not).
+    /// Healthy cars called faulty and not flagged unknown.
     pub false_alarms: Option<f64>,
+    /// Healthy cars flagged unknown.
+    pub healthy_unknown: Option<f64>,
     pub healthy_runs: usize,
     /// Mean absolute error of the reduction, percentage points, among
     /// faults of 30 % or more whose corner and component are right.
@@ -554,7 +594,11 @@ impl Metrics {
             located_30: share(located.len(), faults_30.len()),
             faults_30: faults_30.len(),
             false_alarms: share(
-                count(&|j| j.run.condition.is_healthy() && !j.predicted.is_healthy()),
+                count(&|j| j.run.condition.is_healthy() && !j.predicted.is_healthy() && !j.unknown),
+                healthy,
+            ),
+            healthy_unknown: share(
+                count(&|j| j.run.condition.is_healthy() && j.unknown),
                 healthy,
             ),
             healthy_runs: healthy,
@@ -567,6 +611,79 @@ impl Metrics {
                     && !j.unknown
             }),
             detection,
+        }
+    }
+}
+
+/// Whether the confidence is a frequency: verdicts binned by confidence,
+/// each bin's share right beside its mean confidence.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Reliability {
+    pub bins: Vec<ReliabilityBin>,
+    /// Expected calibration error: the runs' mean gap between a bin's mean
+    /// confidence and its share right.
+    pub ece: f64,
+    /// Among verdicts of confidence 0.9 or more, the share right.
+    pub right_at_090: Option<f64>,
+    pub runs_at_090: usize,
+    /// The highest confidence given to a healthy car called faulty, and
+    /// the share right in its bin.
+    pub false_alarm_confidence: Option<[f64; 2]>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ReliabilityBin {
+    /// Confidences in `[low, high)` (the last bin includes 1).
+    pub low: f64,
+    pub high: f64,
+    pub runs: usize,
+    pub mean_confidence: f64,
+    pub right: f64,
+}
+
+impl Reliability {
+    /// Ten bins of width 0.1.
+    pub fn of(judged: &[&Judged]) -> Self {
+        let bin_of = |c: f64| ((c * 10.0).floor() as usize).min(9);
+        let mut members: Vec<Vec<&Judged>> = vec![Vec::new(); 10];
+        for j in judged {
+            members[bin_of(j.confidence)].push(j);
+        }
+        let bins: Vec<ReliabilityBin> = members
+            .iter()
+            .enumerate()
+            .map(|(b, m)| {
+                let n = m.len().max(1) as f64;
+                ReliabilityBin {
+                    low: b as f64 / 10.0,
+                    high: (b + 1) as f64 / 10.0,
+                    runs: m.len(),
+                    mean_confidence: m.iter().map(|j| j.confidence).sum::<f64>() / n,
+                    right: m.iter().filter(|j| j.right()).count() as f64 / n,
+                }
+            })
+            .collect();
+        let total = judged.len().max(1) as f64;
+        let ece = bins
+            .iter()
+            .map(|b| b.runs as f64 / total * (b.right - b.mean_confidence).abs())
+            .sum();
+        let confident: Vec<&&Judged> = judged.iter().filter(|j| j.confidence >= 0.9).collect();
+        let false_alarm_confidence = judged
+            .iter()
+            .filter(|j| j.run.condition.is_healthy() && !j.predicted.is_healthy())
+            .map(|j| j.confidence)
+            .max_by(f64::total_cmp)
+            .map(|c| [c, bins[bin_of(c)].right]);
+        Reliability {
+            ece,
+            right_at_090: share(
+                confident.iter().filter(|j| j.right()).count(),
+                confident.len(),
+            ),
+            runs_at_090: confident.len(),
+            false_alarm_confidence,
+            bins,
         }
     }
 }
@@ -645,6 +762,8 @@ pub struct FieldReport {
     pub speed_range: [f64; 2],
     /// Every held-out run in the target region.
     pub target: Group,
+    /// The confidence against the share right, in the target region.
+    pub reliability: Reliability,
     pub targets: Vec<Target>,
     /// The runs outside training: a road class or a speed not trained on.
     pub outside: Group,
@@ -680,8 +799,9 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
     plan.check()?;
     let start = Instant::now();
     let fmu = Fmu::open(fmu_path)?;
+    let nominal = Nominal::from_parameters(&fmu.parameters())?;
     let training_runs = plan.runs(&plan.training, 0);
-    let training = sample_runs(plan, &fmu, &training_runs, "training")?;
+    let training = sample_runs(plan, &fmu, &nominal, &training_runs, "training")?;
     let simulate_training = start.elapsed().as_secs_f64();
 
     let fit_start = Instant::now();
@@ -707,7 +827,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         .enumerate()
         .flat_map(|(i, set)| plan.runs(set, i + 1))
         .collect();
-    let held_out = sample_runs(plan, &fmu, &runs, "evaluation")?;
+    let held_out = sample_runs(plan, &fmu, &nominal, &runs, "evaluation")?;
     let simulate_evaluation = eval_start.elapsed().as_secs_f64();
     let judged = runs
         .iter()
@@ -718,11 +838,12 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
                 run: run.clone(),
                 predicted: v.condition(),
                 unknown: v.unknown,
+                confidence: v.confidence,
             })
         })
         .collect::<Result<Vec<_>>>()?;
-    let diagnosis_ms = diagnosis_cost(plan, &fmu, &model, &runs)?;
-    let examples = examples(plan, &fmu)?;
+    let diagnosis_ms = diagnosis_cost(plan, &fmu, &nominal, &model, &runs)?;
+    let examples = examples(plan, &fmu, &nominal)?;
 
     let groups = |key: &dyn Fn(&Judged) -> String| -> Vec<Group> {
         let mut names: Vec<String> = Vec::new();
@@ -781,7 +902,8 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         metrics: Metrics::of(&in_target),
     };
     let all: Vec<&Judged> = judged.iter().collect();
-    let targets = targets(&target.metrics, &Metrics::of(&all));
+    let reliability = Reliability::of(&in_target);
+    let targets = targets(&target.metrics, &reliability, &Metrics::of(&all));
     let mut by_speed = groups(&|j| format!("{} m/s", j.run.speed));
     by_speed.sort_by(|a, b| speed_of(&a.name).total_cmp(&speed_of(&b.name)));
     let report = FieldReport {
@@ -792,6 +914,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         alarm_threshold: model.alarm_threshold,
         speed_range: [model.speed_min, model.speed_max],
         target,
+        reliability,
         targets,
         outside: Group {
             name: "outside training".into(),
@@ -826,9 +949,9 @@ fn speed_of(name: &str) -> f64 {
     name.trim_end_matches(" m/s").parse().unwrap_or(f64::NAN)
 }
 
-/// The targets against the figures of the target region, and of
-/// every held-out run for the misses.
-fn targets(region: &Metrics, all: &Metrics) -> Vec<Target> {
+/// What the field model must reach, against the figures of the target
+/// region, and of every held-out run for the misses.
+fn targets(region: &Metrics, reliability: &Reliability, all: &Metrics) -> Vec<Target> {
     let percent = |v: Option<f64>| v.map_or("no runs".into(), |v| format!("{:.1} %", 100.0 * v));
     vec![
         Target {
@@ -846,6 +969,32 @@ fn targets(region: &Metrics, all: &Metrics) -> Vec<Target> {
                 region.healthy_runs
             ),
             met: region.false_alarms.is_some_and(|v| v <= 0.02),
+        },
+        Target {
+            name: "healthy cars flagged unknown".into(),
+            goal: "<= 10 %".into(),
+            measured: format!(
+                "{} of {}",
+                percent(region.healthy_unknown),
+                region.healthy_runs
+            ),
+            met: region.healthy_unknown.is_some_and(|v| v <= 0.10),
+        },
+        Target {
+            name: "expected calibration error of the confidence".into(),
+            goal: "<= 0.05".into(),
+            measured: format!("{:.3}", reliability.ece),
+            met: reliability.ece <= 0.05,
+        },
+        Target {
+            name: "verdicts of confidence >= 0.9 that are right".into(),
+            goal: ">= 90 %".into(),
+            measured: format!(
+                "{} of {}",
+                percent(reliability.right_at_090),
+                reliability.runs_at_090
+            ),
+            met: reliability.right_at_090.is_none_or(|v| v >= 0.9),
         },
         Target {
             name: "severity error (mean absolute), faults >= 30 %".into(),
@@ -869,13 +1018,14 @@ fn targets(region: &Metrics, all: &Metrics) -> Vec<Target> {
 fn diagnosis_cost(
     plan: &FieldPlan,
     fmu: &Fmu,
+    nominal: &Nominal,
     model: &FieldModel,
     runs: &[FieldRun],
 ) -> Result<f64> {
     let stride = (runs.len() / 50).max(1);
     let mut times = Vec::new();
     for run in runs.iter().step_by(stride) {
-        let series = fmu.simulate(&run.spec(plan), &run.id)?;
+        let series = fmu.simulate(&run.spec(plan, nominal), &run.id)?;
         let begin = Instant::now();
         std::hint::black_box(model.diagnose(&series, run.speed, Some(&run.noise))?);
         times.push(begin.elapsed().as_secs_f64() * 1e3);
@@ -884,24 +1034,25 @@ fn diagnosis_cost(
     Ok(times[times.len() / 2])
 }
 
-/// Corner 1's transmissibility healthy and with half its spring or damper
-/// gone, on the first trained road at a middle trained speed.
-fn examples(plan: &FieldPlan, fmu: &Fmu) -> Result<Vec<Example>> {
+/// Corner 1's transmissibility healthy and with half its spring, damper or
+/// tyre gone, on the first trained road at a middle trained speed, on the
+/// nominal car.
+fn examples(plan: &FieldPlan, fmu: &Fmu, nominal: &Nominal) -> Result<Vec<Example>> {
     let speeds = &plan.training.speeds;
     let speed = speeds[speeds.len() / 2];
-    let conditions = [
-        ("healthy", "healthy", Condition::HEALTHY),
-        (
-            "spring_50",
-            "corner 1 spring -50 %",
-            Condition::fault(1, Component::Spring, 50.0),
-        ),
-        (
-            "damper_50",
-            "corner 1 damper -50 %",
-            Condition::fault(1, Component::Damper, 50.0),
-        ),
-    ];
+    let mut conditions = vec![(
+        "healthy".to_string(),
+        "healthy".to_string(),
+        Condition::HEALTHY,
+    )];
+    for component in Component::ALL {
+        let name = component.name();
+        conditions.push((
+            format!("{name}_50"),
+            format!("corner 1 {name} -50 %"),
+            Condition::fault(1, component, 50.0),
+        ));
+    }
     conditions
         .iter()
         .map(|(name, label, condition)| {
@@ -916,8 +1067,9 @@ fn examples(plan: &FieldPlan, fmu: &Fmu) -> Result<Vec<Example>> {
                 },
                 road_seed: 1,
                 condition: *condition,
+                car: CarDraw::default(),
             };
-            let series = fmu.simulate(&run.spec(plan), &run.id)?;
+            let series = fmu.simulate(&run.spec(plan, nominal), &run.id)?;
             let channels = plan.sensors.measured(&series, Some(&run.noise))?;
             let curves: Vec<Curve> = plan.features.curves(&channels, plan.sensors.sample_rate)?;
             Ok(Example {
@@ -953,9 +1105,13 @@ impl FieldRunOutput {
                     "run",
                     "predicted",
                     "unknown",
+                    "payload",
                 ]
                 .map(String::from),
             );
+            for part in ["tyre", "spring", "damper"] {
+                header.extend((1..=4).map(|i| format!("{part}{i}")));
+            }
             w.write_record(&header)?;
             let judged = self.judged.iter().map(Some);
             let rows = training_runs
@@ -987,6 +1143,11 @@ impl FieldRunOutput {
                         record.push((j.unknown as u8).to_string());
                     }
                     None => record.extend([String::new(), String::new()]),
+                }
+                let car = &run.car;
+                record.push(car.payload.to_string());
+                for part in [car.tyre, car.spring, car.damper] {
+                    record.extend(part.iter().map(|v| v.to_string()));
                 }
                 w.write_record(&record)?;
             }

@@ -4,7 +4,8 @@
 //!
 //! The modules form layers, each using only those above it in this list:
 //! - leaves: [`atomic`], [`progress`], [`noise`], [`series`], [`features`],
-//!   [`health`], [`labels`], [`evaluate`], [`ml`], [`transmissibility`];
+//!   [`health`], [`labels`], [`evaluate`], [`ml`], [`transmissibility`],
+//!   [`population`] (the cars a study draws);
 //! - [`cosim`], the co-simulation master, then [`scenario`], all that a run
 //!   of the paper is configured by;
 //! - [`dataset`], [`exposure`] (the driver's exposure study) and [`model`]
@@ -32,6 +33,7 @@ pub mod ml;
 pub mod model;
 pub mod noise;
 pub mod paper;
+pub mod population;
 pub mod progress;
 pub mod recording;
 pub mod report;

@@ -32,28 +32,41 @@ impl Default for WelchParams {
     }
 }
 
-/// A transmissibility estimate: frequencies, Hz, and |H1(f)| = |Sxy| / Sxx.
+/// A transmissibility estimate: frequencies, Hz, |H1(f)| = |Sxy| / Sxx, and
+/// the input's own spectrum Sxx.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Curve {
     pub frequency: Vec<f64>,
     pub magnitude: Vec<f64>,
+    /// The input's auto spectrum, summed over the segments and not scaled:
+    /// comparable between estimates of the same length and settings only.
+    pub input_power: Vec<f64>,
 }
 
 impl Curve {
     /// The mean magnitude over the frequencies in `[low, high]`, Hz.
     pub fn band_mean(&self, low: f64, high: f64) -> Result<f64> {
-        let values: Vec<f64> = self
-            .frequency
-            .iter()
-            .zip(&self.magnitude)
-            .filter(|(f, _)| **f >= low && **f <= high)
-            .map(|(_, m)| *m)
-            .collect();
-        if values.is_empty() {
-            bail!("no frequency of the estimate lies in {low}-{high} Hz");
-        }
-        Ok(values.iter().sum::<f64>() / values.len() as f64)
+        band_mean(&self.frequency, &self.magnitude, low, high)
     }
+
+    /// The mean input power over the frequencies in `[low, high]`, Hz.
+    pub fn input_band_mean(&self, low: f64, high: f64) -> Result<f64> {
+        band_mean(&self.frequency, &self.input_power, low, high)
+    }
+}
+
+/// The mean of `values` over the `frequency` in `[low, high]`.
+fn band_mean(frequency: &[f64], values: &[f64], low: f64, high: f64) -> Result<f64> {
+    let values: Vec<f64> = frequency
+        .iter()
+        .zip(values)
+        .filter(|(f, _)| **f >= low && **f <= high)
+        .map(|(_, m)| *m)
+        .collect();
+    if values.is_empty() {
+        bail!("no frequency of the estimate lies in {low}-{high} Hz");
+    }
+    Ok(values.iter().sum::<f64>() / values.len() as f64)
 }
 
 /// The H1 estimate of the transmissibility from `input` to `output`, both
@@ -121,6 +134,7 @@ pub fn estimate(input: &[f64], output: &[f64], rate: f64, p: &WelchParams) -> Re
     Ok(Curve {
         frequency,
         magnitude,
+        input_power: sxx,
     })
 }
 

@@ -42,9 +42,9 @@ def test_the_field_run_writes_everything_and_its_figures_are_sane(field):
     names = {p.name for p in field.iterdir()}
     assert {"model.json", "features.csv", "report.md", "recording.rrd", "report.json"} <= names
     report = json.load(open(field / "report.json"))
-    assert report["classes"][0] == "healthy" and len(report["classes"]) == 9
-    # 8 healthy + 4 corners x 2 components x 5 severities, on 2 roads at 2 speeds.
-    assert report["training_runs"] == 2 * 2 * 48
+    assert report["classes"][0] == "healthy" and len(report["classes"]) == 13
+    # 25 healthy + 4 corners x 3 components x 5 severities, on 2 roads at 2 speeds.
+    assert report["training_runs"] == 2 * 2 * 85
     sets = {s["name"]: s for s in report["sets"]}
     assert set(sets) == {"road seeds", "class between", "speeds beyond", "paper roads"}
     for group in report["sets"] + report["by_road"] + report["by_speed"] + [report["target"]]:
@@ -56,16 +56,34 @@ def test_the_field_run_writes_everything_and_its_figures_are_sane(field):
     target = report["target"]
     # The target region here: the held-out seeds at 8 and 20 m/s and class B.
     assert target["runs"] == sets["road seeds"]["runs"] + sets["class between"]["runs"]
-    assert target["healthy_runs"] == 8 * 5
+    assert target["healthy_runs"] == 25 * 5
     # Even this small a model locates most faults on held-out roads.
     assert target["located_30"] > 0.8, target["located_30"]
     assert target["severity_mae_30"] < 20
     # Every speed beyond the trained ones is flagged unknown.
     assert sets["speeds beyond"]["unknown"] == 1.0
-    assert {t["name"] for t in report["targets"]} >= {"false alarms on healthy cars"}
+    assert {t["name"] for t in report["targets"]} >= {
+        "false alarms on healthy cars",
+        "healthy cars flagged unknown",
+        "expected calibration error of the confidence",
+    }
+    # The confidence is a frequency: its bins hold every target run, and
+    # each bin's confidence lies near its share right.
+    reliability = report["reliability"]
+    assert sum(b["runs"] for b in reliability["bins"]) == target["runs"]
+    assert 0 <= reliability["ece"] < 0.15, reliability["ece"]
+    assert reliability["ece"] == pytest.approx(
+        sum(b["runs"] * abs(b["right"] - b["mean_confidence"]) for b in reliability["bins"]) / target["runs"]
+    )
+    # Every run drove a car of its own, which the feature table records.
+    rows = list(csv.DictReader(open(field / "features.csv")))
+    payloads = {float(r["payload"]) for r in rows}
+    assert len(payloads) == len(rows) and min(payloads) >= 0 and max(payloads) <= 0.3
+    assert all(r["tyre1"] == r["tyre4"] for r in rows) and any(r["spring1"] != r["spring2"] for r in rows)
     assert report["cost"]["diagnosis_ms"] > 0
     md = (field / "report.md").read_text()
-    assert "## Confusion matrix" in md and "| corner 4 damper |" in md
+    assert "## Confusion matrix" in md and "| corner 4 tyre |" in md
+    assert "## Confidence, target region" in md and "payload +0 % to +30 %" in md
 
 
 def test_the_field_recording_holds_feature_space_curves_and_confusion(field):
@@ -113,8 +131,9 @@ def test_the_field_recording_opens_on_a_tab_per_topic_and_every_view_shows_data(
         if kind == "TimeSeries":
             assert count_scalars(store, timeline, origin + "/**") > 0, name
     summary = json.load(open(field / "report.json"))["recording"]
-    # Three examples of four corners, 128 bins above 0 Hz each.
-    assert count_scalars(store, timeline, "/field/**") == summary["spectrum_samples"] == 3 * 4 * 128
+    # Four examples (healthy, half a spring, damper or tyre gone) of four
+    # corners, 128 bins above 0 Hz each.
+    assert count_scalars(store, timeline, "/field/**") == summary["spectrum_samples"] == 4 * 4 * 128
 
 
 def simulated_csv(fmu, path, interval=0.01, seconds=30.0, **start):
@@ -146,6 +165,10 @@ def test_a_csv_written_by_fmpy_is_diagnosed_with_the_verdicts_keys(field, fmu, t
     assert {"healthy", "corner", "component", "reduction", "unknown", "confidence"} <= set(v)
     assert (v["healthy"], v["corner"], v["component"]) == (False, 2, "damper"), v
     assert 50 <= v["reduction"] <= 100 and 0 < v["confidence"] <= 1
+    assert 0 < v["network_probability"] <= 1
+    # A punctured tyre is a tyre fault, not a spring's.
+    tyre = diagnose_json(model, simulated_csv(fmu, tmp_path / "tyre.csv", fault_corner=3, fault_component=3, fault_reduction=0.7))
+    assert (tyre["healthy"], tyre["corner"], tyre["component"]) == (False, 3, "tyre"), tyre
     # A healthy car on a trained road class at a trained speed, new seed.
     healthy = diagnose_json(
         model, simulated_csv(fmu, tmp_path / "healthy.csv", road_class=3, V=20.0), "--speed", 20
@@ -221,7 +244,8 @@ def test_a_bad_plan_is_refused_by_name_and_writes_nothing(fmu, tmp_path):
 def test_our_network_is_within_five_points_of_scikit_learn_on_the_same_features(field):
     rows = list(csv.DictReader(open(field / "features.csv")))
     inputs = list(rows[0])[: list(rows[0]).index("class")]
-    assert inputs[-1] == "ln_speed" and len(inputs) == 4 * 8 + 1
+    # Each corner's transmissibility and its wheel's spectrum in 8 bands.
+    assert inputs[-1] == "ln_speed" and len(inputs) == 2 * 4 * 8 + 1
     x = np.array([[float(r[c]) for c in inputs] for r in rows])
     y = np.array([int(r["class"]) for r in rows])
     train = np.array([r["set"] == "training" for r in rows])

@@ -27,6 +27,16 @@ pub struct MlpParams {
     /// can stall far from a fit.
     #[serde(default = "one")]
     pub starts: usize,
+    /// L2 penalty on the weights (not the biases), scikit-learn's `alpha`:
+    /// `alpha / (2 n)` times their squared sum is added to the mean loss.
+    /// It keeps a network from saturating its probabilities on classes
+    /// that overlap.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub alpha: f64,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
 }
 
 fn one() -> usize {
@@ -41,6 +51,7 @@ impl Default for MlpParams {
             memory: 10,
             seed: 7,
             starts: 4,
+            alpha: 0.0,
         }
     }
 }
@@ -138,12 +149,14 @@ fn softmax(z: &DMatrix<f64>) -> DMatrix<f64> {
     p
 }
 
-/// Mean cross-entropy of the labels and its gradient by backpropagation.
+/// Mean cross-entropy of the labels plus the L2 penalty `alpha`, and its
+/// gradient by backpropagation.
 pub fn loss_and_gradient(
     sizes: &[usize],
     p: &[f64],
     x: &DMatrix<f64>,
     y: &[usize],
+    alpha: f64,
 ) -> (f64, Vec<f64>) {
     let n = x.nrows() as f64;
     let zs = forward(sizes, p, x);
@@ -185,20 +198,33 @@ pub fn loss_and_gradient(
         flat.extend(gw.transpose().iter().copied()); // row-major
         flat.extend(gb);
     }
-    (loss, flat)
+    if alpha == 0.0 {
+        return (loss, flat);
+    }
+    let mut penalty = 0.0;
+    let mut offset = 0;
+    for w in sizes.windows(2) {
+        for i in offset..offset + w[0] * w[1] {
+            penalty += p[i] * p[i];
+            flat[i] += alpha / n * p[i];
+        }
+        offset += w[0] * w[1] + w[1];
+    }
+    (loss + 0.5 * alpha / n * penalty, flat)
 }
 
 struct Objective<'a> {
     sizes: &'a [usize],
     x: &'a DMatrix<f64>,
     y: &'a [usize],
+    alpha: f64,
 }
 
 impl CostFunction for Objective<'_> {
     type Param = Vec<f64>;
     type Output = f64;
     fn cost(&self, p: &Vec<f64>) -> Result<f64, argmin::core::Error> {
-        Ok(loss_and_gradient(self.sizes, p, self.x, self.y).0)
+        Ok(loss_and_gradient(self.sizes, p, self.x, self.y, self.alpha).0)
     }
 }
 
@@ -206,7 +232,7 @@ impl Gradient for Objective<'_> {
     type Param = Vec<f64>;
     type Gradient = Vec<f64>;
     fn gradient(&self, p: &Vec<f64>) -> Result<Vec<f64>, argmin::core::Error> {
-        Ok(loss_and_gradient(self.sizes, p, self.x, self.y).1)
+        Ok(loss_and_gradient(self.sizes, p, self.x, self.y, self.alpha).1)
     }
 }
 
@@ -257,6 +283,7 @@ impl MlpParams {
             sizes: &sizes,
             x,
             y,
+            alpha: self.alpha,
         };
         let solver = LBFGS::new(MoreThuenteLineSearch::new(), self.memory);
         let init = self.initial_weights(&sizes);
@@ -333,22 +360,40 @@ mod tests {
             .enumerate()
             .map(|(i, v)| v + 0.01 * (i % 7) as f64)
             .collect();
-        let (_, g) = loss_and_gradient(&sizes, &p, &x, &y);
-        assert_eq!(g.len(), parameter_count(&sizes));
-        let h = 1e-6;
-        for i in 0..p.len() {
-            let mut up = p.clone();
-            let mut down = p.clone();
-            up[i] += h;
-            down[i] -= h;
-            let fd = (loss_and_gradient(&sizes, &up, &x, &y).0
-                - loss_and_gradient(&sizes, &down, &x, &y).0)
-                / (2.0 * h);
-            assert!(
-                (fd - g[i]).abs() < 1e-6 * (1.0 + fd.abs()),
-                "parameter {i}: analytic {} vs numeric {fd}",
-                g[i]
-            );
+        // Without and with the L2 penalty.
+        for alpha in [0.0, 0.3] {
+            let (_, g) = loss_and_gradient(&sizes, &p, &x, &y, alpha);
+            assert_eq!(g.len(), parameter_count(&sizes));
+            let h = 1e-6;
+            for i in 0..p.len() {
+                let mut up = p.clone();
+                let mut down = p.clone();
+                up[i] += h;
+                down[i] -= h;
+                let fd = (loss_and_gradient(&sizes, &up, &x, &y, alpha).0
+                    - loss_and_gradient(&sizes, &down, &x, &y, alpha).0)
+                    / (2.0 * h);
+                assert!(
+                    (fd - g[i]).abs() < 1e-6 * (1.0 + fd.abs()),
+                    "alpha {alpha}, parameter {i}: analytic {} vs numeric {fd}",
+                    g[i]
+                );
+            }
+        }
+        // The penalty is on the weights alone: no bias feels it, every
+        // weight does.
+        let plain = loss_and_gradient(&sizes, &p, &x, &y, 0.0).1;
+        let penalised = loss_and_gradient(&sizes, &p, &x, &y, 0.3).1;
+        let mut offset = 0;
+        for w in sizes.windows(2) {
+            let (weights, biases) = (offset..offset + w[0] * w[1], offset + w[0] * w[1]);
+            for i in weights {
+                assert_ne!(penalised[i], plain[i], "weight {i}");
+            }
+            for i in biases..biases + w[1] {
+                assert_eq!(penalised[i], plain[i], "bias {i}");
+            }
+            offset = biases + w[1];
         }
     }
 

@@ -2,11 +2,13 @@
 //! `transform`/`predict`, in the manner of linfa. Data are matrices with
 //! one row per sample.
 
+pub mod isotonic;
 pub mod kmeans;
 pub mod mlp;
 pub mod pca;
 pub mod scaler;
 
+pub use isotonic::Isotonic;
 pub use kmeans::{KMeans, KMeansParams};
 pub use mlp::{Mlp, MlpParams};
 pub use pca::{Pca, PcaParams};

@@ -1,4 +1,4 @@
-//! The field model: which corner, spring or damper, and how bad, from the
+//! The field model: which corner, spring, damper or tyre, and how bad, from the
 //! sensors a car has (an accelerometer on the body above each wheel and one
 //! on each wheel) and its forward speed, on roads nobody measured.
 //!
@@ -9,7 +9,9 @@
 //! see the front's road later), so the speed is an input too. A network
 //! names the condition, the nearest training runs of that condition give
 //! the reduction, and a run farther from every training run than the
-//! training runs lie from each other is *unknown*.
+//! training runs lie from each other is *unknown*. Its confidence is how
+//! often verdicts like it were right on training runs the network did not
+//! see: a measured frequency, not the network's own probability.
 
 use std::path::Path;
 
@@ -20,13 +22,13 @@ use serde::{Deserialize, Serialize};
 
 use crate::evaluate::stratified_folds;
 
-use crate::ml::{Mlp, MlpParams, Scaler, mlp, sq_dist};
+use crate::ml::{Isotonic, Mlp, MlpParams, Scaler, mlp, sq_dist};
 use crate::noise::{Noise, add_noise, seeds};
 use crate::series::TimeSeries;
 use crate::transmissibility::{self, WelchParams};
 
 /// Version of the field model file; a file of another version is refused.
-pub const SCHEMA_VERSION: u32 = 1;
+pub const SCHEMA_VERSION: u32 = 2;
 /// The `kind` of a field model file, which tells it from a paper model's.
 pub const KIND: &str = "field";
 /// The car's corners: front left, front right, rear left, rear right.
@@ -38,15 +40,17 @@ pub const CORNERS: usize = 4;
 pub enum Component {
     Spring,
     Damper,
+    Tyre,
 }
 
 impl Component {
-    pub const ALL: [Component; 2] = [Component::Spring, Component::Damper];
+    pub const ALL: [Component; 3] = [Component::Spring, Component::Damper, Component::Tyre];
 
     pub fn name(self) -> &'static str {
         match self {
             Component::Spring => "spring",
             Component::Damper => "damper",
+            Component::Tyre => "tyre",
         }
     }
 
@@ -55,9 +59,18 @@ impl Component {
         match self {
             Component::Spring => 1,
             Component::Damper => 2,
+            Component::Tyre => 3,
         }
     }
+
+    /// Its place in [`Component::ALL`].
+    fn index(self) -> usize {
+        self as usize
+    }
 }
+
+/// The components a corner can lose.
+pub const COMPONENTS: usize = Component::ALL.len();
 
 /// The state of a car: healthy, or one part of one corner weakened.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -85,11 +98,12 @@ impl Condition {
         }
     }
 
-    /// The class: 0 healthy, then corner by corner, spring before damper.
+    /// The class: 0 healthy, then corner by corner, its components in the
+    /// order of [`Component::ALL`].
     pub fn class(&self) -> usize {
         match (self.corner, self.component) {
             (Some(corner), Some(c)) if self.reduction > 0.0 => {
-                1 + 2 * (corner - 1) + usize::from(c == Component::Damper)
+                1 + COMPONENTS * (corner - 1) + c.index()
             }
             _ => 0,
         }
@@ -101,8 +115,8 @@ impl Condition {
             return Condition::HEALTHY;
         }
         Condition::fault(
-            1 + (class - 1) / 2,
-            Component::ALL[(class - 1) % 2],
+            1 + (class - 1) / COMPONENTS,
+            Component::ALL[(class - 1) % COMPONENTS],
             reduction,
         )
     }
@@ -126,8 +140,8 @@ pub fn class_names() -> Vec<String> {
         .collect()
 }
 
-/// Healthy, then four corners of two components.
-pub const CLASSES: usize = 1 + 2 * CORNERS;
+/// Healthy, then four corners of three components.
+pub const CLASSES: usize = 1 + COMPONENTS * CORNERS;
 
 /// The channels the model reads, how they are sampled and which part of a
 /// recording it analyses.
@@ -241,6 +255,13 @@ pub struct FeatureParams {
     /// (about 1-2 Hz), between them and wheel hop, and around wheel hop
     /// (about 10 Hz), spaced evenly on a log scale.
     pub bands: Vec<[f64; 2]>,
+    /// Whether each wheel's own spectrum, relative to the four wheels'
+    /// mean, is a feature too. The transmissibility from wheel to body does
+    /// not see the tyre, which lies below the wheel; the tyre sets where
+    /// the wheel hops. The road's level is common to the wheels and cancels
+    /// in the comparison.
+    #[serde(default)]
+    pub wheel_spectra: bool,
 }
 
 impl Default for FeatureParams {
@@ -249,6 +270,7 @@ impl Default for FeatureParams {
         FeatureParams {
             welch: WelchParams::default(),
             bands: edges.windows(2).map(|w| [w[0], w[1]]).collect(),
+            wheel_spectra: true,
         }
     }
 }
@@ -276,15 +298,32 @@ impl FeatureParams {
         Ok(())
     }
 
-    /// One name per feature, corner by corner.
+    /// One name per feature: the transmissibility corner by corner
+    /// (`t1_...`), then the wheel spectra (`w1_...`) if any.
     pub fn names(&self) -> Vec<String> {
-        (1..=CORNERS)
-            .flat_map(|c| {
-                self.bands
-                    .iter()
-                    .map(move |[low, high]| format!("t{c}_{low}-{high}Hz"))
+        let kinds: &[char] = if self.wheel_spectra {
+            &['t', 'w']
+        } else {
+            &['t']
+        };
+        kinds
+            .iter()
+            .flat_map(|kind| {
+                (1..=CORNERS).flat_map(move |c| {
+                    self.bands
+                        .iter()
+                        .map(move |[low, high]| format!("{kind}{c}_{low}-{high}Hz"))
+                })
             })
             .collect()
+    }
+
+    /// Where corner `corner`'s (1-4) features lie among them all.
+    pub fn of_corner(&self, corner: usize) -> Vec<usize> {
+        let bands = self.bands.len();
+        let own = (corner - 1) * bands..corner * bands;
+        let wheel = own.clone().map(|i| i + CORNERS * bands);
+        own.chain(wheel.filter(|_| self.wheel_spectra)).collect()
     }
 
     /// Each corner's transmissibility from wheel to body.
@@ -304,11 +343,26 @@ impl FeatureParams {
 
     /// The features of the corners' `curves`.
     pub fn of_curves(&self, curves: &[transmissibility::Curve]) -> Result<Vec<f64>> {
-        let mut features = Vec::with_capacity(CORNERS * self.bands.len());
+        let mut features = Vec::with_capacity(self.names().len());
         for curve in curves {
             for &[low, high] in &self.bands {
                 // A silent band (no input there) is the floor, not -inf.
                 features.push(curve.band_mean(low, high)?.max(1e-12).log10());
+            }
+        }
+        if self.wheel_spectra {
+            let mut wheels = Vec::with_capacity(CORNERS * self.bands.len());
+            for curve in curves {
+                for &[low, high] in &self.bands {
+                    wheels.push(curve.input_band_mean(low, high)?.max(1e-300).log10());
+                }
+            }
+            let bands = self.bands.len();
+            for i in 0..wheels.len() {
+                let band = i % bands;
+                let mean =
+                    (0..CORNERS).map(|c| wheels[c * bands + band]).sum::<f64>() / CORNERS as f64;
+                features.push(wheels[i] - mean);
             }
         }
         Ok(features)
@@ -441,9 +495,107 @@ pub struct FieldModel {
     /// A fault is named only when the network's probability that the car
     /// is faulty (1 - P(healthy)) exceeds this.
     pub alarm_threshold: f64,
+    pub calibration: Calibration,
     pub train: TrainParams,
     /// Where the model came from, for people; not read back to diagnose.
     pub provenance: serde_json::Value,
+}
+
+/// How often the training runs' verdicts were right when a network that
+/// did not see them (cross-validation) gave them a probability: for the
+/// class named, for the corner, and for the component of a fault.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Calibration {
+    pub verdict: Isotonic,
+    pub corner: Isotonic,
+    pub component: Isotonic,
+}
+
+impl Calibration {
+    /// From held-out probabilities `p` (one row per run) and the runs'
+    /// true classes, with faults named as `threshold` says.
+    fn fit(p: &DMatrix<f64>, classes: &[usize], threshold: f64) -> Result<Self> {
+        let mut verdict = (Vec::new(), Vec::new());
+        let mut corner = (Vec::new(), Vec::new());
+        let mut component = (Vec::new(), Vec::new());
+        let hit = |yes: bool| f64::from(u8::from(yes));
+        for (r, &truth) in classes.iter().enumerate() {
+            let row: Vec<f64> = p.row(r).iter().copied().collect();
+            let named = decide(&row, threshold);
+            verdict.0.push(row[named]);
+            verdict.1.push(hit(named == truth));
+            let (Some(raw_corner), Some(raw_component)) = shares(&row, named) else {
+                continue;
+            };
+            let (said, is) = (
+                Condition::of_class(named, 1.0),
+                Condition::of_class(truth, 1.0),
+            );
+            corner.0.push(raw_corner);
+            corner.1.push(hit(said.corner == is.corner));
+            component.0.push(raw_component);
+            component.1.push(hit(said.component == is.component));
+        }
+        if corner.0.is_empty() {
+            bail!(
+                "no training run held out of training was called faulty at the alarm threshold \
+                 {threshold}: the confidence of a fault cannot be measured (more healthy runs, \
+                 or a higher train.false_alarm_rate, lower the threshold)"
+            );
+        }
+        Ok(Calibration {
+            verdict: Isotonic::fit(&verdict.0, &verdict.1)?,
+            corner: Isotonic::fit(&corner.0, &corner.1)?,
+            component: Isotonic::fit(&component.0, &component.1)?,
+        })
+    }
+
+    fn check(&self) -> Result<()> {
+        for (name, map) in [
+            ("verdict", &self.verdict),
+            ("corner", &self.corner),
+            ("component", &self.component),
+        ] {
+            map.check().with_context(|| format!("calibration.{name}"))?;
+            if map.values.iter().any(|v| !(0.0..=1.0).contains(v)) {
+                bail!("calibration.{name} must map to frequencies in [0, 1]");
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The class named from class probabilities `p`: the likeliest fault when
+/// the probability of one (1 - P(healthy)) exceeds `threshold`, else healthy.
+fn decide(p: &[f64], threshold: f64) -> usize {
+    if 1.0 - p[0] > threshold {
+        (1..CLASSES)
+            .max_by(|&a, &b| p[a].total_cmp(&p[b]))
+            .expect("classes")
+    } else {
+        0
+    }
+}
+
+/// For a fault class `named`, the summed probability of the classes at its
+/// corner and of those of its component; none when healthy.
+fn shares(p: &[f64], named: usize) -> (Option<f64>, Option<f64>) {
+    let condition = Condition::of_class(named, 100.0);
+    let share = |keep: &dyn Fn(Condition) -> bool| -> f64 {
+        (1..CLASSES)
+            .filter(|&c| keep(Condition::of_class(c, 100.0)))
+            .map(|c| p[c])
+            .sum()
+    };
+    (
+        condition
+            .corner
+            .map(|corner| share(&|c| c.corner == Some(corner))),
+        condition
+            .component
+            .map(|component| share(&|c| c.component == Some(component))),
+    )
 }
 
 /// What the field model says of one recording.
@@ -460,13 +612,16 @@ pub struct FieldVerdict {
     pub unknown: bool,
     /// Why it is unknown, if it is.
     pub unknown_reason: Option<String>,
-    /// The named class's probability, 0-1.
+    /// How often a verdict like this one was right, 0-1: the network's
+    /// probability of the named class mapped through the calibration.
     pub confidence: f64,
-    /// The probability that the faulty corner is the named one, and the
-    /// component (summed over the classes that share it); null when
-    /// healthy.
+    /// How often the corner, and the component, named were right for a
+    /// fault like this one (from the network's probabilities summed over
+    /// the classes that share them); null when healthy.
     pub corner_confidence: Option<f64>,
     pub component_confidence: Option<f64>,
+    /// The network's own probability of the named class, before calibration.
+    pub network_probability: f64,
     /// The spread (standard deviation) of the neighbours' reductions,
     /// percent.
     pub reduction_spread: f64,
@@ -535,25 +690,39 @@ impl FieldModel {
         features.check(sensors.sample_rate)?;
         params.check()?;
         let n = features.names().len();
-        let samples: Vec<&Sample> = samples
-            .iter()
-            .filter(|s| s.condition.is_healthy() || s.condition.reduction >= params.min_reduction)
-            .collect();
         if let Some(s) = samples.iter().find(|s| s.features.len() != n) {
             bail!("a sample has {} features, not {n}", s.features.len());
         }
+        // Mild faults are not learnt, but a car in the field may have one:
+        // the calibration counts what the model says of them.
+        let (samples, mild): (Vec<&Sample>, Vec<&Sample>) = samples.iter().partition(|s| {
+            s.condition.is_healthy() || s.condition.reduction >= params.min_reduction
+        });
         let classes: Vec<usize> = samples.iter().map(|s| s.condition.class()).collect();
         for c in 0..CLASSES {
             if !classes.contains(&c) {
                 bail!("no training run is of the class '{}'", class_names()[c]);
             }
         }
-        let rows: Vec<Vec<f64>> = samples
-            .iter()
-            .map(|s| inputs(&s.features, s.speed))
-            .collect();
-        let x = DMatrix::from_fn(rows.len(), n + 1, |r, c| rows[r][c]);
-        let alarm_threshold = alarm_threshold(&x, &classes, params)?;
+        let matrix = |samples: &[&Sample]| {
+            let rows: Vec<Vec<f64>> = samples
+                .iter()
+                .map(|s| inputs(&s.features, s.speed))
+                .collect();
+            DMatrix::from_fn(rows.len(), n + 1, |r, c| rows[r][c])
+        };
+        let x = matrix(&samples);
+        let (held_out, mild_held_out) = out_of_fold(&x, &classes, &matrix(&mild), params)?;
+        let alarm_threshold = alarm_threshold(&held_out, &classes, params);
+        let calibration = Calibration::fit(
+            &vstack(&held_out, &mild_held_out),
+            &[
+                classes.clone(),
+                mild.iter().map(|s| s.condition.class()).collect(),
+            ]
+            .concat(),
+            alarm_threshold,
+        )?;
         let scaler = Scaler::fit(&x);
         let z = scaler.transform(&x);
         let network = params.mlp.fit(&z, &classes, CLASSES)?;
@@ -584,6 +753,7 @@ impl FieldModel {
             references,
             novelty_radius,
             alarm_threshold,
+            calibration,
             train: params.clone(),
             provenance,
         })
@@ -641,13 +811,7 @@ impl FieldModel {
             .iter()
             .copied()
             .collect();
-        let class = if 1.0 - p[0] > self.alarm_threshold {
-            (1..CLASSES)
-                .max_by(|&a, &b| p[a].total_cmp(&p[b]))
-                .expect("classes")
-        } else {
-            0
-        };
+        let class = decide(&p, self.alarm_threshold);
         let novelty = self
             .references
             .iter()
@@ -662,18 +826,8 @@ impl FieldModel {
             _ => (0.0, 0.0),
         };
         let condition = Condition::of_class(class, reduction);
-        let share = |keep: &dyn Fn(Condition) -> bool| -> f64 {
-            (1..CLASSES)
-                .filter(|&c| keep(Condition::of_class(c, 100.0)))
-                .map(|c| p[c])
-                .sum()
-        };
-        let corner_confidence = condition
-            .corner
-            .map(|corner| share(&|c| c.corner == Some(corner)));
-        let component_confidence = condition
-            .component
-            .map(|component| share(&|c| c.component == Some(component)));
+        let (corner_share, component_share) = shares(&p, class);
+        let c = &self.calibration;
         let unknown_reason = if speed < self.speed_min || speed > self.speed_max {
             Some(format!(
                 "the speed {speed} m/s is outside the trained {}-{} m/s",
@@ -695,9 +849,10 @@ impl FieldModel {
             reduction,
             unknown: unknown_reason.is_some(),
             unknown_reason,
-            confidence: p[class],
-            corner_confidence,
-            component_confidence,
+            confidence: c.verdict.predict(p[class]),
+            corner_confidence: corner_share.map(|s| c.corner.predict(s)),
+            component_confidence: component_share.map(|s| c.component.predict(s)),
+            network_probability: p[class],
             reduction_spread,
             class: class_names()[class].clone(),
             probabilities: p,
@@ -713,11 +868,11 @@ impl FieldModel {
     /// transmissibility, and the other corners' would only add their noise
     /// to the distance.
     fn severity(&self, z: &[f64], class: usize, corner: usize) -> (f64, f64) {
-        let bands = self.features.bands.len();
-        let own = (corner - 1) * bands..corner * bands;
+        let own = self.features.of_corner(corner);
         let speed = z.len() - 1;
         let distance = |r: &Reference| {
-            own.clone()
+            own.iter()
+                .copied()
                 .chain([speed])
                 .map(|i| (z[i] - r.inputs[i]).powi(2))
                 .sum::<f64>()
@@ -744,6 +899,7 @@ impl FieldModel {
         self.sensors.check()?;
         self.features.check(self.sensors.sample_rate)?;
         self.train.check()?;
+        self.calibration.check()?;
         let n = self.features.names().len() + 1;
         let dims = [
             ("input_names", self.input_names.len()),
@@ -831,36 +987,76 @@ impl super::ModelFile for FieldModel {
     }
 }
 
-/// The alarm threshold: the `1 - false_alarm_rate` quantile of the healthy
-/// training runs' probability of a fault, each from a network that did not
-/// see it (stratified folds); at least 0.5, so that a fault is named only
-/// when more likely than not.
-fn alarm_threshold(x: &DMatrix<f64>, classes: &[usize], params: &TrainParams) -> Result<f64> {
+/// Every training run's class probabilities from a network that did not
+/// see it: stratified folds, each fold predicted by a network (and scaler)
+/// fitted on the others. The rows of `extra`, which no network learns, are
+/// shared out among the folds' networks in turn.
+fn out_of_fold(
+    x: &DMatrix<f64>,
+    classes: &[usize],
+    extra: &DMatrix<f64>,
+    params: &TrainParams,
+) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
     let folds = stratified_folds(classes, params.folds, params.mlp.seed);
-    let faulty: Vec<Vec<(usize, f64)>> = (0..params.folds)
+    type Rows = Vec<(usize, Vec<f64>)>;
+    let predicted: Vec<(Rows, Rows)> = (0..params.folds)
         .into_par_iter()
         .map(|k| {
             let train: Vec<usize> = (0..classes.len()).filter(|&i| folds[i] != k).collect();
-            let test: Vec<usize> = (0..classes.len())
-                .filter(|&i| folds[i] == k && classes[i] == 0)
+            let test: Vec<usize> = (0..classes.len()).filter(|&i| folds[i] == k).collect();
+            let others: Vec<usize> = (0..extra.nrows())
+                .filter(|i| i % params.folds == k)
                 .collect();
             let scaler = Scaler::fit(&pick(x, &train));
             let labels: Vec<usize> = train.iter().map(|&i| classes[i]).collect();
             let network = params
                 .mlp
                 .fit(&scaler.transform(&pick(x, &train)), &labels, CLASSES)?;
-            let p = network.predict_proba(&scaler.transform(&pick(x, &test)));
-            Ok(test
-                .iter()
-                .enumerate()
-                .map(|(r, &i)| (i, 1.0 - p[(r, 0)]))
-                .collect())
+            let rows = |m: &DMatrix<f64>, at: &[usize]| -> Rows {
+                let p = network.predict_proba(&scaler.transform(&pick(m, at)));
+                at.iter()
+                    .enumerate()
+                    .map(|(r, &i)| (i, p.row(r).iter().copied().collect()))
+                    .collect()
+            };
+            Ok((rows(x, &test), rows(extra, &others)))
         })
         .collect::<Result<_>>()?;
-    let mut scores: Vec<f64> = faulty.into_iter().flatten().map(|(_, s)| s).collect();
+    let mut p = DMatrix::zeros(classes.len(), CLASSES);
+    let mut q = DMatrix::zeros(extra.nrows(), CLASSES);
+    for (mine, theirs) in predicted {
+        for (i, row) in mine {
+            p.row_mut(i).copy_from_slice(&row);
+        }
+        for (i, row) in theirs {
+            q.row_mut(i).copy_from_slice(&row);
+        }
+    }
+    Ok((p, q))
+}
+
+/// `a` above `b`.
+fn vstack(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
+    DMatrix::from_fn(a.nrows() + b.nrows(), a.ncols(), |r, c| {
+        if r < a.nrows() {
+            a[(r, c)]
+        } else {
+            b[(r - a.nrows(), c)]
+        }
+    })
+}
+
+/// The alarm threshold: the `1 - false_alarm_rate` quantile of the healthy
+/// training runs' held-out probability of a fault; at least 0.5, so that a
+/// fault is named only when more likely than not.
+fn alarm_threshold(held_out: &DMatrix<f64>, classes: &[usize], params: &TrainParams) -> f64 {
+    let mut scores: Vec<f64> = (0..classes.len())
+        .filter(|&i| classes[i] == 0)
+        .map(|i| 1.0 - held_out[(i, 0)])
+        .collect();
     scores.sort_by(f64::total_cmp);
     let at = ((scores.len() - 1) as f64 * (1.0 - params.false_alarm_rate)).round() as usize;
-    Ok(scores[at].max(0.5))
+    scores[at].max(0.5)
 }
 
 /// Rows `rows` of `x`.
@@ -927,7 +1123,7 @@ mod tests {
         let channels = sensors.analysed(&series).unwrap();
         assert_eq!(channels.len(), 8);
         assert_eq!(channels[0].len(), 5800, "60 s less 2 s of settling");
-        let p = FeatureParams::default();
+        let p = transmissibility_only();
         let features = p.extract(&channels, 100.0).unwrap();
         assert_eq!(features.len(), p.names().len());
         assert_eq!(p.names()[9], "t2_1-1.6Hz");
@@ -935,6 +1131,46 @@ mod tests {
             let want = gain[i / p.bands.len()].log10();
             assert!((f - want).abs() < 1e-9, "{}: {f} vs {want}", p.names()[i]);
         }
+    }
+
+    fn transmissibility_only() -> FeatureParams {
+        FeatureParams {
+            wheel_spectra: false,
+            ..FeatureParams::default()
+        }
+    }
+
+    #[test]
+    fn a_wheel_that_moves_twice_as_much_has_four_times_the_power_of_its_peers() {
+        // One road under every wheel, each wheel scaled by its own factor.
+        let scale = [1.0, 2.0, 1.0, 1.0];
+        let road = noise(6000, 9);
+        let sensors = Sensors::default();
+        let mut channels: Vec<Vec<f64>> = (0..CORNERS).map(|_| road.clone()).collect();
+        channels.extend(scale.map(|s| road.iter().map(|r| s * r).collect::<Vec<_>>()));
+        let p = FeatureParams::default();
+        let features = p.extract(&channels, sensors.sample_rate).unwrap();
+        let names = p.names();
+        assert_eq!(features.len(), 2 * CORNERS * p.bands.len());
+        assert_eq!(names[CORNERS * p.bands.len()], "w1_0.6-1Hz");
+        // log10 of the power, less the four wheels' mean: 2 log10(s) - 0.15.
+        let mean = scale.iter().map(|s| 2.0 * s.log10()).sum::<f64>() / 4.0;
+        for (c, s) in scale.iter().enumerate() {
+            for b in 0..p.bands.len() {
+                let i = CORNERS * p.bands.len() + c * p.bands.len() + b;
+                let want = 2.0 * s.log10() - mean;
+                assert!(
+                    (features[i] - want).abs() < 1e-9,
+                    "{}: {} vs {want}",
+                    names[i],
+                    features[i]
+                );
+            }
+        }
+        assert_eq!(
+            p.of_corner(2),
+            [8, 9, 10, 11, 12, 13, 14, 15, 40, 41, 42, 43, 44, 45, 46, 47]
+        );
     }
 
     #[test]
@@ -958,11 +1194,11 @@ mod tests {
         assert!(err(missing).contains("no channel 'acc_wheel3'"));
     }
 
-    /// Synthetic samples: a fault lowers its own corner's band 1 (spring)
-    /// or band 5 (damper) by its reduction; the speed lifts every band a
+    /// Synthetic samples: a fault lowers its own corner's band 1 (spring),
+    /// band 5 (damper) or band 7 (tyre) by its reduction; the speed lifts every band a
     /// little; each feature has noise.
     fn samples(reductions: &[f64], per: usize, seed: u64) -> Vec<Sample> {
-        let p = FeatureParams::default();
+        let p = transmissibility_only();
         let bands = p.bands.len();
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
         let normal = Normal::new(0.0, 0.02).unwrap();
@@ -983,7 +1219,11 @@ mod tests {
                     .map(|_| 0.1 * speed.ln() + normal.sample(&mut rng))
                     .collect();
                 if let (Some(corner), Some(component)) = (condition.corner, condition.component) {
-                    let band = if component == Component::Spring { 1 } else { 5 };
+                    let band = match component {
+                        Component::Spring => 1,
+                        Component::Damper => 5,
+                        Component::Tyre => 7,
+                    };
                     features[(corner - 1) * bands + band] -= condition.reduction / 100.0;
                 }
                 Sample {
@@ -1008,7 +1248,7 @@ mod tests {
             &samples(&reductions, 3, 1),
             60.0,
             Sensors::default(),
-            FeatureParams::default(),
+            transmissibility_only(),
             &params,
             serde_json::Value::Null,
         )
@@ -1090,11 +1330,42 @@ mod tests {
     }
 
     #[test]
-    fn classes_go_healthy_then_corner_by_corner_spring_first() {
+    fn the_calibration_is_the_frequency_of_right_verdicts_held_out() {
+        let row = |class: usize, p: f64| {
+            let mut r = vec![0.0; CLASSES];
+            r[class] = p;
+            r[0] += 1.0 - p;
+            r
+        };
+        // Two runs called "corner 1 spring" at 0.9, one of them right (the
+        // other is corner 1's damper); two called healthy at 0.8, one
+        // right (the other is corner 2's spring).
+        let rows = [row(1, 0.9), row(1, 0.9), row(0, 0.8), row(0, 0.8)];
+        let p = DMatrix::from_fn(4, CLASSES, |r, c| rows[r][c]);
+        let c = Calibration::fit(&p, &[1, 2, 0, 4], 0.5).unwrap();
+        assert_eq!(c.verdict.predict(0.9), 0.5);
+        assert_eq!(c.verdict.predict(0.8), 0.5);
+        assert_eq!(
+            c.corner.predict(0.9),
+            1.0,
+            "the corner was right both times"
+        );
+        assert_eq!(c.component.predict(0.9), 0.5);
+        c.check().unwrap();
+        // Nothing called faulty: no frequency for a fault's confidence.
+        let healthy = DMatrix::from_fn(1, CLASSES, |_, c| row(0, 1.0)[c]);
+        assert!(Calibration::fit(&healthy, &[0], 0.5).is_err());
+    }
+
+    #[test]
+    fn classes_go_healthy_then_corner_by_corner_spring_damper_tyre() {
         assert_eq!(Condition::HEALTHY.class(), 0);
         assert_eq!(Condition::fault(1, Component::Spring, 30.0).class(), 1);
         assert_eq!(Condition::fault(1, Component::Damper, 30.0).class(), 2);
-        assert_eq!(Condition::fault(4, Component::Damper, 30.0).class(), 8);
+        assert_eq!(Condition::fault(1, Component::Tyre, 30.0).class(), 3);
+        assert_eq!(Condition::fault(4, Component::Damper, 30.0).class(), 11);
+        assert_eq!(Condition::fault(4, Component::Tyre, 30.0).class(), 12);
+        assert_eq!(CLASSES, 13);
         assert_eq!(
             Condition::fault(3, Component::Damper, 0.0).class(),
             0,
@@ -1103,6 +1374,7 @@ mod tests {
         for c in 0..CLASSES {
             assert_eq!(Condition::of_class(c, 50.0).class(), c);
         }
-        assert_eq!(class_names()[3], "corner 2 spring");
+        assert_eq!(class_names()[3], "corner 1 tyre");
+        assert_eq!(class_names()[4], "corner 2 spring");
     }
 }

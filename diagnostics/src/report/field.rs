@@ -5,7 +5,7 @@
 use std::fmt::Write;
 
 use super::{confusion, pct};
-use crate::field::{FieldReport, Group, Metrics};
+use crate::field::{FieldReport, Group, Metrics, Reliability};
 use crate::model::field::Component;
 
 pub fn markdown(r: &FieldReport) -> String {
@@ -14,7 +14,7 @@ pub fn markdown(r: &FieldReport) -> String {
     let _ = writeln!(s, "# Diagnosis in the field\n");
     let _ = writeln!(
         s,
-        "The field model reads the four body accelerometers above the wheels, the four wheel accelerometers and the speed, never the road. It was trained on {} runs of {} s ({}) and is tested on {} runs it never saw. A run is *unknown* when its speed is outside the trained {}-{} m/s or it lies farther than {:.2} (scaled inputs) from every training run. A fault is named only when the network gives one a probability above {:.3}, which {} of the healthy training runs exceed when held out of training (5 folds).\n",
+        "The field model reads the four body accelerometers above the wheels, the four wheel accelerometers and the speed, never the road. It was trained on {} runs of {} s ({}) and is tested on {} runs it never saw. A run is *unknown* when its speed is outside the trained {}-{} m/s or it lies farther than {:.2} (scaled inputs) from every training run. A fault is named only when the network gives one a probability above {:.6}, which {} of the healthy training runs exceed when held out of training (5 folds).\n",
         r.training_runs,
         p.seconds,
         p.training.description,
@@ -25,6 +25,22 @@ pub fn markdown(r: &FieldReport) -> String {
         r.alarm_threshold,
         pct(p.train.false_alarm_rate)
     );
+    let _ = writeln!(
+        s,
+        "Every run drives a car of its own, training and held-out alike: {}.",
+        p.population.describe()
+    );
+    for set in std::iter::once(&p.training).chain(&p.evaluation) {
+        if let Some(population) = &set.population {
+            let _ = writeln!(
+                s,
+                "The set '{}' drives {} instead.",
+                set.name,
+                population.describe()
+            );
+        }
+    }
+    s.push('\n');
     let _ = writeln!(s, "## Targets\n");
     let _ = writeln!(s, "Measured on the {}.\n", r.target.description);
     let _ = writeln!(s, "| target | goal | measured | met |\n|---|---|---|---|");
@@ -55,6 +71,8 @@ pub fn markdown(r: &FieldReport) -> String {
     );
     confusion(&mut s, &r.classes, &r.target.metrics.confusion);
     s.push('\n');
+    let _ = writeln!(s, "## Confidence, target region\n");
+    reliability(&mut s, &r.reliability);
     let _ = writeln!(s, "## Detection against severity, target region\n");
     detection(&mut s, &r.target.metrics);
     let _ = writeln!(s, "## By held-out set\n");
@@ -71,27 +89,60 @@ fn detection(s: &mut String, m: &Metrics) {
         s,
         "Detected: called faulty at all; located: the corner and component right.\n"
     );
-    let _ = writeln!(
-        s,
-        "| reduction | spring detected | spring located | damper detected | damper located |\n|---|---|---|---|---|"
-    );
+    let mut head = "| reduction |".to_string();
+    let mut rule = "|---|".to_string();
+    for component in Component::ALL {
+        let name = component.name();
+        let _ = write!(head, " {name} detected | {name} located |");
+        rule.push_str("---|---|");
+    }
+    let _ = writeln!(s, "{head}\n{rule}");
     let mut reductions: Vec<f64> = m.detection.iter().map(|d| d.reduction).collect();
     reductions.sort_by(f64::total_cmp);
     reductions.dedup();
     for reduction in reductions {
-        let cell = |component: Component| {
-            m.detection
-                .iter()
-                .find(|d| d.component == component && d.reduction == reduction)
-                .map_or(" | ".to_string(), |d| {
-                    format!("{} | {}", pct(d.detected), pct(d.located))
-                })
-        };
+        let cells: Vec<String> = Component::ALL
+            .into_iter()
+            .map(|component| {
+                m.detection
+                    .iter()
+                    .find(|d| d.component == component && d.reduction == reduction)
+                    .map_or(" | ".to_string(), |d| {
+                        format!("{} | {}", pct(d.detected), pct(d.located))
+                    })
+            })
+            .collect();
+        let _ = writeln!(s, "| {reduction} % | {} |", cells.join(" | "));
+    }
+    s.push('\n');
+}
+
+fn reliability(s: &mut String, r: &Reliability) {
+    let _ = writeln!(
+        s,
+        "A verdict's confidence is how often verdicts like it were right on training runs held out of training. Here, on runs it never saw: each bin's share right beside its mean confidence. Expected calibration error {:.3}.\n",
+        r.ece
+    );
+    let _ = writeln!(
+        s,
+        "| confidence | runs | mean confidence | right |\n|---|---|---|---|"
+    );
+    for b in r.bins.iter().filter(|b| b.runs > 0) {
         let _ = writeln!(
             s,
-            "| {reduction} % | {} | {} |",
-            cell(Component::Spring),
-            cell(Component::Damper)
+            "| {:.1}-{:.1} | {} | {:.3} | {} |",
+            b.low,
+            b.high,
+            b.runs,
+            b.mean_confidence,
+            pct(b.right)
+        );
+    }
+    if let Some([confidence, right]) = r.false_alarm_confidence {
+        let _ = writeln!(
+            s,
+            "\nThe most confident false alarm: confidence {confidence:.3}, in a bin whose verdicts are right {}.",
+            pct(right)
         );
     }
     s.push('\n');
