@@ -160,14 +160,14 @@ impl Fmu {
         &self.import.model_description().model_name
     }
 
-    /// Every parameter with its start value, as a number.
-    pub fn parameters(&self) -> Vec<(String, f64)> {
+    /// Every parameter and input with its start value, as a number.
+    pub fn start_values(&self) -> Vec<(String, f64)> {
         let description = self.import.model_description();
         description
             .model_variables
             .variables
             .iter()
-            .filter(|v| v.causality == Causality::Parameter)
+            .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
             .filter_map(|v| {
                 let start = match &v.elem {
                     ScalarVariableElement::Real(r) => r.start?,

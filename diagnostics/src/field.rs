@@ -799,7 +799,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
     plan.check()?;
     let start = Instant::now();
     let fmu = Fmu::open(fmu_path)?;
-    let nominal = Nominal::from_parameters(&fmu.parameters())?;
+    let nominal = Nominal::from_start_values(&fmu.start_values())?;
     let training_runs = plan.runs(&plan.training, 0);
     let training = sample_runs(plan, &fmu, &nominal, &training_runs, "training")?;
     let simulate_training = start.elapsed().as_secs_f64();

@@ -459,11 +459,11 @@ fn run_speed(source: &Source) -> Result<f64> {
     match (set, &source.fmu) {
         (Some((_, v)), _) => Ok(*v),
         (None, Some(fmu)) => Fmu::open(fmu)?
-            .parameters()
+            .start_values()
             .into_iter()
             .find(|(name, _)| name == "V")
             .map(|(_, v)| v)
-            .context("the FMU has no parameter V, the car's forward speed"),
+            .context("the FMU has no variable V, the car's forward speed"),
         (None, None) => {
             bail!("give --set V=... (m/s): a field model needs the car's forward speed")
         }

@@ -155,8 +155,8 @@ impl Nominal {
         names
     }
 
-    /// From an FMU's parameters and their start values.
-    pub fn from_parameters(parameters: &[(String, f64)]) -> Result<Self> {
+    /// From an FMU's start values.
+    pub fn from_start_values(parameters: &[(String, f64)]) -> Result<Self> {
         let values = Self::names()
             .into_iter()
             .map(|name| match parameters.iter().find(|(n, _)| *n == name) {
@@ -221,7 +221,7 @@ mod tests {
             .enumerate()
             .map(|(i, n)| (n, 1.0 + i as f64))
             .collect();
-        Nominal::from_parameters(&parameters).unwrap()
+        Nominal::from_start_values(&parameters).unwrap()
     }
 
     #[test]

@@ -252,15 +252,15 @@ fn verdicts(
         .fmu_of(CAR)
         .context("the passive system's car")?;
     let channel = &scenario.channel;
-    let car_parameters = car_fmu.parameters();
+    let car_start = car_fmu.start_values();
     // Table 4's roads are the car's built-in ones: the systems' other
-    // components take the car's own start values for the parameters they
-    // share with it (the road's sine, step and roughness).
+    // components take the car's own start values for the variables they
+    // share with it (the speed, the road's sine, step and roughness).
     let shared_with_car = |system: &System| -> Result<Vec<(String, f64)>> {
         let mut shared = Vec::new();
         for component in system.component_names().filter(|c| *c != CAR) {
-            for (name, _) in system.fmu_of(component)?.parameters() {
-                if let Some((_, start)) = car_parameters.iter().find(|(n, _)| *n == name) {
+            for (name, _) in system.fmu_of(component)?.start_values() {
+                if let Some((_, start)) = car_start.iter().find(|(n, _)| *n == name) {
                     shared.push((format!("{component}.{name}"), *start));
                 }
             }

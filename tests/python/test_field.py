@@ -272,6 +272,12 @@ def test_a_fresh_fmu_run_is_diagnosed_at_its_own_speed(field, fmu):
     assert (v["corner"], v["component"], v["speed"]) == (4, "spring", 14.0), v
     refused = diagnostics(*args, "--speed", 20)
     assert refused.returncode != 0 and "a run's speed is its V" in refused.stderr, refused.stderr
+    # Without V the run drives at the FMU's own start value of its speed input.
+    own = [a for a in args if a != "V=14"]
+    own.remove("--set")
+    run = diagnostics(*own)
+    assert run.returncode == 0, run.stderr
+    assert json.loads(run.stdout)["speed"] == 10.0
 
 
 def test_the_field_run_is_the_same_on_one_thread(field, fmu, tmp_path):
