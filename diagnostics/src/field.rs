@@ -21,6 +21,7 @@ use crate::model::field::{
 use crate::noise::{Noise, seeds};
 use crate::population::{CarDraw, Nominal, Population};
 use crate::scenario::{Road, Sweep, read_toml};
+use crate::sensor_study::SensorStudy;
 use crate::transmissibility::Curve;
 
 /// A road of the field study.
@@ -764,6 +765,8 @@ pub struct FieldReport {
     pub target: Group,
     /// The confidence against the share right, in the target region.
     pub reliability: Reliability,
+    /// The sensor check on target-region recordings, sound and faulty.
+    pub sensors: SensorStudy,
     pub targets: Vec<Target>,
     /// The runs outside training: a road class or a speed not trained on.
     pub outside: Group,
@@ -843,6 +846,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         })
         .collect::<Result<Vec<_>>>()?;
     let diagnosis_ms = diagnosis_cost(plan, &fmu, &nominal, &model, &runs)?;
+    let sensors = sensor_study(plan, &fmu, &nominal, &model, &runs)?;
     let examples = examples(plan, &fmu, &nominal)?;
 
     let groups = |key: &dyn Fn(&Judged) -> String| -> Vec<Group> {
@@ -903,7 +907,8 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
     };
     let all: Vec<&Judged> = judged.iter().collect();
     let reliability = Reliability::of(&in_target);
-    let targets = targets(&target.metrics, &reliability, &Metrics::of(&all));
+    let mut targets = targets(&target.metrics, &reliability, &Metrics::of(&all));
+    targets.extend(sensor_targets(&sensors));
     let mut by_speed = groups(&|j| format!("{} m/s", j.run.speed));
     by_speed.sort_by(|a, b| speed_of(&a.name).total_cmp(&speed_of(&b.name)));
     let report = FieldReport {
@@ -915,6 +920,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         speed_range: [model.speed_min, model.speed_max],
         target,
         reliability,
+        sensors,
         targets,
         outside: Group {
             name: "outside training".into(),
@@ -1011,6 +1017,70 @@ fn targets(region: &Metrics, reliability: &Reliability, all: &Metrics) -> Vec<Ta
             met: all.missed_50 == 0,
         },
     ]
+}
+
+/// What the sensor check must reach.
+fn sensor_targets(s: &SensorStudy) -> Vec<Target> {
+    let runs: usize = s.injections.iter().map(|i| i.runs).sum();
+    let share = |i: &crate::sensor_study::InjectionResult| i.reported as f64 / i.runs.max(1) as f64;
+    let worst = s
+        .injections
+        .iter()
+        .min_by(|a, b| share(a).total_cmp(&share(b)));
+    vec![
+        Target {
+            name: "sensor faults reported as such, the kind found least often".into(),
+            goal: ">= 95 %".into(),
+            measured: worst.map_or("no runs".into(), |i| {
+                format!(
+                    "{:.1} % of {} ({:?}); {:.1} % of all {runs} named on their channel",
+                    100.0 * share(i),
+                    i.runs,
+                    i.injection,
+                    100.0 * s.named_share()
+                )
+            }),
+            met: worst.is_some_and(|i| share(i) >= 0.95),
+        },
+        Target {
+            name: "sound recordings called faulty by the sensor check".into(),
+            goal: "0".into(),
+            measured: format!("{} of {}", s.sound_flagged.len(), s.sound_runs),
+            met: s.sound_flagged.is_empty(),
+        },
+        Target {
+            name: "a faulty sensor read as a confident suspension fault".into(),
+            goal: "0".into(),
+            measured: format!("{} of {runs}", s.confident_suspension_faults()),
+            met: s.confident_suspension_faults() == 0,
+        },
+    ]
+}
+
+/// The sensor check on up to 48 recordings of the target region, each with
+/// its run's sensor noise, as recorded and with each kind of fault.
+fn sensor_study(
+    plan: &FieldPlan,
+    fmu: &Fmu,
+    nominal: &Nominal,
+    model: &FieldModel,
+    runs: &[FieldRun],
+) -> Result<SensorStudy> {
+    let target: Vec<&FieldRun> = runs.iter().filter(|r| plan.target.holds(r)).collect();
+    let stride = (target.len() / 48).max(1);
+    let chosen: Vec<&FieldRun> = target.into_iter().step_by(stride).take(48).collect();
+    let recordings = chosen
+        .par_iter()
+        .map(|run| {
+            let mut series = fmu.simulate(&run.spec(plan, nominal), &run.id)?;
+            for ((_, x), seed) in series.channels.iter_mut().zip(seeds(run.noise.seed)) {
+                *x = crate::noise::add_noise(x, run.noise.rms, seed);
+            }
+            Ok(series)
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let speeds: Vec<f64> = chosen.iter().map(|r| r.speed).collect();
+    SensorStudy::of(model, &recordings, &speeds)
 }
 
 /// The median time of one diagnosis (features and verdict from the

@@ -5,7 +5,8 @@
 //! The modules form layers, each using only those above it in this list:
 //! - leaves: [`atomic`], [`progress`], [`noise`], [`series`], [`features`],
 //!   [`health`], [`labels`], [`evaluate`], [`ml`], [`transmissibility`],
-//!   [`population`] (the cars a study draws);
+//!   [`population`] (the cars a study draws), [`sensor_check`] (sensor
+//!   faults told from suspension faults);
 //! - [`cosim`], the co-simulation master, then [`scenario`], all that a run
 //!   of the paper is configured by;
 //! - [`dataset`], [`exposure`] (the driver's exposure study) and [`model`]
@@ -14,7 +15,7 @@
 //!   [`cosim`];
 //! - [`paper`], the paper run end to end, [`toolchain`], the car with a
 //!   controller in the loop, and [`field`], the diagnosis on any road and
-//!   at any speed;
+//!   at any speed, with [`sensor_study`], its test of the sensor check;
 //! - [`report`] and [`recording`], which render a run and know nothing of
 //!   how it was computed.
 
@@ -38,6 +39,8 @@ pub mod progress;
 pub mod recording;
 pub mod report;
 pub mod scenario;
+pub mod sensor_check;
+pub mod sensor_study;
 pub mod series;
 pub mod system;
 pub mod toolchain;

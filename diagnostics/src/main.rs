@@ -285,7 +285,12 @@ fn signal_of(
     noise: &SensorNoise,
 ) -> Result<(Vec<f64>, Option<Noise>)> {
     let m = &model.measurement;
-    let series = source.series(m.stop_time(), m.step(), std::slice::from_ref(&m.channel))?;
+    let series = source.series(
+        m.stop_time(),
+        m.step(),
+        std::slice::from_ref(&m.channel),
+        false,
+    )?;
     let clean = m.analysed(&series).with_context(|| source.name())?;
     let noise = noise.of(m.noise_rms);
     let signal = match &noise {
@@ -325,8 +330,17 @@ struct Source {
 impl Source {
     /// The CSV file's series, or `channels` of a run to `stop_time` at
     /// `step`.
-    fn series(&self, stop_time: f64, step: f64, channels: &[String]) -> Result<TimeSeries> {
+    /// The recording: a CSV (whose missing samples are NaN if `gaps`, else
+    /// an error), or a run of an FMU or a system.
+    fn series(
+        &self,
+        stop_time: f64,
+        step: f64,
+        channels: &[String],
+        gaps: bool,
+    ) -> Result<TimeSeries> {
         match (&self.csv, &self.fmu, &self.ssp) {
+            (Some(csv), None, None) if gaps => TimeSeries::read_csv_with_gaps(csv),
             (Some(csv), None, None) => TimeSeries::read_csv(csv),
             (None, Some(fmu), None) => {
                 let spec = RunSpec {
@@ -521,7 +535,8 @@ fn diagnose_field(
         (None, false) => run_speed(source)?,
     };
     let s = &model.sensors;
-    let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels())?;
+    // The model names a channel that misses samples a sensor fault.
+    let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels(), true)?;
     let noise = noise.of(s.noise_rms);
     let (verdict, curves) = model
         .diagnose_traced(&series, speed, noise.as_ref())
@@ -861,7 +876,7 @@ fn run(cli: Cli) -> Result<()> {
             json,
             rrd,
         } => {
-            let series = source.series(stop_time, step, std::slice::from_ref(&channel))?;
+            let series = source.series(stop_time, step, std::slice::from_ref(&channel), false)?;
             let params = HealthParams {
                 weighting,
                 daily_hours,

@@ -227,6 +227,17 @@ impl TimeSeries {
     }
 
     pub fn read_csv(path: &Path) -> Result<Self> {
+        Self::read(path, false)
+    }
+
+    /// [`TimeSeries::read_csv`], with empty or non-numeric cells of the
+    /// channels read as NaN: samples a logger missed, for a check of the
+    /// sensors to name. The time column must still be whole.
+    pub fn read_csv_with_gaps(path: &Path) -> Result<Self> {
+        Self::read(path, true)
+    }
+
+    fn read(path: &Path, gaps: bool) -> Result<Self> {
         let mut reader = csv::Reader::from_path(path)
             .with_context(|| format!("cannot read {}", path.display()))?;
         let headers: Vec<String> = reader
@@ -252,11 +263,9 @@ impl TimeSeries {
             let record = record.with_context(|| format!("{}: row {}", path.display(), line + 2))?;
             let mut k = 0;
             for (i, field) in record.iter().enumerate() {
-                let value = field
-                    .trim()
-                    .parse::<f64>()
-                    .ok()
-                    .filter(|v| v.is_finite())
+                let parsed = field.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+                let value = parsed
+                    .or((gaps && i != time_col).then_some(f64::NAN))
                     .with_context(|| {
                         format!(
                             "{}: row {}, column '{}': '{field}' is not a finite number",

@@ -75,6 +75,15 @@ def test_the_field_run_writes_everything_and_its_figures_are_sane(field):
     assert reliability["ece"] == pytest.approx(
         sum(b["runs"] * abs(b["right"] - b["mean_confidence"]) for b in reliability["bins"]) / target["runs"]
     )
+    # The sensor check: each kind injected into as many recordings, none of
+    # them read as a confident suspension fault, most named on their channel.
+    sensors = report["sensors"]
+    assert {i["injection"] for i in sensors["injections"]} == {
+        "missing", "zero", "noise", "stuck", "clipped", "doubled", "halved"}
+    assert all(i["runs"] == sensors["sound_runs"] > 0 for i in sensors["injections"])
+    assert all(i["confident_suspension_fault"] == 0 for i in sensors["injections"])
+    assert sum(i["named"] for i in sensors["injections"]) >= 0.9 * 7 * sensors["sound_runs"]
+    assert len(sensors["sound_flagged"]) <= 1
     # Every run drove a car of its own, which the feature table records.
     rows = list(csv.DictReader(open(field / "features.csv")))
     payloads = {float(r["payload"]) for r in rows}
@@ -207,13 +216,13 @@ def test_bad_input_is_one_line_a_failure_and_leaves_nothing(field, fmu, tmp_path
     good = simulated_csv(fmu, tmp_path / "good.csv")
     drop = lambda rows: [r[:7] + r[8:] for r in rows]  # acc_wheel3
 
-    def nan(rows):
-        rows[100][3] = "nan"
+    def bad_time(rows):
+        rows[100][0] = "nan"
         return rows
 
     cases = {
         "no channel 'acc_wheel3'": (rewrite(good, tmp_path / "missing.csv", drop), ["--speed", 14]),
-        "is not a finite number": (rewrite(good, tmp_path / "nan.csv", nan), ["--speed", 14]),
+        "is not a finite number": (rewrite(good, tmp_path / "nan.csv", bad_time), ["--speed", 14]),
         "the model needs at least 20 s": (
             rewrite(good, tmp_path / "short.csv", lambda rows: rows[:1001]),
             ["--speed", 14],
@@ -228,6 +237,48 @@ def test_bad_input_is_one_line_a_failure_and_leaves_nothing(field, fmu, tmp_path
         assert expected in run.stderr, (expected, run.stderr)
         assert run.stderr.count("\n") == 1 and run.stdout == "", run.stderr
         assert not rrd.exists()
+
+
+def test_sensor_faults_are_named_and_the_suspension_is_not_judged(field, fmu, tmp_path):
+    """Each kind of sensor fault, injected into an fmpy recording of a car
+    with a weak damper at that corner, is named on its channel; the verdict
+    is unknown and names no corner, never a confident suspension fault."""
+    model = field / "model.json"
+    source = simulated_csv(fmu, tmp_path / "source.csv", fault_corner=2, fault_component=2, fault_reduction=0.8)
+    rows = list(csv.reader(open(source)))
+    header = rows[0]
+
+    def column(name, edit):
+        i = header.index(name)
+        values = [float(r[i]) for r in rows[1:]]
+        values = edit(values)
+        out = [header] + [r[:i] + [v] + r[i + 1:] for r, v in zip(rows[1:], values)]
+        return out
+
+    rng = np.random.default_rng(5)
+    kinds = {
+        "missing": lambda x: [("" if 500 <= k < 540 else v) for k, v in enumerate(x)],
+        "dead": lambda x: [0.0] * len(x),
+        "dead noise": lambda x: list(rng.normal(0, 0.02, len(x))),
+        "stuck": lambda x: x[:1200] + [x[1200]] * (len(x) - 1200),
+        "saturated": lambda x: list(np.clip(x, -0.3 * np.max(np.abs(x)), 0.3 * np.max(np.abs(x)))),
+        "gain": lambda x: [2 * v for v in x],
+    }
+    for channel in ["acc_corner2", "acc_wheel2"]:
+        for kind, edit in kinds.items():
+            path = tmp_path / f"{channel}-{kind}.csv"
+            with open(path, "w", newline="") as f:
+                csv.writer(f).writerows(column(channel, edit))
+            v = diagnose_json(model, path)
+            assert v["sensor_fault"] is not None, (channel, kind, v)
+            assert v["sensor_fault"]["channel"] == channel, (kind, v["sensor_fault"])
+            assert v["sensor_fault"]["kind"] == kind.split()[0], (channel, kind, v["sensor_fault"])
+            assert v["unknown"] and v["corner"] is None and v["confidence"] == 0, v
+    # The sound recording is judged: corner 2's weak damper.
+    v = diagnose_json(model, source)
+    assert v["sensor_fault"] is None and (v["corner"], v["component"]) == (2, "damper"), v
+    text = diagnostics("diagnose", "--model", model, "--csv", tmp_path / "acc_wheel2-stuck.csv", "--speed", 14)
+    assert text.returncode == 0 and "SENSOR FAULT: acc_wheel2 is stuck" in text.stdout, text.stdout
 
 
 def test_a_bad_plan_is_refused_by_name_and_writes_nothing(fmu, tmp_path):

@@ -24,6 +24,7 @@ use crate::evaluate::stratified_folds;
 
 use crate::ml::{Isotonic, Mlp, MlpParams, Scaler, mlp, sq_dist};
 use crate::noise::{Noise, add_noise, seeds};
+use crate::sensor_check::{self, SensorFault};
 use crate::series::TimeSeries;
 use crate::transmissibility::{self, WelchParams};
 
@@ -210,15 +211,18 @@ impl Sensors {
     /// The analysed channels ([`Sensors::analysed`]) with `noise` added if
     /// any, each channel's drawn from its own seed.
     pub fn measured(&self, series: &TimeSeries, noise: Option<&Noise>) -> Result<Vec<Vec<f64>>> {
-        let clean = self.analysed(series)?;
-        Ok(match noise {
+        Ok(self.with_noise(self.analysed(series)?, noise))
+    }
+
+    fn with_noise(&self, clean: Vec<Vec<f64>>, noise: Option<&Noise>) -> Vec<Vec<f64>> {
+        match noise {
             Some(n) => clean
                 .iter()
                 .zip(seeds(n.seed))
                 .map(|(channel, seed)| add_noise(channel, n.rms, seed))
                 .collect(),
             None => clean,
-        })
+        }
     }
 
     /// Every channel: the body's, then the wheels'.
@@ -633,6 +637,9 @@ pub struct FieldVerdict {
     pub novelty_radius: f64,
     /// m/s.
     pub speed: f64,
+    /// A channel that cannot be trusted: then the suspension is not judged
+    /// (no corner, no component, unknown, confidence 0).
+    pub sensor_fault: Option<SensorFault>,
 }
 
 impl FieldVerdict {
@@ -646,6 +653,17 @@ impl FieldVerdict {
 
     /// The verdict as a reader wants it.
     pub fn text(&self) -> String {
+        if let Some(f) = &self.sensor_fault {
+            return format!(
+                "SENSOR FAULT: {} is {} ({}); the suspension is not judged\n",
+                f.channel,
+                serde_json::to_value(f.kind)
+                    .ok()
+                    .and_then(|v| v.as_str().map(String::from))
+                    .unwrap_or_default(),
+                f.why
+            );
+        }
         let what = match (self.corner, self.component) {
             (Some(corner), Some(component)) => format!(
                 "corner {corner} {}: {:.0} % weaker (+/- {:.0} %); corner {:.0} %, \
@@ -778,10 +796,50 @@ impl FieldModel {
         speed: f64,
         noise: Option<&Noise>,
     ) -> Result<(FieldVerdict, Vec<transmissibility::Curve>)> {
-        let channels = self.sensors.measured(series, noise)?;
-        let curves = self.features.curves(&channels, self.sensors.sample_rate)?;
-        let verdict = self.judge(&self.features.of_curves(&curves)?, speed)?;
+        let rate = self.sensors.sample_rate;
+        let mut clean = self.sensors.analysed(series)?;
+        // The sensors are checked as they recorded, before any noise.
+        let fault = sensor_check::check(&self.sensors.channels(), &clean, rate)?;
+        for x in clean.iter_mut().flatten().filter(|x| !x.is_finite()) {
+            *x = 0.0;
+        }
+        let channels = self.sensors.with_noise(clean, noise);
+        let curves = self.features.curves(&channels, rate)?;
+        let verdict = match fault {
+            Some(fault) => self.not_judged(fault, speed)?,
+            None => self.judge(&self.features.of_curves(&curves)?, speed)?,
+        };
         Ok((verdict, curves))
+    }
+
+    /// The verdict when a sensor cannot be trusted: the suspension is not
+    /// judged, so that a dead wheel sensor never reads as a fault there.
+    fn not_judged(&self, fault: SensorFault, speed: f64) -> Result<FieldVerdict> {
+        if !(speed.is_finite() && speed > 0.0) {
+            bail!("speed = {speed} m/s must be a positive number");
+        }
+        Ok(FieldVerdict {
+            healthy: false,
+            corner: None,
+            component: None,
+            reduction: 0.0,
+            unknown: true,
+            unknown_reason: Some(format!(
+                "sensor fault: {} ({}); the suspension is not judged",
+                fault.channel, fault.why
+            )),
+            confidence: 0.0,
+            corner_confidence: None,
+            component_confidence: None,
+            network_probability: 0.0,
+            reduction_spread: 0.0,
+            class: "not judged".into(),
+            probabilities: Vec::new(),
+            novelty: f64::NAN,
+            novelty_radius: self.novelty_radius,
+            speed,
+            sensor_fault: Some(fault),
+        })
     }
 
     /// The scaled inputs of `features` at `speed`.
@@ -859,6 +917,7 @@ impl FieldModel {
             novelty,
             novelty_radius: self.novelty_radius,
             speed,
+            sensor_fault: None,
         })
     }
 

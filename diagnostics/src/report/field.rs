@@ -7,6 +7,7 @@ use std::fmt::Write;
 use super::{confusion, pct};
 use crate::field::{FieldReport, Group, Metrics, Reliability};
 use crate::model::field::Component;
+use crate::sensor_study::SensorStudy;
 
 pub fn markdown(r: &FieldReport) -> String {
     let mut s = String::new();
@@ -73,6 +74,8 @@ pub fn markdown(r: &FieldReport) -> String {
     s.push('\n');
     let _ = writeln!(s, "## Confidence, target region\n");
     reliability(&mut s, &r.reliability);
+    let _ = writeln!(s, "## Sensor faults, target region\n");
+    sensors(&mut s, &r.sensors);
     let _ = writeln!(s, "## Detection against severity, target region\n");
     detection(&mut s, &r.target.metrics);
     let _ = writeln!(s, "## By held-out set\n");
@@ -113,6 +116,35 @@ fn detection(s: &mut String, m: &Metrics) {
             })
             .collect();
         let _ = writeln!(s, "| {reduction} % | {} |", cells.join(" | "));
+    }
+    s.push('\n');
+}
+
+fn sensors(s: &mut String, r: &SensorStudy) {
+    let _ = writeln!(
+        s,
+        "Held-out recordings with their sensor noise, each once as recorded and once with each fault injected into one channel, the channel turning with the run. Named: the kind and the channel right. As recorded, {} of {} were called faulty{}.\n",
+        r.sound_flagged.len(),
+        r.sound_runs,
+        r.sound_flagged
+            .iter()
+            .map(|f| format!(": {} ({})", f.channel, f.why))
+            .collect::<String>()
+    );
+    let _ = writeln!(
+        s,
+        "| injected | runs | named | reported as a sensor fault | read as a confident suspension fault |\n|---|---|---|---|---|"
+    );
+    for i in &r.injections {
+        let name = serde_json::to_value(i.injection)
+            .ok()
+            .and_then(|v| v.as_str().map(String::from))
+            .unwrap_or_default();
+        let _ = writeln!(
+            s,
+            "| {name} | {} | {} | {} | {} |",
+            i.runs, i.named, i.reported, i.confident_suspension_fault
+        );
     }
     s.push('\n');
 }
