@@ -172,6 +172,12 @@ enum Command {
         /// field model needs (a run's speed is its `V`).
         #[arg(long, allow_negative_numbers = true)]
         speed: Option<f64>,
+        /// The CSV's column that logs the forward speed, m/s, as a car's
+        /// bus does (for a field model, in place of --speed). A speed that
+        /// changes by more than a fifth over the recording is refused: the
+        /// field model judges one speed at a time.
+        #[arg(long, conflicts_with = "speed")]
+        speed_column: Option<String>,
         #[command(flatten)]
         source: Source,
         #[command(flatten)]
@@ -515,28 +521,40 @@ fn print_verdict<V: Serialize>(
     Ok(())
 }
 
+/// Where a field diagnosis takes the car's speed from.
+enum Speed {
+    /// `--speed`, if given.
+    Given(Option<f64>),
+    /// `--speed-column`: the CSV's column of that name.
+    Column(String),
+}
+
 /// A field model's verdict on a recording from `source`.
 fn diagnose_field(
     model: &FieldModel,
     source: &Source,
     noise: &SensorNoise,
-    speed: Option<f64>,
+    speed: Speed,
     json: bool,
     rrd: Option<&std::path::Path>,
 ) -> Result<()> {
-    let speed = match (speed, source.csv.is_some()) {
-        (Some(v), true) => v,
-        (None, true) => bail!(
-            "give --speed V (m/s): a field model needs the car's forward speed, which a CSV does not hold"
-        ),
-        (Some(_), false) => {
-            bail!("--speed is for a CSV; a run's speed is its V (--set V=...)")
-        }
-        (None, false) => run_speed(source)?,
-    };
     let s = &model.sensors;
+    let csv = source.csv.is_some();
+    if !csv && !matches!(speed, Speed::Given(None)) {
+        bail!("--speed and --speed-column are for a CSV; a run's speed is its V (--set V=...)");
+    }
     // The model names a channel that misses samples a sensor fault.
     let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels(), true)?;
+    let speed = match speed {
+        Speed::Given(Some(v)) => v,
+        Speed::Column(column) => model
+            .recorded_speed(&series, &column)
+            .with_context(|| source.name())?,
+        Speed::Given(None) if csv => bail!(
+            "give --speed V (m/s) or --speed-column NAME: a field model needs the car's forward speed"
+        ),
+        Speed::Given(None) => run_speed(source)?,
+    };
     let noise = noise.of(s.noise_rms);
     let (verdict, curves) = model
         .diagnose_traced(&series, speed, noise.as_ref())
@@ -836,6 +854,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Diagnose {
             model,
             speed,
+            speed_column,
             source,
             noise,
             json,
@@ -844,10 +863,14 @@ fn run(cli: Cli) -> Result<()> {
             let model = match Model::load(&model)? {
                 Model::Paper(model) => model,
                 Model::Field(model) => {
+                    let speed = match speed_column {
+                        Some(column) => Speed::Column(column),
+                        None => Speed::Given(speed),
+                    };
                     return diagnose_field(&model, &source, &noise, speed, json, rrd.as_deref());
                 }
             };
-            if speed.is_some() {
+            if speed.is_some() || speed_column.is_some() {
                 bail!("--speed is for a field model; a paper model knows its one speed");
             }
             let (signal, noise) = signal_of(&model, &source, &noise)?;

@@ -161,7 +161,7 @@ def simulated_csv(fmu, path, interval=0.01, seconds=30.0, **start):
 
 
 def diagnose_json(model, csv_path, *extra):
-    speed = [] if "--speed" in extra else ["--speed", 14]
+    speed = [] if {"--speed", "--speed-column"} & set(map(str, extra)) else ["--speed", 14]
     run = diagnostics("diagnose", "--model", model, "--csv", csv_path, *speed, "--json", *extra)
     assert run.returncode == 0, run.stderr
     return json.loads(run.stdout)
@@ -279,6 +279,31 @@ def test_sensor_faults_are_named_and_the_suspension_is_not_judged(field, fmu, tm
     assert v["sensor_fault"] is None and (v["corner"], v["component"]) == (2, "damper"), v
     text = diagnostics("diagnose", "--model", model, "--csv", tmp_path / "acc_wheel2-stuck.csv", "--speed", 14)
     assert text.returncode == 0 and "SENSOR FAULT: acc_wheel2 is stuck" in text.stdout, text.stdout
+
+
+def test_a_speed_column_gives_the_speed_and_a_changing_one_is_refused(field, fmu, tmp_path):
+    model = field / "model.json"
+    source = simulated_csv(fmu, tmp_path / "source.csv", fault_corner=2, fault_component=2, fault_reduction=0.8)
+    rows = list(csv.reader(open(source)))
+
+    def with_speed(name, speed):
+        path = tmp_path / name
+        with open(path, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(rows[0] + ["speed"])
+            for r in rows[1:]:
+                w.writerow(r + [speed(float(r[0]))])
+        return path
+
+    logged = diagnose_json(model, with_speed("logged.csv", lambda t: 14.0), "--speed-column", "speed")
+    given = diagnose_json(model, source)
+    assert logged["speed"] == 14.0 and (logged["corner"], logged["component"]) == (given["corner"], given["component"])
+    ramp = with_speed("ramp.csv", lambda t: 8.0 + 17.0 * t / 30.0)
+    run = diagnostics("diagnose", "--model", model, "--csv", ramp, "--speed-column", "speed", "--json")
+    assert run.returncode != 0 and run.stdout == ""
+    assert "changes from 9.1 to 25.0 m/s" in run.stderr and run.stderr.count("\n") == 1, run.stderr
+    both = diagnostics("diagnose", "--model", model, "--csv", ramp, "--speed-column", "speed", "--speed", 14)
+    assert both.returncode != 0 and "cannot be used with" in both.stderr, both.stderr
 
 
 def test_a_bad_plan_is_refused_by_name_and_writes_nothing(fmu, tmp_path):

@@ -842,6 +842,29 @@ impl FieldModel {
         })
     }
 
+    /// The speed of a recording from its column `column`, m/s: the mean over
+    /// the part analysed. One that changes by more than a fifth is refused,
+    /// since the model judges one speed at a time (its trained speeds are a
+    /// fifth apart).
+    pub fn recorded_speed(&self, series: &TimeSeries, column: &str) -> Result<f64> {
+        let series = series.at_rate(self.sensors.sample_rate)?;
+        let start = series.index_at(series.time[0] + self.sensors.settle)?;
+        let speed = &series.channel(column)?[start..];
+        if let Some(v) = speed.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
+            bail!("the speed column '{column}' holds {v}; every sample must be a speed > 0 m/s");
+        }
+        let (low, high) = speed
+            .iter()
+            .fold((f64::INFINITY, 0.0_f64), |(a, b), v| (a.min(*v), b.max(*v)));
+        if high > 1.2 * low {
+            bail!(
+                "the speed changes from {low:.1} to {high:.1} m/s over the recording; \
+                 the field model judges one speed at a time (within a fifth)"
+            );
+        }
+        Ok(speed.iter().sum::<f64>() / speed.len() as f64)
+    }
+
     /// The scaled inputs of `features` at `speed`.
     pub fn scaled(&self, features: &[f64], speed: f64) -> Vec<f64> {
         let x = inputs(features, speed);
@@ -1386,6 +1409,41 @@ mod tests {
         assert!(e.contains("speed_min"), "{e}");
         let e = damaged(&|v| v["references"][0]["reduction"] = serde_json::json!(140.0));
         assert!(e.contains("references[0]"), "{e}");
+    }
+
+    #[test]
+    fn a_logged_speed_is_its_mean_and_one_that_changes_by_more_than_a_fifth_is_refused() {
+        let model = fitted();
+        let with_speed = |speed: &dyn Fn(f64) -> f64| {
+            let mut series = recording(100.0, 30.0, [1.0; 4]);
+            let logged = series.time.iter().map(|t| speed(*t)).collect();
+            series.channels.push(("speed".into(), logged));
+            series
+        };
+        // Before the settling time the speed does not count.
+        let steady = with_speed(&|t| {
+            if t < 1.0 {
+                99.0
+            } else {
+                14.0 + 0.5 * (t / 3.0).sin()
+            }
+        });
+        let v = model.recorded_speed(&steady, "speed").unwrap();
+        assert!((v - 14.0).abs() < 0.1, "{v}");
+        let ramp = with_speed(&|t| 8.0 + 17.0 * t / 30.0);
+        let e = model
+            .recorded_speed(&ramp, "speed")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("changes from 9.1 to 25.0 m/s"), "{e}");
+        let stopped = with_speed(&|t| if t > 10.0 { 0.0 } else { 14.0 });
+        let e = model
+            .recorded_speed(&stopped, "speed")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("holds 0"), "{e}");
+        let e = model.recorded_speed(&steady, "v").unwrap_err().to_string();
+        assert!(e.contains("no channel 'v'"), "{e}");
     }
 
     #[test]
