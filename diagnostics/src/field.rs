@@ -1073,8 +1073,11 @@ fn sensor_study(
         .par_iter()
         .map(|run| {
             let mut series = fmu.simulate(&run.spec(plan, nominal), &run.id)?;
-            for ((_, x), seed) in series.channels.iter_mut().zip(seeds(run.noise.seed)) {
-                *x = crate::noise::add_noise(x, run.noise.rms, seed);
+            let noisy = run
+                .noise
+                .on_channels(series.channels.iter().map(|(_, x)| x.as_slice()));
+            for ((_, x), noisy) in series.channels.iter_mut().zip(noisy) {
+                *x = noisy;
             }
             Ok(series)
         })

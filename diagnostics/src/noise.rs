@@ -26,6 +26,16 @@ impl Noise {
         }
         Ok(())
     }
+
+    /// `channels`, each with its own noise: channel i's drawn from the
+    /// i-th seed of [`seeds`]`(self.seed)`.
+    pub fn on_channels<'a>(&self, channels: impl IntoIterator<Item = &'a [f64]>) -> Vec<Vec<f64>> {
+        channels
+            .into_iter()
+            .zip(seeds(self.seed))
+            .map(|(channel, seed)| add_noise(channel, self.rms, seed))
+            .collect()
+    }
 }
 
 /// Independent seeds for a list of runs, drawn from `seed` by splitmix64:

@@ -23,7 +23,7 @@ use serde::{Deserialize, Serialize};
 use crate::evaluate::stratified_folds;
 
 use crate::ml::{Isotonic, Mlp, MlpParams, Scaler, mlp, sq_dist};
-use crate::noise::{Noise, add_noise, seeds};
+use crate::noise::Noise;
 use crate::sensor_check::{self, SensorFault};
 use crate::series::TimeSeries;
 use crate::transmissibility::{self, WelchParams};
@@ -216,11 +216,7 @@ impl Sensors {
 
     fn with_noise(&self, clean: Vec<Vec<f64>>, noise: Option<&Noise>) -> Vec<Vec<f64>> {
         match noise {
-            Some(n) => clean
-                .iter()
-                .zip(seeds(n.seed))
-                .map(|(channel, seed)| add_noise(channel, n.rms, seed))
-                .collect(),
+            Some(n) => n.on_channels(clean.iter().map(Vec::as_slice)),
             None => clean,
         }
     }
