@@ -51,10 +51,12 @@ pub const MAX_SAMPLES: f64 = 10_000_000.0;
 /// The most communication steps per sample a system run takes.
 pub const MAX_EXCHANGES: usize = 1000;
 
-/// One run: start values, length and the channels to record.
+/// One run: start values, inputs that change, length and the channels to
+/// record.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunSpec {
     pub start_values: Vec<(String, f64)>,
+    pub inputs: Vec<Schedule>,
     pub stop_time: f64,
     pub step: f64,
     pub channels: Vec<String>,
@@ -65,7 +67,59 @@ impl RunSpec {
     /// can take.
     pub fn check(&self) -> Result<()> {
         check_timing(self.stop_time, self.step, 1)?;
-        check_finite(&self.start_values)
+        check_finite(&self.start_values)?;
+        self.inputs.iter().try_for_each(Schedule::check)
+    }
+}
+
+/// An input the master sets before each communication step: linear between
+/// its `(time, value)` points and held before the first and after the last,
+/// as a car's speed through a drive. The FMU holds it over the step.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Schedule {
+    pub name: String,
+    pub points: Vec<(f64, f64)>,
+}
+
+impl Schedule {
+    /// A ramp from `from` at `t0` to `to` at `t1`.
+    pub fn ramp(name: &str, (t0, from): (f64, f64), (t1, to): (f64, f64)) -> Self {
+        Schedule {
+            name: name.into(),
+            points: vec![(t0, from), (t1, to)],
+        }
+    }
+
+    pub fn check(&self) -> Result<()> {
+        let name = &self.name;
+        if self.points.is_empty() {
+            bail!("input {name} has no points");
+        }
+        if let Some((t, v)) = self
+            .points
+            .iter()
+            .find(|(t, v)| !(t.is_finite() && v.is_finite()))
+        {
+            bail!("input {name}: the point ({t}, {v}) is not two finite numbers");
+        }
+        if self.points.windows(2).any(|w| w[1].0 <= w[0].0) {
+            bail!("input {name}: the points' times must increase");
+        }
+        Ok(())
+    }
+
+    /// The value at time `t`.
+    pub fn at(&self, t: f64) -> f64 {
+        let p = &self.points;
+        let after = p.partition_point(|(time, _)| *time <= t);
+        match after {
+            0 => p[0].1,
+            n if n == p.len() => p[n - 1].1,
+            n => {
+                let ((t0, v0), (t1, v1)) = (p[n - 1], p[n]);
+                v0 + (v1 - v0) * (t - t0) / (t1 - t0)
+            }
+        }
     }
 }
 
@@ -246,6 +300,18 @@ impl Fmu {
                 _ => bail!("channel '{name}' is not a Real variable"),
             }
         }
+        let inputs = spec
+            .inputs
+            .iter()
+            .map(|input| match self.variable(&input.name)? {
+                var @ Variable {
+                    kind: Kind::Real,
+                    causality: Causality::Input,
+                    ..
+                } => Ok((var, input)),
+                _ => bail!("'{}' is not a Real input of the FMU", input.name),
+            })
+            .collect::<Result<Vec<_>>>()?;
         let mut fmu = self.start(instance_name, &spec.start_values, spec.stop_time)?;
         let steps = (spec.stop_time / spec.step).round() as usize;
         let mut series = TimeSeries {
@@ -261,6 +327,9 @@ impl Fmu {
             let t = i as f64 * spec.step;
             if i > 0 {
                 let t0 = (i - 1) as f64 * spec.step;
+                for (var, input) in &inputs {
+                    fmu.set(var, input.at(t0))?;
+                }
                 fmu.step(t0, t - t0)?;
             }
             fmu.get_reals(&vrs, &mut values)?;
@@ -347,5 +416,34 @@ impl Instance {
             .terminate()
             .map(drop)
             .map_err(|e| fmi_error(&self.name, "fmi2Terminate", e))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_schedule_is_linear_between_its_points_and_held_beyond_them() {
+        let s = Schedule {
+            name: "V".into(),
+            points: vec![(2.0, 8.0), (4.0, 12.0), (10.0, 0.0)],
+        };
+        s.check().unwrap();
+        let at: Vec<f64> = [0.0, 2.0, 3.0, 4.0, 7.0, 10.0, 99.0]
+            .iter()
+            .map(|t| s.at(*t))
+            .collect();
+        assert_eq!(at, [8.0, 8.0, 10.0, 12.0, 6.0, 0.0, 0.0]);
+        let backwards = Schedule {
+            points: vec![(1.0, 0.0), (1.0, 1.0)],
+            ..s.clone()
+        };
+        assert!(backwards.check().is_err());
+        let nan = Schedule {
+            points: vec![(0.0, f64::NAN)],
+            ..s
+        };
+        assert!(nan.check().is_err());
     }
 }

@@ -13,10 +13,10 @@ use anyhow::{Context, Result, bail};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::cosim::{Fmu, MAX_STOP_TIME, RunSpec};
+use crate::cosim::{Fmu, MAX_STOP_TIME, RunSpec, Schedule};
 use crate::model::field::{
-    CLASSES, Component, Condition, FeatureParams, FieldModel, FieldVerdict, Sample, Sensors,
-    TrainParams, class_names, inputs,
+    CLASSES, Component, Condition, DriveSpeed, FeatureParams, FieldModel, FieldVerdict, Sample,
+    Sensors, TrainParams, class_names, inputs,
 };
 use crate::noise::{Noise, seeds};
 use crate::population::{CarDraw, Nominal, Population};
@@ -81,6 +81,10 @@ pub struct RunSet {
     pub roads: Vec<FieldRoad>,
     /// m/s.
     pub speeds: Vec<f64>,
+    /// Drives whose speed changes evenly over the run, `[from, to]` m/s,
+    /// run as the speeds are.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub ramps: Vec<[f64; 2]>,
     /// Sensor noise levels, r.m.s., m/s2.
     pub noise: Vec<f64>,
     #[serde(default = "one")]
@@ -107,6 +111,7 @@ impl RunSet {
             description: description.into(),
             roads: roads.to_vec(),
             speeds: speeds.to_vec(),
+            ramps: Vec::new(),
             noise: noise.to_vec(),
             repeats: 1,
             population: None,
@@ -116,9 +121,12 @@ impl RunSet {
     fn check(&self) -> Result<()> {
         let name = &self.name;
         let what = || format!("run set '{name}'");
-        if self.roads.is_empty() || self.speeds.is_empty() || self.noise.is_empty() {
+        if self.roads.is_empty()
+            || (self.speeds.is_empty() && self.ramps.is_empty())
+            || self.noise.is_empty()
+        {
             bail!(
-                "{}: roads, speeds and noise must each name at least one",
+                "{}: roads, speeds or ramps, and noise must each name at least one",
                 what()
             );
         }
@@ -128,6 +136,7 @@ impl RunSet {
         if let Some(v) = self
             .speeds
             .iter()
+            .chain(self.ramps.iter().flatten())
             .find(|v| !(v.is_finite() && **v > 0.0 && **v <= 100.0))
         {
             bail!("{}: speed {v} m/s must be in (0, 100]", what());
@@ -237,6 +246,16 @@ impl Default for FieldPlan {
                     &[3.0, 35.0],
                     &[0.005, 0.02],
                 ),
+                RunSet {
+                    ramps: vec![[8.0, 25.0], [25.0, 8.0], [10.0, 20.0], [20.0, 10.0]],
+                    ..RunSet::new(
+                        "speed changing",
+                        "speeding up and slowing down evenly over the run, on the trained classes",
+                        &trained,
+                        &[],
+                        &[0.005, 0.02],
+                    )
+                },
                 RunSet::new(
                     "class between",
                     "class B, between the trained A and C",
@@ -359,15 +378,25 @@ impl FieldPlan {
         let population = self.population_of(set);
         let conditions = self.conditions();
         let mut runs = Vec::new();
+        let drives = set
+            .speeds
+            .iter()
+            .map(|v| [*v, *v])
+            .chain(set.ramps.iter().copied());
         for road in &set.roads {
-            for &speed in &set.speeds {
+            for [from, to] in drives.clone() {
+                let ramp = (from != to).then_some([from, to]);
+                // The mean over the part analysed: what a logged speed says.
+                let settled = from + (to - from) * (self.sensors.settle / self.seconds).min(1.0);
+                let speed = (settled + to) / 2.0;
                 for repeat in 0..set.repeats {
                     for &condition in &conditions {
                         let rms = set.noise[runs.len() % set.noise.len()];
                         let id = format!(
-                            "{}/{}/{speed}/{}/{}",
+                            "{}/{}/{}/{}/{}",
                             set.name,
                             road.name(),
+                            drive_name(ramp, speed),
                             repeat,
                             runs.len()
                         );
@@ -376,6 +405,7 @@ impl FieldPlan {
                             set: set.name.clone(),
                             road: *road,
                             speed,
+                            ramp,
                             // The FMU's seed is a 31-bit Integer.
                             road_seed: (draws.next().expect("endless") >> 33) as i32,
                             noise: Noise {
@@ -399,7 +429,11 @@ pub struct FieldRun {
     pub id: String,
     pub set: String,
     pub road: FieldRoad,
+    /// m/s; of a drive whose speed changes, its mean over the part analysed.
     pub speed: f64,
+    /// A speed that changes evenly over the run, `[from, to]` m/s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ramp: Option<[f64; 2]>,
     /// Its sensor noise, on every channel.
     pub noise: Noise,
     pub road_seed: i32,
@@ -417,7 +451,8 @@ impl FieldRun {
     pub fn spec(&self, plan: &FieldPlan, nominal: &Nominal) -> RunSpec {
         let mut start_values = self.car.start_values(nominal);
         start_values.extend(self.road.start_values(self.road_seed, plan.seconds));
-        start_values.push(("V".into(), self.speed));
+        let [from, to] = self.ramp.unwrap_or([self.speed; 2]);
+        start_values.push(("V".into(), from));
         start_values.push(("fault_time".into(), 0.0));
         if let Condition {
             corner: Some(corner),
@@ -429,8 +464,13 @@ impl FieldRun {
             start_values.push(("fault_component".into(), f64::from(component.code())));
             start_values.push(("fault_reduction".into(), reduction / 100.0));
         }
+        let inputs = match self.ramp {
+            Some(_) => vec![Schedule::ramp("V", (0.0, from), (plan.seconds, to))],
+            None => Vec::new(),
+        };
         RunSpec {
             start_values,
+            inputs,
             stop_time: plan.seconds,
             step: 1.0 / plan.sensors.sample_rate,
             channels: plan.sensors.channels(),
@@ -788,11 +828,33 @@ pub struct FieldRunOutput {
     pub examples: Vec<Example>,
 }
 
+impl FieldRun {
+    /// The drive's speed: its mean over the part analysed, its lowest and
+    /// its highest.
+    pub fn drive(&self) -> DriveSpeed {
+        let [from, to] = self.ramp.unwrap_or([self.speed; 2]);
+        DriveSpeed {
+            mean: self.speed,
+            low: from.min(to),
+            high: from.max(to),
+        }
+    }
+}
+
+/// A drive's name: its speed, or the ramp's ends.
+fn drive_name(ramp: Option<[f64; 2]>, speed: f64) -> String {
+    match ramp {
+        Some([from, to]) => format!("{from}-{to} m/s"),
+        None => format!("{speed} m/s"),
+    }
+}
+
 impl TargetRegion {
     fn holds(&self, run: &FieldRun) -> bool {
+        let DriveSpeed { low, high, .. } = run.drive();
         matches!(run.road, FieldRoad::Iso(c) if self.classes.contains(&c))
-            && run.speed >= self.speed_min - 1e-9
-            && run.speed <= self.speed_max + 1e-9
+            && low >= self.speed_min - 1e-9
+            && high <= self.speed_max + 1e-9
             && run.noise.rms <= self.noise_max + 1e-12
     }
 }
@@ -836,7 +898,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         .iter()
         .zip(&held_out)
         .map(|(run, s)| {
-            let v: FieldVerdict = model.judge(&s.features, s.speed)?;
+            let v: FieldVerdict = model.judge(&s.features, run.drive())?;
             Ok(Judged {
                 run: run.clone(),
                 predicted: v.condition(),
@@ -885,8 +947,8 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         .filter(|j| {
             matches!(j.run.road, FieldRoad::Iso(_))
                 && (!trained_road(&j.run.road)
-                    || j.run.speed < model.speed_min
-                    || j.run.speed > model.speed_max)
+                    || j.run.drive().low < model.speed_min
+                    || j.run.drive().high > model.speed_max)
         })
         .collect();
     let t = &plan.target;
@@ -909,8 +971,20 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
     let reliability = Reliability::of(&in_target);
     let mut targets = targets(&target.metrics, &reliability, &Metrics::of(&all));
     targets.extend(sensor_targets(&sensors));
-    let mut by_speed = groups(&|j| format!("{} m/s", j.run.speed));
-    by_speed.sort_by(|a, b| speed_of(&a.name).total_cmp(&speed_of(&b.name)));
+    // Steady speeds in order, then the ramps.
+    let mut drives: Vec<(bool, f64, String)> = Vec::new();
+    for j in &judged {
+        let name = drive_name(j.run.ramp, j.run.speed);
+        if !drives.iter().any(|d| d.2 == name) {
+            drives.push((j.run.ramp.is_some(), j.run.drive().low, name));
+        }
+    }
+    drives.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    let by_drive = groups(&|j| drive_name(j.run.ramp, j.run.speed));
+    let by_speed = drives
+        .iter()
+        .filter_map(|d| by_drive.iter().find(|g| g.name == d.2).cloned())
+        .collect();
     let report = FieldReport {
         fmu_guid: fmu.guid().to_string(),
         classes: class_names(),
@@ -949,10 +1023,6 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         held_out,
         examples,
     })
-}
-
-fn speed_of(name: &str) -> f64 {
-    name.trim_end_matches(" m/s").parse().unwrap_or(f64::NAN)
 }
 
 /// What the field model must reach, against the figures of the target
@@ -1082,7 +1152,7 @@ fn sensor_study(
             Ok(series)
         })
         .collect::<Result<Vec<_>>>()?;
-    let speeds: Vec<f64> = chosen.iter().map(|r| r.speed).collect();
+    let speeds: Vec<DriveSpeed> = chosen.iter().map(|r| r.drive()).collect();
     SensorStudy::of(model, &recordings, &speeds)
 }
 
@@ -1100,7 +1170,7 @@ fn diagnosis_cost(
     for run in runs.iter().step_by(stride) {
         let series = fmu.simulate(&run.spec(plan, nominal), &run.id)?;
         let begin = Instant::now();
-        std::hint::black_box(model.diagnose(&series, run.speed, Some(&run.noise))?);
+        std::hint::black_box(model.diagnose(&series, run.drive(), Some(&run.noise))?);
         times.push(begin.elapsed().as_secs_f64() * 1e3);
     }
     times.sort_by(f64::total_cmp);
@@ -1134,6 +1204,7 @@ fn examples(plan: &FieldPlan, fmu: &Fmu, nominal: &Nominal) -> Result<Vec<Exampl
                 set: "example".into(),
                 road: plan.training.roads[0],
                 speed,
+                ramp: None,
                 noise: Noise {
                     rms: plan.sensors.noise_rms,
                     seed: 1,

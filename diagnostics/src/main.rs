@@ -13,7 +13,7 @@ use diagnostics::field::{FieldPlan, FieldRunOutput};
 use diagnostics::health::{Exposure, HealthParams, Weighting};
 use diagnostics::labels::LabelTable;
 use diagnostics::model::Model;
-use diagnostics::model::field::FieldModel;
+use diagnostics::model::field::{DriveSpeed, FieldModel};
 use diagnostics::model::paper::{Learned, PaperModel, Provenance, TrainParams, holdout_mask};
 use diagnostics::noise::{Noise, add_noise};
 use diagnostics::paper::PaperRun;
@@ -351,6 +351,7 @@ impl Source {
             (None, Some(fmu), None) => {
                 let spec = RunSpec {
                     start_values: self.set.clone(),
+                    inputs: Vec::new(),
                     stop_time,
                     step,
                     channels: channels.to_vec(),
@@ -545,15 +546,15 @@ fn diagnose_field(
     }
     // The model names a channel that misses samples a sensor fault.
     let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels(), true)?;
-    let speed = match speed {
-        Speed::Given(Some(v)) => v,
+    let speed: DriveSpeed = match speed {
+        Speed::Given(Some(v)) => v.into(),
         Speed::Column(column) => model
             .recorded_speed(&series, &column)
             .with_context(|| source.name())?,
         Speed::Given(None) if csv => bail!(
             "give --speed V (m/s) or --speed-column NAME: a field model needs the car's forward speed"
         ),
-        Speed::Given(None) => run_speed(source)?,
+        Speed::Given(None) => run_speed(source)?.into(),
     };
     let noise = noise.of(s.noise_rms);
     let (verdict, curves) = model
@@ -722,6 +723,7 @@ fn run(cli: Cli) -> Result<()> {
         } => {
             let spec = RunSpec {
                 start_values: set,
+                inputs: Vec::new(),
                 stop_time,
                 step,
                 channels,

@@ -418,6 +418,7 @@ impl Scenario {
         start_values.extend(road);
         RunSpec {
             start_values,
+            inputs: Vec::new(),
             stop_time: self.stop_time,
             step: self.step,
             channels,

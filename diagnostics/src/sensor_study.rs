@@ -7,7 +7,7 @@
 use anyhow::Result;
 use serde::{Deserialize, Serialize};
 
-use crate::model::field::FieldModel;
+use crate::model::field::{DriveSpeed, FieldModel};
 use crate::noise::add_noise;
 use crate::sensor_check::{Kind, SensorFault};
 use crate::series::TimeSeries;
@@ -105,7 +105,11 @@ pub struct SensorStudy {
 impl SensorStudy {
     /// Over `recordings` (each a run's series), the injection turning
     /// through the model's channels with the run.
-    pub fn of(model: &FieldModel, recordings: &[TimeSeries], speeds: &[f64]) -> Result<Self> {
+    pub fn of(
+        model: &FieldModel,
+        recordings: &[TimeSeries],
+        speeds: &[DriveSpeed],
+    ) -> Result<Self> {
         let channels = model.sensors.channels();
         let mut sound_flagged = Vec::new();
         let mut injections: Vec<InjectionResult> = Injection::ALL

@@ -46,7 +46,7 @@ def test_the_field_run_writes_everything_and_its_figures_are_sane(field):
     # 25 healthy + 4 corners x 3 components x 5 severities, on 2 roads at 2 speeds.
     assert report["training_runs"] == 2 * 2 * 85
     sets = {s["name"]: s for s in report["sets"]}
-    assert set(sets) == {"road seeds", "class between", "speeds beyond", "paper roads"}
+    assert set(sets) == {"road seeds", "speed changing", "class between", "speeds beyond", "paper roads"}
     for group in report["sets"] + report["by_road"] + report["by_speed"] + [report["target"]]:
         m = group
         assert sum(map(sum, m["confusion"])) == m["runs"] > 0
@@ -54,9 +54,14 @@ def test_the_field_run_writes_everything_and_its_figures_are_sane(field):
             assert 0 <= m[key] <= 1
         assert m["right"] + m["wrong_trusted"] <= 1 + m["unknown"] + 1e-12
     target = report["target"]
-    # The target region here: the held-out seeds at 8 and 20 m/s and class B.
-    assert target["runs"] == sets["road seeds"]["runs"] + sets["class between"]["runs"]
-    assert target["healthy_runs"] == 25 * 5
+    # The target region here: the held-out seeds at 8 and 20 m/s, class B,
+    # and a drive speeding up from 8 to 20 m/s.
+    in_target = ["road seeds", "speed changing", "class between"]
+    assert target["runs"] == sum(sets[s]["runs"] for s in in_target)
+    assert target["healthy_runs"] == 25 * 6
+    assert [g["name"] for g in report["by_speed"]] == ["8 m/s", "10 m/s", "14 m/s", "20 m/s", "30 m/s", "8-20 m/s"]
+    # A drive whose speed changes is judged over its whole length.
+    assert sets["speed changing"]["unknown"] < 0.1 and sets["speed changing"]["located_30"] > 0.8
     # Even this small a model locates most faults on held-out roads.
     assert target["located_30"] > 0.8, target["located_30"]
     assert target["severity_mae_30"] < 20
@@ -281,29 +286,56 @@ def test_sensor_faults_are_named_and_the_suspension_is_not_judged(field, fmu, tm
     assert text.returncode == 0 and "SENSOR FAULT: acc_wheel2 is stuck" in text.stdout, text.stdout
 
 
-def test_a_speed_column_gives_the_speed_and_a_changing_one_is_refused(field, fmu, tmp_path):
+def drive_csv(fmu, path, speeds, seconds=30.0, **start):
+    """An fmpy recording of a drive whose speed `V` goes linearly through
+    `speeds` over the run, logged in the CSV's column `V`."""
+    t = np.arange(0, seconds + 0.005, 0.01)
+    signal = np.zeros(len(t), dtype=[("time", np.float64), ("V", np.float64)])
+    signal["time"] = t
+    signal["V"] = np.interp(t, np.linspace(0, seconds, len(speeds)), speeds)
+    values = {"road_class": 3, "road_amplitude": 0.0, "road_seed": 4242, "V": speeds[0], "fault_time": 0.0}
+    values.update(start)
+    result = simulate_fmu(
+        fmu,
+        fmi_type="CoSimulation",
+        stop_time=seconds,
+        output_interval=0.01,
+        start_values=values,
+        input=signal,
+        output=CHANNELS + ["V"],
+    )
+    write_csv(str(path), result)
+    return path
+
+
+def test_a_drive_whose_speed_changes_is_judged_over_its_whole_length(field, fmu, tmp_path):
     model = field / "model.json"
-    source = simulated_csv(fmu, tmp_path / "source.csv", fault_corner=2, fault_component=2, fault_reduction=0.8)
-    rows = list(csv.reader(open(source)))
-
-    def with_speed(name, speed):
-        path = tmp_path / name
-        with open(path, "w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(rows[0] + ["speed"])
-            for r in rows[1:]:
-                w.writerow(r + [speed(float(r[0]))])
-        return path
-
-    logged = diagnose_json(model, with_speed("logged.csv", lambda t: 14.0), "--speed-column", "speed")
-    given = diagnose_json(model, source)
-    assert logged["speed"] == 14.0 and (logged["corner"], logged["component"]) == (given["corner"], given["component"])
-    ramp = with_speed("ramp.csv", lambda t: 8.0 + 17.0 * t / 30.0)
-    run = diagnostics("diagnose", "--model", model, "--csv", ramp, "--speed-column", "speed", "--json")
-    assert run.returncode != 0 and run.stdout == ""
-    assert "changes from 9.1 to 25.0 m/s" in run.stderr and run.stderr.count("\n") == 1, run.stderr
-    both = diagnostics("diagnose", "--model", model, "--csv", ramp, "--speed-column", "speed", "--speed", 14)
+    # The small model was trained at 8 and 20 m/s.
+    faulty = drive_csv(fmu, tmp_path / "ramp.csv", [9.0, 19.0], fault_corner=2, fault_component=2, fault_reduction=0.8)
+    v = diagnose_json(model, faulty, "--speed-column", "V")
+    assert (v["corner"], v["component"], v["unknown"]) == (2, "damper", False), v
+    # The mean and range over the part analysed, after the first 2 s.
+    settled = 9.0 + 10.0 * 2.0 / 30.0
+    assert v["speed"] == pytest.approx((settled + 19.0) / 2, abs=0.01), v["speed"]
+    assert v["speed_range"] == pytest.approx([settled, 19.0], abs=0.01), v["speed_range"]
+    tyre = drive_csv(fmu, tmp_path / "tyre.csv", [19.0, 9.0], fault_corner=3, fault_component=3, fault_reduction=0.7)
+    v = diagnose_json(model, tyre, "--speed-column", "V")
+    assert (v["corner"], v["component"], v["unknown"]) == (3, "tyre", False), v
+    # A drive beyond the trained speeds is unknown, even though its mean is not.
+    beyond = drive_csv(fmu, tmp_path / "beyond.csv", [6.0, 26.0], fault_corner=2, fault_component=2, fault_reduction=0.8)
+    v = diagnose_json(model, beyond, "--speed-column", "V")
+    assert 8 < v["speed"] < 20 and v["unknown"], v
+    assert "the speed's range 7.3-26.0 m/s is outside the trained 8-20 m/s" in v["unknown_reason"], v
+    both = diagnostics("diagnose", "--model", model, "--csv", beyond, "--speed-column", "V", "--speed", 14)
     assert both.returncode != 0 and "cannot be used with" in both.stderr, both.stderr
+    stopped = tmp_path / "stopped.csv"
+    rows = list(csv.reader(open(beyond)))
+    at = rows[0].index("V")
+    rows[len(rows) // 2][at] = "0"
+    csv.writer(open(stopped, "w", newline="")).writerows(rows)
+    run = diagnostics("diagnose", "--model", model, "--csv", stopped, "--speed-column", "V", "--json")
+    assert run.returncode != 0 and run.stdout == ""
+    assert "the speed column 'V' holds 0" in run.stderr and run.stderr.count("\n") == 1, run.stderr
 
 
 def test_a_bad_plan_is_refused_by_name_and_writes_nothing(fmu, tmp_path):

@@ -631,8 +631,9 @@ pub struct FieldVerdict {
     /// run is unknown.
     pub novelty: f64,
     pub novelty_radius: f64,
-    /// m/s.
+    /// m/s: the drive's mean, and its lowest and highest.
     pub speed: f64,
+    pub speed_range: [f64; 2],
     /// A channel that cannot be trusted: then the suspension is not judged
     /// (no corner, no component, unknown, confidence 0).
     pub sensor_fault: Option<SensorFault>,
@@ -681,6 +682,49 @@ impl FieldVerdict {
             100.0 * self.confidence
         )
     }
+}
+
+/// A drive's speed as the model reads it, m/s: its mean over the part
+/// analysed, which is an input of the model, and how low and high it went,
+/// which must lie within the trained speeds. The spectra of a drive whose
+/// speed changes are its segments' averaged; the transmissibility of each
+/// segment is the car's whatever the road's spectrum at that speed.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DriveSpeed {
+    pub mean: f64,
+    pub low: f64,
+    pub high: f64,
+}
+
+impl From<f64> for DriveSpeed {
+    /// A steady speed.
+    fn from(v: f64) -> Self {
+        DriveSpeed {
+            mean: v,
+            low: v,
+            high: v,
+        }
+    }
+}
+
+fn check_speed(s: DriveSpeed) -> Result<()> {
+    if !([s.mean, s.low, s.high]
+        .iter()
+        .all(|v| v.is_finite() && *v > 0.0)
+        && s.low <= s.mean
+        && s.mean <= s.high)
+    {
+        match s.low == s.high {
+            true => bail!("speed = {} m/s must be a positive number", s.mean),
+            false => bail!(
+                "speed = {} m/s, {}-{} m/s, must be positive numbers, the mean within the range",
+                s.mean,
+                s.low,
+                s.high
+            ),
+        }
+    }
+    Ok(())
 }
 
 /// The model's inputs, unscaled: the features, then the log of the speed.
@@ -778,7 +822,7 @@ impl FieldModel {
     pub fn diagnose(
         &self,
         series: &TimeSeries,
-        speed: f64,
+        speed: impl Into<DriveSpeed>,
         noise: Option<&Noise>,
     ) -> Result<FieldVerdict> {
         Ok(self.diagnose_traced(series, speed, noise)?.0)
@@ -789,9 +833,10 @@ impl FieldModel {
     pub fn diagnose_traced(
         &self,
         series: &TimeSeries,
-        speed: f64,
+        speed: impl Into<DriveSpeed>,
         noise: Option<&Noise>,
     ) -> Result<(FieldVerdict, Vec<transmissibility::Curve>)> {
+        let speed = speed.into();
         let rate = self.sensors.sample_rate;
         let mut clean = self.sensors.analysed(series)?;
         // The sensors are checked as they recorded, before any noise.
@@ -810,10 +855,8 @@ impl FieldModel {
 
     /// The verdict when a sensor cannot be trusted: the suspension is not
     /// judged, so that a dead wheel sensor never reads as a fault there.
-    fn not_judged(&self, fault: SensorFault, speed: f64) -> Result<FieldVerdict> {
-        if !(speed.is_finite() && speed > 0.0) {
-            bail!("speed = {speed} m/s must be a positive number");
-        }
+    fn not_judged(&self, fault: SensorFault, speed: DriveSpeed) -> Result<FieldVerdict> {
+        check_speed(speed)?;
         Ok(FieldVerdict {
             healthy: false,
             corner: None,
@@ -833,16 +876,15 @@ impl FieldModel {
             probabilities: Vec::new(),
             novelty: f64::NAN,
             novelty_radius: self.novelty_radius,
-            speed,
+            speed: speed.mean,
+            speed_range: [speed.low, speed.high],
             sensor_fault: Some(fault),
         })
     }
 
-    /// The speed of a recording from its column `column`, m/s: the mean over
-    /// the part analysed. One that changes by more than a fifth is refused,
-    /// since the model judges one speed at a time (its trained speeds are a
-    /// fifth apart).
-    pub fn recorded_speed(&self, series: &TimeSeries, column: &str) -> Result<f64> {
+    /// The speed of a recording from its column `column`, m/s, over the
+    /// part analysed.
+    pub fn recorded_speed(&self, series: &TimeSeries, column: &str) -> Result<DriveSpeed> {
         let series = series.at_rate(self.sensors.sample_rate)?;
         let start = series.index_at(series.time[0] + self.sensors.settle)?;
         let speed = &series.channel(column)?[start..];
@@ -852,13 +894,11 @@ impl FieldModel {
         let (low, high) = speed
             .iter()
             .fold((f64::INFINITY, 0.0_f64), |(a, b), v| (a.min(*v), b.max(*v)));
-        if high > 1.2 * low {
-            bail!(
-                "the speed changes from {low:.1} to {high:.1} m/s over the recording; \
-                 the field model judges one speed at a time (within a fifth)"
-            );
-        }
-        Ok(speed.iter().sum::<f64>() / speed.len() as f64)
+        Ok(DriveSpeed {
+            mean: speed.iter().sum::<f64>() / speed.len() as f64,
+            low,
+            high,
+        })
     }
 
     /// The scaled inputs of `features` at `speed`.
@@ -869,10 +909,10 @@ impl FieldModel {
     }
 
     /// The verdict on a recording's features at `speed` m/s.
-    pub fn judge(&self, features: &[f64], speed: f64) -> Result<FieldVerdict> {
-        if !(speed.is_finite() && speed > 0.0) {
-            bail!("speed = {speed} m/s must be a positive number");
-        }
+    pub fn judge(&self, features: &[f64], speed: impl Into<DriveSpeed>) -> Result<FieldVerdict> {
+        let drive = speed.into();
+        check_speed(drive)?;
+        let speed = drive.mean;
         if features.len() + 1 != self.input_names.len() {
             bail!(
                 "{} features given; the model reads {}",
@@ -905,9 +945,16 @@ impl FieldModel {
         let condition = Condition::of_class(class, reduction);
         let (corner_share, component_share) = shares(&p, class);
         let c = &self.calibration;
-        let unknown_reason = if speed < self.speed_min || speed > self.speed_max {
+        let unknown_reason = if drive.low < self.speed_min || drive.high > self.speed_max {
+            let speed = match drive.low == drive.high {
+                true => format!("the speed {speed} m/s is"),
+                false => format!(
+                    "the speed's range {:.1}-{:.1} m/s is",
+                    drive.low, drive.high
+                ),
+            };
             Some(format!(
-                "the speed {speed} m/s is outside the trained {}-{} m/s",
+                "{speed} outside the trained {}-{} m/s",
                 self.speed_min, self.speed_max
             ))
         } else if novelty > self.novelty_radius {
@@ -936,6 +983,7 @@ impl FieldModel {
             novelty,
             novelty_radius: self.novelty_radius,
             speed,
+            speed_range: [drive.low, drive.high],
             sensor_fault: None,
         })
     }
@@ -1408,7 +1456,7 @@ mod tests {
     }
 
     #[test]
-    fn a_logged_speed_is_its_mean_and_one_that_changes_by_more_than_a_fifth_is_refused() {
+    fn a_logged_speed_is_its_mean_and_range_after_settling_and_one_beyond_training_unknown() {
         let model = fitted();
         let with_speed = |speed: &dyn Fn(f64) -> f64| {
             let mut series = recording(100.0, 30.0, [1.0; 4]);
@@ -1425,13 +1473,29 @@ mod tests {
             }
         });
         let v = model.recorded_speed(&steady, "speed").unwrap();
-        assert!((v - 14.0).abs() < 0.1, "{v}");
-        let ramp = with_speed(&|t| 8.0 + 17.0 * t / 30.0);
-        let e = model
-            .recorded_speed(&ramp, "speed")
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("changes from 9.1 to 25.0 m/s"), "{e}");
+        assert!((v.mean - 14.0).abs() < 0.1, "{v:?}");
+        assert!(v.low > 13.4 && v.high < 14.6, "{v:?}");
+        let ramp = with_speed(&|t| 8.0 + 27.0 * t / 30.0);
+        let v = model.recorded_speed(&ramp, "speed").unwrap();
+        let settled = 8.0 + 27.0 * model.sensors.settle / 30.0;
+        assert!(
+            (v.low - settled).abs() < 1e-9 && (v.high - 34.99).abs() < 0.01,
+            "{v:?}"
+        );
+        assert!((v.mean - (settled + 35.0) / 2.0).abs() < 0.01, "{v:?}");
+        // The model was trained on 5-30 m/s: a drive to 35 m/s leaves it.
+        let features = vec![0.0; model.input_names.len() - 1];
+        let within = model
+            .judge(&features, DriveSpeed { high: 29.0, ..v })
+            .unwrap();
+        assert!(within.unknown_reason.is_none_or(|r| !r.contains("speed")));
+        let beyond = model.judge(&features, v).unwrap();
+        let why = beyond.unknown_reason.unwrap();
+        assert!(
+            why.contains("range 9.8") && why.contains("outside the trained 5-30"),
+            "{why}"
+        );
+        assert_eq!(beyond.speed_range, [v.low, v.high]);
         let stopped = with_speed(&|t| if t > 10.0 { 0.0 } else { 14.0 });
         let e = model
             .recorded_speed(&stopped, "speed")
