@@ -13,6 +13,7 @@ use anyhow::{Context, Result, bail};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use crate::baseline_study::{self, BaselinePlan, BaselineStudy, CarDrive};
 use crate::cosim::{Fmu, MAX_STOP_TIME, RunSpec, Schedule};
 use crate::model::field::{
     CLASSES, Component, Condition, DriveSpeed, FeatureParams, FieldModel, FieldVerdict, Sample,
@@ -181,6 +182,8 @@ pub struct FieldPlan {
     pub evaluation: Vec<RunSet>,
     /// The population the targets are measured on.
     pub target: TargetRegion,
+    /// The test of a car's own baseline, on cars of the target region.
+    pub baseline: BaselinePlan,
 }
 
 /// Where the field targets are measured: held-out runs of these road
@@ -296,6 +299,7 @@ impl Default for FieldPlan {
                 speed_max: 25.0,
                 noise_max: 0.02,
             },
+            baseline: BaselinePlan::default(),
         }
     }
 }
@@ -346,6 +350,10 @@ impl FieldPlan {
         if let Some(c) = t.classes.iter().find(|c| !(1..=8).contains(*c)) {
             bail!("target.classes: {c} is not an ISO 8608 class 1-8 (A-H)");
         }
+        if t.classes.is_empty() {
+            bail!("target.classes must name at least one class");
+        }
+        self.baseline.check()?;
         Ok(())
     }
 
@@ -755,6 +763,9 @@ pub struct Cost {
     pub simulate_training: f64,
     pub fit: f64,
     pub simulate_evaluation: f64,
+    /// The baseline study: its drives simulated, the fleet baseline fitted
+    /// and the cars judged.
+    pub baseline: f64,
     /// One diagnosis of one recording (features and verdict, from its
     /// channels), the median over the evaluation runs, ms.
     pub diagnosis_ms: f64,
@@ -767,13 +778,14 @@ impl Cost {
     pub fn summary(&self) -> String {
         format!(
             "{} runs on {} threads in {:.0} s (training sweep {:.0} s, fit {:.0} s, \
-             evaluation sweep {:.0} s); one diagnosis {:.1} ms (median)",
+             evaluation sweep {:.0} s, baseline study {:.0} s); one diagnosis {:.1} ms (median)",
             self.runs,
             self.threads,
             self.total,
             self.simulate_training,
             self.fit,
             self.simulate_evaluation,
+            self.baseline,
             self.diagnosis_ms
         )
     }
@@ -807,6 +819,8 @@ pub struct FieldReport {
     pub reliability: Reliability,
     /// The sensor check on target-region recordings, sound and faulty.
     pub sensors: SensorStudy,
+    /// Cars judged against their own baseline.
+    pub baseline: BaselineStudy,
     pub targets: Vec<Target>,
     /// The runs outside training: a road class or a speed not trained on.
     pub outside: Group,
@@ -826,6 +840,8 @@ pub struct FieldRunOutput {
     pub judged: Vec<Judged>,
     pub held_out: Vec<Sample>,
     pub examples: Vec<Example>,
+    /// The baseline study's drives and their samples.
+    pub baseline: (Vec<CarDrive>, Vec<Sample>),
 }
 
 impl FieldRun {
@@ -875,7 +891,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         "plan": plan,
         "tool": format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
     });
-    let model = FieldModel::fit(
+    let mut model = FieldModel::fit(
         &training,
         plan.seconds,
         plan.sensors.clone(),
@@ -907,6 +923,15 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
             })
         })
         .collect::<Result<Vec<_>>>()?;
+    let baseline_start = Instant::now();
+    let baseline_drives = baseline_study::drives(plan);
+    let drive_runs: Vec<FieldRun> = baseline_drives.iter().map(|d| d.run.clone()).collect();
+    let drive_samples = sample_runs(plan, &fmu, &nominal, &drive_runs, "baseline drives")?;
+    let b = &plan.baseline;
+    let fleet = baseline_study::calibrate(&model, &training, &baseline_drives, &drive_samples, b)?;
+    let baseline = baseline_study::evaluate(&model, &fleet, &baseline_drives, &drive_samples, b)?;
+    model.baseline = Some(fleet);
+    let baseline_cost = baseline_start.elapsed().as_secs_f64();
     let diagnosis_ms = diagnosis_cost(plan, &fmu, &nominal, &model, &runs)?;
     let sensors = sensor_study(plan, &fmu, &nominal, &model, &runs)?;
     let examples = examples(plan, &fmu, &nominal)?;
@@ -971,6 +996,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
     let reliability = Reliability::of(&in_target);
     let mut targets = targets(&target.metrics, &reliability, &Metrics::of(&all));
     targets.extend(sensor_targets(&sensors));
+    targets.extend(baseline.targets());
     // Steady speeds in order, then the ramps.
     let mut drives: Vec<(bool, f64, String)> = Vec::new();
     for j in &judged {
@@ -995,6 +1021,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         target,
         reliability,
         sensors,
+        baseline,
         targets,
         outside: Group {
             name: "outside training".into(),
@@ -1005,10 +1032,11 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         by_road: groups(&|j| j.run.road.name()),
         by_speed,
         cost: Cost {
-            runs: training.len() + runs.len(),
+            runs: training.len() + runs.len() + baseline_drives.len(),
             simulate_training,
             fit,
             simulate_evaluation,
+            baseline: baseline_cost,
             diagnosis_ms,
             total: start.elapsed().as_secs_f64(),
             threads: rayon::current_num_threads(),
@@ -1022,6 +1050,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         judged,
         held_out,
         examples,
+        baseline: (baseline_drives, drive_samples),
     })
 }
 
@@ -1228,6 +1257,56 @@ fn examples(plan: &FieldPlan, fmu: &Fmu, nominal: &Nominal) -> Result<Vec<Exampl
 }
 
 impl FieldRunOutput {
+    /// The baseline study's drives: the model's inputs, then the car, what
+    /// the drive is for and its condition.
+    pub fn write_drives(&self, path: &Path) -> Result<()> {
+        let (drives, samples) = &self.baseline;
+        crate::atomic::write_atomically(path, |file| {
+            let mut w = csv::Writer::from_writer(file);
+            let mut header = self.model.input_names.clone();
+            header.extend(
+                [
+                    "car",
+                    "calibration",
+                    "role",
+                    "class",
+                    "reduction",
+                    "road",
+                    "speed",
+                    "speed_low",
+                    "speed_high",
+                    "noise",
+                    "payload",
+                ]
+                .map(String::from),
+            );
+            w.write_record(&header)?;
+            for (d, sample) in drives.iter().zip(samples) {
+                let mut record: Vec<String> = inputs(&sample.features, sample.speed)
+                    .iter()
+                    .map(|v| v.to_string())
+                    .collect();
+                let drive = d.run.drive();
+                record.extend([
+                    d.car.to_string(),
+                    (d.calibration as u8).to_string(),
+                    format!("{:?}", d.role).to_lowercase(),
+                    d.run.condition.class().to_string(),
+                    d.run.condition.reduction.to_string(),
+                    d.run.road.name(),
+                    drive.mean.to_string(),
+                    drive.low.to_string(),
+                    drive.high.to_string(),
+                    d.run.noise.rms.to_string(),
+                    d.run.car.payload.to_string(),
+                ]);
+                w.write_record(&record)?;
+            }
+            w.flush()?;
+            Ok(())
+        })
+    }
+
     /// The feature table: the model's inputs (features, then `ln_speed`),
     /// the true `class` and `reduction`, where the run comes from (`set`,
     /// `road`, `speed`, `noise`, `run`), and for a held-out run the model's

@@ -15,13 +15,15 @@
 //!   [`cosim`];
 //! - [`paper`], the paper run end to end, [`toolchain`], the car with a
 //!   controller in the loop, and [`field`], the diagnosis on any road and
-//!   at any speed, with [`sensor_study`], its test of the sensor check;
+//!   at any speed, with [`sensor_study`], its test of the sensor check,
+//!   and [`baseline_study`], its test of each car's own baseline;
 //! - [`report`] and [`recording`], which render a run and know nothing of
 //!   how it was computed.
 
 #![forbid(unsafe_code)]
 
 pub mod atomic;
+pub mod baseline_study;
 pub mod cosim;
 pub mod dataset;
 pub mod evaluate;

@@ -13,6 +13,7 @@ use diagnostics::field::{FieldPlan, FieldRunOutput};
 use diagnostics::health::{Exposure, HealthParams, Weighting};
 use diagnostics::labels::LabelTable;
 use diagnostics::model::Model;
+use diagnostics::model::baseline::{self, CarBaseline};
 use diagnostics::model::field::{DriveSpeed, FieldModel};
 use diagnostics::model::paper::{Learned, PaperModel, Provenance, TrainParams, holdout_mask};
 use diagnostics::noise::{Noise, add_noise};
@@ -173,11 +174,15 @@ enum Command {
         #[arg(long, allow_negative_numbers = true)]
         speed: Option<f64>,
         /// The CSV's column that logs the forward speed, m/s, as a car's
-        /// bus does (for a field model, in place of --speed). A speed that
-        /// changes by more than a fifth over the recording is refused: the
-        /// field model judges one speed at a time.
+        /// bus does (for a field model, in place of --speed). The model
+        /// reads its mean over the recording; a drive beyond the trained
+        /// speeds at any time is unknown.
         #[arg(long, conflicts_with = "speed")]
         speed_column: Option<String>,
+        /// The car's own baseline (`baseline`'s file): a field model judges
+        /// the drive against it too.
+        #[arg(long)]
+        baseline: Option<PathBuf>,
         #[command(flatten)]
         source: Source,
         #[command(flatten)]
@@ -188,6 +193,31 @@ enum Command {
         /// Also write a rerun recording of the diagnosis.
         #[arg(long)]
         rrd: Option<PathBuf>,
+    },
+    /// Learn one car's healthy signature from its first drives (CSV
+    /// recordings), for `diagnose --baseline`. Writes nothing when any
+    /// drive is refused.
+    Baseline {
+        /// A field model (`field`'s model.json).
+        #[arg(long)]
+        model: PathBuf,
+        /// A healthy drive's recording (repeatable; as many as the model's
+        /// baseline needs, five by default).
+        #[arg(long = "csv", required = true)]
+        csvs: Vec<PathBuf>,
+        /// The drives' steady speed, m/s.
+        #[arg(
+            long,
+            allow_negative_numbers = true,
+            required_unless_present = "speed_column"
+        )]
+        speed: Option<f64>,
+        /// The CSVs' column that logs the speed, m/s.
+        #[arg(long, conflicts_with = "speed")]
+        speed_column: Option<String>,
+        /// The car's baseline file (JSON).
+        #[arg(long)]
+        out: PathBuf,
     },
     /// ISO 2631-1 whole-body vibration of a channel (the driver's seat by
     /// default), from a CSV file or a fresh FMU run.
@@ -463,6 +493,7 @@ fn write_field(field: &FieldRunOutput, out: &std::path::Path) -> Result<()> {
     let done = begin_report(out)?;
     field.model.save(&out.join("model.json"))?;
     field.write_features(&out.join("features.csv"))?;
+    field.write_drives(&out.join("drives.csv"))?;
     let md = report::field::markdown(&field.report);
     finish_report(&done, &md, &field.report, |path| {
         recording::field::write(path, field, &md)
@@ -535,7 +566,7 @@ fn diagnose_field(
     model: &FieldModel,
     source: &Source,
     noise: &SensorNoise,
-    speed: Speed,
+    (speed, car): (Speed, Option<&CarBaseline>),
     json: bool,
     rrd: Option<&std::path::Path>,
 ) -> Result<()> {
@@ -557,9 +588,12 @@ fn diagnose_field(
         Speed::Given(None) => run_speed(source)?.into(),
     };
     let noise = noise.of(s.noise_rms);
-    let (verdict, curves) = model
+    let (mut verdict, curves) = model
         .diagnose_traced(&series, speed, noise.as_ref())
         .with_context(|| source.name())?;
+    if let Some(car) = car {
+        verdict.baseline = Some(baseline::against(model, car, &verdict, &curves)?);
+    }
     if let Some(path) = rrd {
         recording::field::write_diagnosis(path, model, &series, (&verdict, &curves))?;
     }
@@ -857,6 +891,7 @@ fn run(cli: Cli) -> Result<()> {
             model,
             speed,
             speed_column,
+            baseline,
             source,
             noise,
             json,
@@ -869,9 +904,14 @@ fn run(cli: Cli) -> Result<()> {
                         Some(column) => Speed::Column(column),
                         None => Speed::Given(speed),
                     };
-                    return diagnose_field(&model, &source, &noise, speed, json, rrd.as_deref());
+                    let car = baseline.as_deref().map(CarBaseline::load).transpose()?;
+                    let given = (speed, car.as_ref());
+                    return diagnose_field(&model, &source, &noise, given, json, rrd.as_deref());
                 }
             };
+            if baseline.is_some() {
+                bail!("--baseline is for a field model; a paper model has no car baselines");
+            }
             if speed.is_some() || speed_column.is_some() {
                 bail!("--speed is for a field model; a paper model knows its one speed");
             }
@@ -889,6 +929,42 @@ fn run(cli: Cli) -> Result<()> {
                     );
                 }
             }
+        }
+        Command::Baseline {
+            model,
+            csvs,
+            speed,
+            speed_column,
+            out,
+        } => {
+            let model = FieldModel::load(&model)?;
+            let drives = csvs
+                .iter()
+                .map(|path| {
+                    let name = path.display().to_string();
+                    let series = TimeSeries::read_csv_with_gaps(path)?;
+                    let speed = match (&speed_column, speed) {
+                        (Some(column), _) => model
+                            .recorded_speed(&series, column)
+                            .with_context(|| name.clone())?,
+                        (None, Some(v)) => v.into(),
+                        (None, None) => unreachable!("clap requires --speed or --speed-column"),
+                    };
+                    Ok((name, series, speed))
+                })
+                .collect::<Result<Vec<_>>>()?;
+            let (car, notes) = baseline::learn_car(&model, &drives)?;
+            car.save(&out)?;
+            for note in notes {
+                println!("note: {note}");
+            }
+            println!(
+                "wrote {}: the baseline of {} drives at {:.1}-{:.1} m/s",
+                out.display(),
+                car.drives,
+                car.speed_range[0],
+                car.speed_range[1]
+            );
         }
         Command::Health {
             source,

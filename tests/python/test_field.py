@@ -14,7 +14,7 @@ import numpy as np
 import pyarrow.compute as pc
 import pytest
 import rerun.experimental as rrx
-from fmpy import simulate_fmu
+from fmpy import read_model_description, simulate_fmu
 from fmpy.util import write_csv
 from sklearn.neural_network import MLPClassifier
 from sklearn.preprocessing import StandardScaler
@@ -40,7 +40,7 @@ def field(fmu, tmp_path_factory):
 
 def test_the_field_run_writes_everything_and_its_figures_are_sane(field):
     names = {p.name for p in field.iterdir()}
-    assert {"model.json", "features.csv", "report.md", "recording.rrd", "report.json"} <= names
+    assert {"model.json", "features.csv", "drives.csv", "report.md", "recording.rrd", "report.json"} <= names
     report = json.load(open(field / "report.json"))
     assert report["classes"][0] == "healthy" and len(report["classes"]) == 13
     # 25 healthy + 4 corners x 3 components x 5 severities, on 2 roads at 2 speeds.
@@ -67,6 +67,21 @@ def test_the_field_run_writes_everything_and_its_figures_are_sane(field):
     assert target["severity_mae_30"] < 20
     # Every speed beyond the trained ones is flagged unknown.
     assert sets["speeds beyond"]["unknown"] == 1.0
+    # The baseline study: 24 calibration cars of 8 healthy drives, 10 judged
+    # cars each with 2 healthy later drives and a fault at 10 and 20 %.
+    baseline = report["baseline"]
+    assert (baseline["calibration_cars"], baseline["cars"], baseline["drives"]) == (24, 10, 5)
+    assert baseline["healthy_drives"] == 20 and 0.5 < baseline["judged"] <= 1
+    assert 0 < baseline["calibration_drives"] <= 24 * 8
+    assert baseline["calibration_false_alarms"] <= 0.01 and baseline["threshold"] > 0
+    assert [d["reduction"] for d in baseline["by_reduction"]] == [10, 20]
+    for d in baseline["by_reduction"]:
+        assert d["drives"] == 10 and max(d["fleet"], d["baseline"]) <= d["detected"] <= 1
+        assert d["located"] <= d["detected"]
+    drives = list(csv.DictReader(open(field / "drives.csv")))
+    assert len(drives) == 24 * 8 + 10 * 9
+    assert {d["role"] for d in drives} == {"baseline", "test"}
+    assert len(json.load(open(field / "model.json"))["baseline"]["precision"]) == 64 * 64
     assert {t["name"] for t in report["targets"]} >= {
         "false alarms on healthy cars",
         "healthy cars flagged unknown",
@@ -336,6 +351,99 @@ def test_a_drive_whose_speed_changes_is_judged_over_its_whole_length(field, fmu,
     run = diagnostics("diagnose", "--model", model, "--csv", stopped, "--speed-column", "V", "--json")
     assert run.returncode != 0 and run.stdout == ""
     assert "the speed column 'V' holds 0" in run.stderr and run.stderr.count("\n") == 1, run.stderr
+
+
+@pytest.fixture(scope="module")
+def one_car(fmu, tmp_path_factory):
+    """Drives of one car unlike the nominal one (20 % payload, soft tyres,
+    its springs and dampers off by up to 10 %): five healthy ones
+    on different roads and speeds, a later healthy one, and later ones with
+    a fault."""
+    out = tmp_path_factory.mktemp("one_car")
+    nominal = {v.name: float(v.start) for v in read_model_description(fmu).modelVariables if v.type == "Real" and v.start}
+    car = {"M": 1.2 * nominal["M"], "Ix": 1.2 * nominal["Ix"], "Iy": 1.2 * nominal["Iy"]}
+    # Its front left corner at the edge of the tolerances: the fleet's mean
+    # car is not this car.
+    for i, (kt, k, be) in enumerate([(0.85, 0.91, 0.9), (0.95, 0.96, 1.05), (0.95, 1.02, 1.0), (0.95, 0.98, 0.95)], start=1):
+        car |= {f"kt{i}": kt * nominal[f"kt{i}"], f"k{i}": k * nominal[f"k{i}"], f"kn{i}": k * nominal[f"kn{i}"]}
+        car |= {f"be{i}": be * nominal[f"be{i}"], f"bc{i}": be * nominal[f"bc{i}"]}
+    drives = {}
+    for name, road, seed, speeds, fault in [
+        ("drive1", 1, 11, [9.0, 9.0], {}),
+        ("drive2", 3, 12, [12.0, 12.0], {}),
+        ("drive3", 2, 13, [10.0, 19.0], {}),
+        ("drive4", 3, 14, [18.0, 18.0], {}),
+        ("drive5", 1, 15, [15.0, 15.0], {}),
+        ("later", 2, 16, [14.0, 14.0], {}),
+        ("tyre", 2, 17, [14.0, 14.0], {"fault_corner": 1, "fault_component": 3, "fault_reduction": 0.3}),
+        ("damper", 3, 18, [16.0, 11.0], {"fault_corner": 2, "fault_component": 2, "fault_reduction": 0.8}),
+    ]:
+        start = car | {"road_class": road, "road_seed": seed} | fault
+        drives[name] = drive_csv(fmu, out / f"{name}.csv", speeds, **start)
+    return drives
+
+
+def test_a_car_learns_its_own_baseline_and_a_later_drive_is_judged_against_it(field, one_car, tmp_path):
+    model = field / "model.json"
+    car = tmp_path / "car.json"
+    first = [one_car[f"drive{i}"] for i in range(1, 6)]
+    run = diagnostics("baseline", "--model", model, *[a for d in first for a in ("--csv", d)], "--speed-column", "V", "--out", car)
+    assert run.returncode == 0, run.stderr
+    assert "the baseline of 5 drives at" in run.stdout, run.stdout
+    learned = json.load(open(car))
+    assert learned["kind"] == "car-baseline" and learned["drives"] == 5
+    assert learned["speed_range"] == pytest.approx([9.0, 19.0], abs=0.01)
+    assert learned["provenance"]["drives"] == [str(d) for d in first]
+    # A drive the fleet model doubts is learned, and said so.
+    notes = [line for line in run.stdout.splitlines() if line.startswith("note: ")]
+    assert notes == [f"note: {n}" for n in learned["provenance"]["notes"]], run.stdout
+    assert all("learned as this car's healthy" in n for n in notes), notes
+
+    def judged(name):
+        return diagnose_json(model, one_car[name], "--speed-column", "V", "--baseline", car)
+
+    later = judged("later")["baseline"]
+    assert later["drives"] == 5 and later["unknown_reason"] is None
+    assert not later["changed"] and later["statistic"] <= later["threshold"], later
+    tyre = judged("tyre")["baseline"]
+    assert tyre["changed"] and (tyre["corner"], tyre["component"]) == (1, "tyre"), tyre
+    assert 15 <= tyre["reduction"] <= 60, tyre
+    text = diagnostics("diagnose", "--model", model, "--csv", one_car["tyre"], "--speed-column", "V", "--baseline", car)
+    assert "against this car's baseline of 5 drives: CHANGED, as corner 1 tyre" in text.stdout, text.stdout
+    # Without a baseline there is no such part.
+    assert "baseline" not in diagnose_json(model, one_car["tyre"], "--speed-column", "V")
+    # A baseline learned with another model is refused.
+    other = tmp_path / "other.json"
+    json.dump(learned | {"model": "0123456789abcdef"}, open(other, "w"))
+    run = diagnostics("diagnose", "--model", model, "--csv", one_car["later"], "--speed-column", "V", "--baseline", other)
+    assert run.returncode != 0 and "learned with another model" in run.stderr, run.stderr
+
+
+def test_a_baseline_of_bad_drives_is_refused_by_name_and_writes_nothing(field, one_car, tmp_path):
+    model = field / "model.json"
+    first = [one_car[f"drive{i}"] for i in range(1, 6)]
+    rows = list(csv.reader(open(first[2])))
+    no_wheel = tmp_path / "no_wheel.csv"
+    at = rows[0].index("acc_wheel3")
+    csv.writer(open(no_wheel, "w", newline="")).writerows([r[:at] + r[at + 1 :] for r in rows])
+    gaps = tmp_path / "gaps.csv"
+    at = rows[0].index("acc_corner2")
+    csv.writer(open(gaps, "w", newline="")).writerows(
+        [r if not 1000 <= i < 1010 else r[:at] + ["nan"] + r[at + 1 :] for i, r in enumerate(rows)]
+    )
+    out = tmp_path / "car.json"
+    for why, drives in {
+        "4 drives given; a car's baseline needs at least 5": first[:4],
+        f"{no_wheel}: ": first[:4] + [no_wheel],
+        f"{gaps}: acc_corner2 (": first[:4] + [gaps],
+        f"{one_car['damper']}: the fleet model calls it corner 2 damper": first[:4] + [one_car["damper"]],
+    }.items():
+        run = diagnostics("baseline", "--model", model, *[a for d in drives for a in ("--csv", d)], "--speed-column", "V", "--out", out)
+        assert run.returncode != 0 and why in run.stderr, (why, run.stderr)
+        assert run.stderr.count("\n") == 1, run.stderr
+        assert not out.exists()
+    paper = diagnostics("baseline", "--model", ROOT / "tests/data/paper-model.json", "--csv", first[0], "--speed", 10, "--out", out)
+    assert paper.returncode != 0 and "paper-model.json" in paper.stderr and not out.exists(), paper.stderr
 
 
 def test_a_bad_plan_is_refused_by_name_and_writes_nothing(fmu, tmp_path):

@@ -20,6 +20,7 @@ use nalgebra::DMatrix;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use super::baseline::{BaselineVerdict, FleetBaseline};
 use crate::evaluate::stratified_folds;
 
 use crate::ml::{Isotonic, Mlp, MlpParams, Scaler, mlp, sq_dist};
@@ -497,6 +498,9 @@ pub struct FieldModel {
     pub alarm_threshold: f64,
     pub calibration: Calibration,
     pub train: TrainParams,
+    /// What a car's own baseline is judged by, once a study has fitted it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub baseline: Option<FleetBaseline>,
     /// Where the model came from, for people; not read back to diagnose.
     pub provenance: serde_json::Value,
 }
@@ -637,6 +641,9 @@ pub struct FieldVerdict {
     /// A channel that cannot be trusted: then the suspension is not judged
     /// (no corner, no component, unknown, confidence 0).
     pub sensor_fault: Option<SensorFault>,
+    /// The drive against its car's own baseline, when one was given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub baseline: Option<BaselineVerdict>,
 }
 
 impl FieldVerdict {
@@ -648,8 +655,14 @@ impl FieldVerdict {
         }
     }
 
-    /// The verdict as a reader wants it.
+    /// The verdict as a reader wants it: the fleet model's, then the car's
+    /// own baseline's if any.
     pub fn text(&self) -> String {
+        let baseline = self.baseline.as_ref().map(BaselineVerdict::text);
+        self.fleet_text() + &baseline.unwrap_or_default()
+    }
+
+    fn fleet_text(&self) -> String {
         if let Some(f) = &self.sensor_fault {
             return format!(
                 "SENSOR FAULT: {} is {} ({}); the suspension is not judged\n",
@@ -813,6 +826,7 @@ impl FieldModel {
             alarm_threshold,
             calibration,
             train: params.clone(),
+            baseline: None,
             provenance,
         })
     }
@@ -879,6 +893,7 @@ impl FieldModel {
             speed: speed.mean,
             speed_range: [speed.low, speed.high],
             sensor_fault: Some(fault),
+            baseline: None,
         })
     }
 
@@ -985,6 +1000,7 @@ impl FieldModel {
             speed,
             speed_range: [drive.low, drive.high],
             sensor_fault: None,
+            baseline: None,
         })
     }
 
@@ -1076,6 +1092,9 @@ impl FieldModel {
             .chain([&self.novelty_radius, &self.alarm_threshold]);
         if numbers.into_iter().any(|x| !x.is_finite()) {
             bail!("the model holds a number that is not finite");
+        }
+        if let Some(b) = &self.baseline {
+            b.check(n - 1)?;
         }
         if !(self.seconds.is_finite() && self.seconds >= self.sensors.min_seconds) {
             bail!(

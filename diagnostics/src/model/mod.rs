@@ -6,7 +6,10 @@
 //!   one channel.
 //! - [`field`]: corner, component and severity from eight accelerometers
 //!   and the speed, on any road.
+//! - [`baseline`]: a car's own healthy signature, and a drive judged
+//!   against it.
 
+pub mod baseline;
 pub mod field;
 pub mod paper;
 

@@ -5,6 +5,7 @@
 use std::fmt::Write;
 
 use super::{confusion, pct};
+use crate::baseline_study::BaselineStudy;
 use crate::field::{FieldReport, Group, Metrics, Reliability};
 use crate::model::field::Component;
 use crate::sensor_study::SensorStudy;
@@ -76,6 +77,8 @@ pub fn markdown(r: &FieldReport) -> String {
     reliability(&mut s, &r.reliability);
     let _ = writeln!(s, "## Sensor faults, target region\n");
     sensors(&mut s, &r.sensors);
+    let _ = writeln!(s, "## Each car's own baseline\n");
+    baseline(&mut s, &r.baseline);
     let _ = writeln!(s, "## Detection against severity, target region\n");
     detection(&mut s, &r.target.metrics);
     let _ = writeln!(s, "## By held-out set\n");
@@ -116,6 +119,48 @@ fn detection(s: &mut String, m: &Metrics) {
             })
             .collect();
         let _ = writeln!(s, "| {reduction} % | {} |", cells.join(" | "));
+    }
+    s.push('\n');
+}
+
+fn baseline(s: &mut String, b: &BaselineStudy) {
+    let _ = writeln!(
+        s,
+        "Cars of the population on the target region's roads, speeds (a quarter of the drives a ramp) and noise, each keeping its build and tyres while its payload changes from drive to drive. Each learned its baseline from {} healthy drives; {} calibration cars set how far a healthy drive strays from its car's baseline, and the threshold of a change ({:.1}), which {} of their {} healthy drives exceed. {} other cars were then driven healthy ({} drives) and with a fault of their own, one corner and component each. {} of their later drives lay within a fifth of their baseline's speeds and were judged against it; the others by the fleet model alone. False alarms, fleet model and baseline together: {} (the fleet model alone: {}).\n",
+        b.drives,
+        b.calibration_cars,
+        b.threshold,
+        pct(b.calibration_false_alarms),
+        b.calibration_drives,
+        b.cars,
+        b.healthy_drives,
+        pct(b.judged),
+        pct(b.false_alarms),
+        pct(b.false_alarms_fleet),
+    );
+    let mut head =
+        "| reduction | drives | detected | by the fleet model | by the baseline | located |"
+            .to_string();
+    let mut rule = "|---|---|---|---|---|---|".to_string();
+    for component in Component::ALL {
+        let _ = write!(head, " {} detected |", component.name());
+        rule.push_str("---|");
+    }
+    let _ = writeln!(s, "{head} severity error |\n{rule}---|");
+    for d in &b.by_reduction {
+        let components: Vec<String> = d.by_component.iter().map(|(_, v)| pct(*v)).collect();
+        let _ = writeln!(
+            s,
+            "| {} % | {} | {} | {} | {} | {} | {} | {} |",
+            d.reduction,
+            d.drives,
+            pct(d.detected),
+            pct(d.fleet),
+            pct(d.baseline),
+            pct(d.located),
+            components.join(" | "),
+            d.severity_mae.map_or("-".into(), |v| format!("{v:.1} pts"))
+        );
     }
     s.push('\n');
 }
