@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::baseline_study::{self, BaselinePlan, BaselineStudy, CarDrive};
 use crate::cosim::{Fmu, MAX_STOP_TIME, RunSpec, Schedule};
+use crate::feedback_study::{self, FeedbackPlan, FeedbackStudy};
 use crate::model::field::{
     CLASSES, Component, Condition, DriveSpeed, FeatureParams, FieldModel, FieldVerdict, Sample,
     Sensors, TrainParams, class_names, inputs,
@@ -184,6 +185,8 @@ pub struct FieldPlan {
     pub target: TargetRegion,
     /// The test of a car's own baseline, on cars of the target region.
     pub baseline: BaselinePlan,
+    /// The test of runs fed back, if any.
+    pub feedback: Option<FeedbackPlan>,
 }
 
 /// Where the field targets are measured: held-out runs of these road
@@ -300,6 +303,22 @@ impl Default for FieldPlan {
                 noise_max: 0.02,
             },
             baseline: BaselinePlan::default(),
+            feedback: Some(FeedbackPlan {
+                learn: RunSet::new(
+                    "35 m/s fed back",
+                    "the trained classes at 35 m/s, above the trained speeds",
+                    &trained,
+                    &[35.0],
+                    &[0.005, 0.02],
+                ),
+                test: RunSet::new(
+                    "35 m/s after feedback",
+                    "the trained classes at 35 m/s on other seeds",
+                    &trained,
+                    &[35.0],
+                    &[0.005, 0.02],
+                ),
+            }),
         }
     }
 }
@@ -354,6 +373,10 @@ impl FieldPlan {
             bail!("target.classes must name at least one class");
         }
         self.baseline.check()?;
+        if let Some(f) = &self.feedback {
+            f.learn.check()?;
+            f.test.check()?;
+        }
         Ok(())
     }
 
@@ -502,9 +525,29 @@ impl FieldRun {
     }
 }
 
+/// What `model` says of each run from its sample.
+pub(crate) fn judge_all(
+    model: &FieldModel,
+    runs: &[FieldRun],
+    samples: &[Sample],
+) -> Result<Vec<Judged>> {
+    runs.iter()
+        .zip(samples)
+        .map(|(run, s)| {
+            let v: FieldVerdict = model.judge(&s.features, run.drive())?;
+            Ok(Judged {
+                run: run.clone(),
+                predicted: v.condition(),
+                unknown: v.unknown,
+                confidence: v.confidence,
+            })
+        })
+        .collect()
+}
+
 /// Every run simulated and its features extracted, in parallel, one FMU
 /// instance per run.
-fn sample_runs(
+pub(crate) fn sample_runs(
     plan: &FieldPlan,
     fmu: &Fmu,
     nominal: &Nominal,
@@ -821,6 +864,8 @@ pub struct FieldReport {
     pub sensors: SensorStudy,
     /// Cars judged against their own baseline.
     pub baseline: BaselineStudy,
+    /// Runs fed back, and what changed.
+    pub feedback: Option<FeedbackStudy>,
     pub targets: Vec<Target>,
     /// The runs outside training: a road class or a speed not trained on.
     pub outside: Group,
@@ -910,19 +955,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         .collect();
     let held_out = sample_runs(plan, &fmu, &nominal, &runs, "evaluation")?;
     let simulate_evaluation = eval_start.elapsed().as_secs_f64();
-    let judged = runs
-        .iter()
-        .zip(&held_out)
-        .map(|(run, s)| {
-            let v: FieldVerdict = model.judge(&s.features, run.drive())?;
-            Ok(Judged {
-                run: run.clone(),
-                predicted: v.condition(),
-                unknown: v.unknown,
-                confidence: v.confidence,
-            })
-        })
-        .collect::<Result<Vec<_>>>()?;
+    let judged = judge_all(&model, &runs, &held_out)?;
     let baseline_start = Instant::now();
     let baseline_drives = baseline_study::drives(plan);
     let drive_runs: Vec<FieldRun> = baseline_drives.iter().map(|d| d.run.clone()).collect();
@@ -966,6 +999,21 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         .iter()
         .filter(|j| plan.target.holds(&j.run))
         .collect();
+    let feedback = match &plan.feedback {
+        Some(f) => {
+            let target: Vec<(&Judged, &Sample)> = judged
+                .iter()
+                .zip(&held_out)
+                .filter(|(j, _)| plan.target.holds(&j.run))
+                .collect();
+            let at = (&fmu, &nominal);
+            Some(feedback_study::run(
+                plan, f, at, &model, &training, &target,
+            )?)
+        }
+        None => None,
+    };
+    let feedback_runs = feedback.as_ref().map_or(0, |f| f.runs + f.before.runs);
     let trained_road = |r: &FieldRoad| plan.training.roads.contains(r);
     let outside: Vec<&Judged> = judged
         .iter()
@@ -1022,6 +1070,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         reliability,
         sensors,
         baseline,
+        feedback,
         targets,
         outside: Group {
             name: "outside training".into(),
@@ -1032,7 +1081,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         by_road: groups(&|j| j.run.road.name()),
         by_speed,
         cost: Cost {
-            runs: training.len() + runs.len() + baseline_drives.len(),
+            runs: training.len() + runs.len() + baseline_drives.len() + feedback_runs,
             simulate_training,
             fit,
             simulate_evaluation,

@@ -29,6 +29,7 @@ pub mod dataset;
 pub mod evaluate;
 pub mod exposure;
 pub mod features;
+pub mod feedback_study;
 pub mod field;
 pub mod health;
 pub mod labels;

@@ -14,6 +14,7 @@ use diagnostics::health::{Exposure, HealthParams, Weighting};
 use diagnostics::labels::LabelTable;
 use diagnostics::model::Model;
 use diagnostics::model::baseline::{self, CarBaseline};
+use diagnostics::model::feedback;
 use diagnostics::model::field::{DriveSpeed, FieldModel};
 use diagnostics::model::paper::{Learned, PaperModel, Provenance, TrainParams, holdout_mask};
 use diagnostics::noise::{Noise, add_noise};
@@ -134,20 +135,31 @@ enum Command {
     },
     /// Feed labelled windows back into a model's training and refit every
     /// stage: scaler, PCA, clusters and network (the paper's future work).
+    /// A field model takes one recording with its true condition (a run it
+    /// called unknown, say) and is fitted again on its training runs and it.
     Learn {
         #[arg(long)]
         model: PathBuf,
         /// The dataset the model was trained on; by default `dataset.csv`
-        /// beside the model, where `paper` writes it.
+        /// beside the model, where `paper` writes it, or `features.csv`
+        /// beside a field model.
         #[arg(long)]
         dataset: Option<PathBuf>,
         /// The run to feed back: a CSV with a `time` column and the model's
-        /// channel, or a fresh FMU run.
+        /// channels, or a fresh FMU run.
         #[command(flatten)]
         source: Source,
         #[command(flatten)]
         noise: SensorNoise,
-        /// The run's true class, one of the model's (Table 2).
+        /// The car's forward speed during a CSV recording, m/s (a field
+        /// model).
+        #[arg(long, allow_negative_numbers = true)]
+        speed: Option<f64>,
+        /// The CSV's column that logs the forward speed, m/s (a field model).
+        #[arg(long, conflicts_with = "speed")]
+        speed_column: Option<String>,
+        /// The run's true class, one of the model's (Table 2, or a field
+        /// model's: `healthy`, `corner 2 damper`, ...).
         #[arg(long)]
         label: Option<String>,
         /// The run's fault reduction, percent, where known.
@@ -561,6 +573,37 @@ enum Speed {
     Column(String),
 }
 
+/// The speed of a field model's recording from `source`: given, logged in
+/// its column, or a run's `V`.
+fn drive_speed(
+    model: &FieldModel,
+    source: &Source,
+    series: &TimeSeries,
+    speed: Speed,
+) -> Result<DriveSpeed> {
+    let csv = source.csv.is_some();
+    Ok(match speed {
+        Speed::Given(Some(v)) => v.into(),
+        Speed::Column(column) => model
+            .recorded_speed(series, &column)
+            .with_context(|| source.name())?,
+        Speed::Given(None) if csv => bail!(
+            "give --speed V (m/s) or --speed-column NAME: a field model needs the car's forward speed"
+        ),
+        Speed::Given(None) => run_speed(source)?.into(),
+    })
+}
+
+impl Speed {
+    /// A speed is given for a CSV; a run's is its `V`.
+    fn check_source(&self, source: &Source) -> Result<()> {
+        if source.csv.is_none() && !matches!(self, Speed::Given(None)) {
+            bail!("--speed and --speed-column are for a CSV; a run's speed is its V (--set V=...)");
+        }
+        Ok(())
+    }
+}
+
 /// A field model's verdict on a recording from `source`.
 fn diagnose_field(
     model: &FieldModel,
@@ -571,22 +614,10 @@ fn diagnose_field(
     rrd: Option<&std::path::Path>,
 ) -> Result<()> {
     let s = &model.sensors;
-    let csv = source.csv.is_some();
-    if !csv && !matches!(speed, Speed::Given(None)) {
-        bail!("--speed and --speed-column are for a CSV; a run's speed is its V (--set V=...)");
-    }
+    speed.check_source(source)?;
     // The model names a channel that misses samples a sensor fault.
     let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels(), true)?;
-    let speed: DriveSpeed = match speed {
-        Speed::Given(Some(v)) => v.into(),
-        Speed::Column(column) => model
-            .recorded_speed(&series, &column)
-            .with_context(|| source.name())?,
-        Speed::Given(None) if csv => bail!(
-            "give --speed V (m/s) or --speed-column NAME: a field model needs the car's forward speed"
-        ),
-        Speed::Given(None) => run_speed(source)?.into(),
-    };
+    let speed = drive_speed(model, source, &series, speed)?;
     let noise = noise.of(s.noise_rms);
     let (mut verdict, curves) = model
         .diagnose_traced(&series, speed, noise.as_ref())
@@ -598,6 +629,49 @@ fn diagnose_field(
         recording::field::write_diagnosis(path, model, &series, (&verdict, &curves))?;
     }
     print_verdict(&verdict, &verdict.text(), noise, " on each channel", json)
+}
+
+/// A field model fitted again with one recording fed back as `label`.
+fn learn_field(
+    model: &FieldModel,
+    (source, noise, speed): (&Source, &SensorNoise, Speed),
+    (label, reduction): (&str, Option<f64>),
+    (dataset, out, dataset_out): (&std::path::Path, &std::path::Path, Option<&std::path::Path>),
+) -> Result<()> {
+    let condition = feedback::condition(label, reduction)?;
+    let training = feedback::read_training(dataset, model)?;
+    let s = &model.sensors;
+    speed.check_source(source)?;
+    let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels(), true)?;
+    let speed = drive_speed(model, source, &series, speed)?;
+    let noise = noise.of(s.noise_rms);
+    let (sample, verdict) = feedback::sample_of(model, &series, speed, noise.as_ref(), condition)
+        .with_context(|| source.name())?;
+    let provenance = serde_json::json!({
+        "learned_from": model.provenance,
+        "fed_back": [{
+            "source": source.name(),
+            "label": label,
+            "reduction": condition.reduction,
+            "the model said": verdict.class,
+            "unknown": verdict.unknown,
+        }],
+    });
+    let learned = feedback::learn(model, &training, std::slice::from_ref(&sample), provenance)?;
+    // The model last: it is what a user takes as the result.
+    if let Some(path) = dataset_out {
+        let all: Vec<_> = training.iter().chain([&sample]).cloned().collect();
+        feedback::write_training(path, &learned, &all)?;
+    }
+    learned.save(out)?;
+    let unknown = if verdict.unknown { ", unknown" } else { "" };
+    println!(
+        "wrote {}: 1 run fed back as {label} (the model had called it {}{unknown}); {} training runs",
+        out.display(),
+        verdict.class,
+        training.len() + 1
+    );
+    Ok(())
 }
 
 /// Makes `out` and removes its `report.json`, whose path it returns: until
@@ -852,12 +926,31 @@ fn run(cli: Cli) -> Result<()> {
             dataset,
             source,
             noise,
+            speed,
+            speed_column,
             label,
             reduction,
             windows,
             out,
             dataset_out,
         } => {
+            if let Model::Field(field) = Model::load(&model)? {
+                let speed = match speed_column {
+                    Some(column) => Speed::Column(column),
+                    None => Speed::Given(speed),
+                };
+                if windows.is_some() {
+                    bail!("--windows is for a paper model; a field model learns one recording");
+                }
+                let label = label.context("--label CLASS names the run's true condition")?;
+                let dataset = dataset.unwrap_or_else(|| model.with_file_name("features.csv"));
+                let given = (&source, &noise, speed);
+                let files = (dataset.as_path(), out.as_path(), dataset_out.as_deref());
+                return learn_field(&field, given, (&label, reduction), files);
+            }
+            if speed.is_some() || speed_column.is_some() {
+                bail!("--speed is for a field model; a paper model knows its one speed");
+            }
             let dataset = dataset.unwrap_or_else(|| model.with_file_name("dataset.csv"));
             let model = PaperModel::load(&model)?;
             let data = Dataset::read_csv(&dataset)?;
@@ -1043,6 +1136,8 @@ fn run(cli: Cli) -> Result<()> {
                 Some(path) => FieldPlan::read(&path)?,
                 None => FieldPlan::default(),
             };
+            // A folder whose run failed does not look complete.
+            begin_report(&out)?;
             let field = diagnostics::field::run(&fmu, &plan)?;
             write_field(&field, &out)?;
             println!("field: {}", field.report.cost.summary());

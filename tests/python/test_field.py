@@ -78,6 +78,12 @@ def test_the_field_run_writes_everything_and_its_figures_are_sane(field):
     for d in baseline["by_reduction"]:
         assert d["drives"] == 10 and max(d["fleet"], d["baseline"]) <= d["detected"] <= 1
         assert d["located"] <= d["detected"]
+    # Feedback: every run at 30 m/s is unknown, all are fed back, and the
+    # model that learned judges other runs there.
+    feedback = report["feedback"]
+    assert feedback["runs"] == feedback["fed_back"] == 85
+    assert feedback["before"]["unknown"] == 1.0 and feedback["after"]["unknown"] < 0.1, feedback["after"]
+    assert feedback["after"]["located_30"] > 0.8 and feedback["target_after"]["runs"] == target["runs"]
     drives = list(csv.DictReader(open(field / "drives.csv")))
     assert len(drives) == 24 * 8 + 10 * 9
     assert {d["role"] for d in drives} == {"baseline", "test"}
@@ -444,6 +450,54 @@ def test_a_baseline_of_bad_drives_is_refused_by_name_and_writes_nothing(field, o
         assert not out.exists()
     paper = diagnostics("baseline", "--model", ROOT / "tests/data/paper-model.json", "--csv", first[0], "--speed", 10, "--out", out)
     assert paper.returncode != 0 and "paper-model.json" in paper.stderr and not out.exists(), paper.stderr
+
+
+def test_a_run_called_unknown_is_fed_back_with_its_label_and_the_model_fitted_again(field, fmu, tmp_path):
+    model = field / "model.json"
+    # The small model was trained at 8 and 20 m/s: 30 m/s is unknown.
+    fast = simulated_csv(fmu, tmp_path / "fast.csv", V=30.0, road_class=3, fault_corner=2, fault_component=2, fault_reduction=0.8)
+    before = diagnose_json(model, fast, "--speed", 30)
+    assert before["unknown"] and "outside the trained 8-20 m/s" in before["unknown_reason"], before
+    learned, table = tmp_path / "learned.json", tmp_path / "features.csv"
+    run = diagnostics(
+        "learn", "--model", model, "--csv", fast, "--speed", 30, "--label", "corner 2 damper", "--reduction", 80,
+        "--out", learned, "--dataset-out", table,
+    )
+    assert run.returncode == 0, run.stderr
+    assert f"1 run fed back as corner 2 damper (the model had called it {before['class']}, unknown); 341 training runs" in run.stdout, run.stdout
+    old, new = json.load(open(model)), json.load(open(learned))
+    assert (old["speed_max"], new["speed_max"]) == (20.0, 30.0)
+    assert len(new["references"]) == len(old["references"]) + 1
+    assert new["references"][-1]["class"] == 5 and new["references"][-1]["reduction"] == 80
+    assert new["provenance"]["fed_back"][0]["label"] == "corner 2 damper" and "baseline" not in new
+    # The feature table holds the training runs and the one fed back, for the next learn.
+    rows = list(csv.DictReader(open(table)))
+    assert len(rows) == 341 and all(r["set"] == "training" for r in rows)
+    assert (rows[-1]["class"], rows[-1]["speed"]) == ("5", "30")
+    after = diagnose_json(learned, fast, "--speed", 30)
+    assert not after["unknown"] and (after["corner"], after["component"]) == (2, "damper"), after
+
+
+def test_a_run_fed_back_with_a_bad_label_or_a_broken_sensor_is_refused_and_nothing_written(field, fmu, tmp_path):
+    model = field / "model.json"
+    run_csv = simulated_csv(fmu, tmp_path / "run.csv", fault_corner=1, fault_component=1, fault_reduction=0.5)
+    rows = list(csv.reader(open(run_csv)))
+    at = rows[0].index("acc_wheel1")
+    broken = tmp_path / "broken.csv"
+    csv.writer(open(broken, "w", newline="")).writerows([r if i < 2 else r[:at] + ["0"] + r[at + 1 :] for i, r in enumerate(rows)])
+    out = tmp_path / "learned.json"
+    for why, args in {
+        "'corner 9 spring' is not a class of the model: healthy, corner 1 spring": ["--csv", run_csv, "--speed", 14, "--label", "corner 9 spring", "--reduction", 50],
+        "--reduction R (percent) says how weak the 'corner 1 spring' is": ["--csv", run_csv, "--speed", 14, "--label", "corner 1 spring"],
+        "a healthy car has no --reduction": ["--csv", run_csv, "--speed", 14, "--label", "healthy", "--reduction", 10],
+        "acc_wheel1 (": ["--csv", broken, "--speed", 14, "--label", "corner 1 spring", "--reduction", 50],
+        "a field model learns one recording": ["--windows", run_csv],
+        "needs the car's forward speed": ["--csv", run_csv, "--label", "healthy"],
+    }.items():
+        run = diagnostics("learn", "--model", model, *args, "--out", out)
+        assert run.returncode != 0 and why in run.stderr, (why, run.stderr)
+        assert run.stderr.count("\n") == 1, run.stderr
+        assert not out.exists()
 
 
 def test_a_bad_plan_is_refused_by_name_and_writes_nothing(fmu, tmp_path):

@@ -30,7 +30,7 @@ use crate::series::TimeSeries;
 use crate::transmissibility::{self, WelchParams};
 
 /// Version of the field model file; a file of another version is refused.
-pub const SCHEMA_VERSION: u32 = 2;
+pub const SCHEMA_VERSION: u32 = 3;
 /// The `kind` of a field model file, which tells it from a paper model's.
 pub const KIND: &str = "field";
 /// The car's corners: front left, front right, rear left, rear right.
@@ -494,7 +494,9 @@ pub struct FieldModel {
     /// run is unknown.
     pub novelty_radius: f64,
     /// A fault is named only when the network's probability that the car
-    /// is faulty (1 - P(healthy)) exceeds this.
+    /// is healthy is below this. Kept as P(healthy), not 1 - P(healthy):
+    /// a confident network's P(healthy) of 1e-20 or 1e-30 is 1.0 when
+    /// taken from one, and the threshold would lose the runs it must rank.
     pub alarm_threshold: f64,
     pub calibration: Calibration,
     pub train: TrainParams,
@@ -573,7 +575,7 @@ impl Calibration {
 /// The class named from class probabilities `p`: the likeliest fault when
 /// the probability of one (1 - P(healthy)) exceeds `threshold`, else healthy.
 fn decide(p: &[f64], threshold: f64) -> usize {
-    if 1.0 - p[0] > threshold {
+    if p[0] < threshold {
         (1..CLASSES)
             .max_by(|&a, &b| p[a].total_cmp(&p[b]))
             .expect("classes")
@@ -1096,6 +1098,12 @@ impl FieldModel {
         if let Some(b) = &self.baseline {
             b.check(n - 1)?;
         }
+        if !(0.0..=0.5).contains(&self.alarm_threshold) {
+            bail!(
+                "alarm_threshold = {} must be a probability of being healthy in [0, 0.5]",
+                self.alarm_threshold
+            );
+        }
         if !(self.seconds.is_finite() && self.seconds >= self.sensors.min_seconds) {
             bail!(
                 "seconds = {} must be at least sensors.min_seconds = {}",
@@ -1191,17 +1199,17 @@ fn vstack(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
     })
 }
 
-/// The alarm threshold: the `1 - false_alarm_rate` quantile of the healthy
-/// training runs' held-out probability of a fault; at least 0.5, so that a
-/// fault is named only when more likely than not.
+/// The alarm threshold: the `false_alarm_rate` quantile of the healthy
+/// training runs' held-out probability of being healthy; at most 0.5, so
+/// that a fault is named only when more likely than not.
 fn alarm_threshold(held_out: &DMatrix<f64>, classes: &[usize], params: &TrainParams) -> f64 {
-    let mut scores: Vec<f64> = (0..classes.len())
+    let mut healthy: Vec<f64> = (0..classes.len())
         .filter(|&i| classes[i] == 0)
-        .map(|i| 1.0 - held_out[(i, 0)])
+        .map(|i| held_out[(i, 0)])
         .collect();
-    scores.sort_by(f64::total_cmp);
-    let at = ((scores.len() - 1) as f64 * (1.0 - params.false_alarm_rate)).round() as usize;
-    scores[at].max(0.5)
+    healthy.sort_by(f64::total_cmp);
+    let at = ((healthy.len() - 1) as f64 * params.false_alarm_rate).round() as usize;
+    healthy[at].min(0.5)
 }
 
 /// Rows `rows` of `x`.
@@ -1551,6 +1559,36 @@ mod tests {
         // Nothing called faulty: no frequency for a fault's confidence.
         let healthy = DMatrix::from_fn(1, CLASSES, |_, c| row(0, 1.0)[c]);
         assert!(Calibration::fit(&healthy, &[0], 0.5).is_err());
+    }
+
+    #[test]
+    fn the_alarm_threshold_ranks_healthy_runs_the_network_is_sure_are_faulty() {
+        // 100 healthy runs held out, P(healthy) from 1e-30 to 0.5: as a
+        // probability of a fault, the first half would all be 1.0.
+        let p: Vec<f64> = (0..100)
+            .map(|i| 10f64.powf(-30.0 + 0.3 * i as f64))
+            .collect();
+        let held_out = DMatrix::from_fn(100, CLASSES, |r, c| match c {
+            0 => p[r],
+            1 => 1.0 - p[r],
+            _ => 0.0,
+        });
+        let params = TrainParams {
+            false_alarm_rate: 0.01,
+            ..TrainParams::default()
+        };
+        let threshold = alarm_threshold(&held_out, &[0; 100], &params);
+        assert_eq!(threshold, p[1]);
+        let named: Vec<usize> = (0..100)
+            .map(|r| {
+                decide(
+                    &held_out.row(r).iter().copied().collect::<Vec<_>>(),
+                    threshold,
+                )
+            })
+            .collect();
+        assert_eq!(named.iter().filter(|c| **c != 0).count(), 1);
+        assert_eq!(named[0], 1);
     }
 
     #[test]

@@ -8,8 +8,10 @@
 //!   and the speed, on any road.
 //! - [`baseline`]: a car's own healthy signature, and a drive judged
 //!   against it.
+//! - [`feedback`]: runs a field model called unknown, labelled, fed back.
 
 pub mod baseline;
+pub mod feedback;
 pub mod field;
 pub mod paper;
 

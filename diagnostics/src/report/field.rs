@@ -6,6 +6,7 @@ use std::fmt::Write;
 
 use super::{confusion, pct};
 use crate::baseline_study::BaselineStudy;
+use crate::feedback_study::FeedbackStudy;
 use crate::field::{FieldReport, Group, Metrics, Reliability};
 use crate::model::field::Component;
 use crate::sensor_study::SensorStudy;
@@ -16,7 +17,7 @@ pub fn markdown(r: &FieldReport) -> String {
     let _ = writeln!(s, "# Diagnosis in the field\n");
     let _ = writeln!(
         s,
-        "The field model reads the four body accelerometers above the wheels, the four wheel accelerometers and the speed, never the road. It was trained on {} runs of {} s ({}) and is tested on {} runs it never saw. A run is *unknown* when its speed is outside the trained {}-{} m/s or it lies farther than {:.2} (scaled inputs) from every training run. A fault is named only when the network gives one a probability above {:.6}, which {} of the healthy training runs exceed when held out of training (5 folds).\n",
+        "The field model reads the four body accelerometers above the wheels, the four wheel accelerometers and the speed, never the road. It was trained on {} runs of {} s ({}) and is tested on {} runs it never saw. A run is *unknown* when its speed is outside the trained {}-{} m/s or it lies farther than {:.2} (scaled inputs) from every training run. A fault is named only when the network gives the car a probability of being healthy below {:.3e}, which {} of the healthy training runs fall below when held out of training (5 folds).\n",
         r.training_runs,
         p.seconds,
         p.training.description,
@@ -79,6 +80,10 @@ pub fn markdown(r: &FieldReport) -> String {
     sensors(&mut s, &r.sensors);
     let _ = writeln!(s, "## Each car's own baseline\n");
     baseline(&mut s, &r.baseline);
+    if let Some(f) = &r.feedback {
+        let _ = writeln!(s, "## Runs fed back\n");
+        feedback(&mut s, f, &r.target.metrics);
+    }
     let _ = writeln!(s, "## Detection against severity, target region\n");
     detection(&mut s, &r.target.metrics);
     let _ = writeln!(s, "## By held-out set\n");
@@ -160,6 +165,37 @@ fn baseline(s: &mut String, b: &BaselineStudy) {
             pct(d.located),
             components.join(" | "),
             d.severity_mae.map_or("-".into(), |v| format!("{v:.1} pts"))
+        );
+    }
+    s.push('\n');
+}
+
+fn feedback(s: &mut String, f: &FeedbackStudy, target: &Metrics) {
+    let _ = writeln!(
+        s,
+        "Of {} runs of {}, the model called {} unknown; those were fed back with their true condition and the model fitted again. Held-out runs of the same condition, and the target region, before and after:\n",
+        f.runs, f.description, f.fed_back
+    );
+    let _ = writeln!(
+        s,
+        "| runs | model | runs | right | unknown | wrong, not flagged | located (>= 30 %) | false alarms |\n|---|---|---|---|---|---|---|---|"
+    );
+    let opt = |v: Option<f64>| v.map_or("-".into(), pct);
+    for (what, model, m) in [
+        ("the condition", "before", &f.before),
+        ("the condition", "after", &f.after),
+        ("target region", "before", target),
+        ("target region", "after", &f.target_after),
+    ] {
+        let _ = writeln!(
+            s,
+            "| {what} | {model} | {} | {} | {} | {} | {} | {} |",
+            m.runs,
+            pct(m.right),
+            pct(m.unknown),
+            pct(m.wrong_trusted),
+            opt(m.located_30),
+            opt(m.false_alarms)
         );
     }
     s.push('\n');

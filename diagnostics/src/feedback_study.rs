@@ -1,0 +1,88 @@
+//! The field study's test of feedback: runs of a condition the model was
+//! not trained on, those it calls unknown fed back with their true
+//! condition, and held-out runs of the same condition judged before and
+//! after, with the target region judged again to show nothing was unlearned.
+
+use anyhow::Result;
+use serde::{Deserialize, Serialize};
+
+use crate::cosim::Fmu;
+use crate::field::{FieldPlan, FieldRun, Judged, Metrics, RunSet, judge_all, sample_runs};
+use crate::model::feedback;
+use crate::model::field::{FieldModel, Sample};
+use crate::population::Nominal;
+
+/// The runs fed back and the runs that judge the result.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FeedbackPlan {
+    /// Runs of a condition not trained on; those called unknown are fed
+    /// back, labelled with their true condition.
+    pub learn: RunSet,
+    /// Held-out runs of the same condition.
+    pub test: RunSet,
+}
+
+/// What feedback changed.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FeedbackStudy {
+    pub description: String,
+    /// The runs of the condition the model judged, and those it called
+    /// unknown and were fed back.
+    pub runs: usize,
+    pub fed_back: usize,
+    /// The held-out runs of the condition, by the model and by the model
+    /// that learned.
+    pub before: Metrics,
+    pub after: Metrics,
+    /// The target region by the model that learned (the model's own
+    /// figures are the report's target region).
+    pub target_after: Metrics,
+    /// Seconds: the runs simulated and the model fitted again.
+    pub cost: f64,
+}
+
+/// Feeds back the unknown runs of `plan.feedback.learn` into `model`'s
+/// `training` runs and judges the test runs and the target region's
+/// `in_target` runs (with their samples) before and after.
+pub fn run(
+    plan: &FieldPlan,
+    feedback_plan: &FeedbackPlan,
+    (fmu, nominal): (&Fmu, &Nominal),
+    model: &FieldModel,
+    training: &[Sample],
+    in_target: &[(&Judged, &Sample)],
+) -> Result<FeedbackStudy> {
+    let start = std::time::Instant::now();
+    let place = plan.evaluation.len() + 1;
+    let learn_runs = plan.runs(&feedback_plan.learn, place);
+    let test_runs = plan.runs(&feedback_plan.test, place + 1);
+    let learn_samples = sample_runs(plan, fmu, nominal, &learn_runs, "feedback runs")?;
+    let test_samples = sample_runs(plan, fmu, nominal, &test_runs, "feedback tests")?;
+    let judged = judge_all(model, &learn_runs, &learn_samples)?;
+    let added: Vec<Sample> = judged
+        .iter()
+        .zip(&learn_samples)
+        .filter(|(j, _)| j.unknown)
+        .map(|(_, s)| s.clone())
+        .collect();
+    let learned = match added.is_empty() {
+        true => model.clone(),
+        false => feedback::learn(model, training, &added, model.provenance.clone())?,
+    };
+    let before = judge_all(model, &test_runs, &test_samples)?;
+    let after = judge_all(&learned, &test_runs, &test_samples)?;
+    let target_runs: Vec<FieldRun> = in_target.iter().map(|(j, _)| j.run.clone()).collect();
+    let target_samples: Vec<Sample> = in_target.iter().map(|(_, s)| (*s).clone()).collect();
+    let target_after = judge_all(&learned, &target_runs, &target_samples)?;
+    let metrics = |j: &[Judged]| Metrics::of(&j.iter().collect::<Vec<_>>());
+    Ok(FeedbackStudy {
+        description: feedback_plan.learn.description.clone(),
+        runs: learn_runs.len(),
+        fed_back: added.len(),
+        before: metrics(&before),
+        after: metrics(&after),
+        target_after: metrics(&target_after),
+        cost: start.elapsed().as_secs_f64(),
+    })
+}
