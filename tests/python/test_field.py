@@ -411,6 +411,9 @@ def test_a_car_learns_its_own_baseline_and_a_later_drive_is_judged_against_it(fi
     later = judged("later")["baseline"]
     assert later["drives"] == 5 and later["unknown_reason"] is None
     assert not later["changed"] and later["statistic"] <= later["threshold"], later
+    # The false-alarm rate it states is the one measured on calibration drives.
+    fleet = json.load(open(model))["baseline"]
+    assert later["false_alarm_rate"] == fleet["calibration_false_alarms"] <= 0.01, later
     tyre = judged("tyre")["baseline"]
     assert tyre["changed"] and (tyre["corner"], tyre["component"]) == (1, "tyre"), tyre
     assert 15 <= tyre["reduction"] <= 60, tyre

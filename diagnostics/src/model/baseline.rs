@@ -442,7 +442,7 @@ impl FleetBaseline {
             reduction: if changed { size.clamp(0.0, 100.0) } else { 0.0 },
             statistic,
             threshold: self.threshold,
-            false_alarm_rate: self.params.false_alarm_rate,
+            false_alarm_rate: self.calibration_false_alarms,
             unknown_reason,
             drives: car.drives,
         })
