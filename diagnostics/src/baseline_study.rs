@@ -130,7 +130,6 @@ pub fn drives(plan: &FieldPlan) -> Vec<CarDrive> {
             let (from, to) = (speed(), speed());
             let ramp = rng.random::<f64>() < b.ramp_share;
             let to = if ramp { to } else { from };
-            let settled = from + (to - from) * (plan.sensors.settle / plan.seconds).min(1.0);
             let payload = plan.population.payload;
             let mut draw = build;
             draw.payload = payload[0] + (payload[1] - payload[0]) * rng.random::<f64>();
@@ -146,7 +145,7 @@ pub fn drives(plan: &FieldPlan) -> Vec<CarDrive> {
                         false => "baseline".into(),
                     },
                     road: FieldRoad::Iso(class),
-                    speed: (settled + to) / 2.0,
+                    speed: plan.analysed_speed(from, to),
                     ramp: ramp.then_some([from, to]),
                     noise: Noise {
                         rms,

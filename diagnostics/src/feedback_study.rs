@@ -42,16 +42,16 @@ pub struct FeedbackStudy {
     pub cost: f64,
 }
 
-/// Feeds back the unknown runs of `plan.feedback.learn` into `model`'s
-/// `training` runs and judges the test runs and the target region's
-/// `in_target` runs (with their samples) before and after.
+/// Feeds back the unknown runs of `feedback_plan.learn` into `model`'s
+/// `training` runs and judges the test runs and the target region's runs
+/// (with their samples) before and after.
 pub fn run(
     plan: &FieldPlan,
     feedback_plan: &FeedbackPlan,
     (fmu, nominal): (&Fmu, &Nominal),
     model: &FieldModel,
     training: &[Sample],
-    in_target: &[(&Judged, &Sample)],
+    in_target: &[(&FieldRun, &Sample)],
 ) -> Result<FeedbackStudy> {
     let start = std::time::Instant::now();
     let place = plan.evaluation.len() + 1;
@@ -59,7 +59,7 @@ pub fn run(
     let test_runs = plan.runs(&feedback_plan.test, place + 1);
     let learn_samples = sample_runs(plan, fmu, nominal, &learn_runs, "feedback runs")?;
     let test_samples = sample_runs(plan, fmu, nominal, &test_runs, "feedback tests")?;
-    let judged = judge_all(model, &learn_runs, &learn_samples)?;
+    let judged = judge_all(model, learn_runs.iter().zip(&learn_samples))?;
     let added: Vec<Sample> = judged
         .iter()
         .zip(&learn_samples)
@@ -70,11 +70,9 @@ pub fn run(
         true => model.clone(),
         false => feedback::learn(model, training, &added, model.provenance.clone())?,
     };
-    let before = judge_all(model, &test_runs, &test_samples)?;
-    let after = judge_all(&learned, &test_runs, &test_samples)?;
-    let target_runs: Vec<FieldRun> = in_target.iter().map(|(j, _)| j.run.clone()).collect();
-    let target_samples: Vec<Sample> = in_target.iter().map(|(_, s)| (*s).clone()).collect();
-    let target_after = judge_all(&learned, &target_runs, &target_samples)?;
+    let before = judge_all(model, test_runs.iter().zip(&test_samples))?;
+    let after = judge_all(&learned, test_runs.iter().zip(&test_samples))?;
+    let target_after = judge_all(&learned, in_target.iter().copied())?;
     let metrics = |j: &[Judged]| Metrics::of(&j.iter().collect::<Vec<_>>());
     Ok(FeedbackStudy {
         description: feedback_plan.learn.description.clone(),

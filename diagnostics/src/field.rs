@@ -393,6 +393,13 @@ impl FieldPlan {
         all
     }
 
+    /// The mean speed, m/s, over the part analysed of a run whose speed
+    /// goes evenly `from` `to`: what a logged speed says of it.
+    pub fn analysed_speed(&self, from: f64, to: f64) -> f64 {
+        let settled = from + (to - from) * (self.sensors.settle / self.seconds).min(1.0);
+        (settled + to) / 2.0
+    }
+
     /// The cars of `set`.
     pub fn population_of<'a>(&'a self, set: &'a RunSet) -> &'a Population {
         set.population.as_ref().unwrap_or(&self.population)
@@ -417,9 +424,7 @@ impl FieldPlan {
         for road in &set.roads {
             for [from, to] in drives.clone() {
                 let ramp = (from != to).then_some([from, to]);
-                // The mean over the part analysed: what a logged speed says.
-                let settled = from + (to - from) * (self.sensors.settle / self.seconds).min(1.0);
-                let speed = (settled + to) / 2.0;
+                let speed = self.analysed_speed(from, to);
                 for repeat in 0..set.repeats {
                     for &condition in &conditions {
                         let rms = set.noise[runs.len() % set.noise.len()];
@@ -477,6 +482,17 @@ pub struct FieldRun {
 const CAR_STREAM: u64 = 0x9E37_79B9_7F4A_7C15;
 
 impl FieldRun {
+    /// The drive's speed: its mean over the part analysed, its lowest and
+    /// its highest.
+    pub fn drive(&self) -> DriveSpeed {
+        let [from, to] = self.ramp.unwrap_or([self.speed; 2]);
+        DriveSpeed {
+            mean: self.speed,
+            low: from.min(to),
+            high: from.max(to),
+        }
+    }
+
     /// The FMU run on `nominal`'s car as drawn: the condition held from the
     /// start.
     pub fn spec(&self, plan: &FieldPlan, nominal: &Nominal) -> RunSpec {
@@ -526,13 +542,11 @@ impl FieldRun {
 }
 
 /// What `model` says of each run from its sample.
-pub(crate) fn judge_all(
+pub(crate) fn judge_all<'a>(
     model: &FieldModel,
-    runs: &[FieldRun],
-    samples: &[Sample],
+    runs: impl IntoIterator<Item = (&'a FieldRun, &'a Sample)>,
 ) -> Result<Vec<Judged>> {
-    runs.iter()
-        .zip(samples)
+    runs.into_iter()
         .map(|(run, s)| {
             let v: FieldVerdict = model.judge(&s.features, run.drive())?;
             Ok(Judged {
@@ -889,19 +903,6 @@ pub struct FieldRunOutput {
     pub baseline: (Vec<CarDrive>, Vec<Sample>),
 }
 
-impl FieldRun {
-    /// The drive's speed: its mean over the part analysed, its lowest and
-    /// its highest.
-    pub fn drive(&self) -> DriveSpeed {
-        let [from, to] = self.ramp.unwrap_or([self.speed; 2]);
-        DriveSpeed {
-            mean: self.speed,
-            low: from.min(to),
-            high: from.max(to),
-        }
-    }
-}
-
 /// A drive's name: its speed, or the ramp's ends.
 fn drive_name(ramp: Option<[f64; 2]>, speed: f64) -> String {
     match ramp {
@@ -955,7 +956,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         .collect();
     let held_out = sample_runs(plan, &fmu, &nominal, &runs, "evaluation")?;
     let simulate_evaluation = eval_start.elapsed().as_secs_f64();
-    let judged = judge_all(&model, &runs, &held_out)?;
+    let judged = judge_all(&model, runs.iter().zip(&held_out))?;
     let baseline_start = Instant::now();
     let baseline_drives = baseline_study::drives(plan);
     let drive_runs: Vec<FieldRun> = baseline_drives.iter().map(|d| d.run.clone()).collect();
@@ -995,20 +996,25 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
             g.description = set.description.clone();
         }
     }
+    let target_samples: Vec<(&FieldRun, &Sample)> = runs
+        .iter()
+        .zip(&held_out)
+        .filter(|(run, _)| plan.target.holds(run))
+        .collect();
     let in_target: Vec<&Judged> = judged
         .iter()
         .filter(|j| plan.target.holds(&j.run))
         .collect();
     let feedback = match &plan.feedback {
         Some(f) => {
-            let target: Vec<(&Judged, &Sample)> = judged
-                .iter()
-                .zip(&held_out)
-                .filter(|(j, _)| plan.target.holds(&j.run))
-                .collect();
             let at = (&fmu, &nominal);
             Some(feedback_study::run(
-                plan, f, at, &model, &training, &target,
+                plan,
+                f,
+                at,
+                &model,
+                &training,
+                &target_samples,
             )?)
         }
         None => None,

@@ -327,7 +327,9 @@ impl FleetBaseline {
             .collect()
     }
 
-    /// The baseline of `drives` of one car, without a file's bookkeeping.
+    /// The baseline of `drives` of one car, without a file's bookkeeping:
+    /// `learn` names the fleet baseline it belongs to, which fitting, still
+    /// building it, has no use for.
     fn learn_from(&self, drives: &[&DriveInputs]) -> CarBaseline {
         let n = self.healthy.len();
         let mut offset = vec![0.0; n];
@@ -344,7 +346,7 @@ impl FleetBaseline {
         CarBaseline {
             schema_version: CAR_SCHEMA_VERSION,
             kind: CAR_KIND.into(),
-            model: self.id(),
+            model: String::new(),
             drives: drives.len(),
             speed_range: [low, high],
             offset,
@@ -407,6 +409,7 @@ impl FleetBaseline {
         }
         let refs: Vec<&DriveInputs> = drives.iter().collect();
         Ok(CarBaseline {
+            model: self.id(),
             provenance,
             ..self.learn_from(&refs)
         })
