@@ -16,7 +16,9 @@ use diagnostics::model::Model;
 use diagnostics::model::baseline::{self, CarBaseline};
 use diagnostics::model::feedback;
 use diagnostics::model::field::{DriveSpeed, FieldModel};
-use diagnostics::model::paper::{Learned, PaperModel, Provenance, TrainParams, holdout_mask};
+use diagnostics::model::paper::{
+    Learned, PaperModel, Provenance, RunFault, TrainParams, holdout_mask,
+};
 use diagnostics::noise::{Noise, add_noise};
 use diagnostics::paper::PaperRun;
 use diagnostics::recording::{self, RecordingSummary};
@@ -515,23 +517,56 @@ fn write_field(field: &FieldRunOutput, out: &std::path::Path) -> Result<()> {
 /// The forward speed of a run from `source`: its `V` (or a component's
 /// `V` in a system), else the FMU's own.
 fn run_speed(source: &Source) -> Result<f64> {
+    match run_start_value(source, "V")? {
+        Some(v) => Ok(v),
+        None if source.fmu.is_some() => {
+            bail!("the FMU has no variable V, the car's forward speed")
+        }
+        None => bail!("give --set V=... (m/s): a field model needs the car's forward speed"),
+    }
+}
+
+/// The start value `name` of a run from `source`: as set (`NAME=` or
+/// `COMPONENT.NAME=`, the last one given), else the FMU's own; none for a
+/// CSV, or a system where it was not set.
+fn run_start_value(source: &Source, name: &str) -> Result<Option<f64>> {
     let set = source
         .set
         .iter()
         .rev()
-        .find(|(name, _)| name == "V" || name.rsplit_once('.').is_some_and(|(_, n)| n == "V"));
-    match (set, &source.fmu) {
-        (Some((_, v)), _) => Ok(*v),
+        .find(|(n, _)| n == name || n.rsplit_once('.').is_some_and(|(_, n)| n == name));
+    Ok(match (set, &source.fmu) {
+        (Some((_, v)), _) => Some(*v),
         (None, Some(fmu)) => Fmu::open(fmu)?
             .start_values()
             .into_iter()
-            .find(|(name, _)| name == "V")
-            .map(|(_, v)| v)
-            .context("the FMU has no variable V, the car's forward speed"),
-        (None, None) => {
-            bail!("give --set V=... (m/s): a field model needs the car's forward speed")
-        }
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| v),
+        (None, None) => None,
+    })
+}
+
+/// The fault a run from an FMU carries, or one from a system where its
+/// start values were all set: a system's car keeps what its FMU has inside
+/// the archive, unread here.
+fn run_fault(source: &Source) -> Result<Option<RunFault>> {
+    if source.csv.is_some() {
+        return Ok(None);
     }
+    let value = |name| run_start_value(source, name);
+    let (corner, component, reduction) = (
+        value("fault_corner")?,
+        value("fault_component")?,
+        value("fault_reduction")?,
+    );
+    Ok(corner
+        .zip(component)
+        .zip(reduction)
+        .map(|((corner, component), reduction)| RunFault {
+            corner: corner as i32,
+            component: component as i32,
+            reduction,
+        }))
 }
 
 /// A verdict on stdout: as one JSON object with the sensor noise added
@@ -1009,7 +1044,10 @@ fn run(cli: Cli) -> Result<()> {
                 bail!("--speed is for a field model; a paper model knows its one speed");
             }
             let (signal, noise) = signal_of(&model, &source, &noise)?;
-            let verdict = model.diagnose(&signal).with_context(|| source.name())?;
+            let mut verdict = model.diagnose(&signal).with_context(|| source.name())?;
+            if let Some(fault) = run_fault(&source)? {
+                verdict = verdict.knowing(&fault);
+            }
             if let Some(path) = rrd {
                 recording::diagnosis::write(&path, &model, &signal, &verdict)?;
             }

@@ -1080,3 +1080,66 @@ fn diagnose_runs_a_system_and_reads_the_car_in_it() {
         "no component of the system has a variable 'tyre' (components: road, car)",
     );
 }
+
+/// The model the repository keeps (a paper model: `acc_corner1`, spring
+/// faults at corner 1).
+fn committed_model() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../tests/data/paper-model.json")
+        .to_str()
+        .unwrap()
+        .to_string()
+}
+
+#[test]
+fn a_fault_the_paper_model_cannot_see_is_not_trusted() {
+    let (model, fmu) = (committed_model(), fmu());
+    let at = |set: &[&str]| {
+        let mut args = vec!["diagnose", "--model", &model, "--fmu", &fmu, "--json"];
+        for s in set {
+            args.extend(["--set", s]);
+        }
+        verdict(&args)
+    };
+    let seen = at(&["fault_reduction=0.7"]);
+    assert_eq!(seen["observes"]["channel"], "acc_corner1", "{seen}");
+    assert_eq!(seen["observes"]["fault_corner"], 1, "{seen}");
+    assert_eq!(seen["observes"]["fault_component"], 1, "{seen}");
+    assert!(seen["not_observed"].is_null(), "{seen}");
+    assert_eq!(seen["trusted"], true, "{seen}");
+
+    let elsewhere = at(&["fault_reduction=0.7", "fault_corner=2"]);
+    let why = elsewhere["not_observed"].as_str().unwrap_or_default();
+    assert!(
+        why.contains("spring fault at corner 2 (70 %)"),
+        "{elsewhere}"
+    );
+    assert_eq!(elsewhere["trusted"], false, "{elsewhere}");
+
+    let damper = at(&["fault_reduction=0.7", "fault_component=2"]);
+    assert!(
+        damper["not_observed"]
+            .as_str()
+            .is_some_and(|w| w.contains("damper fault at corner 1")),
+        "{damper}"
+    );
+
+    let text = succeeds(&[
+        "diagnose",
+        "--model",
+        &model,
+        "--fmu",
+        &fmu,
+        "--set",
+        "fault_reduction=0.7",
+        "--set",
+        "fault_corner=2",
+    ]);
+    let text = String::from_utf8_lossy(&text.stdout);
+    assert!(
+        text.contains("observes: acc_corner1, trained on spring faults at corner 1"),
+        "{text}"
+    );
+    assert!(text.contains("NOT OBSERVED"), "{text}");
+    assert!(!text.contains("can be trusted"), "{text}");
+}

@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-use diagnostics::model::paper::PaperModel;
+use diagnostics::model::paper::{PaperModel, RunFault};
 
 fn committed() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data/paper-model.json")
@@ -34,18 +34,61 @@ fn a_committed_model_file_loads_and_holds_what_diagnosis_needs() {
     assert_eq!(model.clusters.len(), 4);
 }
 
+/// A signal with something of every band the features read: two sines
+/// and a deterministic ripple.
+fn signal() -> Vec<f64> {
+    (0..2000)
+        .map(|i| {
+            let t = i as f64 / 100.0;
+            0.3 * (2.0 * std::f64::consts::PI * 1.7 * t).sin()
+                + 0.1 * (2.0 * std::f64::consts::PI * 12.3 * t).sin()
+                + 0.02 * ((i * 7919 % 101) as f64 / 101.0 - 0.5)
+        })
+        .collect()
+}
+
 #[test]
-fn renaming_a_scenario_field_does_not_break_a_model() {
+fn renaming_a_scenario_field_does_not_change_a_diagnosis() {
     let mut value = json();
     let scenario = value["provenance"]["scenario"].as_object_mut().unwrap();
     let channel = scenario.remove("channel").unwrap();
     scenario.insert("sensor".into(), channel);
+    scenario.insert("stop_time".into(), 99.0.into());
     scenario.insert("a_field_of_the_future".into(), 1.into());
-    let mut renamed = PaperModel::load(&written("renamed.json", &value)).unwrap();
+    let renamed = PaperModel::load(&written("renamed.json", &value)).unwrap();
     let original = PaperModel::load(&committed()).unwrap();
     assert_ne!(renamed.provenance, original.provenance);
-    renamed.provenance = original.provenance.clone();
-    assert_eq!(renamed, original, "all that diagnosis reads is the same");
+    let (a, b) = (
+        renamed.diagnose(&signal()).unwrap(),
+        original.diagnose(&signal()).unwrap(),
+    );
+    assert_eq!(
+        a, b,
+        "diagnosis reads the scenario only for the fault it learned"
+    );
+    assert_eq!(a.observes.channel, "acc_corner1");
+}
+
+#[test]
+fn a_model_whose_scenario_lost_its_fault_corner_cannot_rule_out_a_corner() {
+    let mut value = json();
+    let scenario = value["provenance"]["scenario"].as_object_mut().unwrap();
+    scenario.remove("fault_corner").unwrap();
+    let model = PaperModel::load(&written("no-corner.json", &value)).unwrap();
+    let verdict = model.diagnose(&signal()).unwrap();
+    assert_eq!(verdict.observes.fault_corner, None);
+    let fault = RunFault {
+        corner: 1,
+        component: 1,
+        reduction: 0.5,
+    };
+    let verdict = verdict.knowing(&fault);
+    assert!(!verdict.trusted);
+    assert!(
+        verdict.text().contains("a corner its file does not record"),
+        "{}",
+        verdict.text()
+    );
 }
 
 /// A model whose file was edited at `pointer` to `to` is refused with

@@ -23,7 +23,12 @@ def assert_same_as_fmpy(fmu, values):
     # Masters keep time differently (sums of steps, nanoseconds): only
     # rounding of the time may differ.
     np.testing.assert_allclose(values, expected, rtol=0, atol=1e-9 * scale)
-    assert np.std(values[2000:]) != np.std(values[1000:2000])
+    # The comparison spans a faulty car: the same as a healthy one before
+    # the fault at 20 s (the 2000th sample, whose output already has it),
+    # far from it from then on.
+    _, healthy = reference_run(fmu, 0.0, STEPS)
+    np.testing.assert_allclose(values[:1999], healthy[:1999], rtol=0, atol=1e-9 * scale)
+    assert np.max(np.abs(values[1999:] - healthy[1999:])) > 0.05 * scale
 
 
 def test_libcosim_steps_the_fmu_like_fmpy(fmu):

@@ -48,11 +48,18 @@ def test_the_field_run_writes_everything_and_its_figures_are_sane(field):
     sets = {s["name"]: s for s in report["sets"]}
     assert set(sets) == {"road seeds", "speed changing", "class between", "speeds beyond", "paper roads"}
     for group in report["sets"] + report["by_road"] + report["by_speed"] + [report["target"]]:
-        m = group
-        assert sum(map(sum, m["confusion"])) == m["runs"] > 0
-        for key in ["right", "unknown", "wrong_trusted"]:
-            assert 0 <= m[key] <= 1
-        assert m["right"] + m["wrong_trusted"] <= 1 + m["unknown"] + 1e-12
+        m, confusion = group, np.array(group["confusion"])
+        assert confusion.sum() == m["runs"] > 0
+        # Right is the class named: the confusion's diagonal.
+        assert abs(m["right"] - np.trace(confusion) / m["runs"]) < 1e-12, m.get("name")
+        assert m["healthy_runs"] == confusion[0].sum()
+        if m["healthy_runs"]:
+            # A false alarm is a healthy car called faulty and trusted.
+            called_faulty = confusion[0, 1:].sum() / m["healthy_runs"]
+            assert m["false_alarms"] <= called_faulty + 1e-12, m.get("name")
+        # Every run is right, or wrong and trusted, or wrong and unknown.
+        assert m["right"] + m["wrong_trusted"] <= 1 + 1e-12, m.get("name")
+        assert m["right"] + m["wrong_trusted"] + m["unknown"] >= 1 - 1e-12, m.get("name")
     target = report["target"]
     # The target region here: the held-out seeds at 8 and 20 m/s, class B,
     # and a drive speeding up from 8 to 20 m/s.

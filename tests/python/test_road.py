@@ -66,8 +66,9 @@ def test_the_road_under_the_wheels_has_the_class_spectrum(fmu, road_class):
         band = (n - 2 * df >= 0.011) & (n + 2 * df <= 2.83)
         expected = gd0 * (n[band] / N0) ** -2
         ratio = g[band] / expected
-        # Issue #5 asks for 20 %; what is left is the window's bias on the
-        # n^-2 curve, 1.6 % at the lowest bin.
+        # ISO 8608 classes are a factor of 4 apart in Gd(n0); 5 % per bin is
+        # what the dense overlap leaves: the window's bias on the n^-2 curve
+        # (1.6 % at the lowest bin) and the scatter.
         assert np.all(np.abs(ratio - 1) < 0.05), f"{channel}: worst {np.max(np.abs(ratio - 1)):.3f}"
         fits.append(np.exp(np.mean(np.log(g[band] * (n[band] / N0) ** 2))))
     assert abs(np.mean(fits) / gd0 - 1) < 0.01, fits

@@ -130,21 +130,28 @@ fn bundle() -> Result<PathBuf, String> {
 
 /// Builds one FMU's release library, with its C symbols, and zips it with
 /// its model description and documentation into `target/fmu/<id>.fmu`.
+///
+/// Each FMU builds in a target directory of its own: a cdylib's file name
+/// carries no hash of its features, so the car's build (which links the
+/// road without its symbols) and the road's would overwrite each other's
+/// library and rebuild it on every bundle.
 fn bundle_one(package: &Package) -> Result<PathBuf, String> {
     let xml = (package.description)().map_err(|e| format!("{}: {e}", package.name))?;
-    run(cargo().args([
-        "build",
-        "--release",
-        "--package",
-        package.name,
-        "--lib",
-        "--features",
-        "export",
-    ]))?;
+    let build_dir = target_dir().join("fmu-build").join(package.name);
+    run(cargo()
+        .args([
+            "build",
+            "--release",
+            "--package",
+            package.name,
+            "--lib",
+            "--features",
+            "export",
+            "--target-dir",
+        ])
+        .arg(&build_dir))?;
     let id = package.identifier;
-    let library = target_dir().join("release").join(package.library);
-    // Read at once: building another package may rebuild this library
-    // without its symbols.
+    let library = build_dir.join("release").join(package.library);
     let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
     let html = (package.documentation)();
     let fmu = target_dir().join("fmu").join(format!("{id}.fmu"));
@@ -216,32 +223,40 @@ fn component_sources(ssd: &str) -> Result<Vec<String>, String> {
 
 /// Writes a zip archive of `entries` to `path`: beside it first, then
 /// renamed, so that a failed write never looks complete (the partial file
-/// goes when it drops).
+/// goes when it drops). An archive already there with the same bytes is
+/// left alone, so that a second bundle touches nothing.
 fn write_zip(path: &Path, entries: &[(String, &[u8])]) -> Result<(), String> {
+    let mut archive = std::io::Cursor::new(Vec::new());
+    let mut zip = zip::ZipWriter::new(&mut archive);
+    let options = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    for (name, bytes) in entries {
+        zip.start_file(name.as_str(), options)
+            .and_then(|()| Ok(zip.write_all(bytes)?))
+            .map_err(|e| format!("zipping {name} for {}: {e}", path.display()))?;
+    }
+    zip.finish()
+        .map_err(|e| format!("zipping {}: {e}", path.display()))?;
+    let archive = archive.into_inner();
+    if std::fs::read(path).is_ok_and(|old| old == archive) {
+        return Ok(());
+    }
     let dir = path.parent().expect("an archive has a folder");
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let file_name = path
         .file_name()
         .expect("an archive has a name")
         .to_string_lossy();
-    let partial = tempfile::Builder::new()
+    let mut partial = tempfile::Builder::new()
         .prefix(&format!(".{file_name}."))
         .suffix(".partial")
         .permissions(std::fs::Permissions::from_mode(0o666))
         .tempfile_in(dir)
         .map_err(|e| format!("{}: {e}", dir.display()))?;
-    let write = || -> zip::result::ZipResult<()> {
-        let mut zip = zip::ZipWriter::new(partial.as_file());
-        let options = zip::write::SimpleFileOptions::default()
-            .compression_method(zip::CompressionMethod::Deflated);
-        for (name, bytes) in entries {
-            zip.start_file(name.as_str(), options)?;
-            zip.write_all(bytes)?;
-        }
-        zip.finish()?.sync_all()?;
-        Ok(())
-    };
-    write().map_err(|e| format!("writing {}: {e}", partial.path().display()))?;
+    partial
+        .write_all(&archive)
+        .and_then(|()| partial.as_file().sync_all())
+        .map_err(|e| format!("writing {}: {e}", partial.path().display()))?;
     partial
         .persist(path)
         .map_err(|e| format!("{}: {e}", path.display()))?;
@@ -392,5 +407,28 @@ fn main() -> ExitCode {
             eprintln!("xtask: {e}");
             ExitCode::FAILURE
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_archive_is_rewritten_only_when_its_bytes_change() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("a.fmu");
+        let entries = |text: &'static str| vec![("a.txt".to_string(), text.as_bytes())];
+        write_zip(&path, &entries("one")).unwrap();
+        let first = std::fs::metadata(&path).unwrap().modified().unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        write_zip(&path, &entries("one")).unwrap();
+        let same = std::fs::metadata(&path).unwrap().modified().unwrap();
+        assert_eq!(first, same, "the same archive again is left alone");
+        write_zip(&path, &entries("two")).unwrap();
+        let changed = std::fs::metadata(&path).unwrap().modified().unwrap();
+        assert_ne!(first, changed, "another archive replaces it");
+        let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+        assert_eq!(names.len(), 1, "no partial file stays behind");
     }
 }

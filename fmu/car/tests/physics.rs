@@ -33,14 +33,36 @@ fn zero_input_stays_at_rest() {
 }
 
 #[test]
-fn actuator_force_moves_the_car() {
+fn an_actuator_force_stretches_each_spring_by_its_own_static_deflection() {
+    // At rest with the same force F at every corner, each spring carries F
+    // (k d + kn d^3 = F, the damper idle) and the tyres carry what they did:
+    // the wheels stay where they were and the body rises on the springs.
+    let force = 500.0;
     let mut car = Car::new(flat_road());
-    car.inputs.force = [500.0; 4];
-    run(&mut car, 1.0, 0.01);
-    assert!(
-        car.state[0] > 1e-4,
-        "an upward force on the body must lift it"
-    );
+    car.inputs.force = [force; 4];
+    let out = run(&mut car, 30.0, 0.01);
+    let last = out.last().unwrap();
+    for i in 0..4 {
+        let (k, kn) = (car.params.k[i], car.params.kn[i]);
+        // Newton on k d + kn d^3 - F from the linear guess F / k.
+        let mut d = force / k;
+        for _ in 0..20 {
+            d -= (k * d + kn * d * d * d - force) / (k + 3.0 * kn * d * d);
+        }
+        assert!(
+            (last.defl[i] - d).abs() < 1e-6 * d,
+            "corner {}: deflection {} m, static {d} m",
+            i + 1,
+            last.defl[i]
+        );
+        assert!(
+            last.y[i].abs() < 1e-9 * d,
+            "wheel {} moved: {}",
+            i + 1,
+            last.y[i]
+        );
+    }
+    assert!(last.z > 0.0, "an upward force on the body lifts it");
 }
 
 #[test]

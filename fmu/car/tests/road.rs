@@ -84,8 +84,9 @@ fn classes_a_and_c_have_the_iso_8608_spectrum() {
                 for &(n, g) in in_band(&estimate) {
                     worst = worst.max((g / psd(gd0, n) - 1.0).abs());
                 }
-                // Issue #5 asks for 20 %; the dense overlap leaves only the
-                // window's bias on the n^-2 curve (1.6 % at the lowest bin).
+                // ISO 8608 classes are a factor of 4 apart in Gd(n0); 5 % per
+                // bin is what the dense overlap leaves: the window's bias on
+                // the n^-2 curve (1.6 % at the lowest bin) and the scatter.
                 assert!(
                     worst < 0.05,
                     "class {class}, seed {seed}, side {side}: a Welch bin is {:.1} % off Gd(n)",

@@ -362,22 +362,72 @@ fn every_call_is_refused_exactly_where_the_state_table_says() {
     }
 }
 
-#[test]
-fn the_table_follows_the_standard_where_it_matters() {
+/// FMI 2.0's table of the Co-Simulation calling sequence (section 4.2.4),
+/// written out by hand from the standard and restricted to the states this
+/// slave can be in (it has no step in progress, failed or cancelled).
+fn standard_table(call: Call) -> &'static [Mode] {
     use Mode::*;
-    let rows = [
-        (Call::SetupExperiment, &[Instantiated][..]),
-        (Call::ExitInitializationMode, &[Initialization]),
-        (Call::DoStep, &[StepComplete]),
-        (
-            Call::GetReal,
-            &[Initialization, StepComplete, Terminated, Error],
-        ),
-        (Call::SetReal, &[Instantiated, Initialization, StepComplete]),
-        (Call::Reset, &Mode::ALL),
+    const ALL: &[Mode] = &[
+        Instantiated,
+        Initialization,
+        StepComplete,
+        Terminated,
+        Error,
     ];
-    for (call, modes) in rows {
-        assert_eq!(call.allowed(), modes, "{}", call.name());
+    const SET: &[Mode] = &[Instantiated, Initialization, StepComplete];
+    const GET: &[Mode] = &[Initialization, StepComplete, Terminated, Error];
+    match call {
+        Call::SetDebugLogging | Call::Reset => ALL,
+        Call::SetupExperiment | Call::EnterInitializationMode => &[Instantiated],
+        Call::ExitInitializationMode => &[Initialization],
+        Call::Terminate | Call::DoStep => &[StepComplete],
+        Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => GET,
+        Call::SetReal | Call::SetInteger | Call::SetBoolean | Call::SetString => SET,
+        Call::GetFMUstate
+        | Call::SetFMUstate
+        | Call::FreeFMUstate
+        | Call::SerializedFMUstateSize
+        | Call::SerializeFMUstate
+        | Call::DeSerializeFMUstate => ALL,
+        Call::GetDirectionalDerivative => GET,
+        Call::SetRealInputDerivatives => SET,
+        Call::GetRealOutputDerivatives => &[StepComplete, Terminated, Error],
+        // Only while a step is in progress.
+        Call::CancelStep => &[],
+        Call::GetStatus
+        | Call::GetRealStatus
+        | Call::GetIntegerStatus
+        | Call::GetBooleanStatus
+        | Call::GetStringStatus => &[StepComplete, Terminated],
+    }
+}
+
+#[test]
+fn the_table_is_the_standards_but_for_two_stated_choices() {
+    // Refused where the standard allows: an instance in the error state
+    // has no state worth saving.
+    let narrower = [(Call::GetFMUstate, Mode::Error)];
+    // Allowed where the standard does not say: after a step broke, the
+    // master may ask for the last successful time (the step's start).
+    let wider = [
+        (Call::GetStatus, Mode::Error),
+        (Call::GetRealStatus, Mode::Error),
+        (Call::GetIntegerStatus, Mode::Error),
+        (Call::GetBooleanStatus, Mode::Error),
+        (Call::GetStringStatus, Mode::Error),
+    ];
+    for call in Call::ALL {
+        for mode in Mode::ALL {
+            let standard = standard_table(call).contains(&mode);
+            let expected =
+                (standard && !narrower.contains(&(call, mode))) || wider.contains(&(call, mode));
+            assert_eq!(
+                call.allowed().contains(&mode),
+                expected,
+                "{} in {mode:?}",
+                call.name()
+            );
+        }
     }
 }
 
