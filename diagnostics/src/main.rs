@@ -999,7 +999,7 @@ fn run(cli: Cli) -> Result<()> {
                     bail!("give --csv FILE or --fmu FILE with --label CLASS, or --windows DATASET")
                 }
             };
-            let (learned_model, validation, all) = model
+            let (learned_model, holdout, all) = model
                 .learn(&data, &added, learned)
                 .with_context(|| format!("learning on {}", dataset.display()))?;
             // The model last: it is what a user takes as the result.
@@ -1012,7 +1012,7 @@ fn run(cli: Cli) -> Result<()> {
                 "wrote {}: {} windows fed back; hold-out accuracy {:.1} %",
                 out.display(),
                 added.rows.len(),
-                100.0 * validation.holdout.accuracy
+                100.0 * holdout.accuracy
             );
         }
         Command::Diagnose {

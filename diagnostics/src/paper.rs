@@ -261,7 +261,7 @@ fn feed_back(
         windows: added.rows.len(),
     };
     let bar = crate::progress::bar(1, "feedback");
-    let (after, after_validation, all) = model.learn(data, &added, learned)?;
+    let (after, after_holdout, all) = model.learn(data, &added, learned)?;
     bar.finish_and_clear();
     let table4 = tests
         .iter()
@@ -287,7 +287,7 @@ fn feed_back(
         runs: runs.iter().map(|r| r.id.clone()).collect(),
         windows: added.rows.len(),
         holdout_accuracy_before: validation.holdout.accuracy,
-        holdout_accuracy_after: after_validation.holdout.accuracy,
+        holdout_accuracy_after: after_holdout.accuracy,
         table4,
     };
     Ok(Some(((after, all), feedback)))

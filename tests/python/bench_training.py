@@ -1,4 +1,4 @@
-"""Times the `paper` run, then our training against scikit-learn's on the
+"""Times the `paper` run on two threads and on one, then our training against scikit-learn's on the
 same feature matrix, and prints the ratio measured in this one run.
 
     cargo xtask paper && .venv/bin/python tests/python/bench_training.py
@@ -10,6 +10,7 @@ iterations, on the windows of `target/paper/dataset.csv`. Ours uses both cores (
 numpy uses what its BLAS uses."""
 
 import csv
+import os
 import pathlib
 import subprocess
 import sys
@@ -39,8 +40,13 @@ def main():
     if not (BIN.exists() and FMU.exists() and DATA.exists()):
         sys.exit("run `cargo xtask paper` first")
     with tempfile.TemporaryDirectory() as tmp:
-        paper = timed(lambda: subprocess.run(
-            [BIN, "paper", "--fmu", FMU, "--out", tmp], check=True, capture_output=True))
+        def paper_on(threads):
+            env = {**os.environ, "RAYON_NUM_THREADS": str(threads)}
+            return timed(lambda: subprocess.run(
+                [BIN, "paper", "--fmu", FMU, "--out", pathlib.Path(tmp) / f"paper-{threads}"],
+                check=True, capture_output=True, env=env))
+        paper = paper_on(2)
+        serial = paper_on(1)
         ours = timed(lambda: subprocess.run(
             [BIN, "train", "--dataset", DATA, "--out", pathlib.Path(tmp) / "m.json"],
             check=True, capture_output=True))
@@ -73,6 +79,7 @@ def main():
     theirs = timed(sklearn_training)
     print("paper run (46 FMU runs + 8 test sets + 36 fed back + 33 exposure runs, two trainings,"
           f" report): {paper:.2f} s")
+    print(f"paper run on 1 thread:               {serial:.2f} s ({serial / paper:.2f} x slower)")
     print(f"training, ours (diagnostics train):  {ours:.2f} s")
     print(f"training, scikit-learn, same work:   {theirs:.2f} s")
     print(f"ratio scikit-learn / ours:           {theirs / ours:.2f}")

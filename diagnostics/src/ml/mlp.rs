@@ -13,6 +13,7 @@ use argmin::solver::quasinewton::LBFGS;
 use nalgebra::DMatrix;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -218,13 +219,35 @@ struct Objective<'a> {
     x: &'a DMatrix<f64>,
     y: &'a [usize],
     alpha: f64,
+    /// The last weights evaluated, with their loss and gradient: the line
+    /// search asks for the cost and then the gradient at the same point,
+    /// and one backpropagation gives both.
+    last: Mutex<Option<Evaluated>>,
+}
+
+/// Weights, their loss and its gradient.
+type Evaluated = (Vec<f64>, f64, Vec<f64>);
+
+impl Objective<'_> {
+    fn evaluate<T>(&self, p: &[f64], pick: impl FnOnce(f64, &[f64]) -> T) -> T {
+        let mut last = self.last.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((at, loss, gradient)) = last.as_ref()
+            && at.as_slice() == p
+        {
+            return pick(*loss, gradient);
+        }
+        let (loss, gradient) = loss_and_gradient(self.sizes, p, self.x, self.y, self.alpha);
+        let value = pick(loss, &gradient);
+        *last = Some((p.to_vec(), loss, gradient));
+        value
+    }
 }
 
 impl CostFunction for Objective<'_> {
     type Param = Vec<f64>;
     type Output = f64;
     fn cost(&self, p: &Vec<f64>) -> Result<f64, argmin::core::Error> {
-        Ok(loss_and_gradient(self.sizes, p, self.x, self.y, self.alpha).0)
+        Ok(self.evaluate(p, |loss, _| loss))
     }
 }
 
@@ -232,7 +255,7 @@ impl Gradient for Objective<'_> {
     type Param = Vec<f64>;
     type Gradient = Vec<f64>;
     fn gradient(&self, p: &Vec<f64>) -> Result<Vec<f64>, argmin::core::Error> {
-        Ok(loss_and_gradient(self.sizes, p, self.x, self.y, self.alpha).1)
+        Ok(self.evaluate(p, |_, gradient| gradient.to_vec()))
     }
 }
 
@@ -255,13 +278,20 @@ impl MlpParams {
         if self.starts == 0 {
             bail!("MLP: starts = 0; at least one training is needed");
         }
+        // The starts train in parallel; the choice among them is made in
+        // their order, so it is the same on any number of threads.
+        let trained = (0..self.starts as u64)
+            .into_par_iter()
+            .map(|start| {
+                MlpParams {
+                    seed: self.seed.wrapping_add(start),
+                    ..self.clone()
+                }
+                .fit_once(x, y, classes)
+            })
+            .collect::<Result<Vec<Mlp>>>()?;
         let mut best: Option<Mlp> = None;
-        for start in 0..self.starts as u64 {
-            let one = MlpParams {
-                seed: self.seed.wrapping_add(start),
-                ..self.clone()
-            };
-            let mlp = one.fit_once(x, y, classes)?;
+        for mlp in trained {
             if best.as_ref().is_none_or(|b| mlp.loss < b.loss) {
                 best = Some(mlp);
             }
@@ -284,6 +314,7 @@ impl MlpParams {
             x,
             y,
             alpha: self.alpha,
+            last: Mutex::new(None),
         };
         let solver = LBFGS::new(MoreThuenteLineSearch::new(), self.memory);
         let init = self.initial_weights(&sizes);
@@ -335,6 +366,31 @@ impl Mlp {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_objective_gives_each_points_own_loss_and_gradient() {
+        let (x, y) = toy();
+        let sizes = [3, 5, 3];
+        let objective = Objective {
+            sizes: &sizes,
+            x: &x,
+            y: &y,
+            alpha: 0.0,
+            last: Mutex::new(None),
+        };
+        let params = MlpParams::default();
+        for seed in 0..3 {
+            let p = MlpParams {
+                seed,
+                ..params.clone()
+            }
+            .initial_weights(&sizes);
+            let (loss, gradient) = loss_and_gradient(&sizes, &p, &x, &y, 0.0);
+            assert_eq!(objective.cost(&p).unwrap(), loss);
+            assert_eq!(objective.gradient(&p).unwrap(), gradient);
+            assert_eq!(objective.cost(&p).unwrap(), loss, "asked again");
+        }
+    }
 
     fn toy() -> (DMatrix<f64>, Vec<usize>) {
         // Three classes by angle around the origin.

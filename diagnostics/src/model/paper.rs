@@ -286,6 +286,10 @@ impl Split {
     ) -> Result<Trained> {
         let labels: Vec<usize> = self.train.iter().map(|&i| y[i]).collect();
         let classifier = Classifier::fit(x, &self.scale, &self.train, &labels, params, classes)?;
+        self.tested(x, classifier)
+    }
+
+    fn tested(&self, x: &DMatrix<f64>, classifier: Classifier) -> Result<Trained> {
         let predicted = classifier.predict(&pick(x, &self.test));
         Ok(Trained {
             classifier,
@@ -453,31 +457,40 @@ pub struct Windows {
     pub distances: Vec<Vec<f64>>,
 }
 
-impl PaperModel {
-    /// Fits every stage on `data`, labelled from `table` by reduction, and
-    /// validates the network three ways on windows it never saw.
-    pub fn fit(
+/// What a fit makes before any network: the features and labels, the
+/// deployed split, the z-score, PCA and the severity-ordered clusters.
+struct Parts {
+    x: DMatrix<f64>,
+    y: Vec<Option<usize>>,
+    /// Labels of the labelled rows; the gaps' rows keep a placeholder that
+    /// no split ever trains or tests on.
+    y_labelled: Vec<usize>,
+    labelled: Vec<usize>,
+    deployed: Split,
+    pca: Pca,
+    clusters: Vec<Cluster>,
+    kmeans_inertia: f64,
+}
+
+impl Parts {
+    fn fit(
         data: &Dataset,
         table: &LabelTable,
-        measurement: Measurement,
-        features: FeatureParams,
+        measurement: &Measurement,
+        features: &FeatureParams,
         params: &TrainParams,
-        provenance: Provenance,
-    ) -> Result<(Self, Validation)> {
+    ) -> Result<Self> {
         if data.feature_names != features.names() {
             bail!("the dataset's feature columns are not those of the feature settings");
         }
         measurement.check()?;
-        let classes = table.len();
         let x = data.matrix(&(0..data.rows.len()).collect::<Vec<_>>());
         let y = labels_of(data, table)?;
-        for c in 0..classes {
+        for c in 0..table.len() {
             if !y.contains(&Some(c)) {
                 bail!("no training window has the class '{}'", table.name(c));
             }
         }
-        // Labels of the labelled rows; the gaps' rows keep a placeholder
-        // that no split ever trains or tests on.
         let y_labelled: Vec<usize> = y.iter().map(|c| c.unwrap_or(usize::MAX)).collect();
         let labelled: Vec<usize> = (0..y.len()).filter(|&i| y[i].is_some()).collect();
 
@@ -498,28 +511,84 @@ impl PaperModel {
         let reductions: Vec<f64> = fitted.iter().map(|&i| data.rows[i].reduction).collect();
         let runs: Vec<&str> = fitted.iter().map(|&i| data.rows[i].run.as_str()).collect();
         let clusters = severity_ordered(&kmeans, &scores, &reductions, &runs);
+        Ok(Parts {
+            x,
+            y,
+            y_labelled,
+            labelled,
+            deployed,
+            pca,
+            clusters,
+            kmeans_inertia: kmeans.inertia,
+        })
+    }
 
-        let (classifier, holdout, run_held_out, k_fold) =
-            train_and_validate(data, &x, &y_labelled, &labelled, &deployed, params, classes)?;
-        debug_assert_eq!(classifier.scaler, scaler);
+    /// The model with the deployed `classifier`, and its predictions in
+    /// Table 2's gaps.
+    #[allow(clippy::too_many_arguments)]
+    fn model(
+        self,
+        data: &Dataset,
+        classifier: Classifier,
+        measurement: Measurement,
+        features: FeatureParams,
+        params: &TrainParams,
+        table: &LabelTable,
+        provenance: Provenance,
+    ) -> (PaperModel, Vec<GapPrediction>) {
         let model = PaperModel {
             schema_version: SCHEMA_VERSION,
             measurement,
             feature_names: data.feature_names.clone(),
             features,
             classifier,
-            pca,
-            clusters,
-            kmeans_inertia: kmeans.inertia,
+            pca: self.pca,
+            clusters: self.clusters,
+            kmeans_inertia: self.kmeans_inertia,
             boundary_margin: params.boundary_margin,
             labels: table.clone(),
             provenance,
         };
+        let gaps = model.gap_predictions(data, &self.x, &self.y);
+        (model, gaps)
+    }
+}
+
+impl PaperModel {
+    /// Fits every stage on `data`, labelled from `table` by reduction, and
+    /// validates the network three ways on windows it never saw.
+    pub fn fit(
+        data: &Dataset,
+        table: &LabelTable,
+        measurement: Measurement,
+        features: FeatureParams,
+        params: &TrainParams,
+        provenance: Provenance,
+    ) -> Result<(Self, Validation)> {
+        let parts = Parts::fit(data, table, &measurement, &features, params)?;
+        let (classifier, holdout, run_held_out, k_fold) = train_and_validate(
+            data,
+            &parts.x,
+            &parts.y_labelled,
+            &parts.labelled,
+            &parts.deployed,
+            params,
+            table.len(),
+        )?;
+        let (model, gaps) = parts.model(
+            data,
+            classifier,
+            measurement,
+            features,
+            params,
+            table,
+            provenance,
+        );
         let validation = Validation {
             holdout,
             run_held_out,
             k_fold,
-            gaps: model.gap_predictions(data, &x, &y),
+            gaps,
             classes: table.classes.iter().map(|c| c.name.clone()).collect(),
         };
         Ok((model, validation))
@@ -528,13 +597,18 @@ impl PaperModel {
     /// The model refitted, every stage, on its training `data` with the
     /// windows of `added` fed back (each marked with its class), as the
     /// paper's future work proposes; the provenance records `learned`.
+    ///
+    /// The refitted network is scored on the paper's hold-out, which no
+    /// fed-back window joins. Whole runs and folds held out are a first
+    /// fit's validation: not run again here, they would be drawn anew with
+    /// the fed-back windows in them.
     /// Also gives the dataset it was refitted on, for the next `learn`.
     pub fn learn(
         &self,
         data: &Dataset,
         added: &Dataset,
         learned: Learned,
-    ) -> Result<(Self, Validation, Dataset)> {
+    ) -> Result<(Self, Score, Dataset)> {
         if data.feature_names != self.feature_names {
             bail!("the training dataset does not have the model's feature columns");
         }
@@ -547,15 +621,30 @@ impl PaperModel {
         let mut provenance = self.provenance.clone();
         provenance.learned.push(learned);
         let params = provenance.train.clone();
-        let (model, validation) = Self::fit(
+        let parts = Parts::fit(
             &all,
             &self.labels,
+            &self.measurement,
+            &self.features,
+            &params,
+        )?;
+        let trained =
+            parts
+                .deployed
+                .run(&parts.x, &parts.y_labelled, &params.mlp, self.labels.len())?;
+        let holdout = parts
+            .deployed
+            .score(&trained, &parts.y_labelled, self.labels.len());
+        let (model, _) = parts.model(
+            &all,
+            trained.classifier,
             self.measurement.clone(),
             self.features.clone(),
             &params,
+            &self.labels,
             provenance,
-        )?;
-        Ok((model, validation, all))
+        );
+        Ok((model, holdout, all))
     }
 
     /// Whether this model was trained on `data`: the z-score refitted on
