@@ -62,12 +62,31 @@ fn realtime(c: &mut Criterion) {
         through_fmu(&import, vrs),
         "both paths compute the same run"
     );
+    ratio(&import, vrs);
     let mut group = c.benchmark_group("40 s run at 100 Hz");
     group.sample_size(30);
     group.bench_function("native", |b| b.iter(native));
     group.bench_function("FMU C API", |b| b.iter(|| through_fmu(&import, vrs)));
     group.bench_function("native, class C road", |b| b.iter(|| native_on(3)));
     group.finish();
+}
+
+/// The FMU's time per run against the native model's, from runs taken in
+/// turn (so that both see the same machine), printed as a median ratio.
+fn ratio(import: &Fmi2Import, vrs: [u32; 2]) {
+    let time = |f: &dyn Fn() -> f64| {
+        let start = std::time::Instant::now();
+        std::hint::black_box(f());
+        start.elapsed().as_secs_f64()
+    };
+    let mut ratios: Vec<f64> = (0..60)
+        .map(|_| time(&|| through_fmu(import, vrs)) / time(&native))
+        .collect();
+    ratios.sort_by(f64::total_cmp);
+    println!(
+        "FMU C API / native, median of 60 pairs of 40 s runs: {:.3} (quartiles {:.3}-{:.3})",
+        ratios[30], ratios[15], ratios[45]
+    );
 }
 
 criterion_group!(benches, realtime);

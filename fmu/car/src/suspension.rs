@@ -3,33 +3,41 @@
 //! of the paper. Value references: parameters from 0, inputs
 //! from 100, outputs from 200.
 
-use std::cell::Cell;
+use std::cell::OnceCell;
 
 use crate::model::{Car, Component, MAX_SUBSTEPS, Outputs, STATES};
 use fmi2_export::{Causality, Model, ModelInfo, StepLimits, Unit, Variable, si};
 
 /// The car plus a cache of its outputs, so that reading 24 outputs after a
 /// step evaluates the model once, not 24 times.
-#[derive(Clone, Default)]
+#[derive(Default)]
 pub struct Suspension {
     pub car: Car,
-    cache: Cell<Option<Outputs>>,
+    /// Borrowed, not copied, by each output's getter.
+    cache: OnceCell<Outputs>,
+}
+
+/// A copy starts with no outputs cached: the glue copies the car before
+/// every step, to put it back if the step breaks, and the copy's outputs
+/// are made again only if it is.
+impl Clone for Suspension {
+    fn clone(&self) -> Self {
+        Suspension {
+            car: self.car.clone(),
+            cache: OnceCell::new(),
+        }
+    }
 }
 
 impl Suspension {
-    pub fn outputs(&self) -> Outputs {
-        if let Some(out) = self.cache.get() {
-            return out;
-        }
-        let out = self.car.outputs();
-        self.cache.set(Some(out));
-        out
+    pub fn outputs(&self) -> &Outputs {
+        self.cache.get_or_init(|| self.car.outputs())
     }
 
     /// Called after anything changes: the outputs are stale, and the road's
     /// roughness must follow its parameters.
     fn touch(&mut self) {
-        self.cache.set(None);
+        self.cache.take();
         self.car.sync_road();
     }
 }

@@ -2,7 +2,9 @@
 //! documentation, both generated from the model's variable table so that
 //! they can never disagree with the code.
 
+use std::any::TypeId;
 use std::fmt::Write;
+use std::sync::Mutex;
 
 use super::{Access, Category, Causality, Model, Table, Variable};
 
@@ -53,17 +55,27 @@ pub fn start_value<M: Model>(v: &Variable<M>, fresh: &M) -> Option<String> {
 }
 
 /// The instantiation token: a name-based UUID of the model description
-/// itself, so it changes whenever the interface does.
-pub fn guid<M: Model>() -> String {
+/// itself, so it changes whenever the interface does. Made once per model
+/// type and process: writing and hashing the description took as long as
+/// a hundred steps, and every instantiation checks it.
+pub fn guid<M: Model>() -> &'static str {
+    static MADE: Mutex<Vec<(TypeId, &'static str)>> = Mutex::new(Vec::new());
+    let mut made = MADE.lock().unwrap_or_else(|e| e.into_inner());
+    let model = TypeId::of::<M>();
+    if let Some((_, guid)) = made.iter().find(|(t, _)| *t == model) {
+        return guid;
+    }
     let body = xml_with_guid::<M>("");
     let id = uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, body.as_bytes());
-    format!("{{{id}}}")
+    let guid: &'static str = Box::leak(format!("{{{id}}}").into_boxed_str());
+    made.push((model, guid));
+    guid
 }
 
 /// The complete `modelDescription.xml`, once the variable table is checked.
 pub fn model_description<M: Model>() -> Result<String, String> {
     Table::<M>::new()?;
-    Ok(xml_with_guid::<M>(&guid::<M>()))
+    Ok(xml_with_guid::<M>(guid::<M>()))
 }
 
 fn xml_with_guid<M: Model>(guid: &str) -> String {
@@ -220,7 +232,7 @@ th {{ background: #eee; }}
         description = escape(info.description),
         id = escape(info.model_identifier),
         version = escape(info.version),
-        guid = escape(&guid::<M>()),
+        guid = escape(guid::<M>()),
     );
     for (title, causality) in [
         ("Parameters", Causality::Parameter),

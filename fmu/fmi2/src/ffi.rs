@@ -210,7 +210,7 @@ pub unsafe fn fmi2Instantiate<M: Model>(
         let ours = description::guid::<M>();
         // SAFETY: as above.
         let theirs = unsafe { text(fmuGUID) };
-        if theirs != Some(ours.as_str()) {
+        if theirs != Some(ours) {
             return fail(format!(
                 "GUID {} does not match this FMU's {ours}: the model description and the binary are from different builds",
                 theirs.unwrap_or("(null)")

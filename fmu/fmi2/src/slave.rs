@@ -636,9 +636,9 @@ impl<M: Model> Slave<M> {
 
     /// The first output that is not a finite number, if any.
     fn non_finite_output(&self) -> Option<(&'static str, f64)> {
-        M::variables()
+        self.table
+            .outputs()
             .iter()
-            .filter(|v| v.causality == Causality::Output)
             .map(|v| (v.name, v.get_f64(&self.model)))
             .find(|(_, value)| !value.is_finite())
     }

@@ -8,6 +8,8 @@ pub struct Table<M: 'static> {
     variables: &'static [Variable<M>],
     /// (value reference, position in `variables`), sorted.
     by_vr: Vec<(u32, usize)>,
+    /// The outputs, in table order: checked after every step.
+    outputs: Vec<&'static Variable<M>>,
 }
 
 impl<M: Model> Table<M> {
@@ -38,7 +40,19 @@ impl<M: Model> Table<M> {
         for v in variables {
             check_variable::<M>(v, &fresh)?;
         }
-        Ok(Table { variables, by_vr })
+        let outputs = variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .collect();
+        Ok(Table {
+            variables,
+            by_vr,
+            outputs,
+        })
+    }
+
+    pub fn outputs(&self) -> &[&'static Variable<M>] {
+        &self.outputs
     }
 
     pub fn variables(&self) -> &'static [Variable<M>] {
