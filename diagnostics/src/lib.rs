@@ -17,8 +17,11 @@
 //!   controller in the loop, and [`field`], the diagnosis on any road and
 //!   at any speed, with [`sensor_study`], its test of the sensor check,
 //!   and [`baseline_study`], its test of each car's own baseline;
+//! - [`source`], where a recording to judge comes from (a CSV, an FMU or
+//!   a system run) and what its start values say of it;
 //! - [`report`] and [`recording`], which render a run and know nothing of
-//!   how it was computed.
+//!   how it was computed, and [`output`], the folder they are written to,
+//!   its `report.json` last.
 
 #![forbid(unsafe_code)]
 
@@ -36,6 +39,7 @@ pub mod labels;
 pub mod ml;
 pub mod model;
 pub mod noise;
+pub mod output;
 pub mod paper;
 pub mod population;
 pub mod progress;
@@ -45,6 +49,7 @@ pub mod scenario;
 pub mod sensor_check;
 pub mod sensor_study;
 pub mod series;
+pub mod source;
 pub mod system;
 pub mod toolchain;
 pub mod transmissibility;

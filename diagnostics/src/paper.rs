@@ -135,14 +135,7 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
     let runs = scenario.training_runs();
     let training = measure_runs(&fmu, scenario, &runs, "sweep")?;
     let dataset = Dataset::from_runs(scenario, &runs, &training)?;
-    let provenance = Provenance {
-        fmu_guid: Some(fmu.guid().to_string()),
-        scenario: Some(serde_json::to_value(scenario)?),
-        dataset: None,
-        train: params.clone(),
-        tool: format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
-        learned: Vec::new(),
-    };
+    let provenance = Provenance::first_fit(scenario, (Some(fmu.guid().to_string()), None), params)?;
     let measurement = scenario.measurement();
     let bar = crate::progress::bar(1, "training");
     let (model, validation) = PaperModel::fit(

@@ -464,7 +464,12 @@ fn health_refuses_samples_that_overflow_its_figures() {
 fn health_refuses_an_unknown_weighting() {
     let bad = diagnostics(&["health", "--csv", rough_csv(), "--weighting", "wz"]);
     assert!(!bad.status.success());
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("not a weighting"));
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(err.contains("invalid value 'wz'"), "{err}");
+    assert!(
+        err.contains("[possible values: wk, wd]"),
+        "the choices are named: {err}"
+    );
 }
 
 /// `simulate` with `args` fails with one line holding `words`, and leaves

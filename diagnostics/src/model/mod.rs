@@ -9,10 +9,12 @@
 //! - [`baseline`]: a car's own healthy signature, and a drive judged
 //!   against it.
 //! - [`feedback`]: runs a field model called unknown, labelled, fed back.
+//! - [`learned`]: windows fed back into a paper model.
 
 pub mod baseline;
 pub mod feedback;
 pub mod field;
+pub mod learned;
 pub mod paper;
 
 use std::path::Path;

@@ -60,6 +60,25 @@ pub struct Provenance {
     pub learned: Vec<Learned>,
 }
 
+impl Provenance {
+    /// A first fit's: made by this program with `params` on the runs of
+    /// `scenario`, through the FMU `fmu_guid` or from the file `dataset`.
+    pub fn first_fit(
+        scenario: &crate::scenario::Scenario,
+        (fmu_guid, dataset): (Option<String>, Option<String>),
+        params: &TrainParams,
+    ) -> Result<Self> {
+        Ok(Provenance {
+            fmu_guid,
+            scenario: Some(serde_json::to_value(scenario)?),
+            dataset,
+            train: params.clone(),
+            tool: format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
+            learned: Vec::new(),
+        })
+    }
+}
+
 /// Windows fed back into training with their true class.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -470,14 +489,18 @@ struct Parts {
     pca: Pca,
     clusters: Vec<Cluster>,
     kmeans_inertia: f64,
+    measurement: Measurement,
+    features: FeatureParams,
+    labels: LabelTable,
+    boundary_margin: f64,
 }
 
 impl Parts {
     fn fit(
         data: &Dataset,
         table: &LabelTable,
-        measurement: &Measurement,
-        features: &FeatureParams,
+        measurement: Measurement,
+        features: FeatureParams,
         params: &TrainParams,
     ) -> Result<Self> {
         if data.feature_names != features.names() {
@@ -520,33 +543,32 @@ impl Parts {
             pca,
             clusters,
             kmeans_inertia: kmeans.inertia,
+            measurement,
+            features,
+            labels: table.clone(),
+            boundary_margin: params.boundary_margin,
         })
     }
 
     /// The model with the deployed `classifier`, and its predictions in
     /// Table 2's gaps.
-    #[allow(clippy::too_many_arguments)]
     fn model(
         self,
         data: &Dataset,
         classifier: Classifier,
-        measurement: Measurement,
-        features: FeatureParams,
-        params: &TrainParams,
-        table: &LabelTable,
         provenance: Provenance,
     ) -> (PaperModel, Vec<GapPrediction>) {
         let model = PaperModel {
             schema_version: SCHEMA_VERSION,
-            measurement,
+            measurement: self.measurement,
             feature_names: data.feature_names.clone(),
-            features,
+            features: self.features,
             classifier,
             pca: self.pca,
             clusters: self.clusters,
             kmeans_inertia: self.kmeans_inertia,
-            boundary_margin: params.boundary_margin,
-            labels: table.clone(),
+            boundary_margin: self.boundary_margin,
+            labels: self.labels,
             provenance,
         };
         let gaps = model.gap_predictions(data, &self.x, &self.y);
@@ -565,7 +587,7 @@ impl PaperModel {
         params: &TrainParams,
         provenance: Provenance,
     ) -> Result<(Self, Validation)> {
-        let parts = Parts::fit(data, table, &measurement, &features, params)?;
+        let parts = Parts::fit(data, table, measurement, features, params)?;
         let (classifier, holdout, run_held_out, k_fold) = train_and_validate(
             data,
             &parts.x,
@@ -575,15 +597,7 @@ impl PaperModel {
             params,
             table.len(),
         )?;
-        let (model, gaps) = parts.model(
-            data,
-            classifier,
-            measurement,
-            features,
-            params,
-            table,
-            provenance,
-        );
+        let (model, gaps) = parts.model(data, classifier, provenance);
         let validation = Validation {
             holdout,
             run_held_out,
@@ -624,8 +638,8 @@ impl PaperModel {
         let parts = Parts::fit(
             &all,
             &self.labels,
-            &self.measurement,
-            &self.features,
+            self.measurement.clone(),
+            self.features.clone(),
             &params,
         )?;
         let trained =
@@ -635,15 +649,7 @@ impl PaperModel {
         let holdout = parts
             .deployed
             .score(&trained, &parts.y_labelled, self.labels.len());
-        let (model, _) = parts.model(
-            &all,
-            trained.classifier,
-            self.measurement.clone(),
-            self.features.clone(),
-            &params,
-            &self.labels,
-            provenance,
-        );
+        let (model, _) = parts.model(&all, trained.classifier, provenance);
         Ok((model, holdout, all))
     }
 

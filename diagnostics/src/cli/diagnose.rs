@@ -1,0 +1,129 @@
+//! `diagnose`: a paper or field model's verdict on one recording.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use diagnostics::model::Model;
+use diagnostics::model::baseline::{self, CarBaseline};
+use diagnostics::model::field::FieldModel;
+use diagnostics::model::paper::PaperModel;
+use diagnostics::noise::Noise;
+use diagnostics::recording;
+use serde::Serialize;
+
+use super::args::{Outputs, SensorNoise, SourceArgs, SpeedArgs};
+
+/// Diagnose a run from a CSV file or a fresh FMU run, by a paper model
+/// or a field model (`field`'s model.json).
+#[derive(clap::Args)]
+pub struct Args {
+    /// The model file: `paper`'s or `field`'s model.json.
+    #[arg(long)]
+    model: PathBuf,
+    #[command(flatten)]
+    speed: SpeedArgs,
+    /// The car's own baseline (`baseline`'s file): a field model judges
+    /// the drive against it too.
+    #[arg(long)]
+    baseline: Option<PathBuf>,
+    #[command(flatten)]
+    source: SourceArgs,
+    #[command(flatten)]
+    noise: SensorNoise,
+    #[command(flatten)]
+    outputs: Outputs,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    match Model::load(&args.model)? {
+        Model::Paper(model) => paper(&model, &args),
+        Model::Field(model) => field(&model, &args),
+    }
+}
+
+fn paper(model: &PaperModel, args: &Args) -> Result<()> {
+    if args.baseline.is_some() {
+        bail!("--baseline is for a field model; a paper model has no car baselines");
+    }
+    if args.speed.is_given() {
+        bail!("--speed is for a field model; a paper model knows its one speed");
+    }
+    let source = args.source.source()?;
+    let noise = args.noise.of(model.measurement.noise_rms);
+    let signal = source.paper_signal(model, noise.as_ref())?;
+    let mut verdict = model.diagnose(&signal).with_context(|| source.name())?;
+    if let Some(fault) = source.fault()? {
+        verdict = verdict.knowing(&fault);
+    }
+    if let Some(path) = &args.outputs.rrd {
+        recording::diagnosis::write(path, model, &signal, &verdict)?;
+    }
+    let json = args.outputs.json;
+    print_verdict(&verdict, &verdict.text(), noise, "", json)?;
+    if !json {
+        for c in &verdict.clusters {
+            println!(
+                "cluster {}: distance {:.4}, boundary {:.4}",
+                c.cluster, c.distance, c.boundary
+            );
+        }
+    }
+    Ok(())
+}
+
+fn field(model: &FieldModel, args: &Args) -> Result<()> {
+    let car = args
+        .baseline
+        .as_deref()
+        .map(CarBaseline::load)
+        .transpose()?;
+    let s = &model.sensors;
+    args.speed.check(&args.source)?;
+    let source = args.source.source()?;
+    // The model names a channel that misses samples a sensor fault.
+    let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels(), true)?;
+    let speed = args.speed.of(model, &source, &series)?;
+    let noise = args.noise.of(s.noise_rms);
+    let (mut verdict, curves) = model
+        .diagnose_traced(&series, speed, noise.as_ref())
+        .with_context(|| source.name())?;
+    if let Some(car) = &car {
+        verdict.baseline = Some(baseline::against(model, car, &verdict, &curves)?);
+    }
+    if let Some(path) = &args.outputs.rrd {
+        recording::field::write_diagnosis(path, model, &series, (&verdict, &curves))?;
+    }
+    let json = args.outputs.json;
+    print_verdict(&verdict, &verdict.text(), noise, " on each channel", json)
+}
+
+/// A verdict on stdout: as one JSON object with the sensor noise added
+/// (`where_` says where it went), or as text and a line on the noise.
+fn print_verdict<V: Serialize>(
+    verdict: &V,
+    text: &str,
+    noise: Option<Noise>,
+    where_: &str,
+    json: bool,
+) -> Result<()> {
+    if json {
+        #[derive(Serialize)]
+        struct Out<'a, V> {
+            #[serde(flatten)]
+            verdict: &'a V,
+            /// The sensor noise added, if any.
+            noise: Option<Noise>,
+        }
+        println!("{}", serde_json::to_string_pretty(&Out { verdict, noise })?);
+    } else {
+        print!("{text}");
+        match noise {
+            Some(n) => println!(
+                "sensor noise added: {} r.m.s.{where_}, seed {} (--no-noise for none)",
+                n.rms, n.seed
+            ),
+            None => println!("no sensor noise added"),
+        }
+    }
+    Ok(())
+}
