@@ -157,6 +157,26 @@ def test_the_field_recording_holds_feature_space_curves_and_confusion(field):
     assert points == summary["pca_points"] == report["training_runs"] + held_out
 
 
+def test_the_field_recordings_classes_are_named_with_a_colour_each_and_its_axes_too(field):
+    store = rrx.RrdReader(field / "recording.rrd").stream().collect()
+    report = json.load(open(field / "report.json"))
+    table = store.reader(index=None, contents="/field/feature_space").to_arrow_table()
+    (context,) = table.column("/field/feature_space:AnnotationContext:context").to_pylist()[0]
+    infos = [c["class_description"]["info"] for c in context]
+    # The viewer's legend and hover labels: every class by name, each in a
+    # colour of its own.
+    assert [i["label"] for i in infos] == report["classes"]
+    assert len({i["color"] for i in infos}) == len(report["classes"])
+    points = store.reader(index=None, contents="/field/feature_space/**").to_arrow_table()
+    for part in ["training", "held_out"]:
+        ids = [i for row in points.column(f"/field/feature_space/{part}:Points3D:class_ids").to_pylist() if row
+               for i in row]
+        assert ids and set(ids) <= set(range(len(report["classes"]))), part
+        assert len(set(ids)) > 1, part
+    labels = [x for row in points.column("/field/feature_space/axes:Arrows3D:labels").to_pylist() if row for x in row]
+    assert labels == ["principal axis 1", "principal axis 2", "principal axis 3"]
+
+
 def test_the_field_recording_opens_on_a_tab_per_topic_and_every_view_shows_data(field):
     path = field / "recording.rrd"
     views, containers, timeline = blueprint_of(path, "suspension_field")

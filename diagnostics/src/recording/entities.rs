@@ -76,6 +76,7 @@ pub const VERDICT_TABLE: &str = "toolchain/verdicts";
 /// `corner{n}/{example}`; the confusion matrix and the report.
 pub const FIELD_SPACE: &str = "field/feature_space";
 pub const FIELD_TRAINING: &str = "field/feature_space/training";
+pub const FIELD_AXES: &str = "field/feature_space/axes";
 pub const FIELD_HELD_OUT: &str = "field/feature_space/held_out";
 pub const FIELD_UNKNOWN: &str = "field/feature_space/unknown";
 pub const TRANSMISSIBILITY: &str = "field/transmissibility";

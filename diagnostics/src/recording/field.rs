@@ -11,27 +11,36 @@ use super::entities as e;
 use super::{RecordingSummary, save};
 use crate::field::FieldRunOutput;
 use crate::ml::PcaParams;
-use crate::model::field::{FieldModel, FieldVerdict};
+use crate::model::field::{FieldModel, FieldVerdict, class_names};
 use crate::series::TimeSeries;
 use crate::transmissibility::Curve;
 
-/// One colour per class: grey for healthy, then a hue per corner, light for
-/// the spring and dark for the damper.
-const COLORS: [[u8; 3]; 9] = [
-    [150, 150, 150],
-    [120, 170, 255],
-    [20, 60, 200],
-    [255, 170, 110],
-    [210, 80, 0],
-    [130, 220, 130],
-    [20, 140, 40],
-    [230, 140, 230],
-    [150, 30, 150],
-];
+/// One colour per class: grey for healthy, then a hue per corner, light
+/// for the spring, mid for the damper and dark for the tyre.
+fn class_color(class: usize) -> rerun::Rgba32 {
+    const CORNERS: [[[u8; 3]; 3]; 4] = [
+        [[150, 190, 255], [40, 100, 230], [10, 30, 120]],
+        [[255, 190, 130], [230, 110, 10], [130, 50, 0]],
+        [[160, 230, 160], [40, 160, 60], [0, 80, 20]],
+        [[240, 170, 240], [180, 60, 180], [90, 10, 90]],
+    ];
+    let [r, g, b] = match class {
+        0 => [150, 150, 150],
+        c => CORNERS[((c - 1) / 3) % 4][(c - 1) % 3],
+    };
+    rerun::Rgba32::from_rgb(r, g, b)
+}
 
-fn color(class: usize) -> rerun::Color {
-    let [r, g, b] = COLORS[class % COLORS.len()];
-    rerun::Color::from_rgb(r, g, b)
+/// The class of each point by id: its name and colour, which the viewer
+/// shows as a legend and on hover.
+fn class_context() -> rerun::AnnotationContext {
+    let names = class_names();
+    rerun::AnnotationContext::new(
+        names
+            .iter()
+            .enumerate()
+            .map(|(class, name)| (class as u16, name.as_str(), class_color(class))),
+    )
 }
 
 pub fn write(path: &Path, out: &FieldRunOutput, markdown: &str) -> Result<RecordingSummary> {
@@ -48,11 +57,27 @@ pub fn write(path: &Path, out: &FieldRunOutput, markdown: &str) -> Result<Record
             let point =
                 |m: &DMatrix<f64>, i: usize| [m[(i, 0)] as f32, m[(i, 1)] as f32, m[(i, 2)] as f32];
             let train = pca.transform(&z);
+            let space = w.entity(e::FIELD_SPACE);
+            w.rec.log_static(space, &class_context())?;
+            let reach = (0..train.nrows())
+                .flat_map(|i| point(&train, i))
+                .fold(0.0f32, |m, v| m.max(v.abs()));
+            let axes = w.entity(e::FIELD_AXES);
+            w.rec.log_static(
+                axes,
+                &rerun::Arrows3D::from_vectors([
+                    [reach, 0.0, 0.0],
+                    [0.0, reach, 0.0],
+                    [0.0, 0.0, reach],
+                ])
+                .with_labels(["principal axis 1", "principal axis 2", "principal axis 3"])
+                .with_colors([rerun::Color::from_rgb(110, 110, 110)]),
+            )?;
             let path = w.entity(e::FIELD_TRAINING);
             w.rec.log_static(
                 path,
                 &rerun::Points3D::new((0..train.nrows()).map(|i| point(&train, i)))
-                    .with_colors(model.references.iter().map(|r| color(r.class)))
+                    .with_class_ids(model.references.iter().map(|r| r.class as u16))
                     .with_radii([0.03]),
             )?;
             let held: Vec<Vec<f64>> = out
@@ -78,9 +103,9 @@ pub fn write(path: &Path, out: &FieldRunOutput, markdown: &str) -> Result<Record
                 w.rec.log_static(
                     path,
                     &rerun::Points3D::new(rows.iter().map(|&i| point(&scores, i)))
-                        .with_colors(
+                        .with_class_ids(
                             rows.iter()
-                                .map(|&i| color(out.judged[i].run.condition.class())),
+                                .map(|&i| out.judged[i].run.condition.class() as u16),
                         )
                         .with_radii([if unknown { 0.09 } else { 0.06 }])
                         .with_labels(labels)
