@@ -7,7 +7,10 @@ use anyhow::{Context, Result, bail};
 use std::sync::{Arc, Mutex};
 
 use argmin::core::observers::{Observe, ObserverMode};
-use argmin::core::{CostFunction, Executor, Gradient, IterState, KV, State};
+use argmin::core::{
+    CostFunction, Executor, Gradient, IterState, KV, Problem, Solver, State, TerminationReason,
+    TerminationStatus,
+};
 use argmin::solver::linesearch::MoreThuenteLineSearch;
 use argmin::solver::quasinewton::LBFGS;
 use nalgebra::DMatrix;
@@ -34,6 +37,84 @@ pub struct MlpParams {
     /// that overlap.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub alpha: f64,
+    /// When a training has stalled and is stopped; never when none (a
+    /// training runs to convergence or `max_iter`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stall: Option<Stall>,
+}
+
+/// A training has stalled when its loss fell by less than `relative` of
+/// itself over the last `iterations`: a start caught on a plateau, which
+/// would otherwise run to the iteration cap without catching up with one
+/// that converges.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Stall {
+    pub iterations: usize,
+    pub relative: f64,
+}
+
+impl Default for Stall {
+    fn default() -> Self {
+        Stall {
+            iterations: 100,
+            relative: 0.01,
+        }
+    }
+}
+
+/// A solver that also stops once the training has stalled.
+struct Stalling<S> {
+    inner: S,
+    stall: Option<Stall>,
+    /// The loss after each iteration so far.
+    losses: Vec<f64>,
+}
+
+impl<O, S> Solver<O, LbfgsState> for Stalling<S>
+where
+    S: Solver<O, LbfgsState>,
+{
+    fn name(&self) -> &str {
+        self.inner.name()
+    }
+
+    fn init(
+        &mut self,
+        problem: &mut Problem<O>,
+        state: LbfgsState,
+    ) -> Result<(LbfgsState, Option<KV>), argmin::core::Error> {
+        self.inner.init(problem, state)
+    }
+
+    fn next_iter(
+        &mut self,
+        problem: &mut Problem<O>,
+        state: LbfgsState,
+    ) -> Result<(LbfgsState, Option<KV>), argmin::core::Error> {
+        self.inner.next_iter(problem, state)
+    }
+
+    fn terminate(&mut self, state: &LbfgsState) -> TerminationStatus {
+        let inner = self.inner.terminate(state);
+        if inner.terminated() {
+            return inner;
+        }
+        let Some(stall) = self.stall else {
+            return TerminationStatus::NotTerminated;
+        };
+        self.losses.push(state.get_cost());
+        let n = self.losses.len();
+        if n > stall.iterations {
+            let (then, now) = (self.losses[n - 1 - stall.iterations], self.losses[n - 1]);
+            if then - now <= stall.relative * then.abs() {
+                return TerminationStatus::Terminated(TerminationReason::SolverExit(
+                    "the loss stalled".into(),
+                ));
+            }
+        }
+        TerminationStatus::NotTerminated
+    }
 }
 
 fn is_zero(v: &f64) -> bool {
@@ -53,6 +134,7 @@ impl Default for MlpParams {
             seed: 7,
             starts: 4,
             alpha: 0.0,
+            stall: None,
         }
     }
 }
@@ -316,7 +398,11 @@ impl MlpParams {
             alpha: self.alpha,
             last: Mutex::new(None),
         };
-        let solver = LBFGS::new(MoreThuenteLineSearch::new(), self.memory);
+        let solver = Stalling {
+            inner: LBFGS::new(MoreThuenteLineSearch::new(), self.memory),
+            stall: self.stall,
+            losses: Vec::new(),
+        };
         let init = self.initial_weights(&sizes);
         let history = Arc::new(Mutex::new(Vec::new()));
         let result = Executor::new(objective, solver)
@@ -366,6 +452,45 @@ impl Mlp {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_training_that_stalls_is_stopped_and_one_that_converges_is_not() {
+        // Every point twice, under two labels: no network gets below a loss
+        // of ln 2, and L-BFGS creeps towards it.
+        let (x, y) = toy();
+        let doubled = DMatrix::from_fn(120, 3, |r, c| x[(r % 60, c)]);
+        let labels: Vec<usize> = (0..120)
+            .map(|i| if i < 60 { y[i] } else { (y[i - 60] + 1) % 3 })
+            .collect();
+        let params = MlpParams {
+            hidden: vec![8],
+            starts: 1,
+            max_iter: 1000,
+            ..MlpParams::default()
+        };
+        let stalling = MlpParams {
+            stall: Some(Stall::default()),
+            ..params.clone()
+        };
+        let endless = params.fit(&doubled, &labels, 3).unwrap();
+        let stopped = stalling.fit(&doubled, &labels, 3).unwrap();
+        assert!(
+            stopped.iterations + 100 < endless.iterations,
+            "stopped after {}, against {}",
+            stopped.iterations,
+            endless.iterations
+        );
+        assert!(stopped.loss >= endless.loss - 1e-12);
+        assert!(
+            stopped.loss < 1.01 * endless.loss,
+            "a stalled loss is near where it would end: {} against {}",
+            stopped.loss,
+            endless.loss
+        );
+        // A separable problem converges long before any stall.
+        let fit = |p: &MlpParams| p.fit(&x, &y, 3).unwrap();
+        assert_eq!(fit(&stalling), fit(&params));
+    }
 
     #[test]
     fn the_objective_gives_each_points_own_loss_and_gradient() {

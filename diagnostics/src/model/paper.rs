@@ -15,6 +15,7 @@ use crate::dataset::Dataset;
 use crate::evaluate::{Score, run_holdout, stratified_folds, stratified_holdout};
 use crate::features::FeatureParams;
 use crate::labels::LabelTable;
+use crate::ml::mlp::Stall;
 use crate::ml::{KMeans, KMeansParams, Mlp, MlpParams, Pca, PcaParams, Scaler, mlp, sq_dist};
 use crate::series::Measurement;
 
@@ -181,7 +182,12 @@ impl Default for TrainParams {
                 replicates: 10,
                 ..KMeansParams::default()
             },
-            mlp: MlpParams::default(),
+            // A start caught on a plateau is stopped, not run to the cap:
+            // after feedback three of four did, for nothing.
+            mlp: MlpParams {
+                stall: Some(Stall::default()),
+                ..MlpParams::default()
+            },
             holdout_fraction: 0.05,
             run_holdout_fraction: 0.2,
             folds: 5,
