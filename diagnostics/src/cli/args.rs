@@ -110,8 +110,32 @@ impl SpeedArgs {
         self.speed.is_some() || self.speed_column.is_some()
     }
 
+    /// A paper model takes none.
+    pub fn refuse_for_paper(&self) -> Result<()> {
+        if self.is_given() {
+            bail!("--speed is for a field model; a paper model knows its one speed");
+        }
+        Ok(())
+    }
+
+    /// A field model's recording from `source` and the car's speed in it:
+    /// every channel the model reads (one that misses samples is a sensor
+    /// fault), its noise yet to be added.
+    pub fn recording(
+        &self,
+        model: &FieldModel,
+        source: &SourceArgs,
+    ) -> Result<(Source, TimeSeries, DriveSpeed)> {
+        self.check(source)?;
+        let s = &model.sensors;
+        let source = source.source()?;
+        let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels(), true)?;
+        let speed = self.of(model, &source, &series)?;
+        Ok((source, series, speed))
+    }
+
     /// A speed is given for a CSV; a run's is its `V`.
-    pub fn check(&self, source: &SourceArgs) -> Result<()> {
+    fn check(&self, source: &SourceArgs) -> Result<()> {
         if !source.is_csv() && self.is_given() {
             bail!("--speed and --speed-column are for a CSV; a run's speed is its V (--set V=...)");
         }

@@ -45,9 +45,7 @@ fn paper(model: &PaperModel, args: &Args) -> Result<()> {
     if args.baseline.is_some() {
         bail!("--baseline is for a field model; a paper model has no car baselines");
     }
-    if args.speed.is_given() {
-        bail!("--speed is for a field model; a paper model knows its one speed");
-    }
+    args.speed.refuse_for_paper()?;
     let source = args.source.source()?;
     let noise = args.noise.of(model.measurement.noise_rms);
     let signal = source.paper_signal(model, noise.as_ref())?;
@@ -77,13 +75,8 @@ fn field(model: &FieldModel, args: &Args) -> Result<()> {
         .as_deref()
         .map(CarBaseline::load)
         .transpose()?;
-    let s = &model.sensors;
-    args.speed.check(&args.source)?;
-    let source = args.source.source()?;
-    // The model names a channel that misses samples a sensor fault.
-    let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels(), true)?;
-    let speed = args.speed.of(model, &source, &series)?;
-    let noise = args.noise.of(s.noise_rms);
+    let (source, series, speed) = args.speed.recording(model, &args.source)?;
+    let noise = args.noise.of(model.sensors.noise_rms);
     let (mut verdict, curves) = model
         .diagnose_traced(&series, speed, noise.as_ref())
         .with_context(|| source.name())?;

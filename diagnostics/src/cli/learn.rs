@@ -62,9 +62,7 @@ pub fn run(args: Args) -> Result<()> {
 }
 
 fn paper(model: &PaperModel, args: &Args) -> Result<()> {
-    if args.speed.is_given() {
-        bail!("--speed is for a field model; a paper model knows its one speed");
-    }
+    args.speed.refuse_for_paper()?;
     let dataset = beside(args, "dataset.csv");
     let data = Dataset::read_csv(&dataset)?;
     let (added, learned) = match (&args.windows, args.source.is_given(), &args.label) {
@@ -110,12 +108,8 @@ fn field(model: &FieldModel, args: &Args) -> Result<()> {
     let label = (args.label.as_deref()).context("--label CLASS names the run's true condition")?;
     let condition = feedback::condition(label, args.reduction)?;
     let training = feedback::read_training(&beside(args, "features.csv"), model)?;
-    let s = &model.sensors;
-    args.speed.check(&args.source)?;
-    let source = args.source.source()?;
-    let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels(), true)?;
-    let speed = args.speed.of(model, &source, &series)?;
-    let noise = args.noise.of(s.noise_rms);
+    let (source, series, speed) = args.speed.recording(model, &args.source)?;
+    let noise = args.noise.of(model.sensors.noise_rms);
     let (sample, verdict) = feedback::sample_of(model, &series, speed, noise.as_ref(), condition)
         .with_context(|| source.name())?;
     let provenance = serde_json::json!({
