@@ -1,0 +1,537 @@
+//! Diagnosis in the field, end to end: a training sweep through the FMU over
+//! a population of cars, random roads, speeds, sensor noise, corners,
+//! components and severities;
+//! the field model fitted on it; and an evaluation on runs it never saw,
+//! held out by road seed, speed, road class and noise level, and on the
+//! paper's roads. What it computes is data, which the report and recording
+//! modules render.
+
+use std::path::Path;
+use std::time::Instant;
+
+use anyhow::Result;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::baseline_study::{self, BaselineStudy, CarDrive};
+use crate::cosim::Fmu;
+use crate::feedback_study::{self, FeedbackStudy};
+use crate::model::field::{
+    Component, Condition, DriveSpeed, FieldModel, Sample, class_names, inputs,
+};
+use crate::noise::Noise;
+use crate::population::{CarDraw, Nominal};
+use crate::sensor_study::SensorStudy;
+use crate::transmissibility::Curve;
+
+mod metrics;
+mod plan;
+mod runs;
+mod targets;
+
+pub use metrics::*;
+pub use plan::*;
+pub use runs::*;
+pub use targets::Target;
+
+/// What the run cost, s.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Cost {
+    pub runs: usize,
+    pub simulate_training: f64,
+    pub fit: f64,
+    pub simulate_evaluation: f64,
+    /// The baseline study: its drives simulated, the fleet baseline fitted
+    /// and the cars judged.
+    pub baseline: f64,
+    /// One diagnosis of one recording (features and verdict, from its
+    /// channels), the median over the evaluation runs, ms.
+    pub diagnosis_ms: f64,
+    pub total: f64,
+    pub threads: usize,
+}
+
+impl Cost {
+    /// One line: what the run cost and where the time went.
+    pub fn summary(&self) -> String {
+        format!(
+            "{} runs on {} threads in {:.0} s (training sweep {:.0} s, fit {:.0} s, \
+             evaluation sweep {:.0} s, baseline study {:.0} s); one diagnosis {:.1} ms (median)",
+            self.runs,
+            self.threads,
+            self.total,
+            self.simulate_training,
+            self.fit,
+            self.simulate_evaluation,
+            self.baseline,
+            self.diagnosis_ms
+        )
+    }
+}
+
+/// An example of the features: a corner's transmissibility, healthy and
+/// faulty, on one road at one speed.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Example {
+    /// Names its entity in the recording.
+    pub name: String,
+    pub label: String,
+    pub condition: Condition,
+    /// Corner by corner.
+    pub frequency: Vec<f64>,
+    pub magnitude: Vec<Vec<f64>>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FieldReport {
+    pub plan: FieldPlan,
+    pub fmu_guid: String,
+    pub classes: Vec<String>,
+    pub training_runs: usize,
+    pub novelty_radius: f64,
+    pub alarm_threshold: f64,
+    pub speed_range: [f64; 2],
+    /// Every held-out run in the target region.
+    pub target: Group,
+    /// The confidence against the share right, in the target region.
+    pub reliability: Reliability,
+    /// The sensor check on target-region recordings, sound and faulty.
+    pub sensors: SensorStudy,
+    /// Cars judged against their own baseline.
+    pub baseline: BaselineStudy,
+    /// Runs fed back, and what changed.
+    pub feedback: Option<FeedbackStudy>,
+    pub targets: Vec<Target>,
+    /// The runs outside training: a road class or a speed not trained on.
+    pub outside: Group,
+    pub sets: Vec<Group>,
+    pub by_road: Vec<Group>,
+    pub by_speed: Vec<Group>,
+    pub cost: Cost,
+}
+
+/// The field study's products: the model, the report, every judged run,
+/// the training samples and held-out samples (for the feature table), and
+/// examples of the features.
+pub struct FieldRunOutput {
+    pub model: FieldModel,
+    pub report: FieldReport,
+    pub training: (Vec<FieldRun>, Vec<Sample>),
+    pub judged: Vec<Judged>,
+    pub held_out: Vec<Sample>,
+    pub examples: Vec<Example>,
+    /// The baseline study's drives and their samples.
+    pub baseline: (Vec<CarDrive>, Vec<Sample>),
+}
+
+/// Trains and evaluates the field model through `fmu` as `plan` says.
+pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
+    plan.check()?;
+    let start = Instant::now();
+    let fmu = Fmu::open(fmu_path)?;
+    let nominal = Nominal::from_start_values(&fmu.start_values())?;
+    let training_runs = plan.runs(&plan.training, 0);
+    let training = sample_runs(plan, &fmu, &nominal, &training_runs, "training")?;
+    let simulate_training = start.elapsed().as_secs_f64();
+
+    let fit_start = Instant::now();
+    let provenance = serde_json::json!({
+        "fmu_guid": fmu.guid(),
+        "plan": plan,
+        "tool": format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
+    });
+    let mut model = FieldModel::fit(
+        &training,
+        plan.seconds,
+        plan.sensors.clone(),
+        plan.features.clone(),
+        &plan.train,
+        provenance,
+    )?;
+    let fit = fit_start.elapsed().as_secs_f64();
+
+    let eval_start = Instant::now();
+    let runs: Vec<FieldRun> = plan
+        .evaluation
+        .iter()
+        .enumerate()
+        .flat_map(|(i, set)| plan.runs(set, i + 1))
+        .collect();
+    let held_out = sample_runs(plan, &fmu, &nominal, &runs, "evaluation")?;
+    let simulate_evaluation = eval_start.elapsed().as_secs_f64();
+    let judged = judge_all(&model, runs.iter().zip(&held_out))?;
+    let baseline_start = Instant::now();
+    let baseline_drives = baseline_study::drives(plan);
+    let drive_runs: Vec<FieldRun> = baseline_drives.iter().map(|d| d.run.clone()).collect();
+    let drive_samples = sample_runs(plan, &fmu, &nominal, &drive_runs, "baseline drives")?;
+    let b = &plan.baseline;
+    let fleet = baseline_study::calibrate(&model, &training, &baseline_drives, &drive_samples, b)?;
+    let baseline = baseline_study::evaluate(&model, &fleet, &baseline_drives, &drive_samples, b)?;
+    model.baseline = Some(fleet);
+    let baseline_cost = baseline_start.elapsed().as_secs_f64();
+    let diagnosis_ms = diagnosis_cost(plan, &fmu, &nominal, &model, &runs)?;
+    let sensors = sensor_study(plan, &fmu, &nominal, &model, &runs)?;
+    let examples = examples(plan, &fmu, &nominal)?;
+
+    let groups = |key: &dyn Fn(&Judged) -> String| -> Vec<Group> {
+        let mut names: Vec<String> = Vec::new();
+        for j in &judged {
+            let name = key(j);
+            if !names.contains(&name) {
+                names.push(name);
+            }
+        }
+        names
+            .into_iter()
+            .map(|name| {
+                let members: Vec<&Judged> = judged.iter().filter(|j| key(j) == name).collect();
+                Group {
+                    name,
+                    description: String::new(),
+                    metrics: Metrics::of(&members),
+                }
+            })
+            .collect()
+    };
+    let mut sets = groups(&|j| j.run.set.clone());
+    for g in &mut sets {
+        if let Some(set) = plan.evaluation.iter().find(|s| s.name == g.name) {
+            g.description = set.description.clone();
+        }
+    }
+    let target_samples: Vec<(&FieldRun, &Sample)> = runs
+        .iter()
+        .zip(&held_out)
+        .filter(|(run, _)| plan.target.holds(run))
+        .collect();
+    let in_target: Vec<&Judged> = judged
+        .iter()
+        .filter(|j| plan.target.holds(&j.run))
+        .collect();
+    let feedback = match &plan.feedback {
+        Some(f) => {
+            let at = (&fmu, &nominal);
+            Some(feedback_study::run(
+                plan,
+                f,
+                at,
+                &model,
+                &training,
+                &target_samples,
+            )?)
+        }
+        None => None,
+    };
+    let feedback_runs = feedback.as_ref().map_or(0, |f| f.runs + f.before.runs);
+    let trained_road = |r: &FieldRoad| plan.training.roads.contains(r);
+    let outside: Vec<&Judged> = judged
+        .iter()
+        .filter(|j| {
+            matches!(j.run.road, FieldRoad::Iso(_))
+                && (!trained_road(&j.run.road)
+                    || j.run.drive().low < model.speed_min
+                    || j.run.drive().high > model.speed_max)
+        })
+        .collect();
+    let t = &plan.target;
+    let target = Group {
+        name: "target region".into(),
+        description: format!(
+            "held-out runs on classes {}, {}-{} m/s, noise up to {} m/s2",
+            t.classes
+                .iter()
+                .map(|c| iso_letter(*c).to_string())
+                .collect::<Vec<_>>()
+                .join(", "),
+            t.speed_min,
+            t.speed_max,
+            t.noise_max
+        ),
+        metrics: Metrics::of(&in_target),
+    };
+    let all: Vec<&Judged> = judged.iter().collect();
+    let reliability = Reliability::of(&in_target);
+    let mut targets = targets::of(&target.metrics, &reliability, &Metrics::of(&all));
+    targets.extend(targets::of_sensors(&sensors));
+    targets.extend(baseline.targets());
+    // Steady speeds in order, then the ramps.
+    let mut drives: Vec<(bool, f64, String)> = Vec::new();
+    for j in &judged {
+        let name = drive_name(j.run.ramp, j.run.speed);
+        if !drives.iter().any(|d| d.2 == name) {
+            drives.push((j.run.ramp.is_some(), j.run.drive().low, name));
+        }
+    }
+    drives.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    let by_drive = groups(&|j| drive_name(j.run.ramp, j.run.speed));
+    let by_speed = drives
+        .iter()
+        .filter_map(|d| by_drive.iter().find(|g| g.name == d.2).cloned())
+        .collect();
+    let report = FieldReport {
+        fmu_guid: fmu.guid().to_string(),
+        classes: class_names(),
+        training_runs: training.len(),
+        novelty_radius: model.novelty_radius,
+        alarm_threshold: model.alarm_threshold,
+        speed_range: [model.speed_min, model.speed_max],
+        target,
+        reliability,
+        sensors,
+        baseline,
+        feedback,
+        targets,
+        outside: Group {
+            name: "outside training".into(),
+            description: "random roads of a class or at a speed not trained on".into(),
+            metrics: Metrics::of(&outside),
+        },
+        sets,
+        by_road: groups(&|j| j.run.road.name()),
+        by_speed,
+        cost: Cost {
+            runs: training.len() + runs.len() + baseline_drives.len() + feedback_runs,
+            simulate_training,
+            fit,
+            simulate_evaluation,
+            baseline: baseline_cost,
+            diagnosis_ms,
+            total: start.elapsed().as_secs_f64(),
+            threads: rayon::current_num_threads(),
+        },
+        plan: plan.clone(),
+    };
+    Ok(FieldRunOutput {
+        model,
+        report,
+        training: (training_runs, training),
+        judged,
+        held_out,
+        examples,
+        baseline: (baseline_drives, drive_samples),
+    })
+}
+
+/// The sensor check on up to 48 recordings of the target region, each with
+/// its run's sensor noise, as recorded and with each kind of fault.
+fn sensor_study(
+    plan: &FieldPlan,
+    fmu: &Fmu,
+    nominal: &Nominal,
+    model: &FieldModel,
+    runs: &[FieldRun],
+) -> Result<SensorStudy> {
+    let target: Vec<&FieldRun> = runs.iter().filter(|r| plan.target.holds(r)).collect();
+    let stride = (target.len() / 48).max(1);
+    let chosen: Vec<&FieldRun> = target.into_iter().step_by(stride).take(48).collect();
+    let recordings = chosen
+        .par_iter()
+        .map(|run| {
+            let mut series = fmu.simulate(&run.spec(plan, nominal), &run.id)?;
+            let noisy = run
+                .noise
+                .on_channels(series.channels.iter().map(|(_, x)| x.as_slice()));
+            for ((_, x), noisy) in series.channels.iter_mut().zip(noisy) {
+                *x = noisy;
+            }
+            Ok(series)
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let speeds: Vec<DriveSpeed> = chosen.iter().map(|r| r.drive()).collect();
+    SensorStudy::of(model, &recordings, &speeds)
+}
+
+/// The median time of one diagnosis (features and verdict from the
+/// recording's channels) over up to 50 evaluation runs, ms.
+fn diagnosis_cost(
+    plan: &FieldPlan,
+    fmu: &Fmu,
+    nominal: &Nominal,
+    model: &FieldModel,
+    runs: &[FieldRun],
+) -> Result<f64> {
+    let stride = (runs.len() / 50).max(1);
+    let mut times = Vec::new();
+    for run in runs.iter().step_by(stride) {
+        let series = fmu.simulate(&run.spec(plan, nominal), &run.id)?;
+        let begin = Instant::now();
+        std::hint::black_box(model.diagnose(&series, run.drive(), Some(&run.noise))?);
+        times.push(begin.elapsed().as_secs_f64() * 1e3);
+    }
+    times.sort_by(f64::total_cmp);
+    Ok(times[times.len() / 2])
+}
+
+/// Corner 1's transmissibility healthy and with half its spring, damper or
+/// tyre gone, on the first trained road at a middle trained speed, on the
+/// nominal car.
+fn examples(plan: &FieldPlan, fmu: &Fmu, nominal: &Nominal) -> Result<Vec<Example>> {
+    let speeds = &plan.training.speeds;
+    let speed = speeds[speeds.len() / 2];
+    let mut conditions = vec![(
+        "healthy".to_string(),
+        "healthy".to_string(),
+        Condition::HEALTHY,
+    )];
+    for component in Component::ALL {
+        let name = component.name();
+        conditions.push((
+            format!("{name}_50"),
+            format!("corner 1 {name} -50 %"),
+            Condition::fault(1, component, 50.0),
+        ));
+    }
+    conditions
+        .iter()
+        .map(|(name, label, condition)| {
+            let run = FieldRun {
+                id: format!("example/{label}"),
+                set: "example".into(),
+                road: plan.training.roads[0],
+                speed,
+                ramp: None,
+                noise: Noise {
+                    rms: plan.sensors.noise_rms,
+                    seed: 1,
+                },
+                road_seed: 1,
+                condition: *condition,
+                car: CarDraw::default(),
+            };
+            let series = fmu.simulate(&run.spec(plan, nominal), &run.id)?;
+            let channels = plan.sensors.measured(&series, Some(&run.noise))?;
+            let curves: Vec<Curve> = plan.features.curves(&channels, plan.sensors.sample_rate)?;
+            Ok(Example {
+                name: name.to_string(),
+                label: format!("{label}, {} at {speed} m/s", run.road.name()),
+                condition: *condition,
+                frequency: curves[0].frequency.clone(),
+                magnitude: curves.into_iter().map(|c| c.magnitude).collect(),
+            })
+        })
+        .collect()
+}
+
+impl FieldRunOutput {
+    /// The baseline study's drives: the model's inputs, then the car, what
+    /// the drive is for and its condition.
+    pub fn write_drives(&self, path: &Path) -> Result<()> {
+        let (drives, samples) = &self.baseline;
+        crate::atomic::write_atomically(path, |file| {
+            let mut w = csv::Writer::from_writer(file);
+            let mut header = self.model.input_names.clone();
+            header.extend(
+                [
+                    "car",
+                    "calibration",
+                    "role",
+                    "class",
+                    "reduction",
+                    "road",
+                    "speed",
+                    "speed_low",
+                    "speed_high",
+                    "noise",
+                    "payload",
+                ]
+                .map(String::from),
+            );
+            w.write_record(&header)?;
+            for (d, sample) in drives.iter().zip(samples) {
+                let mut record: Vec<String> = inputs(&sample.features, sample.speed)
+                    .iter()
+                    .map(|v| v.to_string())
+                    .collect();
+                let drive = d.run.drive();
+                record.extend([
+                    d.car.to_string(),
+                    (d.calibration as u8).to_string(),
+                    format!("{:?}", d.role).to_lowercase(),
+                    d.run.condition.class().to_string(),
+                    d.run.condition.reduction.to_string(),
+                    d.run.road.name(),
+                    drive.mean.to_string(),
+                    drive.low.to_string(),
+                    drive.high.to_string(),
+                    d.run.noise.rms.to_string(),
+                    d.run.car.payload.to_string(),
+                ]);
+                w.write_record(&record)?;
+            }
+            w.flush()?;
+            Ok(())
+        })
+    }
+
+    /// The feature table: the model's inputs (features, then `ln_speed`),
+    /// the true `class` and `reduction`, where the run comes from (`set`,
+    /// `road`, `speed`, `noise`, `run`), and for a held-out run the model's
+    /// `predicted` class and `unknown` (empty for a training run), so that
+    /// another learner can be trained and tested on the same runs.
+    pub fn write_features(&self, path: &Path) -> Result<()> {
+        let (training_runs, training) = &self.training;
+        crate::atomic::write_atomically(path, |file| {
+            let mut w = csv::Writer::from_writer(file);
+            let mut header = self.model.input_names.clone();
+            header.extend(
+                [
+                    "class",
+                    "reduction",
+                    "set",
+                    "road",
+                    "speed",
+                    "noise",
+                    "run",
+                    "predicted",
+                    "unknown",
+                    "payload",
+                ]
+                .map(String::from),
+            );
+            for part in ["tyre", "spring", "damper"] {
+                header.extend((1..=4).map(|i| format!("{part}{i}")));
+            }
+            w.write_record(&header)?;
+            let judged = self.judged.iter().map(Some);
+            let rows = training_runs
+                .iter()
+                .zip(training)
+                .zip(std::iter::repeat(None))
+                .chain(
+                    self.judged
+                        .iter()
+                        .map(|j| &j.run)
+                        .zip(&self.held_out)
+                        .zip(judged),
+                );
+            for ((run, sample), judged) in rows {
+                let mut record: Vec<String> = inputs(&sample.features, sample.speed)
+                    .iter()
+                    .map(|v| v.to_string())
+                    .collect();
+                record.push(run.condition.class().to_string());
+                record.push(run.condition.reduction.to_string());
+                record.push(run.set.clone());
+                record.push(run.road.name());
+                record.push(run.speed.to_string());
+                record.push(run.noise.rms.to_string());
+                record.push(run.id.clone());
+                match judged {
+                    Some(j) => {
+                        record.push(j.predicted.class().to_string());
+                        record.push((j.unknown as u8).to_string());
+                    }
+                    None => record.extend([String::new(), String::new()]),
+                }
+                let car = &run.car;
+                record.push(car.payload.to_string());
+                for part in [car.tyre, car.spring, car.damper] {
+                    record.extend(part.iter().map(|v| v.to_string()));
+                }
+                w.write_record(&record)?;
+            }
+            w.flush()?;
+            Ok(())
+        })
+    }
+}

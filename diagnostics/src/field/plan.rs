@@ -1,0 +1,468 @@
+//! What a field study runs: its roads, run sets, the trained speeds and
+//! the target region, read from TOML.
+
+use std::path::Path;
+
+use anyhow::{Context, Result, bail};
+use serde::{Deserialize, Serialize};
+
+use crate::baseline_study::BaselinePlan;
+use crate::cosim::MAX_STOP_TIME;
+use crate::feedback_study::FeedbackPlan;
+use crate::model::field::{Component, Condition, DriveSpeed, FeatureParams, Sensors, TrainParams};
+use crate::noise::{Noise, seeds};
+use crate::population::Population;
+use crate::scenario::{Road, Sweep, read_toml};
+
+use super::runs::{CAR_STREAM, FieldRun};
+
+/// A road of the field study.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FieldRoad {
+    /// A random road of ISO 8608 class 1-8 (A-H), a fresh seed each run.
+    Iso(u8),
+    /// One of the paper's roads.
+    Paper(Road),
+}
+
+impl FieldRoad {
+    pub fn name(self) -> String {
+        match self {
+            FieldRoad::Iso(class) => format!("class {}", iso_letter(class)),
+            FieldRoad::Paper(road) => road.label().to_string(),
+        }
+    }
+
+    fn check(self) -> Result<()> {
+        match self {
+            FieldRoad::Iso(class) if !(1..=8).contains(&class) => {
+                bail!("iso = {class} must be an ISO 8608 class 1-8 (A-H)")
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// FMU start values that make this road; `road_seed` picks the random
+    /// road's realisation, and the paper's steps come half way through.
+    pub(super) fn start_values(self, road_seed: i32, seconds: f64) -> Vec<(String, f64)> {
+        match self {
+            FieldRoad::Iso(class) => vec![
+                ("road_class".into(), f64::from(class)),
+                ("road_amplitude".into(), 0.0),
+                ("road_seed".into(), f64::from(road_seed)),
+            ],
+            FieldRoad::Paper(road) => road.start_values(seconds / 2.0),
+        }
+    }
+}
+
+pub(super) fn iso_letter(class: u8) -> char {
+    char::from(b'A' + class.saturating_sub(1))
+}
+
+/// Runs of one kind: every condition on every road at every speed,
+/// `repeats` times, the noise levels taken in turn.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunSet {
+    pub name: String,
+    /// What the set holds out, for the report.
+    #[serde(default)]
+    pub description: String,
+    pub roads: Vec<FieldRoad>,
+    /// m/s.
+    pub speeds: Vec<f64>,
+    /// Drives whose speed changes evenly over the run, `[from, to]` m/s,
+    /// run as the speeds are.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub ramps: Vec<[f64; 2]>,
+    /// Sensor noise levels, r.m.s., m/s2.
+    pub noise: Vec<f64>,
+    #[serde(default = "one")]
+    pub repeats: usize,
+    /// The cars of this set, if not the plan's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub population: Option<Population>,
+}
+
+fn one() -> usize {
+    1
+}
+
+impl RunSet {
+    fn new(
+        name: &str,
+        description: &str,
+        roads: &[FieldRoad],
+        speeds: &[f64],
+        noise: &[f64],
+    ) -> Self {
+        RunSet {
+            name: name.into(),
+            description: description.into(),
+            roads: roads.to_vec(),
+            speeds: speeds.to_vec(),
+            ramps: Vec::new(),
+            noise: noise.to_vec(),
+            repeats: 1,
+            population: None,
+        }
+    }
+
+    fn check(&self) -> Result<()> {
+        let name = &self.name;
+        let what = || format!("run set '{name}'");
+        if self.roads.is_empty()
+            || (self.speeds.is_empty() && self.ramps.is_empty())
+            || self.noise.is_empty()
+        {
+            bail!(
+                "{}: roads, speeds or ramps, and noise must each name at least one",
+                what()
+            );
+        }
+        for road in &self.roads {
+            road.check().with_context(what)?;
+        }
+        if let Some(v) = self
+            .speeds
+            .iter()
+            .chain(self.ramps.iter().flatten())
+            .find(|v| !(v.is_finite() && **v > 0.0 && **v <= 100.0))
+        {
+            bail!("{}: speed {v} m/s must be in (0, 100]", what());
+        }
+        if let Some(n) = self
+            .noise
+            .iter()
+            .find(|n| !(n.is_finite() && **n >= 0.0 && **n <= 10.0))
+        {
+            bail!("{}: noise {n} m/s2 must be in [0, 10]", what());
+        }
+        if self.repeats == 0 {
+            bail!("{}: repeats must be at least 1", what());
+        }
+        if let Some(p) = &self.population {
+            p.check().with_context(what)?;
+        }
+        Ok(())
+    }
+}
+
+/// What the field study simulates, trains and evaluates; the defaults are
+/// the full study, and a TOML file may change any part.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FieldPlan {
+    /// Length of each run, s, at the sensors' rate.
+    pub seconds: f64,
+    pub seed: u64,
+    /// Fault reductions of every corner and component, percent.
+    pub reductions: Sweep,
+    /// Healthy runs per road, speed and repeat: enough that the false
+    /// alarms are counted on as many healthy cars as faulty ones of one
+    /// component.
+    pub healthy_runs: usize,
+    /// The cars every run draws its own from, unless its set names others.
+    pub population: Population,
+    pub sensors: Sensors,
+    pub features: FeatureParams,
+    pub train: TrainParams,
+    pub training: RunSet,
+    pub evaluation: Vec<RunSet>,
+    /// The population the targets are measured on.
+    pub target: TargetRegion,
+    /// The test of a car's own baseline, on cars of the target region.
+    pub baseline: BaselinePlan,
+    /// The test of runs fed back, if any.
+    pub feedback: Option<FeedbackPlan>,
+}
+
+/// Where the field targets are measured: held-out runs of these road
+/// classes, speeds and noise levels.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TargetRegion {
+    pub classes: Vec<u8>,
+    pub speed_min: f64,
+    pub speed_max: f64,
+    pub noise_max: f64,
+}
+
+/// The trained speeds, m/s: each about 1.2 times the last. What the road
+/// still moves in the features through the other corners changes with the
+/// time the rear wheels take to reach the front's road, (a + b) / V; a
+/// step of a fifth in speed keeps neighbours alike.
+const TRAINED_SPEEDS: [f64; 11] = [5.0, 6.0, 7.0, 8.5, 10.0, 12.0, 14.5, 17.5, 21.0, 25.0, 30.0];
+
+impl Default for FieldPlan {
+    fn default() -> Self {
+        use FieldRoad::{Iso, Paper};
+        let trained = [Iso(1), Iso(3)];
+        FieldPlan {
+            seconds: 60.0,
+            seed: 8608,
+            reductions: Sweep {
+                from: 10.0,
+                to: 100.0,
+                step: 10.0,
+            },
+            healthy_runs: 40,
+            population: Population::default(),
+            sensors: Sensors::default(),
+            features: FeatureParams::default(),
+            train: TrainParams::default(),
+            training: RunSet::new(
+                "training",
+                "classes A and C, 5-30 m/s in steps of about a fifth, noise 0.005-0.05 m/s2",
+                &trained,
+                &TRAINED_SPEEDS,
+                &[0.005, 0.02, 0.05],
+            ),
+            evaluation: vec![
+                RunSet::new(
+                    "road seeds",
+                    "the trained classes, speeds and noise levels on road seeds not trained on",
+                    &trained,
+                    &[8.5, 14.5, 21.0],
+                    &[0.005, 0.02],
+                ),
+                RunSet::new(
+                    "speeds between",
+                    "speeds between the trained ones",
+                    &trained,
+                    &[7.7, 9.2, 11.0, 13.2, 16.0, 19.2, 23.0],
+                    &[0.005, 0.02],
+                ),
+                RunSet::new(
+                    "speeds beyond",
+                    "speeds below and above the trained 5-30 m/s",
+                    &trained,
+                    &[3.0, 35.0],
+                    &[0.005, 0.02],
+                ),
+                RunSet {
+                    ramps: vec![[8.0, 25.0], [25.0, 8.0], [10.0, 20.0], [20.0, 10.0]],
+                    ..RunSet::new(
+                        "speed changing",
+                        "speeding up and slowing down evenly over the run, on the trained classes",
+                        &trained,
+                        &[],
+                        &[0.005, 0.02],
+                    )
+                },
+                RunSet::new(
+                    "class between",
+                    "class B, between the trained A and C",
+                    &[Iso(2)],
+                    &[10.0, 20.0],
+                    &[0.005, 0.02],
+                ),
+                RunSet::new(
+                    "classes beyond",
+                    "classes D and E, rougher than any trained",
+                    &[Iso(4), Iso(5)],
+                    &[10.0, 20.0],
+                    &[0.005, 0.02],
+                ),
+                RunSet::new(
+                    "noise",
+                    "noise levels not trained on: 0.01 and 0.035 between, 0.1 beyond",
+                    &trained,
+                    &[15.0],
+                    &[0.01, 0.035, 0.1],
+                ),
+                RunSet::new(
+                    "paper roads",
+                    "the paper's 5 mm and 15 mm sines and its +/-1 cm steps",
+                    &[
+                        Paper(Road::Usual),
+                        Paper(Road::HighSine),
+                        Paper(Road::StepUp),
+                        Paper(Road::StepDown),
+                    ],
+                    &[10.0],
+                    &[0.01],
+                ),
+            ],
+            target: TargetRegion {
+                classes: vec![1, 2, 3],
+                speed_min: 8.0,
+                speed_max: 25.0,
+                noise_max: 0.02,
+            },
+            baseline: BaselinePlan::default(),
+            feedback: Some(FeedbackPlan {
+                learn: RunSet::new(
+                    "35 m/s fed back",
+                    "the trained classes at 35 m/s, above the trained speeds",
+                    &trained,
+                    &[35.0],
+                    &[0.005, 0.02],
+                ),
+                test: RunSet::new(
+                    "35 m/s after feedback",
+                    "the trained classes at 35 m/s on other seeds",
+                    &trained,
+                    &[35.0],
+                    &[0.005, 0.02],
+                ),
+            }),
+        }
+    }
+}
+
+impl FieldPlan {
+    pub fn read(path: &Path) -> Result<Self> {
+        read_toml(path, "field plan", FieldPlan::check)
+    }
+
+    pub fn check(&self) -> Result<()> {
+        if !(self.seconds.is_finite() && self.seconds > 0.0 && self.seconds <= MAX_STOP_TIME) {
+            bail!("seconds = {} must be in (0, {MAX_STOP_TIME}]", self.seconds);
+        }
+        self.population.check()?;
+        self.sensors.check()?;
+        if self.seconds < self.sensors.min_seconds {
+            bail!(
+                "seconds = {} is shorter than the {} s a diagnosis needs (sensors.min_seconds)",
+                self.seconds,
+                self.sensors.min_seconds
+            );
+        }
+        self.features.check(self.sensors.sample_rate)?;
+        self.train.check()?;
+        self.reductions.check("reductions")?;
+        if self.reductions.values().iter().any(|r| *r <= 0.0) {
+            bail!("reductions must be above 0: the healthy runs are healthy_runs");
+        }
+        if self.healthy_runs == 0 {
+            bail!("healthy_runs must be at least 1");
+        }
+        self.training.check()?;
+        for set in &self.evaluation {
+            set.check()?;
+        }
+        if self
+            .training
+            .roads
+            .iter()
+            .any(|r| matches!(r, FieldRoad::Paper(_)))
+        {
+            bail!("the training set takes random ISO 8608 roads only");
+        }
+        let t = &self.target;
+        if !(t.speed_min.is_finite() && t.speed_min <= t.speed_max && t.noise_max >= 0.0) {
+            bail!("target: speed_min <= speed_max and noise_max >= 0 are needed");
+        }
+        if let Some(c) = t.classes.iter().find(|c| !(1..=8).contains(*c)) {
+            bail!("target.classes: {c} is not an ISO 8608 class 1-8 (A-H)");
+        }
+        if t.classes.is_empty() {
+            bail!("target.classes must name at least one class");
+        }
+        self.baseline.check()?;
+        if let Some(f) = &self.feedback {
+            f.learn.check()?;
+            f.test.check()?;
+        }
+        Ok(())
+    }
+
+    /// Every condition a set runs, healthy ones first.
+    fn conditions(&self) -> Vec<Condition> {
+        let mut all = vec![Condition::HEALTHY; self.healthy_runs];
+        for corner in 1..=4 {
+            for component in Component::ALL {
+                for r in self.reductions.values() {
+                    all.push(Condition::fault(corner, component, r));
+                }
+            }
+        }
+        all
+    }
+
+    /// The mean speed, m/s, over the part analysed of a run whose speed
+    /// goes evenly `from` `to`: what a logged speed says of it.
+    pub fn analysed_speed(&self, from: f64, to: f64) -> f64 {
+        let settled = from + (to - from) * (self.sensors.settle / self.seconds).min(1.0);
+        (settled + to) / 2.0
+    }
+
+    /// The cars of `set`.
+    pub fn population_of<'a>(&'a self, set: &'a RunSet) -> &'a Population {
+        set.population.as_ref().unwrap_or(&self.population)
+    }
+
+    /// The runs of `set`, each with its own road and noise seeds and its own
+    /// car, drawn in order from the plan's seed and the set's place, so that
+    /// any thread count makes the same runs. The cars come from a stream of
+    /// their own: the roads and noise of a plan do not depend on its
+    /// population.
+    pub fn runs(&self, set: &RunSet, place: usize) -> Vec<FieldRun> {
+        let mut draws = seeds(self.seed.wrapping_add(place as u64 * 1_000_003));
+        let mut cars = seeds(self.seed.wrapping_add(place as u64 * 1_000_003) ^ CAR_STREAM);
+        let population = self.population_of(set);
+        let conditions = self.conditions();
+        let mut runs = Vec::new();
+        let drives = set
+            .speeds
+            .iter()
+            .map(|v| [*v, *v])
+            .chain(set.ramps.iter().copied());
+        for road in &set.roads {
+            for [from, to] in drives.clone() {
+                let ramp = (from != to).then_some([from, to]);
+                let speed = self.analysed_speed(from, to);
+                for repeat in 0..set.repeats {
+                    for &condition in &conditions {
+                        let rms = set.noise[runs.len() % set.noise.len()];
+                        let id = format!(
+                            "{}/{}/{}/{}/{}",
+                            set.name,
+                            road.name(),
+                            drive_name(ramp, speed),
+                            repeat,
+                            runs.len()
+                        );
+                        runs.push(FieldRun {
+                            id,
+                            set: set.name.clone(),
+                            road: *road,
+                            speed,
+                            ramp,
+                            // The FMU's seed is a 31-bit Integer.
+                            road_seed: (draws.next().expect("endless") >> 33) as i32,
+                            noise: Noise {
+                                rms,
+                                seed: draws.next().expect("endless"),
+                            },
+                            condition,
+                            car: population.draw(cars.next().expect("endless")),
+                        });
+                    }
+                }
+            }
+        }
+        runs
+    }
+}
+
+/// A drive's name: its speed, or the ramp's ends.
+pub(super) fn drive_name(ramp: Option<[f64; 2]>, speed: f64) -> String {
+    match ramp {
+        Some([from, to]) => format!("{from}-{to} m/s"),
+        None => format!("{speed} m/s"),
+    }
+}
+
+impl TargetRegion {
+    pub(super) fn holds(&self, run: &FieldRun) -> bool {
+        let DriveSpeed { low, high, .. } = run.drive();
+        matches!(run.road, FieldRoad::Iso(c) if self.classes.contains(&c))
+            && low >= self.speed_min - 1e-9
+            && high <= self.speed_max + 1e-9
+            && run.noise.rms <= self.noise_max + 1e-12
+    }
+}

@@ -1,0 +1,135 @@
+//! One run of the field study (a car, a road, a speed and a condition,
+//! and the start values and inputs that make it), and runs judged in bulk.
+
+use anyhow::{Context, Result};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::cosim::{Fmu, RunSpec, Schedule};
+use crate::model::field::{Condition, DriveSpeed, FieldModel, FieldVerdict, Sample};
+use crate::noise::Noise;
+use crate::population::{CarDraw, Nominal};
+
+use super::{FieldPlan, FieldRoad, Judged};
+
+/// One simulated recording of the field study.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FieldRun {
+    pub id: String,
+    pub set: String,
+    pub road: FieldRoad,
+    /// m/s; of a drive whose speed changes, its mean over the part analysed.
+    pub speed: f64,
+    /// A speed that changes evenly over the run, `[from, to]` m/s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ramp: Option<[f64; 2]>,
+    /// Its sensor noise, on every channel.
+    pub noise: Noise,
+    pub road_seed: i32,
+    pub condition: Condition,
+    /// The car, as fractions off the nominal one.
+    pub car: CarDraw,
+}
+
+/// Told apart from the roads' and noise's stream, the cars' seeds.
+pub(super) const CAR_STREAM: u64 = 0x9E37_79B9_7F4A_7C15;
+
+impl FieldRun {
+    /// The drive's speed: its mean over the part analysed, its lowest and
+    /// its highest.
+    pub fn drive(&self) -> DriveSpeed {
+        let [from, to] = self.ramp.unwrap_or([self.speed; 2]);
+        DriveSpeed {
+            mean: self.speed,
+            low: from.min(to),
+            high: from.max(to),
+        }
+    }
+
+    /// The FMU run on `nominal`'s car as drawn: the condition held from the
+    /// start.
+    pub fn spec(&self, plan: &FieldPlan, nominal: &Nominal) -> RunSpec {
+        let mut start_values = self.car.start_values(nominal);
+        start_values.extend(self.road.start_values(self.road_seed, plan.seconds));
+        let [from, to] = self.ramp.unwrap_or([self.speed; 2]);
+        start_values.push(("V".into(), from));
+        start_values.push(("fault_time".into(), 0.0));
+        if let Condition {
+            corner: Some(corner),
+            component: Some(component),
+            reduction,
+        } = self.condition
+        {
+            start_values.push(("fault_corner".into(), corner as f64));
+            start_values.push(("fault_component".into(), f64::from(component.code())));
+            start_values.push(("fault_reduction".into(), reduction / 100.0));
+        }
+        let inputs = match self.ramp {
+            Some(_) => vec![Schedule::ramp("V", (0.0, from), (plan.seconds, to))],
+            None => Vec::new(),
+        };
+        RunSpec {
+            start_values,
+            inputs,
+            stop_time: plan.seconds,
+            step: 1.0 / plan.sensors.sample_rate,
+            channels: plan.sensors.channels(),
+        }
+    }
+
+    /// The sample the model learns from or is tested on.
+    fn sample(&self, plan: &FieldPlan, fmu: &Fmu, nominal: &Nominal) -> Result<Sample> {
+        let series = fmu
+            .simulate(&self.spec(plan, nominal), &self.id)
+            .with_context(|| format!("run {}", self.id))?;
+        let channels = plan.sensors.measured(&series, Some(&self.noise))?;
+        Ok(Sample {
+            features: plan
+                .features
+                .extract(&channels, plan.sensors.sample_rate)
+                .with_context(|| format!("run {}", self.id))?,
+            speed: self.speed,
+            condition: self.condition,
+        })
+    }
+}
+
+/// What `model` says of each run from its sample.
+pub(crate) fn judge_all<'a>(
+    model: &FieldModel,
+    runs: impl IntoIterator<Item = (&'a FieldRun, &'a Sample)>,
+) -> Result<Vec<Judged>> {
+    runs.into_iter()
+        .map(|(run, s)| {
+            let v: FieldVerdict = model.judge(&s.features, run.drive())?;
+            Ok(Judged {
+                run: run.clone(),
+                predicted: v.condition(),
+                unknown: v.unknown,
+                confidence: v.confidence,
+            })
+        })
+        .collect()
+}
+
+/// Every run simulated and its features extracted, in parallel, one FMU
+/// instance per run.
+pub(crate) fn sample_runs(
+    plan: &FieldPlan,
+    fmu: &Fmu,
+    nominal: &Nominal,
+    runs: &[FieldRun],
+    what: &str,
+) -> Result<Vec<Sample>> {
+    let bar = crate::progress::bar(runs.len(), what);
+    let samples = runs
+        .par_iter()
+        .map(|run| {
+            let s = run.sample(plan, fmu, nominal);
+            bar.inc(1);
+            s
+        })
+        .collect::<Result<Vec<_>>>();
+    bar.finish_and_clear();
+    samples
+}
