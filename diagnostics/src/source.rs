@@ -121,20 +121,33 @@ impl Source {
     /// system where it was not set (its car keeps what its FMU has inside
     /// the archive, unread here).
     pub fn start_value(&self, name: &str) -> Result<Option<f64>> {
-        let set = self
-            .set()
+        Ok(self.start_values(&[name])?[0])
+    }
+
+    /// [`Source::start_value`] of each of `names`, the FMU opened at most
+    /// once.
+    fn start_values(&self, names: &[&str]) -> Result<Vec<Option<f64>>> {
+        let set = |name: &str| {
+            self.set()
+                .iter()
+                .rev()
+                .find(|(n, _)| n == name || n.rsplit_once('.').is_some_and(|(_, n)| n == name))
+                .map(|(_, v)| *v)
+        };
+        let given: Vec<Option<f64>> = names.iter().map(|n| set(n)).collect();
+        let own = match self {
+            Source::Fmu { path, .. } if given.iter().any(Option::is_none) => {
+                Fmu::open(path)?.start_values()
+            }
+            _ => Vec::new(),
+        };
+        Ok(names
             .iter()
-            .rev()
-            .find(|(n, _)| n == name || n.rsplit_once('.').is_some_and(|(_, n)| n == name));
-        Ok(match (set, self) {
-            (Some((_, v)), _) => Some(*v),
-            (None, Source::Fmu { path, .. }) => Fmu::open(path)?
-                .start_values()
-                .into_iter()
-                .find(|(n, _)| n == name)
-                .map(|(_, v)| v),
-            (None, _) => None,
-        })
+            .zip(given)
+            .map(|(name, given)| {
+                given.or_else(|| own.iter().find(|(n, _)| n == name).map(|(_, v)| *v))
+            })
+            .collect())
     }
 
     /// The forward speed of a run: its `V`.
@@ -156,11 +169,8 @@ impl Source {
         if self.is_csv() {
             return Ok(None);
         }
-        let (corner, component, reduction) = (
-            self.start_value("fault_corner")?,
-            self.start_value("fault_component")?,
-            self.start_value("fault_reduction")?,
-        );
+        let values = self.start_values(&["fault_corner", "fault_component", "fault_reduction"])?;
+        let (corner, component, reduction) = (values[0], values[1], values[2]);
         Ok(corner
             .zip(component)
             .zip(reduction)
