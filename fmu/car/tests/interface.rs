@@ -102,6 +102,28 @@ fn variable_table_is_consistent() {
     }
 }
 
+/// Outputs are cached between sets; every set, with the table's own setter
+/// or a row's custom one, must leave none of them stale.
+#[test]
+fn outputs_follow_every_set_before_the_next_step() {
+    let mut s = Slave::<Fmu>::new(false).unwrap();
+    // 50 m along the road at the paper's 10 m/s, where a rough road is not 0.
+    s.setup_experiment(5.0, None).unwrap();
+    s.enter_initialization_mode().unwrap();
+    let near = |a: f64, b: f64| (a - b).abs() < 1e-12;
+    assert!(near(get(&mut s, "road1"), 0.0), "the paper's sine is at 0");
+    s.set_real(&[vr("road_ext1")], &[0.01]).unwrap();
+    assert!(near(get(&mut s, "road1"), 0.01), "an input");
+    s.set_real(&[vr("step_height"), vr("step_time")], &[0.02, 5.0])
+        .unwrap();
+    assert!(near(get(&mut s, "road1"), 0.03), "parameters");
+    s.set_integer(&[vr("road_class")], &[5]).unwrap();
+    let rough = get(&mut s, "road1");
+    assert!((rough - 0.03).abs() > 1e-6, "road_class: road1 = {rough}");
+    s.set_integer(&[vr("road_seed")], &[7]).unwrap();
+    assert_ne!(get(&mut s, "road1"), rough, "road_seed, set its own way");
+}
+
 #[test]
 fn start_values_are_table_1() {
     let s = running();

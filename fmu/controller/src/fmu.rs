@@ -2,7 +2,7 @@
 //! outputs named as the car's inputs they drive. Value references:
 //! parameters from 0, inputs from 100, outputs from 200.
 
-use fmi2_export::{Causality, Model, ModelInfo, StepLimits, Unit, Variable, si};
+use fmi2_export::{Model, ModelInfo, StepLimits, Unit, Variable, si};
 
 use crate::{CORNERS, Skyhook};
 
@@ -22,158 +22,47 @@ impl Controller {
     }
 }
 
-macro_rules! gain {
-    ($name:literal, $vr:literal, $unit:literal, $desc:literal, $field:ident) => {
-        Variable::real(
-            $name,
-            $vr,
-            Causality::Parameter,
-            $unit,
-            $desc,
-            |c: &Controller| c.law.$field,
-            Some(|c: &mut Controller, v| c.law.$field = v),
-        )
-    };
-}
-
-macro_rules! input {
-    ($name:literal, $vr:literal, $desc:literal, $field:ident[$i:literal]) => {
-        Variable::real(
-            $name,
-            $vr,
-            Causality::Input,
-            "m/s",
-            $desc,
-            |c: &Controller| c.$field[$i],
-            Some(|c: &mut Controller, v| c.$field[$i] = v),
-        )
-    };
-}
-
-macro_rules! force {
-    ($name:literal, $vr:literal, $desc:literal, $i:literal) => {
-        Variable::real(
-            $name,
-            $vr,
-            Causality::Output,
-            "N",
-            $desc,
-            |c: &Controller| c.forces()[$i],
-            None,
-        )
-    };
-}
-
 /// Velocities an input may take, m/s: far beyond any car's.
-const VELOCITY: (Option<f64>, Option<f64>) = (Some(-1e3), Some(1e3));
+const MAX_SPEED: f64 = 1e3;
 
-static VARIABLES: &[Variable<Controller>] = &[
-    gain!(
-        "c_sky",
-        0,
-        "N.s/m",
-        "Skyhook damping: of the body's vertical velocity above each wheel",
-        c_sky
-    )
-    .range(Some(0.0), Some(1e6)),
-    gain!(
-        "c_ground",
-        1,
-        "N.s/m",
-        "Groundhook damping: of each wheel's vertical velocity",
-        c_ground
-    )
-    .range(Some(0.0), Some(1e6)),
-    gain!(
-        "force_limit",
-        2,
-        "N",
-        "Largest force an actuator gives",
-        force_limit
-    )
-    .range(Some(0.0), Some(1e6)),
-    Variable::boolean(
-        "enabled",
-        3,
-        Causality::Parameter,
-        "false: every force is 0, the passive car in the same system",
-        |c: &Controller| c.law.enabled,
-        Some(|c: &mut Controller, v| c.law.enabled = v),
-    ),
-    input!(
-        "vel_corner1",
-        100,
-        "Body vertical velocity above the front-left wheel",
-        vel_corner[0]
-    )
-    .range(VELOCITY.0, VELOCITY.1),
-    input!(
-        "vel_corner2",
-        101,
-        "Body vertical velocity above the front-right wheel",
-        vel_corner[1]
-    )
-    .range(VELOCITY.0, VELOCITY.1),
-    input!(
-        "vel_corner3",
-        102,
-        "Body vertical velocity above the rear-left wheel",
-        vel_corner[2]
-    )
-    .range(VELOCITY.0, VELOCITY.1),
-    input!(
-        "vel_corner4",
-        103,
-        "Body vertical velocity above the rear-right wheel",
-        vel_corner[3]
-    )
-    .range(VELOCITY.0, VELOCITY.1),
-    input!(
-        "defl_rate1",
-        104,
-        "Suspension deflection rate, front left",
-        defl_rate[0]
-    )
-    .range(VELOCITY.0, VELOCITY.1),
-    input!(
-        "defl_rate2",
-        105,
-        "Suspension deflection rate, front right",
-        defl_rate[1]
-    )
-    .range(VELOCITY.0, VELOCITY.1),
-    input!(
-        "defl_rate3",
-        106,
-        "Suspension deflection rate, rear left",
-        defl_rate[2]
-    )
-    .range(VELOCITY.0, VELOCITY.1),
-    input!(
-        "defl_rate4",
-        107,
-        "Suspension deflection rate, rear right",
-        defl_rate[3]
-    )
-    .range(VELOCITY.0, VELOCITY.1),
-    force!(
-        "f1",
-        200,
-        "Actuator force, front left (positive: body up, wheel down)",
-        0
-    ),
-    force!("f2", 201, "Actuator force, front right", 1),
-    force!("f3", 202, "Actuator force, rear left", 2),
-    force!("f4", 203, "Actuator force, rear right", 3),
-    Variable::boolean(
-        "saturated",
-        204,
-        Causality::Output,
-        "Whether any actuator is at its force limit",
-        |c: &Controller| c.law.saturated(&c.vel_corner, &c.defl_rate),
-        None,
-    ),
-];
+fmi2_export::variables! {
+    static VARIABLES: [Controller] as c;
+
+    /// Skyhook damping: of the body's vertical velocity above each wheel
+    parameter c_sky #0 (unit = "N.s/m", min = 0.0, max = 1e6) = c.law.c_sky;
+    /// Groundhook damping: of each wheel's vertical velocity
+    parameter c_ground #1 (unit = "N.s/m", min = 0.0, max = 1e6) = c.law.c_ground;
+    /// Largest force an actuator gives
+    parameter force_limit #2 (unit = "N", min = 0.0, max = 1e6) = c.law.force_limit;
+    /// false: every force is 0, the passive car in the same system
+    parameter enabled #3: bool = c.law.enabled;
+    /// Body vertical velocity above the front-left wheel
+    input vel_corner1 #100 (unit = "m/s", min = -MAX_SPEED, max = MAX_SPEED) = c.vel_corner[0];
+    /// Body vertical velocity above the front-right wheel
+    input vel_corner2 #101 (unit = "m/s", min = -MAX_SPEED, max = MAX_SPEED) = c.vel_corner[1];
+    /// Body vertical velocity above the rear-left wheel
+    input vel_corner3 #102 (unit = "m/s", min = -MAX_SPEED, max = MAX_SPEED) = c.vel_corner[2];
+    /// Body vertical velocity above the rear-right wheel
+    input vel_corner4 #103 (unit = "m/s", min = -MAX_SPEED, max = MAX_SPEED) = c.vel_corner[3];
+    /// Suspension deflection rate, front left
+    input defl_rate1 #104 (unit = "m/s", min = -MAX_SPEED, max = MAX_SPEED) = c.defl_rate[0];
+    /// Suspension deflection rate, front right
+    input defl_rate2 #105 (unit = "m/s", min = -MAX_SPEED, max = MAX_SPEED) = c.defl_rate[1];
+    /// Suspension deflection rate, rear left
+    input defl_rate3 #106 (unit = "m/s", min = -MAX_SPEED, max = MAX_SPEED) = c.defl_rate[2];
+    /// Suspension deflection rate, rear right
+    input defl_rate4 #107 (unit = "m/s", min = -MAX_SPEED, max = MAX_SPEED) = c.defl_rate[3];
+    /// Actuator force, front left (positive: body up, wheel down)
+    output f1 #200 (unit = "N") = c.forces()[0];
+    /// Actuator force, front right
+    output f2 #201 (unit = "N") = c.forces()[1];
+    /// Actuator force, rear left
+    output f3 #202 (unit = "N") = c.forces()[2];
+    /// Actuator force, rear right
+    output f4 #203 (unit = "N") = c.forces()[3];
+    /// Whether any actuator is at its force limit
+    output saturated #204: bool = c.law.saturated(&c.vel_corner, &c.defl_rate);
+}
 
 static UNITS: &[Unit] = &[si::M_PER_S, si::N, si::N_S_PER_M];
 
@@ -200,10 +89,6 @@ impl Model for Controller {
         self.time = time;
     }
 
-    fn validate(&self) -> Result<(), String> {
-        Ok(())
-    }
-
     fn time(&self) -> f64 {
         self.time
     }
@@ -218,19 +103,5 @@ impl Model for Controller {
     fn do_step(&mut self, h: f64, _event: &mut dyn FnMut(String)) -> Result<(), String> {
         self.time += h;
         Ok(())
-    }
-
-    fn hidden_state(&self) -> Vec<f64> {
-        vec![self.time]
-    }
-
-    fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String> {
-        match values {
-            [time] if time.is_finite() => {
-                self.time = *time;
-                Ok(())
-            }
-            _ => Err("expected one finite time".into()),
-        }
     }
 }

@@ -25,6 +25,8 @@ pub mod ffi;
 pub mod si;
 mod slave;
 mod table;
+#[doc(hidden)]
+pub mod variables;
 
 pub use slave::{Call, Category, Fail, Failed, LogRecord, Mode, Slave, Snapshot};
 pub use table::Table;
@@ -105,12 +107,12 @@ pub struct Variable<M> {
 }
 
 impl<M> Variable<M> {
-    /// A variable without a range: see [`Variable::range`].
+    /// A variable without a unit or range: see the builder methods, which
+    /// are the keys of a [`variables!`] row.
     pub const fn new(
         name: &'static str,
         vr: u32,
         causality: Causality,
-        unit: &'static str,
         description: &'static str,
         access: Access<M>,
     ) -> Self {
@@ -118,7 +120,7 @@ impl<M> Variable<M> {
             name,
             vr,
             causality,
-            unit,
+            unit: "",
             min: None,
             max: None,
             description,
@@ -126,53 +128,21 @@ impl<M> Variable<M> {
         }
     }
 
-    pub const fn real(
-        name: &'static str,
-        vr: u32,
-        causality: Causality,
-        unit: &'static str,
-        description: &'static str,
-        get: fn(&M) -> f64,
-        set: Option<fn(&mut M, f64)>,
-    ) -> Self {
-        Self::new(
-            name,
-            vr,
-            causality,
-            unit,
-            description,
-            Access::Real { get, set },
-        )
+    /// The unit, one of the model's [`ModelInfo::units`].
+    pub const fn unit(mut self, unit: &'static str) -> Self {
+        self.unit = unit;
+        self
     }
 
-    pub const fn integer(
-        name: &'static str,
-        vr: u32,
-        causality: Causality,
-        description: &'static str,
-        get: fn(&M) -> i32,
-        set: Option<fn(&mut M, i32)>,
-    ) -> Self {
-        let access = Access::Integer { get, set };
-        Self::new(name, vr, causality, "", description, access)
+    /// The least value the importer may set; checked on every set.
+    pub const fn min(mut self, min: f64) -> Self {
+        self.min = Some(min);
+        self
     }
 
-    pub const fn boolean(
-        name: &'static str,
-        vr: u32,
-        causality: Causality,
-        description: &'static str,
-        get: fn(&M) -> bool,
-        set: Option<fn(&mut M, bool)>,
-    ) -> Self {
-        let access = Access::Boolean { get, set };
-        Self::new(name, vr, causality, "", description, access)
-    }
-
-    /// The range the importer may set; checked on every set.
-    pub const fn range(mut self, min: Option<f64>, max: Option<f64>) -> Self {
-        self.min = min;
-        self.max = max;
+    /// The greatest value the importer may set; checked on every set.
+    pub const fn max(mut self, max: f64) -> Self {
+        self.max = Some(max);
         self
     }
 
@@ -224,7 +194,10 @@ pub trait Model: Clone + Default + Send + 'static {
     fn set_start_time(&mut self, time: f64);
 
     /// Checks the parameters before the run (fmi2ExitInitializationMode).
-    fn validate(&self) -> Result<(), String>;
+    /// The default: any values in the table's ranges will do.
+    fn validate(&self) -> Result<(), String> {
+        Ok(())
+    }
 
     /// Starts the run once [`Model::validate`] passed
     /// (fmi2ExitInitializationMode): what the start values fix for the run.
@@ -241,8 +214,21 @@ pub trait Model: Clone + Default + Send + 'static {
     fn do_step(&mut self, h: f64, event: &mut dyn FnMut(String)) -> Result<(), String>;
 
     /// The state that no variable exposes (time, integrator states), so
-    /// that an FMU state can be serialized as variables plus this.
-    fn hidden_state(&self) -> Vec<f64>;
+    /// that an FMU state can be serialized as variables plus this. The
+    /// default is a model whose variables are all its state but the time.
+    fn hidden_state(&self) -> Vec<f64> {
+        vec![self.time()]
+    }
 
-    fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String>;
+    /// Restores what [`Model::hidden_state`] gave. The default restores the
+    /// time through [`Model::set_start_time`].
+    fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String> {
+        match values {
+            [time] if time.is_finite() => {
+                self.set_start_time(*time);
+                Ok(())
+            }
+            _ => Err(format!("expected one finite time, got {values:?}")),
+        }
+    }
 }

@@ -2,8 +2,8 @@
 //! in closed form, with a Real, an Integer and a Boolean of each causality.
 
 use fmi2_export::{
-    Call, Causality, Fail, Mode, Model, ModelInfo, Slave, Snapshot, StepLimits, Table, Unit,
-    Variable, description, si,
+    Access, Call, Causality, Fail, Mode, Model, ModelInfo, Slave, Snapshot, StepLimits, Table,
+    Unit, Variable, description, si,
 };
 
 /// x'' = -(k / m) x, stepped by its exact propagator, so that after any
@@ -47,81 +47,29 @@ impl Spring {
     }
 }
 
-static VARIABLES: &[Variable<Spring>] = &[
-    Variable::real(
-        "k",
-        0,
-        Causality::Parameter,
-        "N/m",
-        "Stiffness",
-        |s: &Spring| s.k,
-        Some(|s: &mut Spring, v| s.k = v),
-    )
-    .range(Some(1e-3), Some(1e3)),
-    Variable::real(
-        "x0",
-        1,
-        Causality::Parameter,
-        "m",
-        "Start position",
-        |s: &Spring| s.x0,
-        Some(|s: &mut Spring, v| {
-            s.x0 = v;
-            s.x = v;
-        }),
-    ),
-    Variable::boolean(
-        "held",
-        2,
-        Causality::Parameter,
-        "The mass is held still",
-        |s: &Spring| s.held,
-        Some(|s: &mut Spring, v| s.held = v),
-    ),
-    Variable::real(
-        "breaks_after",
-        3,
-        Causality::Parameter,
-        "s",
-        "A step ending later breaks",
-        |s: &Spring| s.breaks_after,
-        Some(|s: &mut Spring, v| s.breaks_after = v),
-    ),
-    Variable::real(
-        "push",
-        100,
-        Causality::Input,
-        "N",
-        "Unused input",
-        |s: &Spring| s.push,
-        Some(|s: &mut Spring, v| s.push = v),
-    ),
-    Variable::real(
-        "x",
-        200,
-        Causality::Output,
-        "m",
-        "Position",
-        |s: &Spring| s.x,
-        None,
-    ),
-    Variable::integer(
-        "steps",
-        201,
-        Causality::Output,
-        "Steps taken",
-        |s: &Spring| s.steps,
-        None,
-    ),
-    Variable::boolean(
-        "rising",
-        202,
-        Causality::Output,
-        "Moving up",
-        |s: &Spring| s.v > 0.0,
-        None,
-    ),
-];
+fmi2_export::variables! {
+    static VARIABLES: [Spring] as s;
+
+    /// Stiffness
+    parameter k #0 (unit = "N/m", min = 1e-3, max = 1e3) = s.k;
+    /// Start position
+    parameter x0 #1 (unit = "m") = s.x0, set(v) {
+        s.x0 = v;
+        s.x = v;
+    };
+    /// The mass is held still
+    parameter held #2: bool = s.held;
+    /// A step ending later breaks
+    parameter breaks_after #3 (unit = "s") = s.breaks_after;
+    /// Unused input
+    input push #100 (unit = "N") = s.push;
+    /// Position
+    output x #200 (unit = "m") = s.x;
+    /// Steps taken
+    output steps #201: i32 = s.steps;
+    /// Moving up
+    output rising #202: bool = s.v > 0.0;
+}
 
 static UNITS: &[Unit] = &[si::M, si::N, si::N_PER_M, si::S];
 
@@ -144,10 +92,6 @@ impl Model for Spring {
 
     fn set_start_time(&mut self, time: f64) {
         self.time = time;
-    }
-
-    fn validate(&self) -> Result<(), String> {
-        Ok(())
     }
 
     fn time(&self) -> f64 {
@@ -435,25 +379,30 @@ fn the_table_is_the_standards_but_for_two_stated_choices() {
 #[derive(Clone, Default)]
 struct Clash(Spring);
 
+/// Built by hand: the compiler refuses the clash in a `variables!` table.
 static CLASHING: &[Variable<Clash>] = &[
-    Variable::real(
+    Variable::new(
         "k",
         0,
         Causality::Parameter,
-        "N/m",
         "Stiffness",
-        |s: &Clash| s.0.k,
-        Some(|s: &mut Clash, v| s.0.k = v),
-    ),
-    Variable::real(
+        Access::Real {
+            get: |s: &Clash| s.0.k,
+            set: Some(|s: &mut Clash, v| s.0.k = v),
+        },
+    )
+    .unit("N/m"),
+    Variable::new(
         "x",
         0,
         Causality::Output,
-        "m",
         "Position",
-        |s: &Clash| s.0.x,
-        None,
-    ),
+        Access::Real {
+            get: |s: &Clash| s.0.x,
+            set: None,
+        },
+    )
+    .unit("m"),
 ];
 
 impl Model for Clash {
@@ -463,9 +412,6 @@ impl Model for Clash {
     }
     fn set_start_time(&mut self, time: f64) {
         self.0.set_start_time(time)
-    }
-    fn validate(&self) -> Result<(), String> {
-        Ok(())
     }
     fn time(&self) -> f64 {
         self.0.time

@@ -2,7 +2,7 @@
 //! input, outputs `road1..4`. Value references: parameters from 0, inputs
 //! from 100, outputs from 200.
 
-use fmi2_export::{Causality, Model, ModelInfo, StepLimits, Unit, Variable, si};
+use fmi2_export::{Model, ModelInfo, StepLimits, Unit, Variable, si};
 
 use crate::profile::{Profile, Road};
 use crate::travel::Travel;
@@ -62,124 +62,39 @@ impl RoadFmu {
     }
 }
 
-macro_rules! parameter {
-    ($name:literal, $vr:literal, $unit:literal, $desc:literal, $($field:tt)+) => {
-        Variable::real(
-            $name,
-            $vr,
-            Causality::Parameter,
-            $unit,
-            $desc,
-            |r: &RoadFmu| r.$($field)+,
-            Some(|r: &mut RoadFmu, v| {
-                r.$($field)+ = v;
-                r.touch();
-            }),
-        )
-    };
-}
+fmi2_export::variables! {
+    static VARIABLES: [RoadFmu] as r, then { r.touch() };
 
-macro_rules! height {
-    ($name:literal, $vr:literal, $desc:literal, $i:literal) => {
-        Variable::real(
-            $name,
-            $vr,
-            Causality::Output,
-            "m",
-            $desc,
-            |r: &RoadFmu| r.heights()[$i],
-            None,
-        )
-    };
+    /// Forward speed of the car; the road is read at the distance travelled
+    input V #100 (unit = "m/s", min = 0.01, max = 100.0) = r.travel.speed,
+        set(v) { r.travel.set_speed(v, r.time, r.road.step_time) };
+    /// Front axle to rear axle: the rear wheels meet the front's road a wheelbase further on
+    parameter wheelbase #1 (unit = "m", min = 0.1, max = 20.0) = r.wheelbase;
+    /// Amplitude of the sine road
+    parameter road_amplitude #2 (unit = "m", min = 0.0, max = 1.0) = r.road.amplitude;
+    /// Wavelength of the sine road
+    parameter road_wavelength #3 (unit = "m", min = 0.01, max = 1e4) = r.road.wavelength;
+    /// Height of the road step (negative: a step down)
+    parameter step_height #4 (unit = "m", min = -1.0, max = 1.0) = r.road.step_height;
+    /// Instant the front wheels reach the step; the rear ones meet it a wheelbase further on
+    parameter step_time #5 (unit = "s", min = 0.0, max = MAX_TIME) = r.road.step_time;
+    /// ISO 8608 roughness: 0 none, 1..8 classes A-H (Gd(n0) = 16e-6 * 4^(class - 1) m3)
+    parameter road_class #6 (min = 0.0, max = 8.0): i32 = r.road.class;
+    /// ISO 8608 roughness by its displacement PSD at n0 = 0.1 cycles/m, used when road_class = 0;
+    /// 0: none
+    parameter road_gd0 #7 (unit = "m3", min = 0.0, max = 1.0) = r.road.gd0;
+    /// Seed of the roughness' random phases; the left and right tracks are independent
+    parameter road_seed #8: i32 = r.road.seed as u32 as i32,
+        set(v) { r.road.seed = v as u32 as u64 };
+    /// Road height under the front-left wheel
+    output road1 #200 (unit = "m") = r.heights()[0];
+    /// Road height under the front-right wheel
+    output road2 #201 (unit = "m") = r.heights()[1];
+    /// Road height under the rear-left wheel
+    output road3 #202 (unit = "m") = r.heights()[2];
+    /// Road height under the rear-right wheel
+    output road4 #203 (unit = "m") = r.heights()[3];
 }
-
-static VARIABLES: &[Variable<RoadFmu>] = &[
-    Variable::real(
-        "V",
-        100,
-        Causality::Input,
-        "m/s",
-        "Forward speed of the car; the road is read at the distance travelled",
-        |r: &RoadFmu| r.travel.speed,
-        Some(|r: &mut RoadFmu, v| r.travel.set_speed(v, r.time, r.road.step_time)),
-    )
-    .range(Some(0.01), Some(100.0)),
-    parameter!(
-        "wheelbase",
-        1,
-        "m",
-        "Front axle to rear axle: the rear wheels meet the front's road a wheelbase further on",
-        wheelbase
-    )
-    .range(Some(0.1), Some(20.0)),
-    parameter!(
-        "road_amplitude",
-        2,
-        "m",
-        "Amplitude of the sine road",
-        road.amplitude
-    )
-    .range(Some(0.0), Some(1.0)),
-    parameter!(
-        "road_wavelength",
-        3,
-        "m",
-        "Wavelength of the sine road",
-        road.wavelength
-    )
-    .range(Some(0.01), Some(1e4)),
-    parameter!(
-        "step_height",
-        4,
-        "m",
-        "Height of the road step (negative: a step down)",
-        road.step_height
-    )
-    .range(Some(-1.0), Some(1.0)),
-    parameter!(
-        "step_time",
-        5,
-        "s",
-        "Instant the front wheels reach the step; the rear ones meet it a wheelbase further on",
-        road.step_time
-    )
-    .range(Some(0.0), Some(MAX_TIME)),
-    Variable::integer(
-        "road_class",
-        6,
-        Causality::Parameter,
-        "ISO 8608 roughness: 0 none, 1..8 classes A-H (Gd(n0) = 16e-6 * 4^(class - 1) m3)",
-        |r: &RoadFmu| r.road.class,
-        Some(|r: &mut RoadFmu, v| {
-            r.road.class = v;
-            r.touch();
-        }),
-    )
-    .range(Some(0.0), Some(8.0)),
-    parameter!(
-        "road_gd0",
-        7,
-        "m3",
-        "ISO 8608 roughness by its displacement PSD at n0 = 0.1 cycles/m, used when road_class = 0; 0: none",
-        road.gd0
-    )
-    .range(Some(0.0), Some(1.0)),
-    Variable::integer(
-        "road_seed",
-        8,
-        Causality::Parameter,
-        "Seed of the roughness' random phases; the left and right tracks are independent",
-        |r: &RoadFmu| r.road.seed as u32 as i32,
-        Some(|r: &mut RoadFmu, v| {
-            r.road.seed = v as u32 as u64;
-            r.touch();
-        }),
-    ),
-    height!("road1", 200, "Road height under the front-left wheel", 0),
-    height!("road2", 201, "Road height under the front-right wheel", 1),
-    height!("road3", 202, "Road height under the rear-left wheel", 2),
-    height!("road4", 203, "Road height under the rear-right wheel", 3),
-];
 
 static UNITS: &[Unit] = &[si::M, si::M3, si::M_PER_S, si::S];
 
