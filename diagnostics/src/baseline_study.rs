@@ -8,7 +8,7 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-use crate::field::{FieldPlan, FieldRoad, FieldRun, Target};
+use crate::field::{FieldPlan, FieldRoad, FieldRun, Goals, Target, at_least, at_most};
 use crate::model::baseline::{BaselineParams, BaselineVerdict, DriveInputs, FleetBaseline};
 use crate::model::field::{COMPONENTS, Component, Condition, FieldModel, Sample};
 use crate::noise::{Noise, seeds};
@@ -359,34 +359,37 @@ impl BaselineStudy {
     /// What a car's own baseline must reach: most faults of 20 % and half
     /// of 10 % found, and few false alarms, fleet model and baseline
     /// together.
-    pub fn targets(&self) -> Vec<Target> {
+    pub fn targets(&self, goals: &Goals) -> Vec<Target> {
         let pct = |v: f64| format!("{:.1} %", 100.0 * v);
-        let mut targets: Vec<Target> = [(20.0, 0.8), (10.0, 0.5)]
+        let mut targets: Vec<Target> = goals
+            .baseline_detected
             .iter()
-            .filter_map(|&(reduction, goal)| {
+            .filter_map(|&[reduction, goal]| {
                 let d = self
                     .by_reduction
                     .iter()
                     .find(|d| d.reduction == reduction)?;
+                let (goal, met) = at_least(goal);
                 Some(Target {
                     name: format!(
                         "{reduction} % faults detected with a baseline of {} drives",
                         self.drives
                     ),
-                    goal: format!(">= {:.0} %", 100.0 * goal),
+                    goal,
                     measured: format!("{} of {}", pct(d.detected), d.drives),
-                    met: d.detected >= goal,
+                    met: met(d.detected),
                 })
             })
             .collect();
+        let (goal, met) = at_most(goals.max_baseline_false_alarms);
         targets.push(Target {
             name: format!(
                 "false alarms with a baseline of {} drives, fleet model and baseline together",
                 self.drives
             ),
-            goal: "<= 2 %".into(),
+            goal,
             measured: format!("{} of {}", pct(self.false_alarms), self.healthy_drives),
-            met: self.false_alarms <= 0.02,
+            met: met(self.false_alarms),
         });
         targets
     }

@@ -32,7 +32,8 @@ mod targets;
 pub use metrics::*;
 pub use plan::*;
 pub use runs::*;
-pub use targets::Target;
+pub use targets::{Goals, Target};
+pub(crate) use targets::{at_least, at_most};
 
 /// What the run cost, s.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -124,6 +125,32 @@ pub struct FieldRunOutput {
     pub baseline: (Vec<CarDrive>, Vec<Sample>),
 }
 
+/// The judged runs' figures by `key`, in the order the keys first appear,
+/// each group named by its key.
+fn groups<K: PartialEq + std::fmt::Display>(
+    judged: &[Judged],
+    key: impl Fn(&Judged) -> K,
+) -> Vec<(K, Group)> {
+    let mut keys: Vec<K> = Vec::new();
+    for j in judged {
+        let k = key(j);
+        if !keys.contains(&k) {
+            keys.push(k);
+        }
+    }
+    keys.into_iter()
+        .map(|k| {
+            let members: Vec<&Judged> = judged.iter().filter(|j| key(j) == k).collect();
+            let group = Group {
+                name: k.to_string(),
+                description: String::new(),
+                metrics: Metrics::of(&members),
+            };
+            (k, group)
+        })
+        .collect()
+}
+
 /// Trains and evaluates the field model through `fmu` as `plan` says.
 pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
     plan.check()?;
@@ -173,32 +200,15 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
     let sensors = sensor_study(plan, &fmu, &nominal, &model, &runs)?;
     let examples = examples(plan, &fmu, &nominal)?;
 
-    let groups = |key: &dyn Fn(&Judged) -> String| -> Vec<Group> {
-        let mut names: Vec<String> = Vec::new();
-        for j in &judged {
-            let name = key(j);
-            if !names.contains(&name) {
-                names.push(name);
+    let sets = groups(&judged, |j| j.run.set.clone())
+        .into_iter()
+        .map(|(name, mut g)| {
+            if let Some(set) = plan.evaluation.iter().find(|s| s.name == name) {
+                g.description = set.description.clone();
             }
-        }
-        names
-            .into_iter()
-            .map(|name| {
-                let members: Vec<&Judged> = judged.iter().filter(|j| key(j) == name).collect();
-                Group {
-                    name,
-                    description: String::new(),
-                    metrics: Metrics::of(&members),
-                }
-            })
-            .collect()
-    };
-    let mut sets = groups(&|j| j.run.set.clone());
-    for g in &mut sets {
-        if let Some(set) = plan.evaluation.iter().find(|s| s.name == g.name) {
-            g.description = set.description.clone();
-        }
-    }
+            g
+        })
+        .collect();
     let target_samples: Vec<(&FieldRun, &Sample)> = runs
         .iter()
         .zip(&held_out)
@@ -251,23 +261,12 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
     };
     let all: Vec<&Judged> = judged.iter().collect();
     let reliability = Reliability::of(&in_target);
-    let mut targets = targets::of(&target.metrics, &reliability, &Metrics::of(&all));
-    targets.extend(targets::of_sensors(&sensors));
-    targets.extend(baseline.targets());
-    // Steady speeds in order, then the ramps.
-    let mut drives: Vec<(bool, f64, String)> = Vec::new();
-    for j in &judged {
-        let name = drive_name(j.run.ramp, j.run.speed);
-        if !drives.iter().any(|d| d.2 == name) {
-            drives.push((j.run.ramp.is_some(), j.run.drive().low, name));
-        }
-    }
-    drives.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
-    let by_drive = groups(&|j| drive_name(j.run.ramp, j.run.speed));
-    let by_speed = drives
-        .iter()
-        .filter_map(|d| by_drive.iter().find(|g| g.name == d.2).cloned())
-        .collect();
+    let goals = &plan.goals;
+    let mut targets = targets::of(&target.metrics, &reliability, &Metrics::of(&all), goals);
+    targets.extend(targets::of_sensors(&sensors, goals));
+    targets.extend(baseline.targets(goals));
+    let mut by_speed = groups(&judged, |j| j.run.driven());
+    by_speed.sort_by(|a, b| a.0.order(&b.0));
     let report = FieldReport {
         fmu_guid: fmu.guid().to_string(),
         classes: class_names(),
@@ -287,8 +286,11 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
             metrics: Metrics::of(&outside),
         },
         sets,
-        by_road: groups(&|j| j.run.road.name()),
-        by_speed,
+        by_road: groups(&judged, |j| j.run.road)
+            .into_iter()
+            .map(|g| g.1)
+            .collect(),
+        by_speed: by_speed.into_iter().map(|g| g.1).collect(),
         cost: Cost {
             runs: training.len() + runs.len() + baseline_drives.len() + feedback_runs,
             simulate_training,
@@ -403,7 +405,7 @@ fn examples(plan: &FieldPlan, fmu: &Fmu, nominal: &Nominal) -> Result<Vec<Exampl
             let curves: Vec<Curve> = plan.features.curves(&channels, plan.sensors.sample_rate)?;
             Ok(Example {
                 name: name.to_string(),
-                label: format!("{label}, {} at {speed} m/s", run.road.name()),
+                label: format!("{label}, {} at {speed} m/s", run.road),
                 condition: *condition,
                 frequency: curves[0].frequency.clone(),
                 magnitude: curves.into_iter().map(|c| c.magnitude).collect(),
@@ -449,7 +451,7 @@ impl FieldRunOutput {
                     format!("{:?}", d.role).to_lowercase(),
                     d.run.condition.class().to_string(),
                     d.run.condition.reduction.to_string(),
-                    d.run.road.name(),
+                    d.run.road.to_string(),
                     drive.mean.to_string(),
                     drive.low.to_string(),
                     drive.high.to_string(),
@@ -512,7 +514,7 @@ impl FieldRunOutput {
                 record.push(run.condition.class().to_string());
                 record.push(run.condition.reduction.to_string());
                 record.push(run.set.clone());
-                record.push(run.road.name());
+                record.push(run.road.to_string());
                 record.push(run.speed.to_string());
                 record.push(run.noise.rms.to_string());
                 record.push(run.id.clone());

@@ -14,7 +14,8 @@ use crate::noise::{Noise, seeds};
 use crate::population::Population;
 use crate::scenario::{Road, Sweep, read_toml};
 
-use super::runs::{CAR_STREAM, FieldRun};
+use super::runs::{CAR_STREAM, Drive, FieldRun};
+use super::targets::Goals;
 
 /// A road of the field study.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -26,14 +27,17 @@ pub enum FieldRoad {
     Paper(Road),
 }
 
-impl FieldRoad {
-    pub fn name(self) -> String {
-        match self {
-            FieldRoad::Iso(class) => format!("class {}", iso_letter(class)),
-            FieldRoad::Paper(road) => road.label().to_string(),
+/// Its name in reports: `class C`, or the paper road's label.
+impl std::fmt::Display for FieldRoad {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        match *self {
+            FieldRoad::Iso(class) => write!(f, "class {}", iso_letter(class)),
+            FieldRoad::Paper(road) => f.write_str(road.label()),
         }
     }
+}
 
+impl FieldRoad {
     fn check(self) -> Result<()> {
         match self {
             FieldRoad::Iso(class) if !(1..=8).contains(&class) => {
@@ -177,6 +181,8 @@ pub struct FieldPlan {
     pub baseline: BaselinePlan,
     /// The test of runs fed back, if any.
     pub feedback: Option<FeedbackPlan>,
+    /// What the study must reach.
+    pub goals: Goals,
 }
 
 /// Where the field targets are measured: held-out runs of these road
@@ -309,6 +315,7 @@ impl Default for FieldPlan {
                     &[0.005, 0.02],
                 ),
             }),
+            goals: Goals::default(),
         }
     }
 }
@@ -363,6 +370,7 @@ impl FieldPlan {
             bail!("target.classes must name at least one class");
         }
         self.baseline.check()?;
+        self.goals.check()?;
         if let Some(f) = &self.feedback {
             f.learn.check()?;
             f.test.check()?;
@@ -421,8 +429,8 @@ impl FieldPlan {
                         let id = format!(
                             "{}/{}/{}/{}/{}",
                             set.name,
-                            road.name(),
-                            drive_name(ramp, speed),
+                            road,
+                            Drive::new(ramp, speed),
                             repeat,
                             runs.len()
                         );
@@ -446,14 +454,6 @@ impl FieldPlan {
             }
         }
         runs
-    }
-}
-
-/// A drive's name: its speed, or the ramp's ends.
-pub(super) fn drive_name(ramp: Option<[f64; 2]>, speed: f64) -> String {
-    match ramp {
-        Some([from, to]) => format!("{from}-{to} m/s"),
-        None => format!("{speed} m/s"),
     }
 }
 

@@ -31,10 +31,48 @@ pub struct FieldRun {
     pub car: CarDraw,
 }
 
+/// How a run is driven, m/s: what the study groups runs by, named as its
+/// `Display` says.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Drive {
+    Steady(f64),
+    Ramp([f64; 2]),
+}
+
+impl Drive {
+    /// A ramp if it has one, else the steady `speed`.
+    pub fn new(ramp: Option<[f64; 2]>, speed: f64) -> Self {
+        ramp.map_or(Drive::Steady(speed), Drive::Ramp)
+    }
+
+    /// Steady drives first, then ramps, each kind from its lowest speed up.
+    pub fn order(&self, other: &Drive) -> std::cmp::Ordering {
+        let rank = |d: &Drive| match *d {
+            Drive::Steady(v) => (false, v),
+            Drive::Ramp([from, to]) => (true, from.min(to)),
+        };
+        let (a, b) = (rank(self), rank(other));
+        a.0.cmp(&b.0).then(a.1.total_cmp(&b.1))
+    }
+}
+
+impl std::fmt::Display for Drive {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        match self {
+            Drive::Steady(v) => write!(f, "{v} m/s"),
+            Drive::Ramp([from, to]) => write!(f, "{from}-{to} m/s"),
+        }
+    }
+}
+
 /// Told apart from the roads' and noise's stream, the cars' seeds.
 pub(super) const CAR_STREAM: u64 = 0x9E37_79B9_7F4A_7C15;
 
 impl FieldRun {
+    pub fn driven(&self) -> Drive {
+        Drive::new(self.ramp, self.speed)
+    }
+
     /// The drive's speed: its mean over the part analysed, its lowest and
     /// its highest.
     pub fn drive(&self) -> DriveSpeed {

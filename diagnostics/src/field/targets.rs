@@ -1,6 +1,7 @@
-//! What the study is judged against: each target with the figure
-//! measured for it.
+//! What the study is judged against: the plan's goals, and each target
+//! with the figure measured for it.
 
+use anyhow::{Result, bail};
 use serde::{Deserialize, Serialize};
 
 use crate::sensor_study::SensorStudy;
@@ -16,82 +17,203 @@ pub struct Target {
     pub met: bool,
 }
 
+/// What the study must reach: data of the plan (its `[goals]` table), each
+/// a bound on a figure it measures. Shares are percent of the runs counted.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Goals {
+    /// Faults of at least 30 % in the target region whose corner and
+    /// component are named right, at least, %.
+    pub min_located_30: f64,
+    /// Healthy cars of the target region called faulty, at most, %.
+    pub max_false_alarms: f64,
+    /// Healthy cars of the target region flagged unknown, at most, %.
+    pub max_healthy_unknown: f64,
+    /// Expected calibration error of the confidence, at most.
+    pub max_calibration_error: f64,
+    /// Verdicts of confidence 0.9 or more that are right, at least, %.
+    pub min_right_at_090: f64,
+    /// Mean absolute error of the severity, faults of at least 30 %, at
+    /// most, percentage points.
+    pub max_severity_error_30: f64,
+    /// Faults of at least 50 % anywhere called healthy and not unknown, at
+    /// most.
+    pub max_missed_50: usize,
+    /// Injected sensor faults of the kind found least often that are
+    /// reported as sensor faults, at least, %.
+    pub min_sensor_faults_reported: f64,
+    /// Sound recordings the sensor check calls faulty, at most.
+    pub max_sound_flagged: usize,
+    /// Faulty sensors read as a confident suspension fault, at most.
+    pub max_sensor_faults_misread: usize,
+    /// `[reduction, detected]`: faults of this reduction, %, a car's own
+    /// baseline must detect, at least, %.
+    pub baseline_detected: Vec<[f64; 2]>,
+    /// False alarms of the fleet model and a car's baseline together, at
+    /// most, %.
+    pub max_baseline_false_alarms: f64,
+}
+
+impl Default for Goals {
+    fn default() -> Self {
+        Goals {
+            min_located_30: 95.0,
+            max_false_alarms: 2.0,
+            max_healthy_unknown: 10.0,
+            max_calibration_error: 0.05,
+            min_right_at_090: 90.0,
+            max_severity_error_30: 8.0,
+            max_missed_50: 0,
+            min_sensor_faults_reported: 95.0,
+            max_sound_flagged: 0,
+            max_sensor_faults_misread: 0,
+            baseline_detected: vec![[20.0, 80.0], [10.0, 50.0]],
+            max_baseline_false_alarms: 2.0,
+        }
+    }
+}
+
+impl Goals {
+    pub fn check(&self) -> Result<()> {
+        let percents = [
+            ("min_located_30", self.min_located_30),
+            ("max_false_alarms", self.max_false_alarms),
+            ("max_healthy_unknown", self.max_healthy_unknown),
+            ("min_right_at_090", self.min_right_at_090),
+            (
+                "min_sensor_faults_reported",
+                self.min_sensor_faults_reported,
+            ),
+            ("max_baseline_false_alarms", self.max_baseline_false_alarms),
+        ];
+        let detected = self.baseline_detected.iter().flat_map(|[r, d]| {
+            [
+                ("baseline_detected reduction", *r),
+                ("baseline_detected share", *d),
+            ]
+        });
+        for (name, v) in percents.into_iter().chain(detected) {
+            if !(0.0..=100.0).contains(&v) {
+                bail!("goals.{name} = {v} must be a percentage 0-100");
+            }
+        }
+        for (name, v) in [
+            ("max_calibration_error", self.max_calibration_error),
+            ("max_severity_error_30", self.max_severity_error_30),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                bail!("goals.{name} = {v} must be >= 0");
+            }
+        }
+        Ok(())
+    }
+}
+
+/// `>= 95 %` for a goal of 95 and a share measured as 0.95.
+pub(crate) fn at_least(percent: f64) -> (String, impl Fn(f64) -> bool) {
+    (format!(">= {percent} %"), move |v| v >= percent / 100.0)
+}
+
+/// `<= 2 %` for a goal of 2 and a share measured as 0.02.
+pub(crate) fn at_most(percent: f64) -> (String, impl Fn(f64) -> bool) {
+    (format!("<= {percent} %"), move |v| v <= percent / 100.0)
+}
+
+/// `0`, or `<= 3`, for a count.
+fn at_most_count(n: usize) -> String {
+    match n {
+        0 => "0".into(),
+        n => format!("<= {n}"),
+    }
+}
+
 /// What the field model must reach, against the figures of the target
 /// region, and of every held-out run for the misses.
-pub(super) fn of(region: &Metrics, reliability: &Reliability, all: &Metrics) -> Vec<Target> {
+pub(super) fn of(
+    region: &Metrics,
+    reliability: &Reliability,
+    all: &Metrics,
+    goals: &Goals,
+) -> Vec<Target> {
     let percent = |v: Option<f64>| v.map_or("no runs".into(), |v| format!("{:.1} %", 100.0 * v));
+    let located = at_least(goals.min_located_30);
+    let false_alarms = at_most(goals.max_false_alarms);
+    let healthy_unknown = at_most(goals.max_healthy_unknown);
+    let right = at_least(goals.min_right_at_090);
     vec![
         Target {
             name: "corner and component right, faults >= 30 %".into(),
-            goal: ">= 95 %".into(),
             measured: format!("{} of {}", percent(region.located_30), region.faults_30),
-            met: region.located_30.is_some_and(|v| v >= 0.95),
+            met: region.located_30.is_some_and(&located.1),
+            goal: located.0,
         },
         Target {
             name: "false alarms on healthy cars".into(),
-            goal: "<= 2 %".into(),
             measured: format!(
                 "{} of {}",
                 percent(region.false_alarms),
                 region.healthy_runs
             ),
-            met: region.false_alarms.is_some_and(|v| v <= 0.02),
+            met: region.false_alarms.is_some_and(&false_alarms.1),
+            goal: false_alarms.0,
         },
         Target {
             name: "healthy cars flagged unknown".into(),
-            goal: "<= 10 %".into(),
             measured: format!(
                 "{} of {}",
                 percent(region.healthy_unknown),
                 region.healthy_runs
             ),
-            met: region.healthy_unknown.is_some_and(|v| v <= 0.10),
+            met: region.healthy_unknown.is_some_and(&healthy_unknown.1),
+            goal: healthy_unknown.0,
         },
         Target {
             name: "expected calibration error of the confidence".into(),
-            goal: "<= 0.05".into(),
+            goal: format!("<= {}", goals.max_calibration_error),
             measured: format!("{:.3}", reliability.ece),
-            met: reliability.ece <= 0.05,
+            met: reliability.ece <= goals.max_calibration_error,
         },
         Target {
             name: "verdicts of confidence >= 0.9 that are right".into(),
-            goal: ">= 90 %".into(),
             measured: format!(
                 "{} of {}",
                 percent(reliability.right_at_090),
                 reliability.runs_at_090
             ),
-            met: reliability.right_at_090.is_none_or(|v| v >= 0.9),
+            met: reliability.right_at_090.is_none_or(&right.1),
+            goal: right.0,
         },
         Target {
             name: "severity error (mean absolute), faults >= 30 %".into(),
-            goal: "<= 8 points".into(),
+            goal: format!("<= {} points", goals.max_severity_error_30),
             measured: region
                 .severity_mae_30
                 .map_or("no runs".into(), |v| format!("{v:.1} points")),
-            met: region.severity_mae_30.is_some_and(|v| v <= 8.0),
+            met: region
+                .severity_mae_30
+                .is_some_and(|v| v <= goals.max_severity_error_30),
         },
         Target {
             name: "faults >= 50 % called healthy, not flagged unknown, anywhere".into(),
-            goal: "0".into(),
+            goal: at_most_count(goals.max_missed_50),
             measured: format!("{} of {} runs", all.missed_50, all.runs),
-            met: all.missed_50 == 0,
+            met: all.missed_50 <= goals.max_missed_50,
         },
     ]
 }
 
 /// What the sensor check must reach.
-pub(super) fn of_sensors(s: &SensorStudy) -> Vec<Target> {
+pub(super) fn of_sensors(s: &SensorStudy, goals: &Goals) -> Vec<Target> {
     let runs: usize = s.injections.iter().map(|i| i.runs).sum();
     let share = |i: &crate::sensor_study::InjectionResult| i.reported as f64 / i.runs.max(1) as f64;
     let worst = s
         .injections
         .iter()
         .min_by(|a, b| share(a).total_cmp(&share(b)));
+    let reported = at_least(goals.min_sensor_faults_reported);
     vec![
         Target {
             name: "sensor faults reported as such, the kind found least often".into(),
-            goal: ">= 95 %".into(),
             measured: worst.map_or("no runs".into(), |i| {
                 format!(
                     "{:.1} % of {} ({:?}); {:.1} % of all {runs} named on their channel",
@@ -101,19 +223,106 @@ pub(super) fn of_sensors(s: &SensorStudy) -> Vec<Target> {
                     100.0 * s.named_share()
                 )
             }),
-            met: worst.is_some_and(|i| share(i) >= 0.95),
+            met: worst.is_some_and(|i| reported.1(share(i))),
+            goal: reported.0,
         },
         Target {
             name: "sound recordings called faulty by the sensor check".into(),
-            goal: "0".into(),
+            goal: at_most_count(goals.max_sound_flagged),
             measured: format!("{} of {}", s.sound_flagged.len(), s.sound_runs),
-            met: s.sound_flagged.is_empty(),
+            met: s.sound_flagged.len() <= goals.max_sound_flagged,
         },
         Target {
             name: "a faulty sensor read as a confident suspension fault".into(),
-            goal: "0".into(),
+            goal: at_most_count(goals.max_sensor_faults_misread),
             measured: format!("{} of {runs}", s.confident_suspension_faults()),
-            met: s.confident_suspension_faults() == 0,
+            met: s.confident_suspension_faults() <= goals.max_sensor_faults_misread,
         },
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::field::FieldPlan;
+
+    /// Figures exactly at the default goals, which a goal as a percentage
+    /// must compare as the share it is.
+    fn at_the_goals() -> (Metrics, Reliability, Metrics) {
+        let region = Metrics {
+            located_30: Some(0.95),
+            faults_30: 20,
+            false_alarms: Some(0.02),
+            healthy_unknown: Some(0.1),
+            healthy_runs: 50,
+            severity_mae_30: Some(8.0),
+            ..Metrics::default()
+        };
+        let reliability = Reliability {
+            bins: Vec::new(),
+            ece: 0.05,
+            right_at_090: Some(0.9),
+            runs_at_090: 10,
+            false_alarm_confidence: None,
+        };
+        let all = Metrics {
+            runs: 100,
+            missed_50: 1,
+            ..Metrics::default()
+        };
+        (region, reliability, all)
+    }
+
+    #[test]
+    fn a_target_is_met_or_missed_as_the_plans_goals_say() {
+        let (region, reliability, all) = at_the_goals();
+        let loose = Goals {
+            max_missed_50: 1,
+            ..Goals::default()
+        };
+        let targets = of(&region, &reliability, &all, &loose);
+        assert!(targets.iter().all(|t| t.met), "{targets:#?}");
+        let goals: Vec<&str> = targets.iter().map(|t| t.goal.as_str()).collect();
+        assert_eq!(
+            goals,
+            [
+                ">= 95 %",
+                "<= 2 %",
+                "<= 10 %",
+                "<= 0.05",
+                ">= 90 %",
+                "<= 8 points",
+                "<= 1"
+            ]
+        );
+        let strict = Goals {
+            min_located_30: 96.0,
+            max_false_alarms: 1.0,
+            max_healthy_unknown: 9.0,
+            max_calibration_error: 0.04,
+            min_right_at_090: 91.0,
+            max_severity_error_30: 7.0,
+            max_missed_50: 0,
+            ..Goals::default()
+        };
+        let targets = of(&region, &reliability, &all, &strict);
+        assert!(targets.iter().all(|t| !t.met), "{targets:#?}");
+        assert_eq!(targets[6].goal, "0");
+    }
+
+    #[test]
+    fn a_plan_with_a_goal_that_is_no_percentage_is_refused_by_name() {
+        let plan = FieldPlan {
+            goals: Goals {
+                max_false_alarms: 120.0,
+                ..Goals::default()
+            },
+            ..FieldPlan::default()
+        };
+        let err = plan.check().unwrap_err().to_string();
+        assert!(
+            err.contains("goals.max_false_alarms = 120 must be a percentage 0-100"),
+            "{err}"
+        );
+    }
 }
