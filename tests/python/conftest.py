@@ -1,7 +1,9 @@
-"""Shared fixtures: the bundled FMU and a reference run through fmpy."""
+"""Shared fixtures: the bundled FMU, a reference run through fmpy, and the
+paper run, a small field study and a short tool-chain study by the CLI."""
 
 import os
 import pathlib
+import subprocess
 
 import pyarrow.compute as pc
 import pytest
@@ -9,6 +11,8 @@ import rerun.experimental as rrx
 from fmpy import read_model_description, simulate_fmu
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+BINARY = os.environ.get("DIAGNOSTICS", str(ROOT / "target/debug/diagnostics"))
+FIELD_PLAN = ROOT / "tests/data/field-small.toml"
 
 
 @pytest.fixture(scope="session")
@@ -17,6 +21,56 @@ def fmu():
     if not path.exists():
         pytest.fail(f"{path} is missing: run `cargo xtask bundle` first")
     return str(path)
+
+
+@pytest.fixture(scope="session")
+def paper_dir():
+    directory = pathlib.Path(os.environ.get("PAPER_DIR", ROOT / "target/paper-test"))
+    if not (directory / "report.json").exists():
+        pytest.fail(f"{directory} holds no complete paper run: run `cargo xtask test`")
+    return directory
+
+
+@pytest.fixture(scope="session")
+def field(fmu, tmp_path_factory):
+    """The field study on the small plan."""
+    out = tmp_path_factory.mktemp("field")
+    run = subprocess.run(
+        [BINARY, "field", "--fmu", fmu, "--plan", str(FIELD_PLAN), "--out", str(out)],
+        capture_output=True,
+        text=True,
+    )
+    assert run.returncode == 0, run.stderr
+    return out
+
+
+@pytest.fixture(scope="session")
+def toolchain(fmu, paper_dir, tmp_path_factory):
+    """The tool-chain study at 10 m/s for 10 s, with the paper run's model."""
+    systems = pathlib.Path(fmu).parent.parent / "systems"
+    out = tmp_path_factory.mktemp("toolchain")
+    run = subprocess.run(
+        [
+            BINARY,
+            "toolchain",
+            "--passive",
+            str(systems / "passive.ssp"),
+            "--closed-loop",
+            str(systems / "closed-loop.ssp"),
+            "--model",
+            str(paper_dir / "model.json"),
+            "--speed",
+            "10",
+            "--stop-time",
+            "10",
+            "--out",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+    )
+    assert run.returncode == 0, run.stderr
+    return out
 
 
 @pytest.fixture(scope="session")
@@ -44,7 +98,8 @@ def reference_run(fmu, reduction, steps, h=0.01):
 
 def blueprint_of(path, application_id):
     """The blueprint's views as (kind, name, origin), its named containers
-    and the timeline it opens on, read back by rerun's own reader."""
+    and the timeline it opens on (None if it names none), read back by
+    rerun's own reader."""
     reader = rrx.RrdReader(path)
     (blueprint,) = reader.blueprints()
     assert blueprint.application_id == application_id
@@ -69,11 +124,33 @@ def blueprint_of(path, application_id):
     ]
     panel = store.reader(index="blueprint", contents="/time_panel").to_arrow_table()
     timeline = next(
-        next(v for v in panel.column(c).to_pylist() if v)[0]
-        for c in panel.column_names
-        if c.endswith("TimePanelBlueprint:timeline")
+        (
+            next(v for v in panel.column(c).to_pylist() if v)[0]
+            for c in panel.column_names
+            if c.endswith("TimePanelBlueprint:timeline")
+        ),
+        None,
     )
     return [tuple(v[p] for p in parts) for v in views.values()], names, timeline
+
+
+def view_contents(path):
+    """Each view's name and the entity queries of its contents."""
+    reader = rrx.RrdReader(path)
+    (blueprint,) = reader.blueprints()
+    store = reader.stream(store=blueprint).collect()
+    table = store.reader(
+        index="blueprint",
+        contents={"/view/**": ["ViewBlueprint:display_name", "ViewContents:query"]},
+    ).to_arrow_table()
+    first = lambda column: next(v for v in table.column(column).to_pylist() if v)
+    contents = {}
+    for column in table.column_names:
+        if column.endswith("/ViewContents:ViewContents:query"):
+            view = column.split("/ViewContents:")[0]
+            (name,) = first(f"{view}:ViewBlueprint:display_name")
+            contents[name] = first(column)
+    return contents
 
 
 def count_scalars(store, index, contents):

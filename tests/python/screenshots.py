@@ -1,13 +1,16 @@
-"""docs/viewer-*.png: each tab of the paper recording's default layout in
-the web viewer, in headless Chromium, as a new user sees it.
+"""docs/viewer-*.png: each tab of the paper, field and tool-chain
+recordings' default layouts in the web viewer, in headless Chromium, as a
+new user sees them; and docs/screenshots.json, what they show (shown.py).
 
 Run by `cargo xtask screenshot`, which writes one recording per tab laid out
-with that tab alone (`examples/tab_recordings.rs`: a click sent through the
-DevTools protocol highlights an egui tab but does not select it):
+with that tab alone, and each run's report (`examples/tab_recordings.rs`: a
+click sent through the DevTools protocol highlights an egui tab but does not
+select it):
     python tests/python/screenshots.py VIEWER RECORDINGS_DIR OUT_DIR
 """
 
 import base64
+import json
 import pathlib
 import shutil
 import subprocess
@@ -15,6 +18,7 @@ import sys
 import tempfile
 import time
 
+from shown import SHOWN, digest, picture
 from test_viewer import lines_of, open_chromium, wait_for
 
 
@@ -40,9 +44,19 @@ def shoot(viewer_binary, recording, png):
 
 
 def main(viewer_binary, recordings, out_dir):
-    for recording in sorted(pathlib.Path(recordings).glob("*.rrd")):
-        tab = recording.stem.split("-", 1)[1]
-        shoot(viewer_binary, recording, pathlib.Path(out_dir) / f"viewer-{tab}.png")
+    recordings, out_dir = pathlib.Path(recordings), pathlib.Path(out_dir)
+    record = {}
+    for kind in SHOWN:
+        report = json.load(open(recordings / f"{kind}.json"))
+        pictures = []
+        for recording in sorted(recordings.glob(f"{kind}-*.rrd")):
+            tab = recording.stem.split("-", 2)[2]
+            pictures.append(picture(kind, tab))
+            shoot(viewer_binary, recording, out_dir / pictures[-1])
+        record[kind] = {"report_digest": digest(kind, report), "pictures": pictures}
+    # Written last: a picture run that failed leaves the old record, which
+    # the new pictures' reports no longer match.
+    (out_dir / "screenshots.json").write_text(json.dumps(record, indent=2) + "\n")
 
 
 if __name__ == "__main__":

@@ -19,23 +19,13 @@ from fmpy.util import write_csv
 from sklearn.neural_network import MLPClassifier
 from sklearn.preprocessing import StandardScaler
 
-from conftest import ROOT, blueprint_of, count_scalars
-
-BINARY = os.environ.get("DIAGNOSTICS", str(ROOT / "target/debug/diagnostics"))
-PLAN = ROOT / "tests/data/field-small.toml"
+from conftest import BINARY, ROOT, blueprint_of, count_scalars
+from conftest import FIELD_PLAN as PLAN
 CHANNELS = [f"acc_corner{i}" for i in range(1, 5)] + [f"acc_wheel{i}" for i in range(1, 5)]
 
 
 def diagnostics(*args):
     return subprocess.run([BINARY, *map(str, args)], capture_output=True, text=True)
-
-
-@pytest.fixture(scope="module")
-def field(fmu, tmp_path_factory):
-    out = tmp_path_factory.mktemp("field")
-    run = diagnostics("field", "--fmu", fmu, "--plan", PLAN, "--out", out)
-    assert run.returncode == 0, run.stderr
-    return out
 
 
 def test_the_field_run_writes_everything_and_its_figures_are_sane(field):
@@ -184,18 +174,69 @@ def test_the_field_recording_opens_on_a_tab_per_topic_and_every_view_shows_data(
     # The feature space in 3-D, a curve plot per corner, the confusion
     # image, two documents.
     kinds = sorted(kind for kind, _, _ in views)
-    assert kinds == ["2D", "3D"] + ["TextDocument"] * 2 + ["TimeSeries"] * 4, views
-    assert timeline == "frequency_centihertz"
+    assert kinds == ["2D"] * 5 + ["3D"] + ["TextDocument"] * 2, views
+    # Nothing lies on a timeline, so none is opened and the panel is hidden.
+    assert timeline is None
     store = rrx.RrdReader(path).stream().collect()
     paths = set(store.schema().entity_paths())
     for kind, name, origin in views:
         assert any(p == origin or p.startswith(origin + "/") for p in paths), f"'{name}' shows nothing"
-        if kind == "TimeSeries":
-            assert count_scalars(store, timeline, origin + "/**") > 0, name
     summary = json.load(open(field / "report.json"))["recording"]
     # Four examples (healthy, half a spring, damper or tyre gone) of four
-    # corners, 128 bins above 0 Hz each.
-    assert count_scalars(store, timeline, "/field/**") == summary["spectrum_samples"] == 4 * 4 * 128
+    # corners, 128 bins above 0 Hz each, each corner's a chart.
+    examples = ["healthy", "spring_50", "damper_50", "tyre_50"]
+    points = 0
+    for corner in range(1, 5):
+        chart = chart_of(store, f"/field/transmissibility/corner{corner}")
+        assert sorted(chart["curves"]) == sorted(examples)
+        assert all(len(c) == 128 for c in chart["curves"].values())
+        points += sum(len(c) for c in chart["curves"].values())
+        check_chart(chart)
+    assert points == summary["spectrum_samples"] == 4 * 4 * 128
+
+
+def chart_of(store, base):
+    """A frequency chart's curves (name: points), tick labels, legend."""
+    table = store.reader(index=None, contents=f"{base}/**").to_arrow_table()
+    value = lambda column: next(v for v in table.column(column).to_pylist() if v)
+    curves, chart = {}, {}
+    for column in table.column_names:
+        entity, _, component = column.partition(":")
+        name = entity.removeprefix(base + "/")
+        if component == "LineStrips2D:strips" and name != "axes":
+            (curves[name],) = value(column)
+    chart["curves"] = curves
+    chart["ticks"] = value(f"{base}/ticks:Points2D:labels")
+    chart["tick_at"] = value(f"{base}/ticks:Points2D:positions")
+    chart["legend"] = value(f"{base}/legend:Points2D:labels")
+    return chart
+
+
+def check_chart(chart):
+    # Log10 of the frequency rightwards, of the magnitude upwards (y down).
+    # Each tick stands a whole number of its axis's decades from the 1 Hz
+    # and the magnitude-1 tick.
+    at = dict(zip(chart["ticks"], chart["tick_at"]))
+    assert "1 Hz" in at and "10 Hz" in at and "1" in at and "0.1" in at, chart["ticks"]
+    x_decade, x_one = at["10 Hz"][0] - at["1 Hz"][0], at["1 Hz"][0]
+    y_decade, y_one = at["0.1"][1] - at["1"][1], at["1"][1]
+    assert x_decade > 0 and y_decade > 0, "rightwards and upwards"
+    xs = [p[0] for c in chart["curves"].values() for p in c]
+    assert min(xs) < x_one < max(xs), "from below 1 Hz to above it"
+    for label, (x, y) in at.items():
+        if label.endswith(" Hz"):
+            assert abs(x - x_one - x_decade * np.log10(float(label.removesuffix(" Hz")))) < 1e-5, label
+            assert min(xs) <= x <= max(xs), label
+        else:
+            assert abs(y - y_one + y_decade * np.log10(float(label))) < 1e-5, label
+    for name, curve in chart["curves"].items():
+        # The spectra's bins run from 100/256 Hz to Nyquist, 50 Hz.
+        assert abs(curve[-1][0] - at["50 Hz"][0]) < 1e-5, name
+        assert abs(curve[0][0] - x_one - x_decade * np.log10(100 / 256)) < 1e-5, name
+        # The body follows its wheel below the body modes and not above
+        # wheel hop: each curve falls, which is upwards on screen.
+        assert curve[0][1] < curve[-1][1], name
+    assert len(chart["legend"]) == len(chart["curves"])
 
 
 def simulated_csv(fmu, path, interval=0.01, seconds=30.0, **start):
@@ -612,4 +653,6 @@ def test_a_diagnosis_recording_holds_the_channels_curves_and_verdict(field, fmu,
     # 30 s at 100 Hz, time 0 included, for each of the eight channels.
     assert count_scalars(store, "sim_time", "/diagnosis/**") == 8 * 3001
     for corner in range(1, 5):
-        assert count_scalars(store, "frequency_centihertz", f"/field/transmissibility/corner{corner}") == 128
+        chart = chart_of(store, f"/field/transmissibility/corner{corner}")
+        assert [len(c) for c in chart["curves"].values()] == [128]
+        check_chart(chart)

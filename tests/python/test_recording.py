@@ -11,17 +11,13 @@ import pyarrow.compute as pc
 import pytest
 import rerun.experimental as rrx
 
-from conftest import ROOT, blueprint_of, count_scalars
+from conftest import ROOT, blueprint_of, count_scalars, view_contents
 
 
 @pytest.fixture(scope="module")
-def paper():
-    directory = pathlib.Path(os.environ.get("PAPER_DIR", ROOT / "target/paper-test"))
-    report = directory / "report.json"
-    if not report.exists():
-        pytest.fail(f"{directory} holds no complete paper run: run `cargo xtask test`")
-    summary = json.load(open(report))["recording"]
-    path = directory / "recording.rrd"
+def paper(paper_dir):
+    summary = json.load(open(paper_dir / "report.json"))["recording"]
+    path = paper_dir / "recording.rrd"
     return path, summary, rrx.RrdReader(path).stream().collect()
 
 
@@ -100,9 +96,9 @@ def test_the_blueprint_has_a_tab_per_topic_and_every_view_shows_data(paper):
     assert {"Traces", "Clusters and outliers", "Training", "Health", "Tables"} <= set(containers)
     assert timeline == "sim_time"
     kinds = sorted(kind for kind, _, _ in views)
-    # 5 time series, 3 spatial 2-D, 1 3-D, 5 bar charts, 7 documents.
-    assert len(views) == 21, views
-    assert kinds.count("TimeSeries") == 5 and kinds.count("BarChart") == 5, kinds
+    # 9 time series, 3 spatial 2-D, 1 3-D, 5 bar charts, 7 documents.
+    assert len(views) == 25, views
+    assert kinds.count("TimeSeries") == 9 and kinds.count("BarChart") == 5, kinds
     paths = set(store.schema().entity_paths())
     for kind, name, origin in views:
         under = [p for p in paths if p == origin or p.startswith(origin + "/")]
@@ -110,6 +106,25 @@ def test_the_blueprint_has_a_tab_per_topic_and_every_view_shows_data(paper):
         if kind == "TimeSeries":
             # On the timeline the viewer opens with, so not empty at first.
             assert count_scalars(store, "sim_time", origin + "/**") > 0, name
+
+
+def test_each_trace_plot_holds_one_quantity_in_few_enough_series_to_read(paper):
+    path, _, store = paper
+    traces = {name: q for name, q in view_contents(path).items() if name.endswith(("m/s2", ", m"))}
+    assert len(traces) == 9, traces
+    paths = set(store.schema().entity_paths())
+    for name, queries in traces.items():
+        leaves = {q.removeprefix("+ ").rsplit("/", 1)[1] for q in queries}
+        if name.endswith(", m"):
+            assert leaves == {"road1", "road2", "road3", "road4"}, name
+        else:
+            # Accelerations only: the channel the model reads, as the FMU
+            # gives it or measured.
+            assert leaves in ({"acc_corner1"}, {"measured"}), (name, leaves)
+        # A legend of a few lines leaves the traces in view.
+        assert 1 <= len(queries) <= 4, (name, queries)
+        for q in queries:
+            assert "/" + q.removeprefix("+ ") in paths, (name, q)
 
 
 def test_a_health_recording_holds_the_signal_its_weighting_and_figures(fmu, tmp_path):
@@ -132,31 +147,8 @@ def test_a_health_recording_holds_the_signal_its_weighting_and_figures(fmu, tmp_
     assert count_scalars(store, "sim_time", "/health/running_rms_Wk") == 1901 - 100 + 1
 
 
-def test_a_toolchain_recording_holds_both_systems_seats_and_the_tables(fmu, paper, tmp_path):
-    binary = os.environ.get("DIAGNOSTICS", str(ROOT / "target/debug/diagnostics"))
-    systems = pathlib.Path(fmu).parent.parent / "systems"
-    out_dir = tmp_path / "toolchain"
-    out = subprocess.run(
-        [
-            binary,
-            "toolchain",
-            "--passive",
-            str(systems / "passive.ssp"),
-            "--closed-loop",
-            str(systems / "closed-loop.ssp"),
-            "--model",
-            str(paper[0].parent / "model.json"),
-            "--speed",
-            "10",
-            "--stop-time",
-            "10",
-            "--out",
-            str(out_dir),
-        ],
-        capture_output=True,
-        text=True,
-    )
-    assert out.returncode == 0, out.stderr
+def test_a_toolchain_recording_holds_both_systems_seats_and_the_tables(toolchain):
+    out_dir = toolchain
     path = out_dir / "recording.rrd"
     verify = subprocess.run([rerun_cli(), "rrd", "verify", str(path)], capture_output=True, text=True)
     assert verify.returncode == 0, verify.stdout + verify.stderr
@@ -168,3 +160,13 @@ def test_a_toolchain_recording_holds_both_systems_seats_and_the_tables(fmu, pape
         assert count_scalars(store, "sim_time", seat) == 1001
     summary = json.load(open(out_dir / "report.json"))["recording"]
     assert count_scalars(store, "sim_time", "/toolchain/**") == summary["trace_samples"] == 2002
+    styles = store.reader(index=None, contents="/toolchain/seat/**").to_arrow_table()
+    style = lambda seat, part: styles.column(f"{seat}:SeriesLines:{part}").to_pylist()[0]
+    names = {seat: style(seat, "names") for seat in seats}
+    assert names == {"/toolchain/seat/10ms/passive": ["passive"], "/toolchain/seat/10ms/closed_loop": ["closed loop"]}
+    assert len({tuple(style(seat, "colors")) for seat in seats}) == 2, "the systems' colours differ"
+    views, containers, timeline = blueprint_of(path, "suspension_toolchain")
+    assert {"Seat", "Tables"} <= set(containers) and timeline == "sim_time"
+    assert sorted(kind for kind, _, _ in views) == ["TextDocument"] * 2 + ["TimeSeries"], views
+    for kind, name, origin in views:
+        assert any(p == origin or p.startswith(origin + "/") for p in paths), f"'{name}' shows nothing"

@@ -10,8 +10,9 @@
 //!   `target/paper` (report, dataset, model);
 //! - `toolchain`: bundle, then the tool-chain study of `systems/` into
 //!   `target/toolchain` (the paper model first, if `target/paper` has none);
-//! - `screenshot`: `docs/viewer-*.png`, each tab of the paper recording in
-//!   the web viewer, in headless Chromium;
+//! - `screenshot`: `docs/viewer-*.png`, each tab of the paper, field and
+//!   tool-chain recordings in the web viewer, in headless Chromium, and
+//!   `docs/screenshots.json`, what they show;
 //! - `test`: format and lint checks, bundle, then every test: Rust
 //!   (`cargo test`) and the Python clients in `tests/python` (fmpy,
 //!   libcosimpy, ecospy) from the `.venv` that `.ci/setup` makes.
@@ -322,9 +323,10 @@ fn field() -> Result<(), String> {
         .arg(target_dir().join("field")))
 }
 
-/// `docs/viewer-*.png`: each tab of the paper recording's layout in the web
-/// viewer, in headless Chromium (Debian's, from `.ci/setup`), from one
-/// recording per tab laid out with that tab alone.
+/// `docs/viewer-*.png` and `docs/screenshots.json`: each tab of the paper,
+/// field and tool-chain recordings' layouts in the web viewer, in headless
+/// Chromium (Debian's, from `.ci/setup`), from one recording per tab laid
+/// out with that tab alone; the field study on the tests' small plan.
 fn screenshot() -> Result<(), String> {
     let fmu = bundle()?;
     let recordings = target_dir().join("screenshots");
@@ -339,6 +341,8 @@ fn screenshot() -> Result<(), String> {
             "--",
         ])
         .arg(&fmu)
+        .arg(target_dir().join("systems"))
+        .arg(root().join("tests/data/field-small.toml"))
         .arg(&recordings))?;
     run(cargo().args(["build", "--release", "--package", "viewer"]))?;
     run(Command::new(venv("python")?)

@@ -179,37 +179,49 @@ impl Writer {
         )?;
         self.summary.pca_points += 2 * (training.scores.len() + centroids.len());
 
+        let farthest: Vec<Option<Farthest>> = runs.iter().map(|r| farthest(model, r)).collect();
+        let everything: Vec<&[f64]> = training
+            .scores
+            .iter()
+            .chain(runs.iter().flat_map(|r| &r.verdict.windows_analysed.scores))
+            .map(Vec::as_slice)
+            .collect();
+        let labels = [2, 3].map(|dims| labels_in(runs, &farthest, &everything, dims));
         for (i, run) in runs.iter().enumerate() {
-            self.diagnosed(model, &format!("set{}", i + 1), run)?;
+            let label = [labels[0][i].as_str(), labels[1][i].as_str()];
+            self.diagnosed(model, &format!("set{}", i + 1), run, label)?;
         }
         Ok(())
     }
 
-    /// One diagnosed run: windows inside a cluster, and the outliers with
-    /// one label, on the farthest, so that the view stays readable.
-    fn diagnosed(&mut self, model: &PaperModel, name: &str, run: &Diagnosed) -> Result<()> {
+    /// One diagnosed run: windows inside a cluster, and the outliers, its
+    /// farthest labelled `label` in 2-D and 3-D (empty where another run's
+    /// label names it too).
+    fn diagnosed(
+        &mut self,
+        model: &PaperModel,
+        name: &str,
+        run: &Diagnosed,
+        label: [&str; 2],
+    ) -> Result<()> {
         let w = &run.verdict.windows_analysed;
-        let beyond: Vec<f64> = w.distances.iter().map(|d| model.beyond(d)).collect();
         let (outside, inside): (Vec<usize>, Vec<usize>) =
-            (0..w.scores.len()).partition(|&i| beyond[i] > 0.0);
-        let farthest = outside
-            .iter()
-            .copied()
-            .max_by(|&a, &b| beyond[a].total_cmp(&beyond[b]));
-        let labels: Vec<String> = outside
-            .iter()
-            .map(|&i| {
-                if Some(i) == farthest {
-                    format!("{}: {:.1} beyond a boundary", run.title, beyond[i])
-                } else {
-                    String::new()
-                }
-            })
-            .collect();
+            (0..w.scores.len()).partition(|&i| model.beyond(&w.distances[i]) > 0.0);
+        let farthest = farthest(model, run).map(|f| f.window);
+        let labels = |text: &str| -> Vec<String> {
+            outside
+                .iter()
+                .map(|&i| match Some(i) == farthest {
+                    true => text.to_string(),
+                    false => String::new(),
+                })
+                .collect()
+        };
         let at = |rows: &[usize]| -> Vec<&[f64]> {
             rows.iter().map(|&i| w.scores[i].as_slice()).collect()
         };
         for (base, three) in [(PCA_2D, false), (PCA_3D, true)] {
+            let labels = labels(label[usize::from(three)]);
             let inside_path = self.entity(&format!("{base}/{PCA_TEST_SETS}/{name}"));
             let outside_path = self.entity(&format!("{base}/{PCA_OUTLIERS}/{name}"));
             if three {
@@ -224,7 +236,7 @@ impl Writer {
                     outside_path,
                     &rerun::Points3D::new(at(&outside).into_iter().map(point3))
                         .with_class_ids([OUTLIER_CLASS])
-                        .with_labels(labels.clone())
+                        .with_labels(labels)
                         .with_radii([Radius::new_ui_points(TEST_WINDOW)]),
                 )?;
             } else {
@@ -240,7 +252,7 @@ impl Writer {
                     outside_path,
                     &rerun::Points2D::new(at(&outside).into_iter().map(point2))
                         .with_class_ids([OUTLIER_CLASS])
-                        .with_labels(labels.clone())
+                        .with_labels(labels)
                         .with_radii([Radius::new_ui_points(TEST_WINDOW)])
                         .with_draw_order(3.0),
                 )?;
@@ -248,5 +260,157 @@ impl Writer {
         }
         self.summary.pca_points += 2 * w.scores.len();
         Ok(())
+    }
+}
+
+/// A run's window farthest beyond a cluster's boundary.
+struct Farthest {
+    window: usize,
+    beyond: f64,
+}
+
+fn farthest(model: &PaperModel, run: &Diagnosed) -> Option<Farthest> {
+    let w = &run.verdict.windows_analysed;
+    (0..w.scores.len())
+        .map(|i| Farthest {
+            window: i,
+            beyond: model.beyond(&w.distances[i]),
+        })
+        .filter(|f| f.beyond > 0.0)
+        .max_by(|a, b| a.beyond.total_cmp(&b.beyond))
+}
+
+/// Labels close enough on screen to overlap, within this share of the
+/// view's extent, are written as one.
+const LABELS_APART: f64 = 0.04;
+
+/// A run's farthest outlier, where it lies in the view.
+struct Mark<'a> {
+    title: &'a str,
+    beyond: f64,
+    at: Vec<f64>,
+}
+
+/// Each run's label in the first `dims` principal axes, for a view that
+/// fits `everything` (every point drawn).
+fn labels_in(
+    runs: &[Diagnosed],
+    farthest: &[Option<Farthest>],
+    everything: &[&[f64]],
+    dims: usize,
+) -> Vec<String> {
+    let at = |p: &[f64]| -> Vec<f64> {
+        (0..dims)
+            .map(|d| p.get(d).copied().unwrap_or(0.0))
+            .collect()
+    };
+    let extent = (0..dims)
+        .map(|d| {
+            let (lo, hi) = everything
+                .iter()
+                .map(|p| at(p)[d])
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                    (lo.min(v), hi.max(v))
+                });
+            (hi - lo).powi(2)
+        })
+        .sum::<f64>()
+        .sqrt();
+    let marks: Vec<Option<Mark>> = runs
+        .iter()
+        .zip(farthest)
+        .map(|(run, f)| {
+            let f = f.as_ref()?;
+            Some(Mark {
+                title: &run.title,
+                beyond: f.beyond,
+                at: at(&run.verdict.windows_analysed.scores[f.window]),
+            })
+        })
+        .collect();
+    shared_labels(&marks, extent)
+}
+
+/// Runs whose marks lie within [`LABELS_APART`] of the `extent` of each
+/// other share one label, on the first of them, which names them all; the
+/// others' labels are empty.
+fn shared_labels(marks: &[Option<Mark>], extent: f64) -> Vec<String> {
+    let mut groups: Vec<Vec<&Mark>> = Vec::new();
+    let mut first_of: Vec<Option<usize>> = vec![None; marks.len()];
+    for (i, mark) in marks.iter().enumerate() {
+        let Some(mark) = mark else { continue };
+        let near =
+            |g: &Vec<&Mark>| crate::ml::sq_dist(&mark.at, &g[0].at).sqrt() < LABELS_APART * extent;
+        match groups.iter().position(near) {
+            Some(g) => groups[g].push(mark),
+            None => {
+                first_of[i] = Some(groups.len());
+                groups.push(vec![mark]);
+            }
+        }
+    }
+    first_of
+        .iter()
+        .map(|g| match g {
+            Some(g) => {
+                let named: Vec<String> = groups[*g]
+                    .iter()
+                    .map(|m| format!("{}: {:.1}", m.title, m.beyond))
+                    .collect();
+                format!("{} beyond a boundary", named.join(", "))
+            }
+            None => String::new(),
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn mark(title: &str, beyond: f64, at: [f64; 2]) -> Option<Mark<'_>> {
+        Some(Mark {
+            title,
+            beyond,
+            at: at.to_vec(),
+        })
+    }
+
+    #[test]
+    fn outliers_that_lie_together_share_one_label_that_names_them_all() {
+        let marks = [
+            mark("Set-1", 19.5, [0.0, 0.0]),
+            None,
+            mark("Set-3", 1582.4, [50.0, 50.0]),
+            mark("Set-4", 20.1, [1.0, 0.5]),
+            mark("Set-5", 1592.4, [51.0, 50.0]),
+            mark("Set-6", 2102.7, [80.0, 10.0]),
+        ];
+        let labels = shared_labels(&marks, 100.0);
+        assert_eq!(
+            labels,
+            [
+                "Set-1: 19.5, Set-4: 20.1 beyond a boundary",
+                "",
+                "Set-3: 1582.4, Set-5: 1592.4 beyond a boundary",
+                "",
+                "",
+                "Set-6: 2102.7 beyond a boundary",
+            ]
+        );
+        // In a view 25 times as wide, all lie together on screen.
+        let wide = shared_labels(&marks, 2500.0);
+        assert_eq!(
+            wide[0],
+            "Set-1: 19.5, Set-3: 1582.4, Set-4: 20.1, Set-5: 1592.4, Set-6: 2102.7 beyond a boundary"
+        );
+        assert!(wide[1..].iter().all(String::is_empty));
+        // Zoomed in ten times, each stands alone.
+        let alone = shared_labels(&marks, 10.0);
+        assert_eq!(
+            alone.iter().filter(|l| !l.is_empty()).count(),
+            5,
+            "{alone:?}"
+        );
     }
 }

@@ -67,22 +67,27 @@ pub const HEALTH_FIGURES: &str = "health/figures";
 /// The tool-chain study: the seat acceleration of each system, below
 /// `SEAT` then `{speed}ms/{system}`, and its two tables.
 pub const SEAT: &str = "toolchain/seat";
+/// The seats of both systems at `speed`, m/s.
+pub fn seat(speed: f64) -> String {
+    format!("{SEAT}/{speed}ms")
+}
 pub const RIDE_TABLE: &str = "toolchain/ride";
 pub const VERDICT_TABLE: &str = "toolchain/verdicts";
 
 /// The field study: its feature space (PCA of the model's scaled inputs),
-/// the training cloud and the held-out runs; corner transmissibility
-/// curves, healthy and faulty, below `TRANSMISSIBILITY` then
-/// `corner{n}/{example}`; the confusion matrix and the report.
+/// the training cloud and the held-out runs; a chart of each corner's
+/// transmissibility, healthy and faulty ([`transmissibility`]); the
+/// confusion matrix and the report.
 pub const FIELD_SPACE: &str = "field/feature_space";
 pub const FIELD_TRAINING: &str = "field/feature_space/training";
 pub const FIELD_AXES: &str = "field/feature_space/axes";
 pub const FIELD_HELD_OUT: &str = "field/feature_space/held_out";
 pub const FIELD_UNKNOWN: &str = "field/feature_space/unknown";
-pub const TRANSMISSIBILITY: &str = "field/transmissibility";
-/// The timeline the transmissibility curves lie on: frequency in units of
-/// 0.01 Hz, so that a time-series view plots them with the value upwards.
-pub const FREQUENCY: &str = "frequency_centihertz";
+/// The chart of corner `corner`'s (1-4) transmissibility: a curve per
+/// example, with `axes`, `ticks` and `legend`.
+pub fn transmissibility(corner: usize) -> String {
+    format!("field/transmissibility/corner{corner}")
+}
 pub const FIELD_CONFUSION_IMAGE: &str = "field/confusion_matrix";
 pub const FIELD_CONFUSION_TABLE: &str = "field/confusion_matrix_table";
 pub const FIELD_REPORT: &str = "field/report";

@@ -6,12 +6,14 @@ use std::path::Path;
 
 use anyhow::Result;
 use nalgebra::DMatrix;
+use rerun::blueprint::Blueprint;
 
+use super::chart;
 use super::entities as e;
 use super::{RecordingSummary, save};
 use crate::field::FieldRunOutput;
 use crate::ml::PcaParams;
-use crate::model::field::{FieldModel, FieldVerdict, class_names};
+use crate::model::field::{CORNERS, FieldModel, FieldVerdict, class_names};
 use crate::series::TimeSeries;
 use crate::transmissibility::Curve;
 
@@ -44,97 +46,104 @@ fn class_context() -> rerun::AnnotationContext {
 }
 
 pub fn write(path: &Path, out: &FieldRunOutput, markdown: &str) -> Result<RecordingSummary> {
-    save(
-        path,
-        "suspension_field",
-        Some(super::blueprint::field()),
-        |w| {
-            let model = &out.model;
-            let z = DMatrix::from_fn(model.references.len(), model.input_names.len(), |r, c| {
-                model.references[r].inputs[c]
+    write_with_layout(path, out, markdown, super::blueprint::field())
+}
+
+/// The field recording laid out by `layout`.
+pub fn write_with_layout(
+    path: &Path,
+    out: &FieldRunOutput,
+    markdown: &str,
+    layout: Blueprint,
+) -> Result<RecordingSummary> {
+    save(path, "suspension_field", Some(layout), |w| {
+        let model = &out.model;
+        let z = DMatrix::from_fn(model.references.len(), model.input_names.len(), |r, c| {
+            model.references[r].inputs[c]
+        });
+        let pca = PcaParams { components: 3 }.fit(&z)?;
+        let point =
+            |m: &DMatrix<f64>, i: usize| [m[(i, 0)] as f32, m[(i, 1)] as f32, m[(i, 2)] as f32];
+        let train = pca.transform(&z);
+        let space = w.entity(e::FIELD_SPACE);
+        w.rec.log_static(space, &class_context())?;
+        let reach = (0..train.nrows())
+            .flat_map(|i| point(&train, i))
+            .fold(0.0f32, |m, v| m.max(v.abs()));
+        let axes = w.entity(e::FIELD_AXES);
+        w.rec.log_static(
+            axes,
+            &rerun::Arrows3D::from_vectors([
+                [reach, 0.0, 0.0],
+                [0.0, reach, 0.0],
+                [0.0, 0.0, reach],
+            ])
+            .with_labels(["principal axis 1", "principal axis 2", "principal axis 3"])
+            .with_colors([rerun::Color::from_rgb(110, 110, 110)]),
+        )?;
+        let path = w.entity(e::FIELD_TRAINING);
+        w.rec.log_static(
+            path,
+            &rerun::Points3D::new((0..train.nrows()).map(|i| point(&train, i)))
+                .with_class_ids(model.references.iter().map(|r| r.class as u16))
+                .with_radii([0.03]),
+        )?;
+        let held: Vec<Vec<f64>> = out
+            .held_out
+            .iter()
+            .map(|s| model.scaled(&s.features, s.speed))
+            .collect();
+        let h = DMatrix::from_fn(held.len(), model.input_names.len(), |r, c| held[r][c]);
+        let scores = pca.transform(&h);
+        for (entity, unknown) in [(e::FIELD_HELD_OUT, false), (e::FIELD_UNKNOWN, true)] {
+            let rows: Vec<usize> = (0..out.judged.len())
+                .filter(|&i| out.judged[i].unknown == unknown)
+                .collect();
+            let path = w.entity(entity);
+            let labels = rows.iter().map(|&i| {
+                let j = &out.judged[i];
+                format!(
+                    "{}: {}",
+                    j.run.id,
+                    if j.right() { "right" } else { "wrong" }
+                )
             });
-            let pca = PcaParams { components: 3 }.fit(&z)?;
-            let point =
-                |m: &DMatrix<f64>, i: usize| [m[(i, 0)] as f32, m[(i, 1)] as f32, m[(i, 2)] as f32];
-            let train = pca.transform(&z);
-            let space = w.entity(e::FIELD_SPACE);
-            w.rec.log_static(space, &class_context())?;
-            let reach = (0..train.nrows())
-                .flat_map(|i| point(&train, i))
-                .fold(0.0f32, |m, v| m.max(v.abs()));
-            let axes = w.entity(e::FIELD_AXES);
-            w.rec.log_static(
-                axes,
-                &rerun::Arrows3D::from_vectors([
-                    [reach, 0.0, 0.0],
-                    [0.0, reach, 0.0],
-                    [0.0, 0.0, reach],
-                ])
-                .with_labels(["principal axis 1", "principal axis 2", "principal axis 3"])
-                .with_colors([rerun::Color::from_rgb(110, 110, 110)]),
-            )?;
-            let path = w.entity(e::FIELD_TRAINING);
             w.rec.log_static(
                 path,
-                &rerun::Points3D::new((0..train.nrows()).map(|i| point(&train, i)))
-                    .with_class_ids(model.references.iter().map(|r| r.class as u16))
-                    .with_radii([0.03]),
-            )?;
-            let held: Vec<Vec<f64>> = out
-                .held_out
-                .iter()
-                .map(|s| model.scaled(&s.features, s.speed))
-                .collect();
-            let h = DMatrix::from_fn(held.len(), model.input_names.len(), |r, c| held[r][c]);
-            let scores = pca.transform(&h);
-            for (entity, unknown) in [(e::FIELD_HELD_OUT, false), (e::FIELD_UNKNOWN, true)] {
-                let rows: Vec<usize> = (0..out.judged.len())
-                    .filter(|&i| out.judged[i].unknown == unknown)
-                    .collect();
-                let path = w.entity(entity);
-                let labels = rows.iter().map(|&i| {
-                    let j = &out.judged[i];
-                    format!(
-                        "{}: {}",
-                        j.run.id,
-                        if j.right() { "right" } else { "wrong" }
+                &rerun::Points3D::new(rows.iter().map(|&i| point(&scores, i)))
+                    .with_class_ids(
+                        rows.iter()
+                            .map(|&i| out.judged[i].run.condition.class() as u16),
                     )
-                });
-                w.rec.log_static(
-                    path,
-                    &rerun::Points3D::new(rows.iter().map(|&i| point(&scores, i)))
-                        .with_class_ids(
-                            rows.iter()
-                                .map(|&i| out.judged[i].run.condition.class() as u16),
-                        )
-                        .with_radii([if unknown { 0.09 } else { 0.06 }])
-                        .with_labels(labels)
-                        .with_show_labels(false),
-                )?;
-                w.summary.pca_points += rows.len();
-            }
-            w.summary.pca_points += train.nrows();
-            for example in &out.examples {
-                for (corner, magnitude) in example.magnitude.iter().enumerate() {
-                    let path = format!(
-                        "{}/corner{}/{}",
-                        e::TRANSMISSIBILITY,
-                        corner + 1,
-                        example.name
-                    );
-                    w.curve(&path, &example.frequency, magnitude)?;
-                }
-            }
-            let r = &out.report;
-            w.confusion(
-                e::FIELD_CONFUSION_IMAGE,
-                e::FIELD_CONFUSION_TABLE,
-                &r.classes,
-                &r.target.metrics.confusion,
+                    .with_radii([if unknown { 0.09 } else { 0.06 }])
+                    .with_labels(labels)
+                    .with_show_labels(false),
             )?;
-            w.text(e::FIELD_REPORT, markdown)
-        },
-    )
+            w.summary.pca_points += rows.len();
+        }
+        w.summary.pca_points += train.nrows();
+        for corner in 0..CORNERS {
+            let curves: Vec<chart::Curve> = out
+                .examples
+                .iter()
+                .map(|example| chart::Curve {
+                    name: &example.name,
+                    label: &example.label,
+                    frequency: &example.frequency,
+                    magnitude: &example.magnitude[corner],
+                })
+                .collect();
+            w.chart(&e::transmissibility(corner + 1), &curves)?;
+        }
+        let r = &out.report;
+        w.confusion(
+            e::FIELD_CONFUSION_IMAGE,
+            e::FIELD_CONFUSION_TABLE,
+            &r.classes,
+            &r.target.metrics.confusion,
+        )?;
+        w.text(e::FIELD_REPORT, markdown)
+    })
 }
 
 /// A recording of one field diagnosis: the channels, each corner's
@@ -155,24 +164,14 @@ pub fn write_diagnosis(
             )?;
         }
         for (corner, curve) in curves.iter().enumerate() {
-            let path = format!("{}/corner{}", e::TRANSMISSIBILITY, corner + 1);
-            w.curve(&path, &curve.frequency, &curve.magnitude)?;
+            let measured = chart::Curve {
+                name: "measured",
+                label: "measured, its sensor noise included",
+                frequency: &curve.frequency,
+                magnitude: &curve.magnitude,
+            };
+            w.chart(&e::transmissibility(corner + 1), &[measured])?;
         }
         w.text(e::VERDICT, verdict.text())
     })
-}
-
-impl super::Writer {
-    /// log10 |H| against frequency on the [`e::FREQUENCY`] timeline, above
-    /// 0 Hz.
-    fn curve(&mut self, path: &str, frequency: &[f64], magnitude: &[f64]) -> Result<()> {
-        let (at, values): (Vec<i64>, Vec<f64>) = frequency
-            .iter()
-            .zip(magnitude)
-            .filter(|(f, _)| **f > 0.0)
-            .map(|(f, m)| ((100.0 * f).round() as i64, m.max(1e-12).log10()))
-            .unzip();
-        self.summary.spectrum_samples += self.sequence(path, e::FREQUENCY, &at, &values)?;
-        Ok(())
-    }
 }

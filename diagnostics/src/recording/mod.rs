@@ -8,6 +8,7 @@
 //! - [`field`]: the field model's feature space, features and confusion.
 
 pub mod blueprint;
+mod chart;
 mod clusters;
 pub mod diagnosis;
 pub mod entities;
@@ -34,7 +35,7 @@ pub struct RecordingSummary {
     pub pca_points: usize,
     /// Scalar samples logged on the `reduction_pct` timeline.
     pub exposure_samples: usize,
-    /// Scalar samples logged on the `frequency_centihertz` timeline.
+    /// Points of the curves of the frequency charts.
     #[serde(default)]
     pub spectrum_samples: usize,
     /// Every entity path logged to.
