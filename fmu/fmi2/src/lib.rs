@@ -1,6 +1,7 @@
 //! FMI 2.0 Co-Simulation, written once for any model that implements
-//! [`Model`]. A model hands over a variable table and a way to step; this
-//! crate provides the state machine, the checks, FMU states, the model
+//! [`Model`]. A model hands over a variable table (declared with
+//! [`variables!`], one row per variable) and a way to step; this crate
+//! provides the state machine, the checks, FMU states, the model
 //! description, and (through [`export_fmi2!`]) the C symbols.
 //!
 //! A model crate becomes an FMU in three lines:
