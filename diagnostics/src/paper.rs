@@ -137,19 +137,36 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
     let dataset = Dataset::from_runs(scenario, &runs, &training)?;
     let provenance = Provenance::first_fit(scenario, (Some(fmu.guid().to_string()), None), params)?;
     let measurement = scenario.measurement();
-    let bar = crate::progress::bar(1, "training");
-    let (model, validation) = PaperModel::fit(
-        &dataset,
-        &table,
-        measurement,
-        scenario.features.clone(),
-        params,
-        provenance,
-    )?;
-    bar.finish_and_clear();
-
+    // The runs that do not depend on the model are simulated while it is
+    // fitted, so that neither waits for the other's last thread.
     let tests = scenario.test_runs();
-    let test_runs = measure_runs(&fmu, scenario, &tests, "test sets")?;
+    let feedback_runs = match scenario.feedback_reductions.is_empty() {
+        true => Vec::new(),
+        false => scenario.feedback_runs(),
+    };
+    let (fitted, measured) = rayon::join(
+        || {
+            let bar = crate::progress::bar(1, "training");
+            let fitted = PaperModel::fit(
+                &dataset,
+                &table,
+                measurement,
+                scenario.features.clone(),
+                params,
+                provenance,
+            );
+            bar.finish_and_clear();
+            fitted
+        },
+        || -> Result<_> {
+            Ok((
+                measure_runs(&fmu, scenario, &tests, "test sets")?,
+                measure_runs(&fmu, scenario, &feedback_runs, "feedback")?,
+            ))
+        },
+    );
+    let (model, validation) = fitted?;
+    let (test_runs, feedback_measured) = measured?;
     let mut table4 = Vec::new();
     let mut table5 = Vec::new();
     let mut test_verdicts = Vec::new();
@@ -171,16 +188,22 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
         });
         test_verdicts.push((run.clone(), measured.clone(), verdict));
     }
-    let (learned, feedback) = feed_back(
-        &fmu,
-        scenario,
-        &model,
-        &dataset,
-        &validation,
-        &test_verdicts,
-    )?
-    .unzip();
-    let exposure = crate::exposure::study(&fmu, scenario)?;
+    // The exposure study does not depend on the model either: it fills
+    // the threads the refit's network starts leave idle.
+    let (fed_back, exposure) = rayon::join(
+        || {
+            feed_back(
+                scenario,
+                &model,
+                (&dataset, &validation),
+                (&feedback_runs, &feedback_measured),
+                &test_verdicts,
+            )
+        },
+        || crate::exposure::study(&fmu, scenario),
+    );
+    let (learned, feedback) = fed_back?.unzip();
+    let exposure = exposure?;
     let report = PaperReport {
         fmu_guid: fmu.guid().to_string(),
         runs: runs.len(),
@@ -214,15 +237,15 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
     })
 }
 
-/// Feeds the scenario's feedback runs back into `model`'s training `data`
+/// Feeds the scenario's feedback `runs`, as `measured`, back into
+/// `model`'s training `data` (of which `validation` is the first fit's)
 /// with their true labels, and judges the test sets again; none without
 /// feedback runs.
 fn feed_back(
-    fmu: &Fmu,
     scenario: &Scenario,
     model: &PaperModel,
-    data: &Dataset,
-    validation: &Validation,
+    (data, validation): (&Dataset, &Validation),
+    (runs, measured): (&[Run], &[Measured]),
     tests: &[(Run, Measured, Verdict)],
 ) -> Result<Option<((PaperModel, Dataset), Feedback)>> {
     let labels = &model.labels;
@@ -230,9 +253,7 @@ fn feed_back(
     if reductions.is_empty() {
         return Ok(None);
     }
-    let runs = scenario.feedback_runs();
-    let measured = measure_runs(fmu, scenario, &runs, "feedback")?;
-    let mut added = Dataset::from_runs(scenario, &runs, &measured)?;
+    let mut added = Dataset::from_runs(scenario, runs, measured)?;
     // The scenario's check keeps feedback reductions out of Table 2's gaps.
     for row in &mut added.rows {
         row.learned = labels
