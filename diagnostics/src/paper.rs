@@ -140,10 +140,7 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
     // The runs that do not depend on the model are simulated while it is
     // fitted, so that neither waits for the other's last thread.
     let tests = scenario.test_runs();
-    let feedback_runs = match scenario.feedback_reductions.is_empty() {
-        true => Vec::new(),
-        false => scenario.feedback_runs(),
-    };
+    let feedback_runs = scenario.feedback_runs();
     let (fitted, measured) = rayon::join(
         || {
             let bar = crate::progress::bar(1, "training");

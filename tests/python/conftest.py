@@ -100,10 +100,7 @@ def blueprint_of(path, application_id):
     """The blueprint's views as (kind, name, origin), its named containers
     and the timeline it opens on (None if it names none), read back by
     rerun's own reader."""
-    reader = rrx.RrdReader(path)
-    (blueprint,) = reader.blueprints()
-    assert blueprint.application_id == application_id
-    store = reader.stream(store=blueprint).collect()
+    store = blueprint_store(path, application_id)
     parts = ["class_identifier", "display_name", "space_origin"]
     table = store.reader(
         index="blueprint", contents={"/view/**": [f"ViewBlueprint:{p}" for p in parts]}
@@ -134,11 +131,18 @@ def blueprint_of(path, application_id):
     return [tuple(v[p] for p in parts) for v in views.values()], names, timeline
 
 
-def view_contents(path):
-    """Each view's name and the entity queries of its contents."""
+def blueprint_store(path, application_id=None):
+    """The recording's one blueprint, read back by rerun's own reader."""
     reader = rrx.RrdReader(path)
     (blueprint,) = reader.blueprints()
-    store = reader.stream(store=blueprint).collect()
+    if application_id is not None:
+        assert blueprint.application_id == application_id
+    return reader.stream(store=blueprint).collect()
+
+
+def view_contents(path):
+    """Each view's name and the entity queries of its contents."""
+    store = blueprint_store(path)
     table = store.reader(
         index="blueprint",
         contents={"/view/**": ["ViewBlueprint:display_name", "ViewContents:query"]},

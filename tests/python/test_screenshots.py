@@ -27,11 +27,8 @@ def test_every_picture_is_recorded_and_every_recorded_picture_is_there(record):
 
 @pytest.mark.parametrize("kind", sorted(SHOWN))
 def test_the_pictures_show_the_report_the_code_makes_now(kind, record, request):
-    run = {
-        "paper": lambda: request.getfixturevalue("paper_dir"),
-        "field": lambda: request.getfixturevalue("field"),
-        "toolchain": lambda: request.getfixturevalue("toolchain"),
-    }[kind]()
+    # Each kind's run is a fixture, made only when its kind is tested.
+    run = request.getfixturevalue({"paper": "paper_dir"}.get(kind, kind))
     report = json.load(open(run / "report.json"))
     assert record[kind]["report_digest"] == digest(kind, report), (
         f"docs/viewer-{kind}* show an older {kind} report: run `cargo xtask screenshot`"

@@ -189,25 +189,25 @@ impl Writer {
         let labels = [2, 3].map(|dims| labels_in(runs, &farthest, &everything, dims));
         for (i, run) in runs.iter().enumerate() {
             let label = [labels[0][i].as_str(), labels[1][i].as_str()];
-            self.diagnosed(model, &format!("set{}", i + 1), run, label)?;
+            let at = farthest[i].as_ref().map(|f| f.window);
+            self.diagnosed(model, &format!("set{}", i + 1), run, (at, label))?;
         }
         Ok(())
     }
 
-    /// One diagnosed run: windows inside a cluster, and the outliers, its
-    /// farthest labelled `label` in 2-D and 3-D (empty where another run's
-    /// label names it too).
+    /// One diagnosed run: windows inside a cluster, and the outliers, the
+    /// `farthest` labelled `label` in 2-D and 3-D (empty where another
+    /// run's label names it too).
     fn diagnosed(
         &mut self,
         model: &PaperModel,
         name: &str,
         run: &Diagnosed,
-        label: [&str; 2],
+        (farthest, label): (Option<usize>, [&str; 2]),
     ) -> Result<()> {
         let w = &run.verdict.windows_analysed;
         let (outside, inside): (Vec<usize>, Vec<usize>) =
             (0..w.scores.len()).partition(|&i| model.beyond(&w.distances[i]) > 0.0);
-        let farthest = farthest(model, run).map(|f| f.window);
         let labels = |text: &str| -> Vec<String> {
             outside
                 .iter()
