@@ -2,6 +2,10 @@
 //! softmax output and cross-entropy loss; Glorot-uniform weights and zero
 //! biases; trained by L-BFGS (argmin) for at most 1000 iterations, from
 //! `starts` initial weights, keeping the lowest loss.
+//!
+//! L-BFGS follows the rounding of every loss and gradient, and the trained
+//! network decides the reports' figures: a faster pass must add in the same
+//! order as the one it replaces, or every figure moves.
 
 use anyhow::{Context, Result, bail};
 use std::sync::{Arc, Mutex};
@@ -13,7 +17,7 @@ use argmin::core::{
 };
 use argmin::solver::linesearch::MoreThuenteLineSearch;
 use argmin::solver::quasinewton::LBFGS;
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DMatrixView};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -186,48 +190,73 @@ pub fn parameter_count(sizes: &[usize]) -> usize {
     sizes.windows(2).map(|w| w[1] * w[0] + w[1]).sum()
 }
 
-/// The network's layers as matrices borrowed from a flat parameter vector.
+/// The network's layers as views of a flat parameter vector, which holds
+/// each layer's weights row-major (out x in) and then its biases. Read
+/// column-major, a layer's weights are their transpose (in x out): a batch
+/// times that view is the layer's output, with no copy.
 fn layers<'a>(
     sizes: &'a [usize],
     p: &'a [f64],
-) -> impl Iterator<Item = (DMatrix<f64>, &'a [f64])> + 'a {
+) -> impl Iterator<Item = (DMatrixView<'a, f64>, &'a [f64])> + 'a {
     let mut offset = 0;
     sizes.windows(2).map(move |w| {
         let (n_in, n_out) = (w[0], w[1]);
-        let weights = DMatrix::from_row_slice(n_out, n_in, &p[offset..offset + n_out * n_in]);
+        let transposed = DMatrixView::from_slice(&p[offset..offset + n_out * n_in], n_in, n_out);
         offset += n_out * n_in;
         let bias = &p[offset..offset + n_out];
         offset += n_out;
-        (weights, bias)
+        (transposed, bias)
     })
 }
 
-/// Pre-activations of every layer for a batch (rows = samples).
-fn forward(sizes: &[usize], p: &[f64], x: &DMatrix<f64>) -> Vec<DMatrix<f64>> {
-    let mut zs: Vec<DMatrix<f64>> = Vec::with_capacity(sizes.len() - 1);
-    let mut a = x.clone();
-    let last = sizes.len() - 2;
-    for (l, (w, b)) in layers(sizes, p).enumerate() {
-        let mut z = &a * w.transpose();
-        for mut row in z.row_iter_mut() {
-            row.iter_mut().zip(b).for_each(|(v, bias)| *v += bias);
-        }
-        if l < last {
-            a = z.map(|v| v.max(0.0));
-        }
-        zs.push(z);
-    }
-    zs
+/// A pass forward through the network for a batch (rows = samples).
+struct Forward {
+    /// Every layer's pre-activations.
+    z: Vec<DMatrix<f64>>,
+    /// Every hidden layer's activations.
+    a: Vec<DMatrix<f64>>,
 }
 
-/// Row-wise softmax, stable.
+fn forward(sizes: &[usize], p: &[f64], x: &DMatrix<f64>) -> Forward {
+    let depth = sizes.len() - 1;
+    let mut pass = Forward {
+        z: Vec::with_capacity(depth),
+        a: Vec::with_capacity(depth - 1),
+    };
+    for (l, (weights, bias)) in layers(sizes, p).enumerate() {
+        let input = if l == 0 { x } else { &pass.a[l - 1] };
+        let mut z = input * weights;
+        // A column of a column-major matrix is contiguous: this vectorises.
+        let rows = z.nrows();
+        for (column, b) in z.as_mut_slice().chunks_exact_mut(rows).zip(bias) {
+            column.iter_mut().for_each(|v| *v += b);
+        }
+        if l + 1 < depth {
+            pass.a.push(z.map(|v| v.max(0.0)));
+        }
+        pass.z.push(z);
+    }
+    pass
+}
+
+/// Row-wise softmax, stable; computed a column at a time, each row's
+/// maximum and sum taken over its columns in order.
 fn softmax(z: &DMatrix<f64>) -> DMatrix<f64> {
+    let rows = z.nrows();
     let mut p = z.clone();
-    for mut row in p.row_iter_mut() {
-        let max = row.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        row.iter_mut().for_each(|v| *v = (*v - max).exp());
-        let sum = row.sum();
-        row.iter_mut().for_each(|v| *v /= sum);
+    let mut max = vec![f64::NEG_INFINITY; rows];
+    for column in p.as_slice().chunks_exact(rows) {
+        max.iter_mut().zip(column).for_each(|(m, v)| *m = m.max(*v));
+    }
+    let mut sum = vec![0.0; rows];
+    for column in p.as_mut_slice().chunks_exact_mut(rows) {
+        for ((v, m), s) in column.iter_mut().zip(&max).zip(&mut sum) {
+            *v = (*v - m).exp();
+            *s += *v;
+        }
+    }
+    for column in p.as_mut_slice().chunks_exact_mut(rows) {
+        column.iter_mut().zip(&sum).for_each(|(v, s)| *v /= s);
     }
     p
 }
@@ -242,8 +271,8 @@ pub fn loss_and_gradient(
     alpha: f64,
 ) -> (f64, Vec<f64>) {
     let n = x.nrows() as f64;
-    let zs = forward(sizes, p, x);
-    let probs = softmax(zs.last().expect("at least one layer"));
+    let pass = forward(sizes, p, x);
+    let probs = softmax(pass.z.last().expect("at least one layer"));
     let loss = -y
         .iter()
         .enumerate()
@@ -254,32 +283,35 @@ pub fn loss_and_gradient(
     for (i, &c) in y.iter().enumerate() {
         delta[(i, c)] -= 1.0;
     }
-    delta /= n;
-    let ws: Vec<(DMatrix<f64>, &[f64])> = layers(sizes, p).collect();
-    let mut grads: Vec<(DMatrix<f64>, Vec<f64>)> = Vec::with_capacity(ws.len());
-    for l in (0..ws.len()).rev() {
-        let input = if l == 0 {
-            x.clone()
-        } else {
-            zs[l - 1].map(|v| v.max(0.0))
-        };
-        let gw = delta.transpose() * &input;
-        let gb: Vec<f64> = delta.column_iter().map(|c| c.sum()).collect();
-        grads.push((gw, gb));
+    delta.as_mut_slice().iter_mut().for_each(|d| *d /= n);
+    let mut flat = vec![0.0; p.len()];
+    let mut offset = p.len();
+    for l in (0..sizes.len() - 1).rev() {
+        let (n_in, n_out) = (sizes[l], sizes[l + 1]);
+        offset -= n_out * n_in + n_out;
+        let input = if l == 0 { x } else { &pass.a[l - 1] };
+        let gw = delta.transpose() * input;
+        let (to_w, to_b) = flat[offset..offset + n_out * n_in + n_out].split_at_mut(n_out * n_in);
+        for (row, to) in gw.row_iter().zip(to_w.chunks_exact_mut(n_in)) {
+            to.iter_mut().zip(row.iter()).for_each(|(t, g)| *t = *g);
+        }
+        let rows = delta.nrows();
+        // Each column summed in order, all of them in one sweep so that
+        // their additions overlap.
+        for i in 0..rows {
+            for (to, column) in to_b.iter_mut().zip(delta.as_slice().chunks_exact(rows)) {
+                *to += column[i];
+            }
+        }
         if l > 0 {
-            let mut back = &delta * &ws[l].0;
-            back.zip_apply(&zs[l - 1], |d, z| {
-                if z <= 0.0 {
-                    *d = 0.0
-                }
-            });
+            let weights = DMatrix::from_row_slice(n_out, n_in, &p[offset..offset + n_out * n_in]);
+            let mut back = &delta * weights;
+            // The ReLU passes the error back only where it was active.
+            for (d, z) in back.as_mut_slice().iter_mut().zip(pass.z[l - 1].as_slice()) {
+                *d = if *z <= 0.0 { 0.0 } else { *d };
+            }
             delta = back;
         }
-    }
-    let mut flat = Vec::with_capacity(p.len());
-    for (gw, gb) in grads.into_iter().rev() {
-        flat.extend(gw.transpose().iter().copied()); // row-major
-        flat.extend(gb);
     }
     if alpha == 0.0 {
         return (loss, flat);
@@ -431,6 +463,7 @@ impl Mlp {
     pub fn predict_proba(&self, x: &DMatrix<f64>) -> DMatrix<f64> {
         softmax(
             forward(&self.sizes, &self.weights, x)
+                .z
                 .last()
                 .expect("layers"),
         )
