@@ -209,6 +209,17 @@ fn layers<'a>(
     })
 }
 
+/// A column-major matrix's columns, each contiguous, so that a loop over
+/// one vectorises; none when it has no rows.
+fn columns(m: &DMatrix<f64>) -> std::slice::ChunksExact<'_, f64> {
+    m.as_slice().chunks_exact(m.nrows().max(1))
+}
+
+fn columns_mut(m: &mut DMatrix<f64>) -> std::slice::ChunksExactMut<'_, f64> {
+    let rows = m.nrows().max(1);
+    m.as_mut_slice().chunks_exact_mut(rows)
+}
+
 /// A pass forward through the network for a batch (rows = samples).
 struct Forward {
     /// Every layer's pre-activations.
@@ -226,9 +237,7 @@ fn forward(sizes: &[usize], p: &[f64], x: &DMatrix<f64>) -> Forward {
     for (l, (weights, bias)) in layers(sizes, p).enumerate() {
         let input = if l == 0 { x } else { &pass.a[l - 1] };
         let mut z = input * weights;
-        // A column of a column-major matrix is contiguous: this vectorises.
-        let rows = z.nrows();
-        for (column, b) in z.as_mut_slice().chunks_exact_mut(rows).zip(bias) {
+        for (column, b) in columns_mut(&mut z).zip(bias) {
             column.iter_mut().for_each(|v| *v += b);
         }
         if l + 1 < depth {
@@ -245,17 +254,17 @@ fn softmax(z: &DMatrix<f64>) -> DMatrix<f64> {
     let rows = z.nrows();
     let mut p = z.clone();
     let mut max = vec![f64::NEG_INFINITY; rows];
-    for column in p.as_slice().chunks_exact(rows) {
+    for column in columns(&p) {
         max.iter_mut().zip(column).for_each(|(m, v)| *m = m.max(*v));
     }
     let mut sum = vec![0.0; rows];
-    for column in p.as_mut_slice().chunks_exact_mut(rows) {
+    for column in columns_mut(&mut p) {
         for ((v, m), s) in column.iter_mut().zip(&max).zip(&mut sum) {
             *v = (*v - m).exp();
             *s += *v;
         }
     }
-    for column in p.as_mut_slice().chunks_exact_mut(rows) {
+    for column in columns_mut(&mut p) {
         column.iter_mut().zip(&sum).for_each(|(v, s)| *v /= s);
     }
     p
@@ -295,11 +304,10 @@ pub fn loss_and_gradient(
         for (row, to) in gw.row_iter().zip(to_w.chunks_exact_mut(n_in)) {
             to.iter_mut().zip(row.iter()).for_each(|(t, g)| *t = *g);
         }
-        let rows = delta.nrows();
         // Each column summed in order, all of them in one sweep so that
         // their additions overlap.
-        for i in 0..rows {
-            for (to, column) in to_b.iter_mut().zip(delta.as_slice().chunks_exact(rows)) {
+        for i in 0..delta.nrows() {
+            for (to, column) in to_b.iter_mut().zip(columns(&delta)) {
                 *to += column[i];
             }
         }
@@ -639,6 +647,20 @@ mod tests {
             "one step per iteration"
         );
         assert!(mlp.history.last().unwrap().loss < mlp.history[0].loss);
+    }
+
+    #[test]
+    fn no_samples_have_no_probabilities() {
+        let (x, y) = toy();
+        let mlp = MlpParams {
+            max_iter: 5,
+            ..MlpParams::default()
+        }
+        .fit(&x, &y, 3)
+        .unwrap();
+        let none = mlp.predict_proba(&DMatrix::zeros(0, 3));
+        assert_eq!(none.shape(), (0, 3));
+        assert!(mlp.predict(&DMatrix::zeros(0, 3)).is_empty());
     }
 
     #[test]
