@@ -41,6 +41,7 @@ fn importer_run_equals_the_native_model() {
     params.fault.reduction = 0.4;
     params.fault.corner = 1;
     let mut car = Car::new(params);
+    car.start().unwrap();
     let acc = [vr(&import, "acc_corner1"), vr(&import, "acc_corner2")];
     let h = 0.01;
     for i in 0..4000 {

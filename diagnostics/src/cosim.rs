@@ -265,6 +265,21 @@ impl Fmu {
         start_values: &[(String, f64)],
         stop_time: f64,
     ) -> Result<Instance> {
+        let mut instance = self.initialize(instance_name, start_values, stop_time)?;
+        instance.end_initialization()?;
+        Ok(instance)
+    }
+
+    /// A new instance with `start_values` set, in initialization mode for a
+    /// run to `stop_time`: inputs can still be set, and what they are when
+    /// [`Instance::end_initialization`] is called is what the run starts
+    /// from.
+    pub fn initialize(
+        &self,
+        instance_name: &str,
+        start_values: &[(String, f64)],
+        stop_time: f64,
+    ) -> Result<Instance> {
         let inner = self
             .import
             .instantiate_cs(instance_name, false, false)
@@ -282,8 +297,6 @@ impl Fmu {
             .map_err(|e| fmi_error(instance_name, "fmi2SetupExperiment", e))?;
         fmu.enter_initialization_mode()
             .map_err(|e| fmi_error(instance_name, "fmi2EnterInitializationMode", e))?;
-        fmu.exit_initialization_mode()
-            .map_err(|e| fmi_error(instance_name, "fmi2ExitInitializationMode", e))?;
         Ok(instance)
     }
 
@@ -356,6 +369,14 @@ fn fmi_error(name: &str, what: &str, e: fmi::fmi2::Fmi2Error) -> anyhow::Error {
 }
 
 impl Instance {
+    /// Leaves initialization mode: the run starts.
+    pub fn end_initialization(&mut self) -> Result<()> {
+        self.inner
+            .exit_initialization_mode()
+            .map(drop)
+            .map_err(|e| fmi_error(&self.name, "fmi2ExitInitializationMode", e))
+    }
+
     /// Sets `var` to `value`, which must fit its type.
     pub fn set(&mut self, var: &Variable, value: f64) -> Result<()> {
         let (name, vr) = (&var.name, var.vr);

@@ -232,10 +232,14 @@ impl System {
     }
 
     /// Runs the system from 0 to `run.stop_time` in steps of `run.step`.
-    /// The connections are applied once after initialization, then after
-    /// every step. Each channel is recorded straight after the step, before
-    /// the connections, as libcosim, ecos and fmpy sample it: an output that
-    /// depends directly on an input shows the input of the step just taken.
+    /// The connections are applied in initialization mode, so that each FMU
+    /// starts from the inputs the others give it (twice, so that they pass
+    /// round a loop of two: the car's velocities to the controller, its
+    /// forces back; libcosim and ecos pass them too), once after it, then
+    /// after every step. Each channel is recorded straight after the step,
+    /// before the connections, as libcosim, ecos and fmpy sample it: an
+    /// output that depends directly on an input shows the input of the step
+    /// just taken.
     pub fn simulate(&self, run: &SystemRun) -> Result<TimeSeries> {
         let (stop, step, ex) = (run.stop_time, run.step, run.exchanges);
         check_timing(stop, step, ex)?;
@@ -266,8 +270,13 @@ impl System {
             .components
             .iter()
             .zip(&start_values)
-            .map(|(c, values)| c.fmu.start(&c.name, values, stop))
+            .map(|(c, values)| c.fmu.initialize(&c.name, values, stop))
             .collect::<Result<_>>()?;
+        self.transfer(&mut instances)?;
+        self.transfer(&mut instances)?;
+        for instance in &mut instances {
+            instance.end_initialization()?;
+        }
         let steps = (stop / step).round() as usize;
         // The instant of exchange j: samples fall exactly on multiples of
         // the step, as in a run without exchanges between them.

@@ -23,6 +23,7 @@ fn native_on(road_class: i32) -> f64 {
     params.fault.reduction = 0.5;
     params.road.class = road_class;
     let mut car = Car::new(params);
+    car.start().unwrap();
     let mut sum = 0.0;
     for _ in 0..STEPS {
         car.advance(H).unwrap();

@@ -151,3 +151,26 @@ def test_the_seat_over_a_wheel_moves_as_that_corner(fmu):
     driver = simulate(fmu, {"road_class": 2}, 5.0, ["acc_seat", "acc_corner1", "acc_body"])
     assert not np.allclose(driver["acc_seat"], driver["acc_corner1"])
     assert not np.allclose(driver["acc_seat"], driver["acc_body"])
+
+
+def kick(result, wheel):
+    """A wheel's peak acceleration in the first 0.1 s over its r.m.s. in the
+    10 s after: a drop onto the road shows as a peak no later second has."""
+    acc = result[f"acc_wheel{wheel}"]
+    return np.max(np.abs(acc[:11])) / np.sqrt(np.mean(acc[10:1010] ** 2))
+
+
+@pytest.mark.parametrize("road_class", [2, 3, 5])
+@pytest.mark.parametrize("speed", [10.0, 25.0])
+def test_a_run_starts_at_rest_on_the_road_if_asked(fmu, road_class, speed):
+    wheels = range(1, 5)
+    output = [f"{q}{i}" for q in ("y", "road", "acc_wheel") for i in wheels]
+    start = {"road_amplitude": 0.0, "road_class": road_class, "road_seed": 1, "V": speed}
+    on_road = simulate(fmu, {**start, "start_on_road": True}, 10.1, output)
+    dropped = simulate(fmu, start, 10.1, output)  # the default
+    for i in wheels:
+        assert abs(on_road[f"y{i}"][0] - on_road[f"road{i}"][0]) < 1e-4, f"wheel {i}"
+        assert kick(on_road, i) <= 3.0, f"wheel {i}: {kick(on_road, i):.2f}"
+        assert dropped[f"y{i}"][0] == 0.0
+    # The rear wheels, a wheelbase behind, start on the road where it is not 0.
+    assert max(abs(dropped["road3"][0]), abs(dropped["road4"][0])) > 1e-3

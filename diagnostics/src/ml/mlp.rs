@@ -171,15 +171,21 @@ struct History(Arc<Mutex<Vec<TrainingStep>>>);
 
 impl Observe<LbfgsState> for History {
     fn observe_iter(&mut self, state: &LbfgsState, _kv: &KV) -> Result<(), argmin::core::Error> {
-        let gradient_norm = state
-            .get_gradient()
-            .map_or(f64::NAN, |g| g.iter().map(|v| v * v).sum::<f64>().sqrt());
         if let Ok(mut steps) = self.0.lock() {
-            steps.push(TrainingStep {
-                iteration: state.get_iter(),
-                loss: state.get_cost(),
-                gradient_norm,
-            });
+            // An iteration that ends the run without a new point (its line
+            // search found none) has no gradient of its own: the point, and
+            // so the gradient, is the last one's.
+            let norm = match state.get_gradient() {
+                Some(g) => Some(g.iter().map(|v| v * v).sum::<f64>().sqrt()),
+                None => steps.last().map(|s| s.gradient_norm),
+            };
+            if let Some(gradient_norm) = norm {
+                steps.push(TrainingStep {
+                    iteration: state.get_iter(),
+                    loss: state.get_cost(),
+                    gradient_norm,
+                });
+            }
         }
         Ok(())
     }

@@ -6,6 +6,7 @@
 //! 0..4 here). Heights are measured from static equilibrium, so gravity drops
 //! out, as in the paper.
 
+use nalgebra::{SMatrix, SVector};
 pub use road::{Profile, Road, Travel};
 
 /// Number of wheels.
@@ -58,6 +59,10 @@ pub struct Params {
     pub built_in_road: bool,
     /// Fixed internal RK4 step, s.
     pub solver_step: f64,
+    /// Whether a run starts at rest on the road ([`Car::settle`]) or, the
+    /// default, with every state zero, a car dropped onto it, as the
+    /// paper's runs start.
+    pub start_on_road: bool,
 }
 
 /// A weakened spring, damper or tyre: from `time` on, `corner`'s spring (k
@@ -139,6 +144,7 @@ impl Default for Params {
             road: Road::default(),
             built_in_road: true,
             solver_step: 1e-3,
+            start_on_road: false,
         }
     }
 }
@@ -279,7 +285,8 @@ impl Default for Car {
 }
 
 impl Car {
-    /// At rest in static equilibrium at t = 0.
+    /// Every state zero at t = 0: at rest on a road of height 0; a run's
+    /// [`Car::start`] puts it on the road it has.
     pub fn new(params: Params) -> Self {
         let mut car = Car {
             params,
@@ -300,9 +307,53 @@ impl Car {
     }
 
     /// Starts a run at the current time: the car has driven at its speed
-    /// since t = 0.
-    pub fn start(&mut self) {
+    /// since t = 0, and, if `start_on_road`, stands on the road as
+    /// [`Car::settle`] puts it. A start refused leaves the car as it was.
+    pub fn start(&mut self) -> Result<(), String> {
+        let before = self.travel;
         self.travel.start(self.time);
+        if self.params.start_on_road {
+            self.settle().inspect_err(|_| self.travel = before)?;
+        }
+        Ok(())
+    }
+
+    /// Puts the car at rest on the road: every wheel on the road under it,
+    /// the body in static equilibrium on its springs (Newton's method),
+    /// every velocity zero. Where the four road heights are not in one
+    /// plane the body cannot follow the road's warp, and the springs push
+    /// the wheels by it.
+    pub fn settle(&mut self) -> Result<(), String> {
+        self.sync_road();
+        let regime = self.regime_at(self.time);
+        let forces = Forces::new(&self.params, &self.inputs, regime);
+        let road = self.road_at(self.time, regime);
+        let mut body = [0.0; 3];
+        let mut converged = false;
+        for _ in 0..NEWTON_ITERATIONS {
+            let (residual, stiffness) = forces.on_body(&body, &road);
+            if residual.amax() == 0.0 {
+                converged = true;
+                break;
+            }
+            let step = stiffness
+                .lu()
+                .solve(&-residual)
+                .ok_or_else(no_equilibrium)?;
+            body = std::array::from_fn(|i| body[i] + step[i]);
+            if step.amax() <= SETTLED {
+                converged = true;
+                break;
+            }
+        }
+        if !converged || !body.iter().all(|v| v.is_finite()) {
+            return Err(no_equilibrium());
+        }
+        // Nothing changes until the equilibrium is found.
+        self.state = [0.0; STATES];
+        self.state[..3].copy_from_slice(&body);
+        self.state[3..DOF].copy_from_slice(&road);
+        Ok(())
     }
 
     /// The parameters and the speed are ones the model is defined for.
@@ -459,6 +510,18 @@ impl Car {
     }
 }
 
+/// Newton's method's most steps towards the static equilibrium; it takes
+/// a handful from a car at rest.
+const NEWTON_ITERATIONS: usize = 100;
+/// A Newton step this small (m, rad) is the equilibrium to rounding.
+const SETTLED: f64 = 1e-13;
+
+fn no_equilibrium() -> String {
+    "the body has no static equilibrium on its springs (too few of k1..k4 above 0 to hold its \
+     heave, pitch and roll); set start_on_road = false to start from zero"
+        .into()
+}
+
 /// Height and vertical velocity of the body point ahead by `x` and at
 /// lateral lever `l`, given (sin, cos) of pitch and of roll.
 #[inline]
@@ -518,6 +581,33 @@ impl Forces {
             inv_roll_inertia: 1.0 / p.roll_inertia,
             force: inputs.force,
         }
+    }
+
+    /// The heave force and the pitch and roll moments on a body at rest at
+    /// `[z, theta, phi]` with its wheels at `wheels` (no velocity, so no
+    /// damping), and their derivatives in `[z, theta, phi]`: the body stands
+    /// in static equilibrium where they vanish.
+    fn on_body(
+        &self,
+        body: &[f64; 3],
+        wheels: &[f64; CORNERS],
+    ) -> (SVector<f64, 3>, SMatrix<f64, 3, 3>) {
+        let (sth, cth) = body[1].sin_cos();
+        let (sph, cph) = body[2].sin_cos();
+        let mut force = SVector::<f64, 3>::zeros();
+        let mut stiffness = SMatrix::<f64, 3, 3>::zeros();
+        for (i, wheel) in wheels.iter().enumerate() {
+            let d = body[0] + self.x[i] * sth + self.l[i] * sph - wheel;
+            let spring = self.k[i] * d + self.kn[i] * d * d * d;
+            let rate = self.k[i] + 3.0 * self.kn[i] * d * d;
+            // Where the spring pulls the body, and how its deflection moves
+            // with the body.
+            let arms = SVector::<f64, 3>::new(1.0, self.x[i], self.l[i]);
+            let moves = SVector::<f64, 3>::new(1.0, self.x[i] * cth, self.l[i] * cph);
+            force += arms * (self.force[i] - spring);
+            stiffness -= arms * moves.transpose() * rate;
+        }
+        (force, stiffness)
     }
 
     /// Generalised accelerations `[z'', theta'', phi'', y1''..y4'']` and the

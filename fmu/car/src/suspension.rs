@@ -152,6 +152,10 @@ fmi2_export::variables! {
     /// Whether the built-in road (sine, step, roughness) is under the wheels; false: only the
     /// road_ext inputs, a road from outside
     parameter road_built_in #39: bool = s.car.params.built_in_road;
+    /// Whether the run starts at rest on the road: every wheel on the road under it, the body in
+    /// static equilibrium on its springs; false (the paper's runs): every state zero, a car
+    /// dropped onto the road
+    parameter start_on_road #47: bool = s.car.params.start_on_road;
     /// Driver's seat ahead of the centre of gravity
     parameter seat_x #37 (unit = "m", min = -10.0, max = 10.0) = s.car.params.seat_x;
     /// Driver's seat to the left of the centre of gravity (negative: to the right)
@@ -291,9 +295,10 @@ impl Model for Suspension {
         self.car.validate()
     }
 
-    fn start(&mut self) {
-        self.car.start();
+    fn start(&mut self) -> Result<(), String> {
+        let started = self.car.start();
         self.touch();
+        started
     }
 
     fn time(&self) -> f64 {

@@ -3,16 +3,11 @@
 
 #![forbid(unsafe_code)]
 
+mod common;
+
+use common::vr;
 use fmi2_export::{Causality, Fail, Mode, Model, Slave, Snapshot, description};
 use suspension::suspension::Suspension as Fmu;
-
-fn vr(name: &str) -> u32 {
-    Fmu::variables()
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
-}
 
 fn running() -> Slave<Fmu> {
     let mut s = Slave::new(true).unwrap();

@@ -202,8 +202,11 @@ pub trait Model: Clone + Default + Send + 'static {
 
     /// Starts the run once [`Model::validate`] passed
     /// (fmi2ExitInitializationMode): what the start values fix for the run.
-    /// Not called when an FMU state is restored, which holds it.
-    fn start(&mut self) {}
+    /// Not called when an FMU state is restored, which holds it. An error
+    /// refuses fmi2ExitInitializationMode, the parameters left to change.
+    fn start(&mut self) -> Result<(), String> {
+        Ok(())
+    }
 
     /// The model's current time.
     fn time(&self) -> f64;

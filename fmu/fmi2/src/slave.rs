@@ -434,7 +434,9 @@ impl<M: Model> Slave<M> {
                 self.start_time, limits.resolution
             )));
         }
-        self.model.start();
+        self.model
+            .start()
+            .map_err(|e| Fail::Refused(format!("cannot start: {e}")))?;
         self.mode = Mode::StepComplete;
         Ok(())
     }

@@ -121,8 +121,9 @@ impl Model for RoadFmu {
         self.road.validate()
     }
 
-    fn start(&mut self) {
+    fn start(&mut self) -> Result<(), String> {
         self.travel.start(self.time);
+        Ok(())
     }
 
     fn time(&self) -> f64 {

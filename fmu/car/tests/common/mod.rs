@@ -1,0 +1,13 @@
+//! What the tests of the car's FMI interface share.
+
+use fmi2_export::Model;
+use suspension::suspension::Suspension;
+
+/// The value reference of the variable `name`.
+pub fn vr(name: &str) -> u32 {
+    Suspension::variables()
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .vr
+}
