@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="suspension"
-  guid="{0ba16f10-e8e2-5ddf-91ca-c2f5b0fdcc04}"
+  guid="{eb1c1fe0-a7b8-54e4-893a-c2d2baee841b}"
   description="Nonlinear 7-DOF full-car suspension with a spring, damper or tyre fault (Table 1 of the paper)"
   version="0.1.0"
   generationTool="fmi2-export 0.1.0"
@@ -223,185 +223,188 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 46 -->
+    <ScalarVariable name="run_in" valueReference="48" description="Time the car drives the road before the run starts, from its start (on the road or dropped), so that the run starts in the state of a car that has been driving; 0: none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0" max="1000000"/>
+    </ScalarVariable>
+    <!-- index 47 -->
     <ScalarVariable name="seat_x" valueReference="37" description="Driver's seat ahead of the centre of gravity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.3" min="-10" max="10"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 48 -->
     <ScalarVariable name="seat_y" valueReference="38" description="Driver's seat to the left of the centre of gravity (negative: to the right)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.35" min="-10" max="10"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 49 -->
     <ScalarVariable name="V" valueReference="108" description="Forward speed; the road is read at the distance travelled, the rear wheels a + b behind the front ones" causality="input" variability="continuous">
       <Real unit="m/s" start="10" min="0.1" max="100"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 50 -->
     <ScalarVariable name="road_ext1" valueReference="100" description="Added to the road height under the front-left wheel" causality="input" variability="continuous">
       <Real unit="m" start="0" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 51 -->
     <ScalarVariable name="road_ext2" valueReference="101" description="Added to the road height under the front-right wheel" causality="input" variability="continuous">
       <Real unit="m" start="0" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 52 -->
     <ScalarVariable name="road_ext3" valueReference="102" description="Added to the road height under the rear-left wheel" causality="input" variability="continuous">
       <Real unit="m" start="0" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 53 -->
     <ScalarVariable name="road_ext4" valueReference="103" description="Added to the road height under the rear-right wheel" causality="input" variability="continuous">
       <Real unit="m" start="0" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 54 -->
     <ScalarVariable name="f1" valueReference="104" description="Actuator force, front left (pushes body up, wheel down)" causality="input" variability="continuous">
       <Real unit="N" start="0" min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 55 -->
     <ScalarVariable name="f2" valueReference="105" description="Actuator force, front right" causality="input" variability="continuous">
       <Real unit="N" start="0" min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 56 -->
     <ScalarVariable name="f3" valueReference="106" description="Actuator force, rear left" causality="input" variability="continuous">
       <Real unit="N" start="0" min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 57 -->
     <ScalarVariable name="f4" valueReference="107" description="Actuator force, rear right" causality="input" variability="continuous">
       <Real unit="N" start="0" min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 58 -->
     <ScalarVariable name="z" valueReference="200" description="Body heave at the centre of gravity, up positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 59 -->
     <ScalarVariable name="theta" valueReference="201" description="Body pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 60 -->
     <ScalarVariable name="phi" valueReference="202" description="Body roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 61 -->
     <ScalarVariable name="y1" valueReference="203" description="Unsprung height, front left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 62 -->
     <ScalarVariable name="y2" valueReference="204" description="Unsprung height, front right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 63 -->
     <ScalarVariable name="y3" valueReference="205" description="Unsprung height, rear left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 64 -->
     <ScalarVariable name="y4" valueReference="206" description="Unsprung height, rear right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 65 -->
     <ScalarVariable name="acc_body" valueReference="207" description="Body heave acceleration z''" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 66 -->
     <ScalarVariable name="acc_corner1" valueReference="208" description="Sprung-mass acceleration above the front-left wheel (the paper's measured signal)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 67 -->
     <ScalarVariable name="acc_corner2" valueReference="209" description="Sprung-mass acceleration above the front-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 68 -->
     <ScalarVariable name="acc_corner3" valueReference="210" description="Sprung-mass acceleration above the rear-left wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 69 -->
     <ScalarVariable name="acc_corner4" valueReference="211" description="Sprung-mass acceleration above the rear-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 70 -->
     <ScalarVariable name="acc_wheel1" valueReference="212" description="Unsprung-mass acceleration, front left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 71 -->
     <ScalarVariable name="acc_wheel2" valueReference="213" description="Unsprung-mass acceleration, front right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 72 -->
     <ScalarVariable name="acc_wheel3" valueReference="214" description="Unsprung-mass acceleration, rear left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 73 -->
     <ScalarVariable name="acc_wheel4" valueReference="215" description="Unsprung-mass acceleration, rear right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 74 -->
     <ScalarVariable name="defl1" valueReference="216" description="Suspension deflection D1 = body corner height - wheel height, front left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 75 -->
     <ScalarVariable name="defl2" valueReference="217" description="Suspension deflection, front right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 76 -->
     <ScalarVariable name="defl3" valueReference="218" description="Suspension deflection, rear left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 77 -->
     <ScalarVariable name="defl4" valueReference="219" description="Suspension deflection, rear right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 78 -->
     <ScalarVariable name="road1" valueReference="220" description="Road height under the front-left wheel, input included" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 79 -->
     <ScalarVariable name="road2" valueReference="221" description="Road height under the front-right wheel, input included" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 80 -->
     <ScalarVariable name="road3" valueReference="222" description="Road height under the rear-left wheel, input included" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 81 -->
     <ScalarVariable name="road4" valueReference="223" description="Road height under the rear-right wheel, input included" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 82 -->
     <ScalarVariable name="acc_seat" valueReference="224" description="Vertical body acceleration under the driver's seat (seat_x, seat_y), for ISO 2631-1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 83 -->
     <ScalarVariable name="vel_corner1" valueReference="225" description="Vertical velocity of the body above the wheel, front left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 84 -->
     <ScalarVariable name="vel_corner2" valueReference="226" description="Vertical velocity of the body above the wheel, front right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 85 -->
     <ScalarVariable name="vel_corner3" valueReference="227" description="Vertical velocity of the body above the wheel, rear left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 86 -->
     <ScalarVariable name="vel_corner4" valueReference="228" description="Vertical velocity of the body above the wheel, rear right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 87 -->
     <ScalarVariable name="defl_rate1" valueReference="229" description="Suspension deflection rate (body corner velocity - wheel velocity), front left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 88 -->
     <ScalarVariable name="defl_rate2" valueReference="230" description="Suspension deflection rate (body corner velocity - wheel velocity), front right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 89 -->
     <ScalarVariable name="defl_rate3" valueReference="231" description="Suspension deflection rate (body corner velocity - wheel velocity), rear left" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 90 -->
     <ScalarVariable name="defl_rate4" valueReference="232" description="Suspension deflection rate (body corner velocity - wheel velocity), rear right" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
@@ -434,9 +437,9 @@
       <Unknown index="87"/>
       <Unknown index="88"/>
       <Unknown index="89"/>
+      <Unknown index="90"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
@@ -469,6 +472,7 @@
       <Unknown index="87"/>
       <Unknown index="88"/>
       <Unknown index="89"/>
+      <Unknown index="90"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

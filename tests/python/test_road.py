@@ -174,3 +174,14 @@ def test_a_run_starts_at_rest_on_the_road_if_asked(fmu, road_class, speed):
         assert dropped[f"y{i}"][0] == 0.0
     # The rear wheels, a wheelbase behind, start on the road where it is not 0.
     assert max(abs(dropped["road3"][0]), abs(dropped["road4"][0])) > 1e-3
+
+
+def test_a_run_in_starts_the_car_as_one_already_driving(fmu):
+    """On the paper's smooth sine road a car at rest on the road still kicks:
+    a driving car's wheels and body move. Five seconds of road driven
+    before the start take it away."""
+    output = [f"acc_wheel{i}" for i in range(1, 5)]
+    at_rest = simulate(fmu, {"start_on_road": True}, 10.1, output)
+    run_in = simulate(fmu, {"start_on_road": True, "run_in": 5.0}, 10.1, output)
+    assert max(kick(at_rest, i) for i in range(1, 5)) > 5.0
+    assert max(kick(run_in, i) for i in range(1, 5)) <= 3.0

@@ -63,6 +63,9 @@ pub struct Params {
     /// default, with every state zero, a car dropped onto it, as the
     /// paper's runs start.
     pub start_on_road: bool,
+    /// Seconds of road the car drives before the run starts, from that
+    /// start, so that it starts as a car that has been driving; 0: none.
+    pub run_in: f64,
 }
 
 /// A weakened spring, damper or tyre: from `time` on, `corner`'s spring (k
@@ -145,6 +148,7 @@ impl Default for Params {
             built_in_road: true,
             solver_step: 1e-3,
             start_on_road: false,
+            run_in: 0.0,
         }
     }
 }
@@ -183,6 +187,13 @@ impl Params {
                 "m{} must be > 0, got {}",
                 i + 1,
                 self.wheel_mass[i]
+            ));
+        }
+        if !(self.run_in >= 0.0 && self.run_in <= MAX_SUBSTEPS * self.solver_step) {
+            return Err(format!(
+                "run_in must be within 0..{} s, a million solver steps, got {}",
+                MAX_SUBSTEPS * self.solver_step,
+                self.run_in
             ));
         }
         if self.fault.corner >= CORNERS {
@@ -308,12 +319,31 @@ impl Car {
 
     /// Starts a run at the current time: the car has driven at its speed
     /// since t = 0, and, if `start_on_road`, stands on the road as
-    /// [`Car::settle`] puts it. A start refused leaves the car as it was.
+    /// [`Car::settle`] puts it; with a `run_in`, it does so that long
+    /// before and drives the road up to now. A start refused leaves the car
+    /// as it was.
     pub fn start(&mut self) -> Result<(), String> {
-        let before = self.travel;
+        let before = (self.travel, self.state);
+        let now = self.time;
+        let started = self.start_from(now);
+        self.time = now;
+        self.travel.start(now);
+        if started.is_err() {
+            (self.travel, self.state) = before;
+        }
+        started
+    }
+
+    fn start_from(&mut self, now: f64) -> Result<(), String> {
+        let run_in = self.params.run_in;
+        self.time = now - run_in;
         self.travel.start(self.time);
         if self.params.start_on_road {
-            self.settle().inspect_err(|_| self.travel = before)?;
+            self.settle()?;
+        }
+        if run_in > 0.0 {
+            self.advance(run_in)
+                .map_err(|e| format!("the run-in failed: {e}"))?;
         }
         Ok(())
     }

@@ -156,6 +156,9 @@ fmi2_export::variables! {
     /// static equilibrium on its springs; false (the paper's runs): every state zero, a car
     /// dropped onto the road
     parameter start_on_road #47: bool = s.car.params.start_on_road;
+    /// Time the car drives the road before the run starts, from its start (on the road or
+    /// dropped), so that the run starts in the state of a car that has been driving; 0: none
+    parameter run_in #48 (unit = "s", min = 0.0, max = 1e6) = s.car.params.run_in;
     /// Driver's seat ahead of the centre of gravity
     parameter seat_x #37 (unit = "m", min = -10.0, max = 10.0) = s.car.params.seat_x;
     /// Driver's seat to the left of the centre of gravity (negative: to the right)

@@ -217,3 +217,69 @@ fn a_car_with_no_equilibrium_is_refused_at_exit_initialization_and_can_be_fixed(
     s.set_real(&[vr("k3")], &[17_000.0]).unwrap();
     s.exit_initialization_mode().unwrap();
 }
+
+/// The r.m.s. over the first 0.5 s of the difference of two runs'
+/// accelerations (wheels and body corners), over the r.m.s. of the
+/// reference's over 10 s; the largest of the eight.
+fn departure(out: &[Outputs], reference: &[Outputs]) -> f64 {
+    let signals: [fn(&Outputs, usize) -> f64; 2] = [|o, i| o.acc_wheel[i], |o, i| o.acc_corner[i]];
+    let rms = |values: &mut dyn Iterator<Item = f64>, n: usize| {
+        (values.map(|v| v * v).sum::<f64>() / n as f64).sqrt()
+    };
+    let mut worst: f64 = 0.0;
+    for signal in signals {
+        for i in 0..CORNERS {
+            let apart = rms(
+                &mut out[..50]
+                    .iter()
+                    .zip(reference)
+                    .map(|(a, b)| signal(a, i) - signal(b, i)),
+                50,
+            );
+            let scale = rms(&mut reference[..1000].iter().map(|o| signal(o, i)), 1000);
+            worst = worst.max(apart / scale);
+        }
+    }
+    worst
+}
+
+#[test]
+fn a_run_in_starts_the_car_as_one_that_has_driven_the_road() {
+    let mut sine = Car::default();
+    sine.params.start_on_road = true;
+    let cars = [
+        ("the sine road", sine),
+        ("class C", rough(3, 10.0)),
+        ("class C at 25 m/s", rough(3, 25.0)),
+    ];
+    for (road, car) in cars {
+        let started = |run_in: f64| {
+            let mut car = car.clone();
+            car.params.run_in = run_in;
+            car.start().unwrap();
+            assert_eq!(car.time, 0.0);
+            drive(&mut car, 10.1)
+        };
+        // Thirty seconds of road: what is left of the start is e^-75 of it.
+        let driving = started(30.0);
+        let (at_rest, run_in) = (started(0.0), started(5.0));
+        let (rest, five) = (departure(&at_rest, &driving), departure(&run_in, &driving));
+        eprintln!(
+            "{road}: first 0.5 s apart from a driving car by {rest:.3} at rest, {five:.1e} after a 5 s run-in"
+        );
+        assert!(rest > 0.1, "{road}: at rest is already driving ({rest})");
+        assert!(
+            five < 1e-3,
+            "{road}: a 5 s run-in leaves {five} of the start"
+        );
+        assert!(kick(&run_in) <= 3.0, "{road}: {:.2}", kick(&run_in));
+    }
+}
+
+#[test]
+fn a_run_in_longer_than_a_million_solver_steps_is_refused() {
+    let mut car = Car::default();
+    car.params.run_in = 1001.0;
+    let why = car.validate().unwrap_err();
+    assert!(why.contains("run_in must be within 0..1000 s"), "{why}");
+}
