@@ -23,10 +23,15 @@ use anyhow::{Context, Result, bail};
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
-/// Writes a model file atomically.
-pub(crate) fn save<T: Serialize>(path: &Path, model: &T) -> Result<()> {
+/// Writes a model file atomically, and only one that reads back: JSON has
+/// no NaN (serde writes it as null), so a number that is none would leave
+/// a file no program reads.
+pub(crate) fn save<T: Serialize + ModelFile>(path: &Path, model: &T) -> Result<()> {
+    let json = serde_json::to_vec_pretty(model)?;
+    parse::<T>(path, serde_json::from_slice(&json)?)
+        .with_context(|| format!("{} not written: it would not read back", path.display()))?;
     crate::atomic::write_atomically(path, |file| {
-        serde_json::to_writer_pretty(file, model)?;
+        std::io::Write::write_all(file, &json)?;
         Ok(())
     })
 }

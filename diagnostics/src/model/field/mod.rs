@@ -528,6 +528,20 @@ mod tests {
     }
 
     #[test]
+    fn a_model_with_a_number_that_is_none_is_not_written() {
+        let mut model = fitted();
+        model.network.history[0].gradient_norm = f64::NAN;
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("field.json");
+        let e = format!("{:#}", model.save(&path).unwrap_err());
+        assert!(
+            e.contains("field.json not written: it would not read back"),
+            "{e}"
+        );
+        assert!(!path.exists());
+    }
+
+    #[test]
     fn a_model_file_round_trips_and_a_damaged_one_is_refused_by_name() {
         let model = fitted();
         let dir = tempfile::tempdir().unwrap();
