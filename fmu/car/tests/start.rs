@@ -1,5 +1,6 @@
-//! How a run starts: on the road, in static equilibrium, moving with it, so
-//! that the first second looks like any other of a drive.
+//! How a run starts: dropped onto the road (the default), at rest on it in
+//! static equilibrium, or after a run-in as a car already driving, so that
+//! the first second looks like any other of a drive.
 
 #![forbid(unsafe_code)]
 
@@ -32,6 +33,12 @@ fn drive(car: &mut Car, duration: f64) -> Vec<Outputs> {
     out
 }
 
+/// The root mean square of `values`.
+fn rms(values: impl Iterator<Item = f64>) -> f64 {
+    let (sum, n) = values.fold((0.0, 0), |(sum, n), v| (sum + v * v, n + 1));
+    (sum / n as f64).sqrt()
+}
+
 /// The largest ratio, over the wheels, of a wheel's peak acceleration in
 /// the first 0.1 s to its r.m.s. over the 10 s after: a drop onto the road
 /// shows as a peak no later second has. (A rough road's own peaks are
@@ -43,10 +50,8 @@ fn kick(out: &[Outputs]) -> f64 {
             .iter()
             .map(|o| o.acc_wheel[i].abs())
             .fold(0.0, f64::max);
-        let later = &out[10..1010];
-        let rms =
-            (later.iter().map(|o| o.acc_wheel[i].powi(2)).sum::<f64>() / later.len() as f64).sqrt();
-        worst = worst.max(peak / rms);
+        let later = rms(out[10..1010].iter().map(|o| o.acc_wheel[i]));
+        worst = worst.max(peak / later);
     }
     worst
 }
@@ -64,7 +69,9 @@ fn static_accelerations(car: &Car) -> Vec<f64> {
     let mut still = car.clone();
     still.state[DOF..].fill(0.0);
     let o = still.outputs();
-    // theta'' and phi'' from the corners: z_b1 - z_b2 over the track, and so on.
+    // theta'' and phi'' (times their cosines) from the corners: front left
+    // minus rear left over the wheelbase, front right minus front left over
+    // the track.
     let p = &car.params;
     let pitch = (o.acc_corner[0] - o.acc_corner[2]) / p.wheelbase();
     let roll = (o.acc_corner[1] - o.acc_corner[0]) / (p.c + p.d);
@@ -223,20 +230,14 @@ fn a_car_with_no_equilibrium_is_refused_at_exit_initialization_and_can_be_fixed(
 /// reference's over 10 s; the largest of the eight.
 fn departure(out: &[Outputs], reference: &[Outputs]) -> f64 {
     let signals: [fn(&Outputs, usize) -> f64; 2] = [|o, i| o.acc_wheel[i], |o, i| o.acc_corner[i]];
-    let rms = |values: &mut dyn Iterator<Item = f64>, n: usize| {
-        (values.map(|v| v * v).sum::<f64>() / n as f64).sqrt()
-    };
     let mut worst: f64 = 0.0;
     for signal in signals {
         for i in 0..CORNERS {
-            let apart = rms(
-                &mut out[..50]
-                    .iter()
-                    .zip(reference)
-                    .map(|(a, b)| signal(a, i) - signal(b, i)),
-                50,
-            );
-            let scale = rms(&mut reference[..1000].iter().map(|o| signal(o, i)), 1000);
+            let apart = rms(out[..50]
+                .iter()
+                .zip(reference)
+                .map(|(a, b)| signal(a, i) - signal(b, i)));
+            let scale = rms(reference[..1000].iter().map(|o| signal(o, i)));
             worst = worst.max(apart / scale);
         }
     }
