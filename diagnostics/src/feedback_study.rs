@@ -6,11 +6,9 @@
 use anyhow::Result;
 use serde::{Deserialize, Serialize};
 
-use crate::cosim::Fmu;
-use crate::field::{FieldPlan, FieldRun, Judged, Metrics, RunSet, judge_all, sample_runs};
+use crate::field::{FieldPlan, FieldRun, Judged, Metrics, RunSet, Simulator, judge_all};
 use crate::model::feedback;
 use crate::model::field::{FieldModel, Sample};
-use crate::population::Nominal;
 
 /// The runs fed back and the runs that judge the result.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -42,23 +40,30 @@ pub struct FeedbackStudy {
     pub cost: f64,
 }
 
+/// The runs fed back and the runs tested after, as the plan draws them.
+pub fn runs(plan: &FieldPlan, feedback_plan: &FeedbackPlan) -> (Vec<FieldRun>, Vec<FieldRun>) {
+    let place = plan.evaluation.len() + 1;
+    (
+        plan.runs(&feedback_plan.learn, place),
+        plan.runs(&feedback_plan.test, place + 1),
+    )
+}
+
 /// Feeds back the unknown runs of `feedback_plan.learn` into `model`'s
 /// `training` runs and judges the test runs and the target region's runs
 /// (with their samples) before and after.
 pub fn run(
     plan: &FieldPlan,
     feedback_plan: &FeedbackPlan,
-    (fmu, nominal): (&Fmu, &Nominal),
+    simulator: &dyn Simulator,
     model: &FieldModel,
     training: &[Sample],
     in_target: &[(&FieldRun, &Sample)],
 ) -> Result<FeedbackStudy> {
     let start = std::time::Instant::now();
-    let place = plan.evaluation.len() + 1;
-    let learn_runs = plan.runs(&feedback_plan.learn, place);
-    let test_runs = plan.runs(&feedback_plan.test, place + 1);
-    let learn_samples = sample_runs(plan, fmu, nominal, &learn_runs, "feedback runs")?;
-    let test_samples = sample_runs(plan, fmu, nominal, &test_runs, "feedback tests")?;
+    let (learn_runs, test_runs) = runs(plan, feedback_plan);
+    let learn_samples = simulator.samples(&learn_runs, "feedback runs")?;
+    let test_samples = simulator.samples(&test_runs, "feedback tests")?;
     let judged = judge_all(model, learn_runs.iter().zip(&learn_samples))?;
     let added: Vec<Sample> = judged
         .iter()

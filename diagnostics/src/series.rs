@@ -96,7 +96,7 @@ impl Measurement {
 }
 
 /// Sampled channels on a common time axis.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct TimeSeries {
     pub time: Vec<f64>,
     pub channels: Vec<(String, Vec<f64>)>,

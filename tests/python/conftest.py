@@ -1,6 +1,7 @@
 """Shared fixtures: the bundled FMU, a reference run through fmpy, and the
 paper run, a small field study and a short tool-chain study by the CLI."""
 
+import json
 import os
 import pathlib
 import subprocess
@@ -164,3 +165,24 @@ def count_scalars(store, index, contents):
         if name.endswith(":Scalars:scalars"):
             total += pc.sum(pc.list_value_length(table.column(name))).as_py() or 0
     return total
+
+
+def assert_same_study(a, b):
+    """Two field study folders hold the same study: the model, the feature
+    and drive tables byte for byte, and every report figure but what the
+    runs cost in time."""
+    for name in ["model.json", "features.csv", "drives.csv"]:
+        assert (a / name).read_bytes() == (b / name).read_bytes(), name
+
+    def figures(folder):
+        report = json.loads((folder / "report.json").read_text())
+        for part in [report, report.get("feedback") or {}]:
+            part.pop("cost", None)
+        return report
+
+    assert figures(a) == figures(b)
+    untimed = [
+        [line for line in (folder / "report.md").read_text().splitlines() if not line.startswith("Cost: ")]
+        for folder in (a, b)
+    ]
+    assert untimed[0] == untimed[1]

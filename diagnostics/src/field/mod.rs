@@ -14,24 +14,25 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::baseline_study::{self, BaselineStudy, CarDrive};
-use crate::cosim::Fmu;
 use crate::feedback_study::{self, FeedbackStudy};
-use crate::model::field::{
-    Component, Condition, DriveSpeed, FieldModel, Sample, class_names, inputs,
-};
-use crate::noise::Noise;
-use crate::population::{CarDraw, Nominal};
+use crate::model::field::{Condition, DriveSpeed, FieldModel, Sample, class_names, inputs};
 use crate::sensor_study::SensorStudy;
 use crate::transmissibility::Curve;
 
+mod jobs;
 mod metrics;
 mod plan;
 mod runs;
+mod shard;
+mod simulator;
 mod targets;
 
+pub use jobs::*;
 pub use metrics::*;
 pub use plan::*;
 pub use runs::*;
+pub use shard::*;
+pub use simulator::*;
 pub use targets::{Goals, Target};
 pub(crate) use targets::{at_least, at_most};
 
@@ -50,6 +51,18 @@ pub struct Cost {
     pub diagnosis_ms: f64,
     pub total: f64,
     pub threads: usize,
+    /// Of a study merged from shards: what the shards cost; the times
+    /// above are then the merge's own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shards: Option<ShardCost>,
+}
+
+/// What a study's shards cost.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ShardCost {
+    pub count: usize,
+    /// Each shard's time simulating its runs, summed, s.
+    pub simulated: f64,
 }
 
 impl Cost {
@@ -67,6 +80,17 @@ impl Cost {
             self.baseline,
             self.diagnosis_ms
         )
+    }
+
+    /// Of a merged study, "; merged from N shards, ..."; else nothing.
+    pub fn merged(&self) -> String {
+        match &self.shards {
+            Some(s) => format!(
+                "; merged from {} shards, which simulated for {:.0} s in all",
+                s.count, s.simulated
+            ),
+            None => String::new(),
+        }
     }
 }
 
@@ -151,19 +175,24 @@ fn groups<K: PartialEq + std::fmt::Display>(
         .collect()
 }
 
-/// Trains and evaluates the field model through `fmu` as `plan` says.
+/// Trains and evaluates the field model through the FMU at `fmu_path` as
+/// `plan` says.
 pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
     plan.check()?;
+    study(plan, &Simulated::open(fmu_path, plan)?)
+}
+
+/// Trains and evaluates the field model on `simulator`'s recordings of
+/// `plan`'s runs.
+pub fn study(plan: &FieldPlan, simulator: &dyn Simulator) -> Result<FieldRunOutput> {
     let start = Instant::now();
-    let fmu = Fmu::open(fmu_path)?;
-    let nominal = Nominal::from_start_values(&fmu.start_values())?;
     let training_runs = plan.runs(&plan.training, 0);
-    let training = sample_runs(plan, &fmu, &nominal, &training_runs, "training")?;
+    let training = simulator.samples(&training_runs, "training")?;
     let simulate_training = start.elapsed().as_secs_f64();
 
     let fit_start = Instant::now();
     let provenance = serde_json::json!({
-        "fmu_guid": fmu.guid(),
+        "fmu_guid": simulator.guid(),
         "plan": plan,
         "tool": format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
     });
@@ -178,27 +207,22 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
     let fit = fit_start.elapsed().as_secs_f64();
 
     let eval_start = Instant::now();
-    let runs: Vec<FieldRun> = plan
-        .evaluation
-        .iter()
-        .enumerate()
-        .flat_map(|(i, set)| plan.runs(set, i + 1))
-        .collect();
-    let held_out = sample_runs(plan, &fmu, &nominal, &runs, "evaluation")?;
+    let runs = evaluation_runs(plan);
+    let held_out = simulator.samples(&runs, "evaluation")?;
     let simulate_evaluation = eval_start.elapsed().as_secs_f64();
     let judged = judge_all(&model, runs.iter().zip(&held_out))?;
     let baseline_start = Instant::now();
     let baseline_drives = baseline_study::drives(plan);
     let drive_runs: Vec<FieldRun> = baseline_drives.iter().map(|d| d.run.clone()).collect();
-    let drive_samples = sample_runs(plan, &fmu, &nominal, &drive_runs, "baseline drives")?;
+    let drive_samples = simulator.samples(&drive_runs, "baseline drives")?;
     let b = &plan.baseline;
     let fleet = baseline_study::calibrate(&model, &training, &baseline_drives, &drive_samples, b)?;
     let baseline = baseline_study::evaluate(&model, &fleet, &baseline_drives, &drive_samples, b)?;
     model.baseline = Some(fleet);
     let baseline_cost = baseline_start.elapsed().as_secs_f64();
-    let diagnosis_ms = diagnosis_cost(plan, &fmu, &nominal, &model, &runs)?;
-    let sensors = sensor_study(plan, &fmu, &nominal, &model, &runs)?;
-    let examples = examples(plan, &fmu, &nominal)?;
+    let diagnosis_ms = diagnosis_cost(simulator, &model, &runs)?;
+    let sensors = sensor_study(plan, simulator, &model, &runs)?;
+    let examples = examples(plan, simulator)?;
 
     let sets = groups(&judged, |j| j.run.set.clone())
         .into_iter()
@@ -219,17 +243,14 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
         .filter(|j| plan.target.holds(&j.run))
         .collect();
     let feedback = match &plan.feedback {
-        Some(f) => {
-            let at = (&fmu, &nominal);
-            Some(feedback_study::run(
-                plan,
-                f,
-                at,
-                &model,
-                &training,
-                &target_samples,
-            )?)
-        }
+        Some(f) => Some(feedback_study::run(
+            plan,
+            f,
+            simulator,
+            &model,
+            &training,
+            &target_samples,
+        )?),
         None => None,
     };
     let feedback_runs = feedback.as_ref().map_or(0, |f| f.runs + f.before.runs);
@@ -268,7 +289,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
     let mut by_speed = groups(&judged, |j| j.run.driven());
     by_speed.sort_by(|a, b| a.0.order(&b.0));
     let report = FieldReport {
-        fmu_guid: fmu.guid().to_string(),
+        fmu_guid: simulator.guid().to_string(),
         classes: class_names(),
         training_runs: training.len(),
         novelty_radius: model.novelty_radius,
@@ -300,6 +321,7 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
             diagnosis_ms,
             total: start.elapsed().as_secs_f64(),
             threads: rayon::current_num_threads(),
+            shards: None,
         },
         plan: plan.clone(),
     };
@@ -314,22 +336,19 @@ pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
     })
 }
 
-/// The sensor check on up to 48 recordings of the target region, each with
-/// its run's sensor noise, as recorded and with each kind of fault.
+/// The sensor check on the sensor runs' recordings, each with its run's
+/// sensor noise, as recorded and with each kind of fault.
 fn sensor_study(
     plan: &FieldPlan,
-    fmu: &Fmu,
-    nominal: &Nominal,
+    simulator: &dyn Simulator,
     model: &FieldModel,
-    runs: &[FieldRun],
+    held_out: &[FieldRun],
 ) -> Result<SensorStudy> {
-    let target: Vec<&FieldRun> = runs.iter().filter(|r| plan.target.holds(r)).collect();
-    let stride = (target.len() / 48).max(1);
-    let chosen: Vec<&FieldRun> = target.into_iter().step_by(stride).take(48).collect();
+    let chosen = sensor_runs(plan, held_out);
     let recordings = chosen
         .par_iter()
         .map(|run| {
-            let mut series = fmu.simulate(&run.spec(plan, nominal), &run.id)?;
+            let mut series = simulator.series(run)?;
             let noisy = run
                 .noise
                 .on_channels(series.channels.iter().map(|(_, x)| x.as_slice()));
@@ -344,18 +363,15 @@ fn sensor_study(
 }
 
 /// The median time of one diagnosis (features and verdict from the
-/// recording's channels) over up to 50 evaluation runs, ms.
+/// recording's channels) over the timed runs, ms.
 fn diagnosis_cost(
-    plan: &FieldPlan,
-    fmu: &Fmu,
-    nominal: &Nominal,
+    simulator: &dyn Simulator,
     model: &FieldModel,
-    runs: &[FieldRun],
+    held_out: &[FieldRun],
 ) -> Result<f64> {
-    let stride = (runs.len() / 50).max(1);
     let mut times = Vec::new();
-    for run in runs.iter().step_by(stride) {
-        let series = fmu.simulate(&run.spec(plan, nominal), &run.id)?;
+    for run in timed_runs(held_out) {
+        let series = simulator.series(run)?;
         let begin = Instant::now();
         std::hint::black_box(model.diagnose(&series, run.drive(), Some(&run.noise))?);
         times.push(begin.elapsed().as_secs_f64() * 1e3);
@@ -364,49 +380,18 @@ fn diagnosis_cost(
     Ok(times[times.len() / 2])
 }
 
-/// Corner 1's transmissibility healthy and with half its spring, damper or
-/// tyre gone, on the first trained road at a middle trained speed, on the
-/// nominal car.
-fn examples(plan: &FieldPlan, fmu: &Fmu, nominal: &Nominal) -> Result<Vec<Example>> {
-    let speeds = &plan.training.speeds;
-    let speed = speeds[speeds.len() / 2];
-    let mut conditions = vec![(
-        "healthy".to_string(),
-        "healthy".to_string(),
-        Condition::HEALTHY,
-    )];
-    for component in Component::ALL {
-        let name = component.name();
-        conditions.push((
-            format!("{name}_50"),
-            format!("corner 1 {name} -50 %"),
-            Condition::fault(1, component, 50.0),
-        ));
-    }
-    conditions
-        .iter()
-        .map(|(name, label, condition)| {
-            let run = FieldRun {
-                id: format!("example/{label}"),
-                set: "example".into(),
-                road: plan.training.roads[0],
-                speed,
-                ramp: None,
-                noise: Noise {
-                    rms: plan.sensors.noise_rms,
-                    seed: 1,
-                },
-                road_seed: 1,
-                condition: *condition,
-                car: CarDraw::default(),
-            };
-            let series = fmu.simulate(&run.spec(plan, nominal), &run.id)?;
+/// Each example's transmissibility, corner by corner.
+fn examples(plan: &FieldPlan, simulator: &dyn Simulator) -> Result<Vec<Example>> {
+    example_runs(plan)
+        .into_iter()
+        .map(|ExampleRun { name, label, run }| {
+            let series = simulator.series(&run)?;
             let channels = plan.sensors.measured(&series, Some(&run.noise))?;
             let curves: Vec<Curve> = plan.features.curves(&channels, plan.sensors.sample_rate)?;
             Ok(Example {
-                name: name.to_string(),
-                label: format!("{label}, {} at {speed} m/s", run.road),
-                condition: *condition,
+                name,
+                label: format!("{label}, {} at {} m/s", run.road, run.speed),
+                condition: run.condition,
                 frequency: curves[0].frequency.clone(),
                 magnitude: curves.into_iter().map(|c| c.magnitude).collect(),
             })

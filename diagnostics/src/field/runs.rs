@@ -2,13 +2,13 @@
 //! and the start values and inputs that make it), and runs judged in bulk.
 
 use anyhow::{Context, Result};
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::cosim::{Fmu, RunSpec, Schedule};
 use crate::model::field::{Condition, DriveSpeed, FieldModel, FieldVerdict, Sample};
 use crate::noise::Noise;
 use crate::population::{CarDraw, Nominal};
+use crate::series::TimeSeries;
 
 use super::{FieldPlan, FieldRoad, Judged};
 
@@ -115,20 +115,35 @@ impl FieldRun {
         }
     }
 
+    /// The recording as simulated, before sensor noise.
+    pub(crate) fn simulate(
+        &self,
+        plan: &FieldPlan,
+        fmu: &Fmu,
+        nominal: &Nominal,
+    ) -> Result<TimeSeries> {
+        fmu.simulate(&self.spec(plan, nominal), &self.id)
+            .with_context(|| format!("run {}", self.id))
+    }
+
     /// The sample the model learns from or is tested on.
-    fn sample(&self, plan: &FieldPlan, fmu: &Fmu, nominal: &Nominal) -> Result<Sample> {
-        let series = fmu
-            .simulate(&self.spec(plan, nominal), &self.id)
-            .with_context(|| format!("run {}", self.id))?;
+    pub(crate) fn sample(&self, plan: &FieldPlan, fmu: &Fmu, nominal: &Nominal) -> Result<Sample> {
+        let series = self.simulate(plan, fmu, nominal)?;
         let channels = plan.sensors.measured(&series, Some(&self.noise))?;
-        Ok(Sample {
-            features: plan
-                .features
-                .extract(&channels, plan.sensors.sample_rate)
-                .with_context(|| format!("run {}", self.id))?,
+        let features = plan
+            .features
+            .extract(&channels, plan.sensors.sample_rate)
+            .with_context(|| format!("run {}", self.id))?;
+        Ok(self.sample_of(features))
+    }
+
+    /// The sample of this run with `features`.
+    pub(crate) fn sample_of(&self, features: Vec<f64>) -> Sample {
+        Sample {
+            features,
             speed: self.speed,
             condition: self.condition,
-        })
+        }
     }
 }
 
@@ -148,26 +163,4 @@ pub(crate) fn judge_all<'a>(
             })
         })
         .collect()
-}
-
-/// Every run simulated and its features extracted, in parallel, one FMU
-/// instance per run.
-pub(crate) fn sample_runs(
-    plan: &FieldPlan,
-    fmu: &Fmu,
-    nominal: &Nominal,
-    runs: &[FieldRun],
-    what: &str,
-) -> Result<Vec<Sample>> {
-    let bar = crate::progress::bar(runs.len(), what);
-    let samples = runs
-        .par_iter()
-        .map(|run| {
-            let s = run.sample(plan, fmu, nominal);
-            bar.inc(1);
-            s
-        })
-        .collect::<Result<Vec<_>>>();
-    bar.finish_and_clear();
-    samples
 }

@@ -63,9 +63,10 @@ pub fn markdown(r: &FieldReport) -> String {
     );
     let _ = writeln!(
         s,
-        "Cost: {}, of a {} s recording.\n",
+        "Cost: {}, of a {} s recording{}.\n",
         r.cost.summary(),
-        p.seconds
+        p.seconds,
+        r.cost.merged()
     );
     let _ = writeln!(s, "## Confusion matrix, target region\n");
     let _ = writeln!(
