@@ -54,12 +54,27 @@ def _client(args):
     return Client(cluster)
 
 
+def _check_imports(client):
+    """The scheduler and every worker import our tasks (the graph names
+    them); without, Dask would wait for ever. `exec` is a builtin, so any
+    Python can run it, and returns None, which any client can take back."""
+    try:
+        client.run_on_scheduler(exec, "import suspension_dask.tasks")
+    except ImportError as e:
+        raise RuntimeError(f"the scheduler cannot import suspension_dask ({e}): start it with PYTHONPATH=cluster")
+    try:
+        client.run(exec, "import suspension_dask.tasks")
+    except ImportError as e:
+        raise RuntimeError(f"a worker cannot import suspension_dask ({e}): start it with PYTHONPATH=cluster")
+
+
 def main():
     args = _arguments()
     from . import field, fleet
 
     try:
         with _client(args) as client:
+            _check_imports(client)
             workers = len(client.scheduler_info()["workers"]) or 1
             if args.command == "field":
                 shards = args.shards or 4 * workers

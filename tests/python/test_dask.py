@@ -119,6 +119,28 @@ def test_a_worker_without_the_fmu_is_one_clear_line_and_nothing_merged(cluster, 
     assert not (tmp_path / "study").exists()
 
 
+def test_a_scheduler_without_the_package_is_one_clear_line(tmp_path):
+    scheduler_file = tmp_path / "scheduler.json"
+    bare = {k: v for k, v in ENV.items() if k != "PYTHONPATH"}
+    scheduler = subprocess.Popen(
+        [DASK, "scheduler", "--scheduler-file", str(scheduler_file), "--host", "127.0.0.1", "--port", "0",
+         "--no-dashboard"],
+        env=bare,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    try:
+        with Client(scheduler_file=str(scheduler_file), timeout=60) as client:
+            address = client.scheduler.address
+        code, _, err = Driver("--scheduler", address, "field", "--fmu", "x.fmu", "--out", tmp_path / "study").finished()
+    finally:
+        scheduler.terminate()
+        scheduler.wait(timeout=30)
+    assert code == 1 and err.count("\n") == 1, err
+    assert "the scheduler cannot import suspension_dask" in err and "PYTHONPATH=cluster" in err, err
+    assert not (tmp_path / "study").exists()
+
+
 def recording(fmu, path, *start):
     """A 30 s drive of `fmu` at 14 m/s with its speed logged, as a car's logger writes it."""
     channels = [a for c in CHANNELS + ["V"] for a in ("--channel", c)]

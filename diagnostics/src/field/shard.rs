@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 use crate::model::field::Sample;
 use crate::series::TimeSeries;
 
-use super::{FieldPlan, FieldRun, Keep, ShardCost, Simulated, Simulator, jobs};
+use super::{FieldPlan, FieldRun, Job, Keep, ShardCost, Simulated, Simulator, jobs};
 
 /// Shard `index` of `count`, written `I/N`, counting from 1.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -109,27 +109,19 @@ impl Shard {
         let start = Instant::now();
         let all = jobs(plan)?;
         let simulator = Simulated::open(fmu_path, plan)?;
-        let mine: Vec<(usize, &FieldRun, Keep)> = all
-            .iter()
+        let (sampled, recorded): (Vec<_>, Vec<_>) = (all.iter())
             .enumerate()
             .filter(|(k, _)| shard.holds(*k))
-            .map(|(k, job)| (k, &job.run, job.keep))
-            .collect();
-        let of = |keep| -> Vec<(usize, FieldRun)> {
-            (mine.iter().filter(|m| m.2 == keep))
-                .map(|(k, run, _)| (*k, (*run).clone()))
-                .collect()
-        };
-        let (sampled, recorded) = (of(Keep::Sample), of(Keep::Series));
-        let runs: Vec<FieldRun> = sampled.iter().map(|(_, r)| r.clone()).collect();
+            .partition(|(_, job)| job.keep == Keep::Sample);
+        let runs: Vec<FieldRun> = sampled.iter().map(|(_, job)| job.run.clone()).collect();
         let samples = simulator.samples(&runs, &format!("shard {shard}"))?;
         let series = recorded
             .par_iter()
-            .map(|(_, run)| simulator.series(run))
+            .map(|(_, job)| simulator.series(&job.run))
             .collect::<Result<Vec<_>>>()?;
-        let done = |(k, run): &(usize, FieldRun), kept| Done {
-            job: *k,
-            id: run.id.clone(),
+        let done = |&(k, job): &(usize, &Job), kept| Done {
+            job: k,
+            id: job.run.id.clone(),
             kept,
         };
         let mut done: Vec<Done> = (sampled.iter().zip(samples))
