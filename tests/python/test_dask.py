@@ -56,18 +56,23 @@ def start_worker(scheduler_file, name):
     )
 
 
+def start_scheduler(scheduler_file, env):
+    """A scheduler on a free port of 127.0.0.1, its address written to `scheduler_file`."""
+    return subprocess.Popen(
+        [DASK, "scheduler", "--scheduler-file", str(scheduler_file), "--host", "127.0.0.1", "--port", "0",
+         "--no-dashboard"],
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+
+
 @pytest.fixture(scope="module")
 def cluster(tmp_path_factory):
     """A scheduler and two one-thread workers; yields the scheduler file,
     the scheduler's address and a client."""
     scheduler_file = tmp_path_factory.mktemp("dask") / "scheduler.json"
-    scheduler = subprocess.Popen(
-        [DASK, "scheduler", "--scheduler-file", str(scheduler_file), "--host", "127.0.0.1", "--port", "0",
-         "--no-dashboard"],
-        env=ENV,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-    )
+    scheduler = start_scheduler(scheduler_file, ENV)
     workers = []
     try:
         for _ in range(100):
@@ -121,14 +126,7 @@ def test_a_worker_without_the_fmu_is_one_clear_line_and_nothing_merged(cluster, 
 
 def test_a_scheduler_without_the_package_is_one_clear_line(tmp_path):
     scheduler_file = tmp_path / "scheduler.json"
-    bare = {k: v for k, v in ENV.items() if k != "PYTHONPATH"}
-    scheduler = subprocess.Popen(
-        [DASK, "scheduler", "--scheduler-file", str(scheduler_file), "--host", "127.0.0.1", "--port", "0",
-         "--no-dashboard"],
-        env=bare,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-    )
+    scheduler = start_scheduler(scheduler_file, {k: v for k, v in ENV.items() if k != "PYTHONPATH"})
     try:
         with Client(scheduler_file=str(scheduler_file), timeout=60) as client:
             address = client.scheduler.address

@@ -119,14 +119,14 @@ impl Shard {
             .par_iter()
             .map(|(_, job)| simulator.series(&job.run))
             .collect::<Result<Vec<_>>>()?;
-        let done = |&(k, job): &(usize, &Job), kept| Done {
+        let record = |&(k, job): &(usize, &Job), kept| Done {
             job: k,
             id: job.run.id.clone(),
             kept,
         };
         let mut done: Vec<Done> = (sampled.iter().zip(samples))
-            .map(|(job, s)| done(job, Kept::Features(s.features)))
-            .chain((recorded.iter().zip(series)).map(|(job, s)| done(job, Kept::Series(s))))
+            .map(|(job, s)| record(job, Kept::Features(s.features)))
+            .chain((recorded.iter().zip(series)).map(|(job, s)| record(job, Kept::Series(s))))
             .collect();
         done.sort_by_key(|d| d.job);
         Ok(Shard {
