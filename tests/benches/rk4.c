@@ -30,9 +30,16 @@ static const double A = 1.2, B = 1.4, C = 0.7, D = 0.8;
 static const double AMPLITUDE = 0.005, WAVELENGTH = 5.0, SPEED = 10.0;
 static const double FAULT_TIME = 20.0, REDUCTION = 0.5;
 
+/* The road under the four wheels at time t. */
+static void road_at(double t, double *road) {
+    const double wave = 2.0 * M_PI / WAVELENGTH;
+    road[0] = road[1] = AMPLITUDE * sin(wave * (SPEED * t));
+    road[2] = road[3] = AMPLITUDE * sin(wave * (SPEED * (t - (A + B) / SPEED)));
+}
+
 /* The time derivative of state s (z, theta, phi, y1..y4, then their
- * velocities) at time t. */
-static void rate(const double *s, double t, int faulted, double *ds) {
+ * velocities) on road heights `road`. */
+static void rate(const double *s, const double *road, int faulted, double *ds) {
     const double x[4] = {A, A, -B, -B}, l[4] = {-C, D, -C, D};
     double k[4], kn[4];
     memcpy(k, K, sizeof k);
@@ -41,10 +48,6 @@ static void rate(const double *s, double t, int faulted, double *ds) {
         k[0] *= 1.0 - REDUCTION;
         kn[0] *= 1.0 - REDUCTION;
     }
-    const double wave = 2.0 * M_PI / WAVELENGTH;
-    const double front = AMPLITUDE * sin(wave * (SPEED * t));
-    const double rear = AMPLITUDE * sin(wave * (SPEED * (t - (A + B) / SPEED)));
-    const double road[4] = {front, front, rear, rear};
     const double sth = sin(s[1]), cth = cos(s[1]), sph = sin(s[2]), cph = cos(s[2]);
     double heave = 0.0, pitch = 0.0, roll = 0.0;
     for (int i = 0; i < 4; i++) {
@@ -68,16 +71,20 @@ static void rate(const double *s, double t, int faulted, double *ds) {
 
 /* acc_corner1: the body's vertical acceleration above the front-left wheel. */
 static double acc_corner1(const double *s, double t, int faulted) {
-    double ds[STATES];
-    rate(s, t, faulted, ds);
+    double ds[STATES], road[4];
+    road_at(t, road);
+    rate(s, road, faulted, ds);
     double pitch = cos(s[1]) * ds[8] - sin(s[1]) * s[8] * s[8];
     double roll = cos(s[2]) * ds[9] - sin(s[2]) * s[9] * s[9];
     return ds[7] + A * pitch - C * roll;
 }
 
+/* The road is computed once per instant, as the FMU does: a substep's
+ * end is the next one's start. */
 static double native(void) {
-    double s[STATES] = {0}, t = 0.0, sum = 0.0;
+    double s[STATES] = {0}, t = 0.0, sum = 0.0, road0[4], road_mid[4], road1[4];
     const double eps = 1e-6 * DT;
+    road_at(t, road1);
     for (int n = 0; n < STEPS; n++) {
         double start = t, end = t + H;
         for (int k = 0; t < end - eps; k++) {
@@ -85,13 +92,16 @@ static double native(void) {
             if (grid > end - eps) grid = end;
             double h = grid - t, k1[STATES], k2[STATES], k3[STATES], k4[STATES], y[STATES];
             int faulted = t >= FAULT_TIME - eps;
-            rate(s, t, faulted, k1);
+            memcpy(road0, road1, sizeof road0);
+            road_at(t + 0.5 * h, road_mid);
+            road_at(t + h, road1);
+            rate(s, road0, faulted, k1);
             for (int i = 0; i < STATES; i++) y[i] = s[i] + 0.5 * h * k1[i];
-            rate(y, t + 0.5 * h, faulted, k2);
+            rate(y, road_mid, faulted, k2);
             for (int i = 0; i < STATES; i++) y[i] = s[i] + 0.5 * h * k2[i];
-            rate(y, t + 0.5 * h, faulted, k3);
+            rate(y, road_mid, faulted, k3);
             for (int i = 0; i < STATES; i++) y[i] = s[i] + h * k3[i];
-            rate(y, t + h, faulted, k4);
+            rate(y, road1, faulted, k4);
             for (int i = 0; i < STATES; i++)
                 s[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
             t = grid;

@@ -518,6 +518,7 @@ impl Car {
         let end = start + h;
         let mut t = start;
         let mut k = 0u64;
+        let mut last_road = None;
         while t < end - eps {
             let mut grid = start + (k + 1) as f64 * dt;
             if grid > end - eps {
@@ -534,7 +535,7 @@ impl Car {
                 k += 1;
                 grid
             };
-            self.rk4(t, target - t);
+            last_road = Some(self.rk4(t, target - t, last_road));
             t = target;
             if !self.state.iter().all(|v| v.is_finite()) {
                 self.time = t;
@@ -546,10 +547,16 @@ impl Car {
     }
 
     /// One RK4 step; the caller guarantees no event inside (t0, t0 + h).
-    fn rk4(&mut self, t0: f64, h: f64) {
+    /// `last` is the road at the end of the substep before, which is this
+    /// one's start when neither the instant nor the regime differs: the
+    /// road's sines are a third of a substep's cost.
+    fn rk4(&mut self, t0: f64, h: f64, last: Option<RoadAt>) -> RoadAt {
         let regime = self.regime_at(t0);
         let forces = Forces::new(&self.params, &self.inputs, regime);
-        let road0 = self.road_at(t0, regime);
+        let road0 = match last {
+            Some(r) if r.time == t0 && r.regime == regime => r.heights,
+            _ => self.road_at(t0, regime),
+        };
         let road_mid = self.road_at(t0 + 0.5 * h, regime);
         let road1 = self.road_at(t0 + h, regime);
         let s0 = self.state;
@@ -562,7 +569,20 @@ impl Car {
         let k4 = f(&axpy(h, &k3), &road1);
         self.state =
             std::array::from_fn(|i| s0[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]));
+        RoadAt {
+            time: t0 + h,
+            regime,
+            heights: road1,
+        }
     }
+}
+
+/// The road under the wheels at `time`, with the steps of `regime`.
+#[derive(Clone, Copy)]
+struct RoadAt {
+    time: f64,
+    regime: Regime,
+    heights: [f64; CORNERS],
 }
 
 /// Newton's method's most steps towards the static equilibrium; it takes
