@@ -80,11 +80,10 @@ static double acc_corner1(const double *s, double t, int faulted) {
 }
 
 /* The road is computed once per instant, as the FMU does: a substep's
- * end is the next one's start. */
+ * end is the next one's start when it is the same number. */
 static double native(void) {
-    double s[STATES] = {0}, t = 0.0, sum = 0.0, road0[4], road_mid[4], road1[4];
+    double s[STATES] = {0}, t = 0.0, sum = 0.0, road0[4], road_mid[4], road1[4], road1_t = NAN;
     const double eps = 1e-6 * DT;
-    road_at(t, road1);
     for (int n = 0; n < STEPS; n++) {
         double start = t, end = t + H;
         for (int k = 0; t < end - eps; k++) {
@@ -92,9 +91,13 @@ static double native(void) {
             if (grid > end - eps) grid = end;
             double h = grid - t, k1[STATES], k2[STATES], k3[STATES], k4[STATES], y[STATES];
             int faulted = t >= FAULT_TIME - eps;
-            memcpy(road0, road1, sizeof road0);
+            if (t == road1_t)
+                memcpy(road0, road1, sizeof road0);
+            else
+                road_at(t, road0);
             road_at(t + 0.5 * h, road_mid);
-            road_at(t + h, road1);
+            road1_t = t + h;
+            road_at(road1_t, road1);
             rate(s, road0, faulted, k1);
             for (int i = 0; i < STATES; i++) y[i] = s[i] + 0.5 * h * k1[i];
             rate(y, road_mid, faulted, k2);
