@@ -549,7 +549,9 @@ impl Car {
     /// One RK4 step; the caller guarantees no event inside (t0, t0 + h).
     /// `last` is the road at the end of the substep before: this one's
     /// start when neither the instant nor the regime differs, which saves
-    /// two of a substep's six sines, bit for bit.
+    /// two of a substep's six sines, bit for bit. The instants are
+    /// compared rather than assumed equal: `t0 + (t1 - t0)` is `t1` when
+    /// the difference is exact, which rounding does not promise.
     fn rk4(&mut self, t0: f64, h: f64, last: Option<RoadAt>) -> RoadAt {
         let regime = self.regime_at(t0);
         let forces = Forces::new(&self.params, &self.inputs, regime);
