@@ -58,14 +58,11 @@ def _check_imports(client):
     """The scheduler and every worker import our tasks (the graph names
     them); without, Dask would wait for ever. `exec` is a builtin, so any
     Python can run it, and returns None, which any client can take back."""
-    try:
-        client.run_on_scheduler(exec, "import suspension_dask.tasks")
-    except ImportError as e:
-        raise RuntimeError(f"the scheduler cannot import suspension_dask ({e}): start it with PYTHONPATH=cluster")
-    try:
-        client.run(exec, "import suspension_dask.tasks")
-    except ImportError as e:
-        raise RuntimeError(f"a worker cannot import suspension_dask ({e}): start it with PYTHONPATH=cluster")
+    for run, who in ((client.run_on_scheduler, "the scheduler"), (client.run, "a worker")):
+        try:
+            run(exec, "import suspension_dask.tasks")
+        except ImportError as e:
+            raise RuntimeError(f"{who} cannot import suspension_dask ({e}): start it with PYTHONPATH=cluster")
 
 
 def main():

@@ -45,12 +45,12 @@ class Driver:
         return self.process.returncode, self.out.read(), self.err.read()
 
 
-def start_worker(scheduler_file, name):
+def start_worker(scheduler_file, name, env=ENV):
     # No nanny: the process killed is the worker, not a parent that restarts it.
     return subprocess.Popen(
         [DASK, "worker", "--scheduler-file", str(scheduler_file), "--name", name, "--nthreads", "1",
          "--no-nanny", "--no-dashboard", "--host", "127.0.0.1"],
-        env=ENV,
+        env=env,
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
     )
@@ -124,18 +124,27 @@ def test_a_worker_without_the_fmu_is_one_clear_line_and_nothing_merged(cluster, 
     assert not (tmp_path / "study").exists()
 
 
-def test_a_scheduler_without_the_package_is_one_clear_line(tmp_path):
+WITHOUT_PACKAGE = {k: v for k, v in ENV.items() if k != "PYTHONPATH"}
+
+
+@pytest.mark.parametrize("who", ["the scheduler", "a worker"])
+def test_a_scheduler_or_worker_without_the_package_is_one_clear_line(tmp_path, who):
     scheduler_file = tmp_path / "scheduler.json"
-    scheduler = start_scheduler(scheduler_file, {k: v for k, v in ENV.items() if k != "PYTHONPATH"})
+    scheduler = start_scheduler(scheduler_file, WITHOUT_PACKAGE if who == "the scheduler" else ENV)
+    worker = None
     try:
         with Client(scheduler_file=str(scheduler_file), timeout=60) as client:
             address = client.scheduler.address
+            if who == "a worker":
+                worker = start_worker(scheduler_file, "bare", WITHOUT_PACKAGE)
+                client.wait_for_workers(1, timeout=60)
         code, _, err = Driver("--scheduler", address, "field", "--fmu", "x.fmu", "--out", tmp_path / "study").finished()
     finally:
-        scheduler.terminate()
-        scheduler.wait(timeout=30)
+        for process in filter(None, [worker, scheduler]):
+            process.terminate()
+            process.wait(timeout=30)
     assert code == 1 and err.count("\n") == 1, err
-    assert "the scheduler cannot import suspension_dask" in err and "PYTHONPATH=cluster" in err, err
+    assert f"{who} cannot import suspension_dask" in err and "PYTHONPATH=cluster" in err, err
     assert not (tmp_path / "study").exists()
 
 
