@@ -429,7 +429,11 @@ impl Car {
 
     /// The regime of instant `t`: every event reached by then is passed.
     pub fn regime_at(&self, t: f64) -> Regime {
-        let [fault, front, rear] = self.events();
+        self.regime_among(self.events(), t)
+    }
+
+    /// The regime of instant `t` among the time events `events`.
+    fn regime_among(&self, [fault, front, rear]: [f64; 3], t: f64) -> Regime {
         Regime {
             faulted: self.reached(t, fault),
             front_step: self.reached(t, front),
@@ -519,13 +523,17 @@ impl Car {
         let mut t = start;
         let mut k = 0u64;
         let mut last_road = None;
+        // The speed holds over the step, so the events stay where they are,
+        // and the forces change only where the regime does.
+        let events = self.events();
+        let mut regime = self.regime_among(events, t);
+        let mut forces = Forces::new(&self.params, &self.inputs, regime);
         while t < end - eps {
             let mut grid = start + (k + 1) as f64 * dt;
             if grid > end - eps {
                 grid = end;
             }
-            let event = self
-                .events()
+            let event = events
                 .into_iter()
                 .filter(|&e| e > t + eps && e < grid - eps)
                 .fold(f64::INFINITY, f64::min);
@@ -535,7 +543,12 @@ impl Car {
                 k += 1;
                 grid
             };
-            last_road = Some(self.rk4(t, target - t, last_road));
+            let now = self.regime_among(events, t);
+            if now != regime {
+                regime = now;
+                forces = Forces::new(&self.params, &self.inputs, regime);
+            }
+            last_road = Some(self.rk4(t, target - t, (regime, &forces), last_road));
             t = target;
             if !self.state.iter().all(|v| v.is_finite()) {
                 self.time = t;
@@ -546,15 +559,20 @@ impl Car {
         Ok(())
     }
 
-    /// One RK4 step; the caller guarantees no event inside (t0, t0 + h).
-    /// `last` is the road at the end of the substep before: this one's
-    /// start when neither the instant nor the regime differs, which saves
-    /// two of a substep's six sines, bit for bit. The instants are
-    /// compared rather than assumed equal: `t0 + (t1 - t0)` is `t1` when
-    /// the difference is exact, which rounding does not promise.
-    fn rk4(&mut self, t0: f64, h: f64, last: Option<RoadAt>) -> RoadAt {
-        let regime = self.regime_at(t0);
-        let forces = Forces::new(&self.params, &self.inputs, regime);
+    /// One RK4 step with the forces of `regime`, that of `t0`; the caller
+    /// guarantees no event inside (t0, t0 + h). `last` is the road at the
+    /// end of the substep before: this one's start when neither the instant
+    /// nor the regime differs, which saves two of a substep's six sines,
+    /// bit for bit. The instants are compared rather than assumed equal:
+    /// `t0 + (t1 - t0)` is `t1` when the difference is exact, which
+    /// rounding does not promise.
+    fn rk4(
+        &mut self,
+        t0: f64,
+        h: f64,
+        (regime, forces): (Regime, &Forces),
+        last: Option<RoadAt>,
+    ) -> RoadAt {
         let road0 = match last {
             Some(r) if r.time == t0 && r.regime == regime => r.heights,
             _ => self.road_at(t0, regime),
