@@ -146,6 +146,14 @@ pub fn check_timing(stop: f64, step: f64, exchanges: usize) -> Result<()> {
     Ok(())
 }
 
+/// The communication steps of a run from 0 to `stop` at `step`: samples
+/// fall on whole multiples of the step, the last one not after the stop
+/// time, which the FMU refuses to pass. Within the FMU's own relative 1e-9,
+/// so that 40 s at 0.01 s is 4000 steps, not 3999.
+pub fn steps(stop: f64, step: f64) -> usize {
+    (stop / step * (1.0 + 1e-9)).floor() as usize
+}
+
 /// Start values must be numbers.
 pub fn check_finite(values: &[(String, f64)]) -> Result<()> {
     if let Some((name, v)) = values.iter().find(|(_, v)| !v.is_finite()) {
@@ -326,7 +334,7 @@ impl Fmu {
             })
             .collect::<Result<Vec<_>>>()?;
         let mut fmu = self.start(instance_name, &spec.start_values, spec.stop_time)?;
-        let steps = (spec.stop_time / spec.step).round() as usize;
+        let steps = steps(spec.stop_time, spec.step);
         let mut series = TimeSeries {
             time: Vec::with_capacity(steps + 1),
             channels: spec
@@ -443,6 +451,15 @@ impl Instance {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_run_ends_at_the_last_whole_step_not_after_its_stop_time() {
+        assert_eq!(steps(40.0, 0.01), 4000);
+        assert_eq!(steps(0.3, 0.1), 3);
+        assert_eq!(steps(10.0, 0.0137), 729);
+        assert_eq!(steps(1.0, 0.0137), 72);
+        assert_eq!(steps(0.5, 0.3), 1);
+    }
 
     #[test]
     fn a_schedule_is_linear_between_its_points_and_held_beyond_them() {

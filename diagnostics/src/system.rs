@@ -9,7 +9,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result, bail};
 
-use crate::cosim::{Causality, Fmu, Instance, Variable, check_finite, check_timing};
+use crate::cosim::{Causality, Fmu, Instance, Variable, check_finite, check_timing, steps};
 use crate::series::TimeSeries;
 
 /// The largest SSP archive read, bytes: FMUs are megabytes, not gigabytes.
@@ -277,7 +277,7 @@ impl System {
         for instance in &mut instances {
             instance.end_initialization()?;
         }
-        let steps = (stop / step).round() as usize;
+        let steps = steps(stop, step);
         // The instant of exchange j: samples fall exactly on multiples of
         // the step, as in a run without exchanges between them.
         let at = |j: usize| {

@@ -908,6 +908,34 @@ fn system_runs_an_ssp_archive_to_csv() {
 }
 
 #[test]
+fn a_system_run_ends_at_the_last_whole_step_before_its_stop_time() {
+    let dir = tempdir("system-odd-step");
+    let ssp = system_archive(&dir, |ssd| ssd);
+    let out = dir.join("traces.csv");
+    succeeds(&[
+        "system",
+        "--ssp",
+        &ssp,
+        "--stop-time",
+        "0.12",
+        "--step",
+        "0.0137",
+        "--channel",
+        "car.acc_seat",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let table = std::fs::read_to_string(&out).unwrap();
+    let times: Vec<f64> = table
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(times.len(), 9, "8 whole steps of 13.7 ms fit in 0.12 s");
+    assert_eq!(times[8], 8.0 * 0.0137);
+}
+
+#[test]
 fn system_refuses_a_miswired_ssd_in_one_line_and_writes_nothing() {
     let cases: [(&str, &str, &str, &str); 8] = [
         (

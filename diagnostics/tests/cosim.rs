@@ -41,3 +41,18 @@ fn a_schedule_of_a_parameter_or_of_no_variable_is_refused_by_name() {
         .to_string();
     assert!(e.contains("has no variable 'nothing'"), "{e}");
 }
+
+#[test]
+fn a_stop_time_between_two_steps_ends_the_run_at_the_step_before_it() {
+    let fmu = Fmu::open(&interop::fmu_path()).unwrap();
+    let run = RunSpec {
+        start_values: vec![],
+        inputs: vec![],
+        stop_time: 1.0,
+        step: 0.0137,
+        channels: vec!["acc_corner1".into()],
+    };
+    let series = fmu.simulate(&run, "odd").unwrap();
+    assert_eq!(series.time.len(), 73);
+    assert_eq!(series.time[72], 72.0 * 0.0137);
+}

@@ -229,7 +229,7 @@ pub struct RunArgs {
     #[arg(long = "set", value_parser = parse_assignment)]
     pub set: Vec<(String, f64)>,
     /// Length of the run, s: 40 for an FMU, a system's default experiment's
-    /// when absent.
+    /// when absent. The last sample is the last whole step not after it.
     #[arg(long, allow_negative_numbers = true)]
     pub stop_time: Option<f64>,
     /// Communication step = sampling interval, s.
