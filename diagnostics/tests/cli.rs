@@ -874,23 +874,23 @@ fn system_archive(dir: &Path, edit: impl Fn(String) -> String) -> String {
     path.to_str().unwrap().to_string()
 }
 
-#[test]
-fn system_runs_an_ssp_archive_to_csv() {
-    let dir = tempdir("system-run");
+/// The CSV that `system` writes for the tool chain's archive with `args`.
+fn system_table(name: &str, args: &[&str]) -> String {
+    let dir = tempdir(name);
     let ssp = system_archive(&dir, |ssd| ssd);
     let out = dir.join("traces.csv");
-    succeeds(&[
-        "system",
-        "--ssp",
-        &ssp,
-        "--stop-time",
-        "0.5",
-        "--set",
-        "controller.c_sky=0",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    let table = std::fs::read_to_string(&out).unwrap();
+    let mut all = vec!["system", "--ssp", &ssp, "--out", out.to_str().unwrap()];
+    all.extend(args);
+    succeeds(&all);
+    std::fs::read_to_string(&out).unwrap()
+}
+
+#[test]
+fn system_runs_an_ssp_archive_to_csv() {
+    let table = system_table(
+        "system-run",
+        &["--stop-time", "0.5", "--set", "controller.c_sky=0"],
+    );
     let header = table.lines().next().unwrap();
     // Every output connector the SSD declares, in its order.
     assert!(header.starts_with("time,road.road1,road.road2,road.road3,road.road4,car.acc_seat,"));
@@ -909,23 +909,17 @@ fn system_runs_an_ssp_archive_to_csv() {
 
 #[test]
 fn a_system_run_ends_at_the_last_whole_step_before_its_stop_time() {
-    let dir = tempdir("system-odd-step");
-    let ssp = system_archive(&dir, |ssd| ssd);
-    let out = dir.join("traces.csv");
-    succeeds(&[
-        "system",
-        "--ssp",
-        &ssp,
-        "--stop-time",
-        "0.12",
-        "--step",
-        "0.0137",
-        "--channel",
-        "car.acc_seat",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    let table = std::fs::read_to_string(&out).unwrap();
+    let table = system_table(
+        "system-odd-step",
+        &[
+            "--stop-time",
+            "0.12",
+            "--step",
+            "0.0137",
+            "--channel",
+            "car.acc_seat",
+        ],
+    );
     let times: Vec<f64> = table
         .lines()
         .skip(1)
