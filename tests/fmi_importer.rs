@@ -168,41 +168,25 @@ fn importer_sees_hostile_values_refused_and_the_instance_survives() {
 fn importer_model_exchange_stepped_as_the_fmu_steps_equals_the_native_model() {
     let import = import();
     let mut fmu = import.instantiate_me("car", false, true).unwrap();
-    for (name, value) in [
-        ("fault_reduction", 0.6),
-        ("step_height", 0.01),
-        ("step_time", 1.0),
-    ] {
+    for (name, value) in interop::EXCHANGE_REALS {
         fmu.set_real(&[vr(&import, name)], &[value]).unwrap();
     }
-    fmu.set_integer(&[vr(&import, "road_class")], &[3]).unwrap();
+    fmu.set_integer(
+        &[vr(&import, "road_class")],
+        &[interop::EXCHANGE_ROAD_CLASS],
+    )
+    .unwrap();
     fmu.setup_experiment(None, 0.0, None).unwrap();
     fmu.enter_initialization_mode().unwrap();
     fmu.exit_initialization_mode().unwrap();
-    let mut next = vec![rk4::Exchange::<STATES>::take_events(&mut fmu)];
+    let first = rk4::Exchange::<STATES>::take_events(&mut fmu);
     let mut x = [0.0; STATES];
     fmu.get_continuous_states(&mut x).unwrap();
-
-    let mut params = Params::default();
-    params.fault.reduction = 0.6;
-    params.road.step_height = 0.01;
-    params.road.step_time = 1.0;
-    params.road.class = 3;
-    let mut car = Car::new(params.clone());
-    car.start().unwrap();
     let acc = [vr(&import, "acc_corner1"), vr(&import, "acc_wheel3")];
-    let (h, mut t) = (0.01, 0.0);
-    for i in 0..2500 {
-        t = rk4::step(&mut fmu, &mut x, t, h, params.solver_step, &mut next);
-        car.advance(h).unwrap();
+    interop::assert_exchange_matches_native(&mut fmu, x, first, |fmu| {
         let mut got = [0.0; 2];
         fmu.get_real(&acc, &mut got).unwrap();
-        let want = car.outputs();
-        assert_eq!(got, [want.acc_corner[0], want.acc_wheel[2]], "step {i}");
-        assert_eq!(x, car.state, "step {i}");
-    }
-    // The front and rear wheels' step, then the fault, each announced.
-    let [front, rear] = [1.0, car.events()[2]];
-    assert_eq!(next, [Some(front), Some(rear), Some(20.0), None]);
+        got
+    });
     fmu.terminate().unwrap();
 }

@@ -25,6 +25,15 @@ def fmu():
 
 
 @pytest.fixture(scope="session")
+def fmu3(fmu):
+    """The same car as an FMI 3.0 FMU, bundled beside the FMI 2.0 one."""
+    path = pathlib.Path(fmu).with_name("suspension-fmi3.fmu")
+    if not path.exists():
+        pytest.fail(f"{path} is missing: run `cargo xtask bundle` first")
+    return str(path)
+
+
+@pytest.fixture(scope="session")
 def paper_dir():
     directory = pathlib.Path(os.environ.get("PAPER_DIR", ROOT / "target/paper-test"))
     if not (directory / "report.json").exists():

@@ -1,20 +1,39 @@
-"""Random FMI call sequences through fmpy's low-level API, Co-Simulation
-and Model Exchange, bounded and seeded: no call may crash or take a second,
-every OK leaves only finite outputs, and every refusal changes nothing that
-can be read back."""
+"""Random FMI call sequences through fmpy's low-level API, FMI 2.0 and 3.0,
+Co-Simulation and Model Exchange, bounded and seeded: no call may crash or
+take a second, every OK leaves only finite outputs, and every refusal
+changes nothing that can be read back."""
 
 import ctypes
 import math
 import random
 import time
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
-from fmpy import extract
+from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Model, FMU2Slave
+from fmpy.fmi3 import FMU3Model, FMU3Slave
 
 SEQUENCES = 200
 CALLS = 80
+
+# The same calls under each version's names. FMI 3 sets up the experiment
+# as it enters initialization.
+API = {
+    "2.0": SimpleNamespace(
+        slave=FMU2Slave, model=FMU2Model, real="Real", integer="Integer",
+        get_real="getReal", set_real="setReal", get_integer="getInteger",
+        set_integer="setInteger", get_state="getFMUstate", set_state="setFMUstate",
+        serialize="serializeFMUstate", deserialize="deSerializeFMUstate",
+        discrete="newDiscreteStates", derivatives="getDerivatives"),
+    "3.0": SimpleNamespace(
+        slave=FMU3Slave, model=FMU3Model, real="Float64", integer="Int32",
+        get_real="getFloat64", set_real="setFloat64", get_integer="getInt32",
+        set_integer="setInt32", get_state="getFMUState", set_state="setFMUState",
+        serialize="serializeFMUState", deserialize="deserializeFMUState",
+        discrete="updateDiscreteStates", derivatives="getContinuousStateDerivatives"),
+}
 
 # Values a hostile caller tries, beside ordinary ones.
 NASTY = [0.0, -0.0, 1e-324, 5e-324, 1e-12, -1.0, 1.0, 1e13, 1e16, 1e308, -1e308,
@@ -29,15 +48,15 @@ def value(rng, variable):
     return rng.uniform(max(low, -1e3), min(high, 1e3))
 
 
-def snapshot(s, reals, integers):
+def snapshot(api, s, reals, integers):
     """Every variable's value, or None where the instance reads none."""
     try:
-        return s.getReal(reals), s.getInteger(integers)
+        return getattr(s, api.get_real)(reals), getattr(s, api.get_integer)(integers)
     except Exception:
         return None
 
 
-def exchange_call(rng, s, kind, nx, time_now):
+def exchange_call(api, rng, s, kind, nx, time_now):
     """A Model Exchange call of `kind`, and the time it sets if it is OK."""
     if kind == "setTime":
         t = rng.choice([time_now + 0.01, time_now + 0.01, time_now + 1.0, time_now - 1.0,
@@ -52,30 +71,36 @@ def exchange_call(rng, s, kind, nx, time_now):
     if kind == "derivatives":
         dx = np.zeros(nx)
         pointer = dx.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
-        return (lambda: s.getDerivatives(pointer, nx)), time_now
-    calls = {"eventMode": s.enterEventMode, "newDiscreteStates": s.newDiscreteStates,
+        return (lambda: getattr(s, api.derivatives)(pointer, nx)), time_now
+    calls = {"eventMode": s.enterEventMode, "newDiscreteStates": getattr(s, api.discrete),
              "continuousTime": s.enterContinuousTimeMode,
              "completed": s.completedIntegratorStep}
     return calls[kind], time_now
 
 
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
 @pytest.mark.parametrize("interface", ["CoSimulation", "ModelExchange"])
-def test_random_call_sequences_keep_the_fmi_promises(fmu, model, interface):
-    directory = extract(fmu)
+def test_random_call_sequences_keep_the_fmi_promises(fmu, fmu3, interface, version):
+    path = fmu if version == "2.0" else fmu3
+    api = API[version]
+    model = read_model_description(path)
+    assert model.fmiVersion == version
+    directory = extract(path)
     exchange = interface == "ModelExchange"
     nx = len(model.derivatives)
     variables = model.modelVariables
-    reals = [v for v in variables if v.type == "Real"]
+    reals = [v for v in variables if v.type == api.real and v.causality != "independent"]
     settable = [v for v in reals if v.causality in ("parameter", "input")]
-    integers = [v for v in variables if v.type == "Integer"]
+    integers = [v for v in variables if v.type == api.integer]
     outputs = [v.valueReference for v in reals if v.causality == "output"]
     real_vrs = [v.valueReference for v in reals]
     integer_vrs = [v.valueReference for v in integers]
     rng = random.Random(2026)
     calls = oks = refusals = 0
     ok_kinds = set()
+    setup = ["setup"] if version == "2.0" else []
     for sequence in range(SEQUENCES):
-        made = FMU2Model if exchange else FMU2Slave
+        made = api.model if exchange else api.slave
         s = made(guid=model.guid, unzipDirectory=directory,
                  modelIdentifier=model.coSimulation.modelIdentifier,
                  instanceName=f"fuzz{sequence}")
@@ -86,22 +111,26 @@ def test_random_call_sequences_keep_the_fmi_promises(fmu, model, interface):
             own = (["eventMode", "newDiscreteStates", "continuousTime", "setTime", "setTime",
                     "setStates", "setStates", "derivatives", "completed"]
                    if exchange else ["step", "step", "step"])
-            kind = rng.choice(["setReal", "setInteger", "setup", "enter", "exit", "getState",
-                               "setState", "serialize", "reset", "terminate"] + own)
+            kind = rng.choice(["setReal", "setInteger", "enter", "exit", "getState",
+                               "setState", "serialize", "reset", "terminate"] + setup + own)
             t = time_now
             if kind in own and exchange:
-                call, t = exchange_call(rng, s, kind, nx, time_now)
+                call, t = exchange_call(api, rng, s, kind, nx, time_now)
             elif kind == "setReal":
                 v = rng.choice(settable)
-                call = lambda v=v: s.setReal([v.valueReference], [value(rng, v)])
+                call = lambda v=v: getattr(s, api.set_real)([v.valueReference], [value(rng, v)])
             elif kind == "setInteger":
                 v = rng.choice(integers)
                 n = rng.choice([-(2**31), -1, 0, 1, 2, 3, 4, 5, 8, 9, 2**31 - 1])
-                call = lambda v=v, n=n: s.setInteger([v.valueReference], [n])
-            elif kind == "setup":
+                call = lambda v=v, n=n: getattr(s, api.set_integer)([v.valueReference], [n])
+            elif kind in ("setup", "enter") and (kind == "setup" or version == "3.0"):
                 t0 = rng.choice([0.0, 0.0, 1.0, 1e13, -1.0, 1e308, math.nan])
                 stop = rng.choice([None, 5.0, 50.0, -1.0, math.inf])
-                call = lambda t0=t0, stop=stop: s.setupExperiment(startTime=t0, stopTime=stop)
+                if version == "2.0":
+                    call = lambda t0=t0, stop=stop: s.setupExperiment(startTime=t0, stopTime=stop)
+                else:
+                    call = lambda t0=t0, stop=stop: s.enterInitializationMode(
+                        startTime=t0, stopTime=stop)
             elif kind == "enter":
                 call = s.enterInitializationMode
             elif kind == "exit":
@@ -112,19 +141,20 @@ def test_random_call_sequences_keep_the_fmi_promises(fmu, model, interface):
                 call = lambda t=t, h=h: s.doStep(currentCommunicationPoint=t,
                                                  communicationStepSize=h)
             elif kind == "getState":
-                call = lambda t=time_now: states.append((s.getFMUstate(), t))
+                call = lambda t=time_now: states.append((getattr(s, api.get_state)(), t))
             elif kind == "setState":
                 if not states:
                     continue
                 state, state_time = rng.choice(states)
-                call = lambda state=state: s.setFMUstate(state)
+                call = lambda state=state: getattr(s, api.set_state)(state)
             elif kind == "serialize":
-                call = lambda: s.deSerializeFMUstate(s.serializeFMUstate(s.getFMUstate()))
+                call = lambda: getattr(s, api.deserialize)(
+                    getattr(s, api.serialize)(getattr(s, api.get_state)()))
             elif kind == "reset":
                 call = s.reset
             else:
                 call = s.terminate
-            before = snapshot(s, real_vrs, integer_vrs)
+            before = snapshot(api, s, real_vrs, integer_vrs)
             began = time.monotonic()
             try:
                 call()
@@ -141,26 +171,26 @@ def test_random_call_sequences_keep_the_fmi_promises(fmu, model, interface):
                     time_now += h
                 elif kind == "setTime":
                     time_now = t
-                elif kind == "setup":
+                elif kind == "setup" or (kind == "enter" and version == "3.0"):
                     time_now = t0
                 elif kind == "reset":
                     time_now = 0.0
                 elif kind == "setState":
                     time_now = state_time
-                read = snapshot(s, outputs, [])
+                read = snapshot(api, s, outputs, [])
                 if read is not None:
                     bad = [x for x in read[0] if not math.isfinite(x)]
                     assert not bad, f"{kind} returned OK with outputs {bad}"
             else:
                 refusals += 1
-                after = snapshot(s, real_vrs, integer_vrs)
+                after = snapshot(api, s, real_vrs, integer_vrs)
                 if before is not None and after is not None:
                     same = all(a == b or (a != a and b != b) for a, b in zip(before[0], after[0]))
                     assert same and before[1] == after[1], f"a refused {kind} changed values"
         s.freeInstance()
     print(f"{calls} calls: {oks} OK, {refusals} refused")
     # The sequences reach every state in which a kind of call is allowed.
-    kinds = {"setReal", "setInteger", "setup", "enter", "exit", "getState", "setState",
-             "serialize", "reset", "terminate"} | set(own)
+    kinds = {"setReal", "setInteger", "enter", "exit", "getState", "setState",
+             "serialize", "reset", "terminate"} | set(setup) | set(own)
     assert ok_kinds == kinds, kinds - ok_kinds
     assert calls > 0.9 * SEQUENCES * CALLS and oks > 0 and refusals > 0, (calls, oks, refusals)

@@ -46,18 +46,23 @@ def test_bundle_layout_and_documentation(fmu, model):
             assert v.unit in html
 
 
-def test_only_fmi2_symbols_are_exported(fmu, tmp_path):
+def exported_symbols(fmu, library, tmp_path):
+    """The dynamic symbols the FMU's `library` defines, listed by nm."""
     if shutil.which("nm") is None:
         pytest.fail("nm (binutils) is needed to list the exported symbols")
     with zipfile.ZipFile(fmu) as z:
-        z.extract("binaries/linux64/suspension.so", tmp_path)
+        z.extract(library, tmp_path)
     out = subprocess.run(
-        ["nm", "-D", "--defined-only", str(tmp_path / "binaries/linux64/suspension.so")],
+        ["nm", "-D", "--defined-only", str(tmp_path / library)],
         capture_output=True,
         text=True,
         check=True,
     ).stdout
-    symbols = {line.split()[-1] for line in out.splitlines() if line.strip()}
+    return {line.split()[-1] for line in out.splitlines() if line.strip()}
+
+
+def test_only_fmi2_symbols_are_exported(fmu, tmp_path):
+    symbols = exported_symbols(fmu, "binaries/linux64/suspension.so", tmp_path)
     assert symbols and all(s.startswith("fmi2") for s in symbols), sorted(symbols)
     assert len(symbols) == 44  # the whole FMI 2.0 API: common, Co-Simulation, Model Exchange
 

@@ -39,18 +39,21 @@ def on_the_grid(result, h):
     return result[last & grid]
 
 
-def both(fmu, start, stop=40.0, h=0.01):
-    cs = simulate_fmu(fmu, fmi_type="CoSimulation", stop_time=stop, output_interval=h, start_values=start)
+def both(fmu, start, stop=40.0, h=0.01, me_fmu=None, output=None):
+    """A CS run of `fmu` and an ME run (of `me_fmu`, by default the same)
+    at the output grid."""
+    cs = simulate_fmu(fmu, fmi_type="CoSimulation", stop_time=stop, output_interval=h,
+                      start_values=start, output=output)
     me = simulate_fmu(
-        fmu, fmi_type="ModelExchange", solver="CVode", relative_tolerance=TOLERANCE,
-        stop_time=stop, output_interval=h, start_values=start,
+        me_fmu or fmu, fmi_type="ModelExchange", solver="CVode", relative_tolerance=TOLERANCE,
+        stop_time=stop, output_interval=h, start_values=start, output=output,
     )
     return cs, on_the_grid(me, h)
 
 
-@pytest.mark.parametrize("name", RUNS)
-def test_cvode_and_the_fmus_own_step_agree_on_every_output(fmu, name):
-    cs, me = both(fmu, RUNS[name])
+def assert_agree(cs, me, name):
+    """Every output of the ME run `me` within the stated tolerance of the CS
+    run `cs`, in r.m.s. and sample for sample."""
     np.testing.assert_allclose(me["time"], cs["time"], atol=1e-9)
     worst = 0.0
     for output in cs.dtype.names[1:]:
@@ -65,6 +68,11 @@ def test_cvode_and_the_fmus_own_step_agree_on_every_output(fmu, name):
         # Sample for sample too, not only in the mean.
         assert math.sqrt(np.mean((a - b) ** 2)) < 1e-3 * rms, output
     print(f"{name}: worst relative r.m.s. difference {worst:.1e}")
+
+
+@pytest.mark.parametrize("name", RUNS)
+def test_cvode_and_the_fmus_own_step_agree_on_every_output(fmu, name):
+    assert_agree(*both(fmu, RUNS[name]), name)
 
 
 @pytest.mark.parametrize("start, want", [({"fault_reduction": 0.2}, "Good"), ({"fault_reduction": 0.7}, "Fail")])

@@ -24,36 +24,59 @@ use std::os::unix::fs::PermissionsExt;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-use fmi2_export::{Model, description};
+use fmi2_export::{Model, description, fmi3};
 
 type Car = suspension::suspension::Suspension;
 
-/// An FMU the workspace builds: its package and the description and
-/// documentation its variable table makes.
+/// An FMU the workspace builds: its package, the feature that exports its
+/// C symbols, and the description and documentation its variable table
+/// makes.
 struct Package {
     name: &'static str,
     /// The library's file name in the target directory.
     library: &'static str,
     identifier: &'static str,
+    /// The archive's file name in `target/fmu`.
+    file: String,
+    feature: &'static str,
+    /// The folder of `binaries/` for this platform, as the version names it.
+    platform: &'static str,
     description: fn() -> Result<String, String>,
     documentation: fn() -> String,
 }
 
 impl Package {
+    /// The FMI 2.0 FMU of model `M`.
     fn of<M: Model>(name: &'static str, library: &'static str) -> Package {
         Package {
             name,
             library,
             identifier: M::INFO.model_identifier,
+            file: format!("{}.fmu", M::INFO.model_identifier),
+            feature: "export",
+            platform: "linux64",
             description: description::model_description::<M>,
             documentation: description::documentation_html::<M>,
         }
     }
+
+    /// The FMI 3.0 FMU of model `M`, `<identifier>-fmi3.fmu`.
+    fn fmi3<M: Model>(name: &'static str, library: &'static str) -> Package {
+        Package {
+            file: format!("{}-fmi3.fmu", M::INFO.model_identifier),
+            feature: "export-fmi3",
+            platform: "x86_64-linux",
+            description: fmi3::description::model_description::<M>,
+            documentation: fmi3::description::documentation_html::<M>,
+            ..Package::of::<M>(name, library)
+        }
+    }
 }
 
-fn packages() -> [Package; 3] {
+fn packages() -> [Package; 4] {
     [
         Package::of::<Car>("suspension-fmu", "libsuspension.so"),
+        Package::fmi3::<Car>("suspension-fmu", "libsuspension.so"),
         Package::of::<road::fmu::RoadFmu>("road-fmu", "libroad.so"),
         Package::of::<controller::fmu::Controller>("controller-fmu", "libcontroller.so"),
     ]
@@ -137,8 +160,10 @@ fn bundle() -> Result<PathBuf, String> {
 /// road without its symbols) and the road's would overwrite each other's
 /// library and rebuild it on every bundle.
 fn bundle_one(package: &Package) -> Result<PathBuf, String> {
-    let xml = (package.description)().map_err(|e| format!("{}: {e}", package.name))?;
-    let build_dir = target_dir().join("fmu-build").join(package.name);
+    let xml = (package.description)().map_err(|e| format!("{}: {e}", package.file))?;
+    let build_dir = target_dir()
+        .join("fmu-build")
+        .join(package.file.trim_end_matches(".fmu"));
     run(cargo()
         .args([
             "build",
@@ -147,7 +172,7 @@ fn bundle_one(package: &Package) -> Result<PathBuf, String> {
             package.name,
             "--lib",
             "--features",
-            "export",
+            package.feature,
             "--target-dir",
         ])
         .arg(&build_dir))?;
@@ -155,12 +180,12 @@ fn bundle_one(package: &Package) -> Result<PathBuf, String> {
     let library = build_dir.join("release").join(package.library);
     let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
     let html = (package.documentation)();
-    let fmu = target_dir().join("fmu").join(format!("{id}.fmu"));
+    let fmu = target_dir().join("fmu").join(&package.file);
     write_zip(
         &fmu,
         &[
             ("modelDescription.xml".into(), xml.as_bytes()),
-            (format!("binaries/linux64/{id}.so"), &binary),
+            (format!("binaries/{}/{id}.so", package.platform), &binary),
             ("documentation/index.html".into(), html.as_bytes()),
         ],
     )?;

@@ -1,5 +1,6 @@
 //! The paper's nonlinear 7-DOF full-car suspension model packaged as an
-//! FMI 2.0 Co-Simulation FMU.
+//! FMU: FMI 2.0 (feature `export`) or FMI 3.0 (feature `export-fmi3`),
+//! each Co-Simulation and Model Exchange.
 //!
 //! - [`model`]: the physics, knowing nothing of FMI, on the road of the
 //!   `road` crate;
@@ -14,3 +15,4 @@ pub mod suspension;
 pub use road::roughness;
 
 fmi2_export::export_fmi2!(suspension::Suspension);
+fmi2_export::export_fmi3!(suspension::Suspension);

@@ -9,7 +9,7 @@ use std::sync::Mutex;
 use super::{Access, Category, Causality, Model, Table, Variable};
 
 /// Attribute-safe text.
-fn escape(text: &str) -> String {
+pub(crate) fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for ch in text.chars() {
         match ch {
@@ -23,7 +23,7 @@ fn escape(text: &str) -> String {
     out
 }
 
-fn causality_name(c: Causality) -> &'static str {
+pub(crate) fn causality_name(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::Input => "input",
@@ -33,7 +33,7 @@ fn causality_name(c: Causality) -> &'static str {
 }
 
 /// Only Real variables can change continuously; others change at events.
-fn variability_name<M>(v: &Variable<M>) -> &'static str {
+pub(crate) fn variability_name<M>(v: &Variable<M>) -> &'static str {
     match (v.causality, &v.access) {
         (Causality::Parameter, _) => "fixed",
         (_, Access::Real { .. }) => "continuous",
@@ -55,22 +55,56 @@ pub fn start_value<M: Model>(v: &Variable<M>, fresh: &M) -> Option<String> {
     })
 }
 
+/// The `initial` attribute of a variable of `causality`, alike in FMI 2.0
+/// and 3.0: parameters are exact, what the model calculates is calculated.
+pub(crate) fn initial(causality: Causality) -> &'static str {
+    match causality {
+        Causality::Parameter => r#" initial="exact""#,
+        Causality::Input => "",
+        Causality::Output | Causality::Local => r#" initial="calculated""#,
+    }
+}
+
+/// The `start`, `min` and `max` attributes of a variable, as far as it has
+/// them.
+pub(crate) fn start_and_range<M: Model>(v: &Variable<M>, fresh: &M) -> String {
+    let mut attrs = String::new();
+    if let Some(start) = start_value(v, fresh) {
+        let _ = write!(attrs, r#" start="{start}""#);
+    }
+    if let Some(min) = v.min {
+        let _ = write!(attrs, r#" min="{min}""#);
+    }
+    if let Some(max) = v.max {
+        let _ = write!(attrs, r#" max="{max}""#);
+    }
+    attrs
+}
+
 /// The instantiation token: a name-based UUID of the model description
 /// itself, so it changes whenever the interface does. Made once per model
 /// type and process: writing and hashing the description took as long as
 /// a hundred steps, and every instantiation checks it.
 pub fn guid<M: Model>() -> &'static str {
-    static MADE: Mutex<Vec<(TypeId, &'static str)>> = Mutex::new(Vec::new());
-    let mut made = MADE.lock().unwrap_or_else(|e| e.into_inner());
+    static MADE: Tokens = Mutex::new(Vec::new());
+    token::<M>(&MADE, || xml_with_guid::<M>(""))
+}
+
+/// The tokens made so far, one per model type.
+pub(crate) type Tokens = Mutex<Vec<(TypeId, &'static str)>>;
+
+/// Model `M`'s token in `made`, a name-based UUID of `body` (a description
+/// without its token), made on first use.
+pub(crate) fn token<M: Model>(made: &Tokens, body: impl FnOnce() -> String) -> &'static str {
+    let mut made = made.lock().unwrap_or_else(|e| e.into_inner());
     let model = TypeId::of::<M>();
-    if let Some((_, guid)) = made.iter().find(|(t, _)| *t == model) {
-        return guid;
+    if let Some((_, token)) = made.iter().find(|(t, _)| *t == model) {
+        return token;
     }
-    let body = xml_with_guid::<M>("");
-    let id = uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, body.as_bytes());
-    let guid: &'static str = Box::leak(format!("{{{id}}}").into_boxed_str());
-    made.push((model, guid));
-    guid
+    let id = uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, body().as_bytes());
+    let token: &'static str = Box::leak(format!("{{{id}}}").into_boxed_str());
+    made.push((model, token));
+    token
 }
 
 /// The complete `modelDescription.xml`, once the variable table is checked.
@@ -148,34 +182,8 @@ fn xml_with_guid<M: Model>(guid: &str) -> String {
     maxOutputDerivativeOrder="0"
     canRunAsynchronuously="false"/>"#
     );
-    let _ = writeln!(w, "  <UnitDefinitions>");
-    for unit in info.units {
-        let base: String = unit
-            .base
-            .iter()
-            .map(|(name, exp)| format!(r#" {name}="{exp}""#))
-            .collect();
-        if base.is_empty() {
-            let _ = writeln!(w, r#"    <Unit name="{}"/>"#, escape(unit.name));
-        } else {
-            let _ = writeln!(
-                w,
-                r#"    <Unit name="{}"><BaseUnit{base}/></Unit>"#,
-                escape(unit.name)
-            );
-        }
-    }
-    let _ = writeln!(w, "  </UnitDefinitions>");
-    let _ = writeln!(w, "  <LogCategories>");
-    for c in Category::ALL {
-        let _ = writeln!(
-            w,
-            r#"    <Category name="{}" description="{}"/>"#,
-            c.name(),
-            escape(c.description::<M>())
-        );
-    }
-    let _ = writeln!(w, "  </LogCategories>");
+    write_units(w, info.units);
+    write_categories::<M>(w, "fmi2Error");
     let (start, stop, step) = info.default_experiment;
     let _ = writeln!(
         w,
@@ -183,11 +191,7 @@ fn xml_with_guid<M: Model>(guid: &str) -> String {
     );
     let _ = writeln!(w, "  <ModelVariables>");
     for (i, v) in variables.iter().enumerate() {
-        let initial = match v.causality {
-            Causality::Parameter => r#" initial="exact""#,
-            Causality::Input => "",
-            Causality::Output | Causality::Local => r#" initial="calculated""#,
-        };
+        let initial = initial(v.causality);
         let _ = writeln!(w, "    <!-- index {} -->", i + 1);
         let _ = writeln!(
             w,
@@ -202,15 +206,7 @@ fn xml_with_guid<M: Model>(guid: &str) -> String {
         if !v.unit.is_empty() {
             let _ = write!(attrs, r#" unit="{}""#, escape(v.unit));
         }
-        if let Some(start) = start_value(v, &fresh) {
-            let _ = write!(attrs, r#" start="{start}""#);
-        }
-        if let Some(min) = v.min {
-            let _ = write!(attrs, r#" min="{min}""#);
-        }
-        if let Some(max) = v.max {
-            let _ = write!(attrs, r#" max="{max}""#);
-        }
+        attrs += &start_and_range(v, &fresh);
         if let Some(state) = v.derivative.and_then(index) {
             let _ = write!(attrs, r#" derivative="{state}""#);
         }
@@ -249,8 +245,54 @@ fn xml_with_guid<M: Model>(guid: &str) -> String {
     x
 }
 
+/// `<UnitDefinitions>`, alike in FMI 2.0 and 3.0.
+pub(crate) fn write_units(w: &mut String, units: &[crate::Unit]) {
+    let _ = writeln!(w, "  <UnitDefinitions>");
+    for unit in units {
+        let base: String = unit
+            .base
+            .iter()
+            .map(|(name, exp)| format!(r#" {name}="{exp}""#))
+            .collect();
+        if base.is_empty() {
+            let _ = writeln!(w, r#"    <Unit name="{}"/>"#, escape(unit.name));
+        } else {
+            let _ = writeln!(
+                w,
+                r#"    <Unit name="{}"><BaseUnit{base}/></Unit>"#,
+                escape(unit.name)
+            );
+        }
+    }
+    let _ = writeln!(w, "  </UnitDefinitions>");
+}
+
+/// `<LogCategories>`; `error` names the version's error status.
+pub(crate) fn write_categories<M: Model>(w: &mut String, error: &str) {
+    let _ = writeln!(w, "  <LogCategories>");
+    for c in Category::ALL {
+        let text = match c {
+            Category::StatusError => format!("Why a call returned {error}"),
+            _ => c.description::<M>().to_string(),
+        };
+        let _ = writeln!(
+            w,
+            r#"    <Category name="{}" description="{}"/>"#,
+            c.name(),
+            escape(&text)
+        );
+    }
+    let _ = writeln!(w, "  </LogCategories>");
+}
+
 /// `documentation/index.html`: every variable with its unit and meaning.
 pub fn documentation_html<M: Model>() -> String {
+    documentation::<M>("FMI 2.0", ("GUID", guid::<M>()))
+}
+
+/// The documentation of the FMU of FMI `version`, whose description
+/// carries `token` (the attribute's name and value).
+pub(crate) fn documentation<M: Model>(version: &str, token: (&str, &str)) -> String {
     let info = &M::INFO;
     let fresh = M::default();
     let mut h = String::new();
@@ -272,7 +314,9 @@ th {{ background: #eee; }}
 <body>
 <h1>{name}</h1>
 <p>{description}</p>
-<p>FMI 2.0 {interfaces}, model identifier <code>{id}</code>, version {version}, GUID <code>{guid}</code>.</p>"#,
+<p>{fmi} {interfaces}, model identifier <code>{id}</code>, version {version}, {token_name} <code>{token}</code>.</p>"#,
+        fmi = version,
+        token_name = token.0,
         interfaces = if has_model_exchange::<M>() {
             "Co-Simulation and Model Exchange"
         } else {
@@ -282,7 +326,7 @@ th {{ background: #eee; }}
         description = escape(info.description),
         id = escape(info.model_identifier),
         version = escape(info.version),
-        guid = escape(guid::<M>()),
+        token = escape(token.1),
     );
     for (title, causality) in [
         ("Parameters", Causality::Parameter),

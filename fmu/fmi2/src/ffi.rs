@@ -1,8 +1,8 @@
 //! The FMI 2.0 Co-Simulation and Model Exchange C functions for any
-//! [`Model`]: the crate's only
-//! unsafe code. Each turns raw pointers into safe values, calls [`Slave`],
-//! catches any panic (returned as fmi2Error with a logged message) and sends
-//! the messages the slave logged through the importer's logger.
+//! [`Model`]: with [`crate::fmi3::ffi`], the crate's only unsafe code. Each
+//! turns raw pointers into safe values, calls [`Slave`], catches any panic
+//! (returned as an error status with a logged message) and sends the
+//! messages the slave logged through the importer's logger.
 //! [`export_fmi2!`](crate::export_fmi2) exports them, for one model, under
 //! the standard's names.
 //!
@@ -16,62 +16,90 @@ use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use fmi_sys::fmi2::*;
+use fmi_sys::fmi3::{fmi3InstanceEnvironment, fmi3LogMessageCallback};
 
 use super::{Call, Category, Fail, Interface, Model, Slave, Snapshot, description};
 
-/// What an `fmi2Component` points to.
+/// What an instance pointer of either FMI version points to.
 struct Component<M: Model> {
     slave: Slave<M>,
-    name: CString,
-    logger: fmi2CallbackLogger,
-    environment: fmi2ComponentEnvironment,
+    logger: Logger,
 }
 
-/// Sends one message through the importer's logger, if it gave one.
-fn send(
-    logger: fmi2CallbackLogger,
-    environment: fmi2ComponentEnvironment,
-    name: &CStr,
-    error: bool,
-    category: &str,
-    message: &str,
-) {
-    let Some(logger) = logger else { return };
-    let category = CString::new(category).unwrap_or_default();
-    // The text goes as the format string with no arguments, as the Reference
-    // FMUs do, so that loggers that do not format (fmpy's) read it too;
-    // '%' is escaped for those that do.
-    let message = CString::new(message.replace('\0', " ").replace('%', "%%")).unwrap_or_default();
-    let status = if error {
-        fmi2Status_fmi2Error
-    } else {
-        fmi2Status_fmi2OK
-    };
-    // SAFETY: `logger` is the importer's callback (FMI 2.0, 2.1.5), valid as
-    // long as the instance; every string is NUL-terminated and outlives the
-    // call; the format has no conversions, so no variadic argument is read.
-    unsafe {
-        logger(
-            environment,
-            name.as_ptr(),
-            status,
-            category.as_ptr(),
-            message.as_ptr(),
-        )
-    };
+/// The importer's logger, as each version of the standard hands it over.
+pub(crate) enum Logger {
+    Fmi2 {
+        callback: fmi2CallbackLogger,
+        environment: fmi2ComponentEnvironment,
+        name: CString,
+    },
+    Fmi3 {
+        callback: fmi3LogMessageCallback,
+        environment: fmi3InstanceEnvironment,
+    },
+}
+
+impl Logger {
+    /// Sends one message, if the importer gave a logger.
+    pub(crate) fn send(&self, error: bool, category: &str, message: &str) {
+        let category = CString::new(category).unwrap_or_default();
+        match self {
+            Logger::Fmi2 {
+                callback,
+                environment,
+                name,
+            } => {
+                let Some(logger) = callback else { return };
+                // The text goes as the format string with no arguments, as
+                // the Reference FMUs do, so that loggers that do not format
+                // (fmpy's) read it too; '%' is escaped for those that do.
+                let message =
+                    CString::new(message.replace('\0', " ").replace('%', "%%")).unwrap_or_default();
+                let status = if error {
+                    fmi2Status_fmi2Error
+                } else {
+                    fmi2Status_fmi2OK
+                };
+                // SAFETY: `logger` is the importer's callback (FMI 2.0,
+                // 2.1.5), valid as long as the instance; every string is
+                // NUL-terminated and outlives the call; the format has no
+                // conversions, so no variadic argument is read.
+                unsafe {
+                    logger(
+                        *environment,
+                        name.as_ptr(),
+                        status,
+                        category.as_ptr(),
+                        message.as_ptr(),
+                    )
+                };
+            }
+            Logger::Fmi3 {
+                callback,
+                environment,
+            } => {
+                let Some(logger) = callback else { return };
+                let message = CString::new(message.replace('\0', " ")).unwrap_or_default();
+                let status = if error {
+                    fmi_sys::fmi3::fmi3Status_fmi3Error
+                } else {
+                    fmi_sys::fmi3::fmi3Status_fmi3OK
+                };
+                // SAFETY: `logger` is the importer's callback (FMI 3.0,
+                // 2.3.1), valid as long as the instance; both strings are
+                // NUL-terminated and outlive the call (FMI 3 messages are
+                // not format strings).
+                unsafe { logger(*environment, status, category.as_ptr(), message.as_ptr()) };
+            }
+        }
+    }
 }
 
 impl<M: Model> Component<M> {
     fn flush(&mut self) {
         for record in self.slave.drain_log() {
-            send(
-                self.logger,
-                self.environment,
-                &self.name,
-                record.error,
-                record.category.name(),
-                &record.message,
-            );
+            self.logger
+                .send(record.error, record.category.name(), &record.message);
         }
     }
 }
@@ -84,20 +112,54 @@ fn panic_message(panic: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "unknown panic".into())
 }
 
-/// Runs `body` on the slave behind `c`, turning its result into a status.
+/// Runs `body` on the slave behind `c` as the function of `call` (named as
+/// the instance's FMI version names it). The status is FMI 2's, whose OK
+/// and Error are FMI 3's too.
 fn call<M: Model>(
     c: fmi2Component,
     call: Call,
     body: impl FnOnce(&mut Slave<M>) -> Result<(), Fail>,
 ) -> fmi2Status {
-    if c.is_null() {
-        return fmi2Status_fmi2Error;
+    status(run::<M>(c, Function::Of(call), body))
+}
+
+/// The status of what [`run`] returned.
+pub(crate) fn status(ran: Option<bool>) -> fmi2Status {
+    match ran {
+        Some(true) => fmi2Status_fmi2OK,
+        _ => fmi2Status_fmi2Error,
     }
-    let function = call.name();
-    // SAFETY: a non-null component is the pointer fmi2Instantiate returned and
-    // the importer has not freed it; FMI forbids concurrent calls on one
+}
+
+/// An FMI function, as logged.
+#[derive(Clone, Copy)]
+pub(crate) enum Function {
+    /// The one of this call, in the instance's FMI version.
+    Of(Call),
+    /// An FMI 3.0 function without an FMI 2.0 counterpart.
+    Named(&'static str),
+}
+
+/// Runs `body` on the slave behind instance pointer `c` as `function`,
+/// logging the call and any failure or panic: `Some(true)` if it
+/// succeeded, `Some(false)` if it failed, `None` for a null pointer.
+pub(crate) fn run<M: Model>(
+    c: *mut std::ffi::c_void,
+    function: Function,
+    body: impl FnOnce(&mut Slave<M>) -> Result<(), Fail>,
+) -> Option<bool> {
+    if c.is_null() {
+        return None;
+    }
+    // SAFETY: a non-null pointer is the one the instantiate function returned
+    // and the importer has not freed it; FMI forbids concurrent calls on one
     // instance, so this is the only reference to it.
     let component = unsafe { &mut *(c as *mut Component<M>) };
+    let function = match (function, &component.logger) {
+        (Function::Named(name), _) => name,
+        (Function::Of(call), Logger::Fmi2 { .. }) => call.name(),
+        (Function::Of(call), Logger::Fmi3 { .. }) => call.fmi3_name(),
+    };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         let slave = &mut component.slave;
         if slave.is_logging(Category::Calls) {
@@ -106,26 +168,25 @@ fn call<M: Model>(
         let result = body(slave);
         slave.finish(function, result)
     }));
-    let status = match outcome {
-        Ok(Ok(())) => fmi2Status_fmi2OK,
-        Ok(Err(_)) => fmi2Status_fmi2Error,
+    let succeeded = match outcome {
+        Ok(result) => result.is_ok(),
         Err(panic) => {
             let message = format!("internal error: {}", panic_message(&*panic));
             let _ = component
                 .slave
                 .finish::<()>(function, Err(Fail::Broken(message)));
-            fmi2Status_fmi2Error
+            false
         }
     };
     component.flush();
-    status
+    Some(succeeded)
 }
 
 /// An importer's array as a slice; empty when `n` is 0 whatever the pointer.
 ///
 /// # Safety
 /// A non-null `ptr` points to `n` valid elements that outlive the call.
-unsafe fn array<'a, T>(ptr: *const T, n: usize) -> Result<&'a [T], Fail> {
+pub(crate) unsafe fn array<'a, T>(ptr: *const T, n: usize) -> Result<&'a [T], Fail> {
     if n == 0 {
         Ok(&[])
     } else if ptr.is_null() {
@@ -138,7 +199,7 @@ unsafe fn array<'a, T>(ptr: *const T, n: usize) -> Result<&'a [T], Fail> {
 
 /// # Safety
 /// As [`array`], and nothing else refers to the elements during the call.
-unsafe fn array_mut<'a, T>(ptr: *mut T, n: usize) -> Result<&'a mut [T], Fail> {
+pub(crate) unsafe fn array_mut<'a, T>(ptr: *mut T, n: usize) -> Result<&'a mut [T], Fail> {
     if n == 0 {
         Ok(&mut [])
     } else if ptr.is_null() {
@@ -151,7 +212,7 @@ unsafe fn array_mut<'a, T>(ptr: *mut T, n: usize) -> Result<&'a mut [T], Fail> {
 
 /// # Safety
 /// A non-null `ptr` is a NUL-terminated string that outlives the call.
-unsafe fn text<'a>(ptr: *const c_char) -> Option<&'a str> {
+pub(crate) unsafe fn text<'a>(ptr: *const c_char) -> Option<&'a str> {
     if ptr.is_null() {
         return None;
     }
@@ -159,7 +220,7 @@ unsafe fn text<'a>(ptr: *const c_char) -> Option<&'a str> {
     unsafe { CStr::from_ptr(ptr) }.to_str().ok()
 }
 
-fn refuse(message: &str) -> Result<(), Fail> {
+pub(crate) fn refuse(message: &str) -> Result<(), Fail> {
     Err(Fail::Refused(message.to_string()))
 }
 
@@ -186,64 +247,77 @@ pub unsafe fn fmi2Instantiate<M: Model>(
     // SAFETY: non-null, and the importer's callback struct by the standard;
     // it is copied, so it need not outlive this call.
     let callbacks = unsafe { *functions };
-    let outcome = catch_unwind(|| {
-        // SAFETY: importer strings are NUL-terminated (or null, handled).
-        let name = unsafe { text(instanceName) }.unwrap_or("");
-        let name = CString::new(name).unwrap_or_default();
-        let fail = |message: String| {
-            let message = format!("fmi2Instantiate: {message}");
-            send(
-                callbacks.logger,
-                callbacks.componentEnvironment,
-                &name,
-                true,
-                "logStatusError",
-                &message,
-            );
-            std::ptr::null_mut()
-        };
+    // SAFETY: importer strings are NUL-terminated (or null, handled).
+    let name = unsafe { text(instanceName) }.unwrap_or("");
+    let logger = Logger::Fmi2 {
+        callback: callbacks.logger,
+        environment: callbacks.componentEnvironment,
+        name: CString::new(name).unwrap_or_default(),
+    };
+    instantiate::<M>(logger, "fmi2Instantiate", || {
         if instanceName.is_null() {
-            return fail("instanceName is null".into());
+            return Err("instanceName is null".into());
         }
         let interface = if fmuType == fmi2Type_fmi2CoSimulation {
             Interface::CoSimulation
         } else if fmuType == fmi2Type_fmi2ModelExchange {
             Interface::ModelExchange
         } else {
-            return fail(format!("unknown fmuType {fmuType}"));
+            return Err(format!("unknown fmuType {fmuType}"));
         };
         let ours = description::guid::<M>();
         // SAFETY: as above.
         let theirs = unsafe { text(fmuGUID) };
         if theirs != Some(ours) {
-            return fail(format!(
+            return Err(format!(
                 "GUID {} does not match this FMU's {ours}: the model description and the binary are from different builds",
                 theirs.unwrap_or("(null)")
             ));
         }
-        let slave = match Slave::<M>::instantiate(interface, loggingOn != 0) {
-            Ok(slave) => slave,
-            Err(why) => return fail(format!("cannot instantiate: {why}")),
-        };
-        let component = Box::new(Component {
-            slave,
-            name,
-            logger: callbacks.logger,
-            environment: callbacks.componentEnvironment,
-        });
-        Box::into_raw(component) as fmi2Component
-    });
-    outcome.unwrap_or(std::ptr::null_mut())
+        Slave::<M>::instantiate(interface, loggingOn != 0)
+            .map_err(|why| format!("cannot instantiate: {why}"))
+    })
 }
 
-pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
+/// A new instance from `make`, or null with the reason sent to `logger` as
+/// that of FMI function `function`.
+pub(crate) fn instantiate<M: Model>(
+    logger: Logger,
+    function: &str,
+    make: impl FnOnce() -> Result<Slave<M>, String>,
+) -> *mut std::ffi::c_void {
+    let made = catch_unwind(AssertUnwindSafe(make))
+        .unwrap_or_else(|panic| Err(format!("internal error: {}", panic_message(&*panic))));
+    match made {
+        Ok(slave) => Box::into_raw(Box::new(Component { slave, logger })) as *mut std::ffi::c_void,
+        Err(why) => {
+            logger.send(
+                true,
+                Category::StatusError.name(),
+                &format!("{function}: {why}"),
+            );
+            std::ptr::null_mut()
+        }
+    }
+}
+
+/// Frees an instance made by [`instantiate`].
+///
+/// # Safety
+/// A non-null `c` came from [`instantiate`] and is not used again.
+pub(crate) unsafe fn free<M: Model>(c: *mut std::ffi::c_void) {
     if c.is_null() {
         return;
     }
-    // SAFETY: the pointer came from Box::into_raw in fmi2Instantiate and the
+    // SAFETY: the pointer came from Box::into_raw in `instantiate` and the
     // standard makes this its last use.
     let component = unsafe { Box::from_raw(c as *mut Component<M>) };
     let _ = catch_unwind(AssertUnwindSafe(move || drop(component)));
+}
+
+pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
+    // SAFETY: the importer's component, freed once by the standard.
+    unsafe { free::<M>(c) }
 }
 
 pub unsafe fn fmi2SetDebugLogging<M: Model>(
@@ -254,17 +328,28 @@ pub unsafe fn fmi2SetDebugLogging<M: Model>(
 ) -> fmi2Status {
     call::<M>(c, Call::SetDebugLogging, |s| {
         // SAFETY: `categories` holds `nCategories` strings by the contract.
-        let pointers = unsafe { array(categories, nCategories) }?;
-        let mut names = Vec::with_capacity(pointers.len());
-        for p in pointers {
-            // SAFETY: each is a NUL-terminated string by the contract.
-            names.push(
-                unsafe { text(*p) }
-                    .ok_or_else(|| Fail::Refused("null or non-UTF-8 category".into()))?,
-            );
-        }
+        let names = unsafe { category_names(categories, nCategories) }?;
         s.set_debug_logging(loggingOn != 0, &names)
     })
+}
+
+/// The log categories an importer names.
+///
+/// # Safety
+/// A non-null `categories` holds `n` NUL-terminated strings.
+pub(crate) unsafe fn category_names<'a>(
+    categories: *const *const c_char,
+    n: usize,
+) -> Result<Vec<&'a str>, Fail> {
+    // SAFETY: by the caller's contract.
+    let pointers = unsafe { array(categories, n) }?;
+    pointers
+        .iter()
+        // SAFETY: each is a NUL-terminated string by the contract.
+        .map(|p| {
+            unsafe { text(*p) }.ok_or_else(|| Fail::Refused("null or non-UTF-8 category".into()))
+        })
+        .collect()
 }
 
 pub unsafe fn fmi2SetupExperiment<M: Model>(
@@ -414,7 +499,10 @@ pub unsafe fn fmi2SetString<M: Model>(
 ///
 /// # Safety
 /// `slot` is valid for writes; a non-null `*slot` came from this module.
-unsafe fn store<M: Model>(slot: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> Result<(), Fail> {
+pub(crate) unsafe fn store<M: Model>(
+    slot: *mut fmi2FMUstate,
+    snapshot: Snapshot<M>,
+) -> Result<(), Fail> {
     if slot.is_null() {
         return refuse("null FMUstate pointer");
     }
@@ -432,7 +520,7 @@ unsafe fn store<M: Model>(slot: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> Res
 
 /// # Safety
 /// A non-null `state` came from this module and is not freed.
-unsafe fn snapshot<'a, M: Model>(state: fmi2FMUstate) -> Result<&'a Snapshot<M>, Fail> {
+pub(crate) unsafe fn snapshot<'a, M: Model>(state: fmi2FMUstate) -> Result<&'a Snapshot<M>, Fail> {
     if state.is_null() {
         return Err(Fail::Refused("null FMUstate".into()));
     }
@@ -687,7 +775,7 @@ pub unsafe fn fmi2EnterEventMode<M: Model>(c: fmi2Component) -> fmi2Status {
 ///
 /// # Safety
 /// A non-null `ptr` is valid for writes.
-unsafe fn put<T>(ptr: *mut T, what: &str, value: T) -> Result<(), Fail> {
+pub(crate) unsafe fn put<T>(ptr: *mut T, what: &str, value: T) -> Result<(), Fail> {
     // SAFETY: by the caller's contract; null is checked.
     match unsafe { ptr.as_mut() } {
         Some(slot) => {

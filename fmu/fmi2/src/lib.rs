@@ -4,24 +4,30 @@
 //! provides the state machines, the checks, FMU states, the model
 //! description, and (through [`export_fmi2!`]) the C symbols. A table with
 //! derivative rows (continuous states) makes the FMU Model Exchange too: the
-//! importer's solver integrates the states the rows name.
+//! importer's solver integrates the states the rows name. The same model,
+//! table and machines make an FMI 3.0 FMU too ([`fmi3`]).
 //!
 //! A model crate becomes an FMU in three lines:
 //!
 //! ```ignore
-//! // Cargo.toml: crate-type = ["cdylib", "rlib"], and a feature `export = []`.
+//! // Cargo.toml: crate-type = ["cdylib", "rlib"], and features `export = []`
+//! // (FMI 2.0) and `export-fmi3 = []` (FMI 3.0).
 //! fmi2_export::export_fmi2!(MyModel);
+//! fmi2_export::export_fmi3!(MyModel);
 //! ```
 //!
-//! The symbols are compiled only with the model crate's `export` feature,
-//! which `cargo xtask bundle` turns on for the one FMU it builds. Without it
-//! the crate is a plain library, so that one binary (a test, the xtask) can
-//! link the tables of several models without their C symbols clashing.
+//! The symbols are compiled only with the model crate's `export` (or
+//! `export-fmi3`) feature, which `cargo xtask bundle` turns on for the one
+//! FMU it builds. Without it the crate is a plain library, so that one
+//! binary (a test, the xtask) can link the tables of several models without
+//! their C symbols clashing, and one library holds one version's symbols.
 
 #![deny(unsafe_code)]
 
 pub mod description;
-// The C boundary: the only place in the crate where `unsafe` is allowed.
+pub mod fmi3;
+// The C boundary: with `fmi3::ffi`, the only place in the crate where
+// `unsafe` is allowed.
 #[allow(unsafe_code)]
 #[doc(hidden)]
 pub mod ffi;
@@ -37,6 +43,9 @@ pub use table::Table;
 /// The FMI 2.0 C types, for the code [`export_fmi2!`] writes.
 #[doc(hidden)]
 pub use fmi_sys::fmi2 as sys;
+/// The FMI 3.0 C types, for the code [`export_fmi3!`] writes.
+#[doc(hidden)]
+pub use fmi_sys::fmi3 as sys3;
 
 /// The steps a model can take: a master's step outside them is refused, so
 /// that no call returns OK without progress or runs without end.

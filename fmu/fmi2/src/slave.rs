@@ -341,6 +341,56 @@ impl Call {
     }
 }
 
+impl Call {
+    /// The FMI 3.0 function that does what this one does, as logged by an
+    /// FMI 3 instance: its setup and initialization are one function, its
+    /// Real is Float64 and its Integer Int32. The functions FMI 3 dropped
+    /// (input derivatives, asynchronous steps) keep their FMI 2 names.
+    pub fn fmi3_name(self) -> &'static str {
+        match self {
+            Call::SetDebugLogging => "fmi3SetDebugLogging",
+            Call::SetupExperiment | Call::EnterInitializationMode => "fmi3EnterInitializationMode",
+            Call::ExitInitializationMode => "fmi3ExitInitializationMode",
+            Call::Terminate => "fmi3Terminate",
+            Call::Reset => "fmi3Reset",
+            Call::GetReal => "fmi3GetFloat64",
+            Call::GetInteger => "fmi3GetInt32",
+            Call::GetBoolean => "fmi3GetBoolean",
+            Call::GetString => "fmi3GetString",
+            Call::SetReal => "fmi3SetFloat64",
+            Call::SetInteger => "fmi3SetInt32",
+            Call::SetBoolean => "fmi3SetBoolean",
+            Call::SetString => "fmi3SetString",
+            Call::GetFMUstate => "fmi3GetFMUState",
+            Call::SetFMUstate => "fmi3SetFMUState",
+            Call::FreeFMUstate => "fmi3FreeFMUState",
+            Call::SerializedFMUstateSize => "fmi3SerializedFMUStateSize",
+            Call::SerializeFMUstate => "fmi3SerializeFMUState",
+            Call::DeSerializeFMUstate => "fmi3DeserializeFMUState",
+            Call::GetDirectionalDerivative => "fmi3GetDirectionalDerivative",
+            Call::GetRealOutputDerivatives => "fmi3GetOutputDerivatives",
+            Call::DoStep => "fmi3DoStep",
+            Call::EnterEventMode => "fmi3EnterEventMode",
+            Call::NewDiscreteStates => "fmi3UpdateDiscreteStates",
+            Call::EnterContinuousTimeMode => "fmi3EnterContinuousTimeMode",
+            Call::CompletedIntegratorStep => "fmi3CompletedIntegratorStep",
+            Call::SetTime => "fmi3SetTime",
+            Call::SetContinuousStates => "fmi3SetContinuousStates",
+            Call::GetDerivatives => "fmi3GetContinuousStateDerivatives",
+            Call::GetEventIndicators => "fmi3GetEventIndicators",
+            Call::GetContinuousStates => "fmi3GetContinuousStates",
+            Call::GetNominalsOfContinuousStates => "fmi3GetNominalsOfContinuousStates",
+            Call::SetRealInputDerivatives
+            | Call::CancelStep
+            | Call::GetStatus
+            | Call::GetRealStatus
+            | Call::GetIntegerStatus
+            | Call::GetBooleanStatus
+            | Call::GetStringStatus => self.name(),
+        }
+    }
+}
+
 /// The log categories of the model description.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Category {
