@@ -1,6 +1,7 @@
 //! A 40 s run at 100 Hz (4000 communication steps, acc_corner1 read after
-//! each), natively and through the bundled FMU's C API via the `fmi`
-//! importer, in Co-Simulation and in Model Exchange stepped as the FMU
+//! each), natively and through the bundled FMUs' C API via the `fmi`
+//! importer (FMI 2.0, and FMI 3.0 Co-Simulation), in Co-Simulation and in
+//! Model Exchange stepped as the FMU
 //! steps (RK4 at 1 ms, four right-hand sides per substep), and natively on
 //! an ISO 8608 class C road (roughness synthesis included); and one
 //! right-hand side, natively and through the Model Exchange calls.
@@ -11,6 +12,8 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, ModelExchange};
+use fmi::fmi3::import::Fmi3Import;
+use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model, GetSet};
 use fmi::traits::FmiImport;
 use interop::rk4;
 use suspension::model::{Car, Params, STATES};
@@ -52,6 +55,34 @@ fn through_fmu(import: &Fmi2Import, vrs: [u32; 2]) -> f64 {
     sum
 }
 
+/// The same run through the FMI 3.0 FMU; `vrs` as for [`through_fmu`].
+fn through_fmu3(import: &Fmi3Import, vrs: [u32; 2]) -> f64 {
+    let mut fmu = import
+        .instantiate_cs("bench", false, false, false, false, &[])
+        .unwrap();
+    fmu.set_float64(&[vrs[0]], &[0.5]).unwrap();
+    fmu.enter_initialization_mode(None, 0.0, None).unwrap();
+    fmu.exit_initialization_mode().unwrap();
+    let mut sum = 0.0;
+    let mut value = [0.0];
+    let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
+    for i in 0..STEPS {
+        fmu.do_step(
+            i as f64 * H,
+            H,
+            true,
+            &mut event,
+            &mut terminate,
+            &mut early,
+            &mut last,
+        )
+        .unwrap();
+        fmu.get_float64(&[vrs[1]], &mut value).unwrap();
+        sum += value[0];
+    }
+    sum
+}
+
 fn through_model_exchange(import: &Fmi2Import, vrs: [u32; 2]) -> f64 {
     let mut fmu = import.instantiate_me("bench", false, false).unwrap();
     fmu.set_real(&[vrs[0]], &[0.5]).unwrap();
@@ -88,6 +119,13 @@ fn realtime(c: &mut Criterion) {
             .value_reference
     };
     let vrs = [vr("fault_reduction"), vr("acc_corner1")];
+    let import3: Fmi3Import = fmi::import::from_path(interop::fmu3_path()).unwrap();
+    let vr3 = |name: &str| {
+        let variables = &import3.model_description().model_variables;
+        let found = variables.iter_abstract().find(|v| v.name() == name);
+        found.unwrap().value_reference()
+    };
+    let vrs3 = [vr3("fault_reduction"), vr3("acc_corner1")];
     assert_eq!(
         native(),
         through_fmu(&import, vrs),
@@ -95,14 +133,27 @@ fn realtime(c: &mut Criterion) {
     );
     assert_eq!(
         native(),
+        through_fmu3(&import3, vrs3),
+        "FMI 3.0 computes the same run"
+    );
+    assert_eq!(
+        native(),
         through_model_exchange(&import, vrs),
         "Model Exchange stepped as the FMU steps computes the same run"
     );
     ratio(&import, vrs);
+    median(
+        &|| through_fmu(&import, vrs),
+        &|| through_fmu3(&import3, vrs3),
+        "FMI 3.0 C API / FMI 2.0 C API, Co-Simulation",
+    );
     let mut group = c.benchmark_group("40 s run at 100 Hz");
     group.sample_size(30);
     group.bench_function("native", |b| b.iter(native));
     group.bench_function("FMU C API", |b| b.iter(|| through_fmu(&import, vrs)));
+    group.bench_function("FMI 3.0 FMU C API", |b| {
+        b.iter(|| through_fmu3(&import3, vrs3))
+    });
     group.bench_function("FMU C API, Model Exchange RK4", |b| {
         b.iter(|| through_model_exchange(&import, vrs))
     });
@@ -138,27 +189,30 @@ fn right_hand_side(c: &mut Criterion, import: &Fmi2Import) {
     group.finish();
 }
 
-/// The FMU's time per run against the native model's, from runs taken in
-/// turn (so that both see the same machine), printed as a median ratio.
+/// The FMU's time per run against the native model's, and Model Exchange's
+/// against Co-Simulation's.
 fn ratio(import: &Fmi2Import, vrs: [u32; 2]) {
-    let time = |f: &dyn Fn() -> f64| {
-        let start = std::time::Instant::now();
-        std::hint::black_box(f());
-        start.elapsed().as_secs_f64()
-    };
-    let median = |against: &dyn Fn() -> f64, of: &dyn Fn() -> f64, what: &str| {
-        let mut ratios: Vec<f64> = (0..60).map(|_| time(of) / time(against)).collect();
-        ratios.sort_by(f64::total_cmp);
-        println!(
-            "{what}, median of 60 pairs of 40 s runs: {:.3} (quartiles {:.3}-{:.3})",
-            ratios[30], ratios[15], ratios[45]
-        );
-    };
     median(&native, &|| through_fmu(import, vrs), "FMU C API / native");
     median(
         &|| through_fmu(import, vrs),
         &|| through_model_exchange(import, vrs),
         "Model Exchange RK4 / Co-Simulation, both through the C API",
+    );
+}
+
+/// The time of `of` against `against`, from runs taken in turn (so that
+/// both see the same machine), printed as a median ratio.
+fn median(against: &dyn Fn() -> f64, of: &dyn Fn() -> f64, what: &str) {
+    let time = |f: &dyn Fn() -> f64| {
+        let start = std::time::Instant::now();
+        std::hint::black_box(f());
+        start.elapsed().as_secs_f64()
+    };
+    let mut ratios: Vec<f64> = (0..60).map(|_| time(of) / time(against)).collect();
+    ratios.sort_by(f64::total_cmp);
+    println!(
+        "{what}, median of 60 pairs of 40 s runs: {:.3} (quartiles {:.3}-{:.3})",
+        ratios[30], ratios[15], ratios[45]
     );
 }
 

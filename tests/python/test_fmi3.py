@@ -167,6 +167,17 @@ def test_fmi3_state_api_replays_a_run_exactly(fmu3, model3, vr3):
         x.freeInstance()
 
 
+def test_fmi3_reads_start_values_before_initialization(fmu3, model3, vr3):
+    """FMI 3.0 (unlike 2.0) lets an importer read variables in Instantiated."""
+    s = slave3(fmu3, model3)
+    start = {v.name: float(v.start) for v in model3.modelVariables if v.name in ("k1", "V")}
+    assert s.getFloat64([vr3["k1"], vr3["V"]]) == [start["k1"], start["V"]]
+    s.setFloat64([vr3["V"]], [20.0])
+    assert s.getFloat64([vr3["V"]]) == [20.0]
+    assert s.getFloat64([vr3["acc_corner1"]]) == [0.0], "a car at rest"
+    s.freeInstance()
+
+
 def expect_refused3(messages, call, words):
     """`call` returns fmi3Error, and what it logged, as logStatusError, names
     each of `words`."""

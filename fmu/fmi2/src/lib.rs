@@ -37,7 +37,9 @@ mod table;
 #[doc(hidden)]
 pub mod variables;
 
-pub use slave::{Call, Category, Fail, Failed, Interface, LogRecord, Mode, Slave, Snapshot};
+pub use slave::{
+    Call, Category, Fail, Failed, Interface, LogRecord, Mode, Slave, Snapshot, Version,
+};
 pub use table::Table;
 
 /// The FMI 2.0 C types, for the code [`export_fmi2!`] writes.

@@ -24,6 +24,14 @@ impl Interface {
     }
 }
 
+/// The version of the standard an instance was made by, whose state tables
+/// it keeps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Version {
+    Fmi2,
+    Fmi3,
+}
+
 /// The standard's states of a Co-Simulation slave and a Model Exchange
 /// model; an instance is only ever in those of its interface and the
 /// shared ones.
@@ -389,6 +397,38 @@ impl Call {
             | Call::GetStringStatus => self.name(),
         }
     }
+
+    /// The states this call is allowed in by `version`'s tables. FMI 3.0's
+    /// differ from FMI 2.0's in three rows (sections 2.3.2 to 2.3.7 and
+    /// 3.2.1 of the 3.0 standard): variables can be read in Instantiated
+    /// (their start values), and neither the nominals in Instantiated nor
+    /// fmi3EnterEventMode in Event Mode are allowed.
+    pub const fn allowed_in(self, version: Version) -> &'static [Mode] {
+        match (version, self) {
+            (Version::Fmi2, _) => self.allowed(),
+            (
+                Version::Fmi3,
+                Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString,
+            ) => &[
+                Instantiated,
+                Initialization,
+                StepComplete,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+                Error,
+            ],
+            (Version::Fmi3, Call::GetNominalsOfContinuousStates) => &[
+                Initialization,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+                Error,
+            ],
+            (Version::Fmi3, Call::EnterEventMode) => &[ContinuousTimeMode],
+            (Version::Fmi3, _) => self.allowed(),
+        }
+    }
 }
 
 /// The log categories of the model description.
@@ -448,6 +488,7 @@ pub struct Snapshot<M> {
 pub struct Slave<M: Model> {
     model: M,
     interface: Interface,
+    version: Version,
     mode: Mode,
     start_time: f64,
     stop_time: Option<f64>,
@@ -483,6 +524,15 @@ impl<M: Model> Slave<M> {
     /// A fresh instance of `interface`; Model Exchange is refused for a
     /// model without continuous states.
     pub fn instantiate(interface: Interface, logging_on: bool) -> Result<Self, String> {
+        Self::instantiate_in(Version::Fmi2, interface, logging_on)
+    }
+
+    /// A fresh instance of `interface` that keeps `version`'s state tables.
+    pub fn instantiate_in(
+        version: Version,
+        interface: Interface,
+        logging_on: bool,
+    ) -> Result<Self, String> {
         let table = Table::new()?;
         if interface == Interface::ModelExchange && table.states().is_empty() {
             return Err("the model has no continuous states: it is Co-Simulation only".into());
@@ -492,6 +542,7 @@ impl<M: Model> Slave<M> {
         Ok(Slave {
             model: M::default(),
             interface,
+            version,
             mode: Mode::Instantiated,
             start_time: 0.0,
             stop_time: None,
@@ -565,7 +616,7 @@ impl<M: Model> Slave<M> {
                 self.interface.name()
             )));
         }
-        if call.allowed().contains(&self.mode) {
+        if call.allowed_in(self.version).contains(&self.mode) {
             Ok(())
         } else {
             Err(Fail::Refused(format!(
@@ -841,7 +892,7 @@ impl<M: Model> Slave<M> {
     /// Applies checked values; where outputs can be read, a value that makes
     /// one of them non-finite is refused and the model left as it was.
     fn apply(&mut self, set: impl FnOnce(&mut M)) -> Result<(), Fail> {
-        if self.mode == Mode::Instantiated {
+        if !Call::GetReal.allowed_in(self.version).contains(&self.mode) {
             set(&mut self.model);
             return Ok(());
         }

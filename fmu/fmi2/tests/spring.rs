@@ -4,7 +4,7 @@
 
 use fmi2_export::{
     Access, Call, Causality, Fail, Interface, Mode, Model, ModelInfo, Slave, Snapshot, StepLimits,
-    Table, Unit, Variable, description, si,
+    Table, Unit, Variable, Version, description, si,
 };
 
 /// x'' = -(k / m) x, stepped by its exact propagator, so that after any
@@ -290,8 +290,9 @@ fn invoke(s: &mut Slave<Spring>, call: Call) -> Result<(), Fail> {
     }
 }
 
-fn in_mode(interface: Interface, mode: Mode) -> Slave<Spring> {
-    let mut s = Slave::<Spring>::instantiate(interface, false).unwrap();
+/// An instance that keeps `version`'s tables, brought to `mode`.
+fn in_mode_of(version: Version, interface: Interface, mode: Mode) -> Slave<Spring> {
+    let mut s = Slave::<Spring>::instantiate_in(version, interface, false).unwrap();
     if mode == Mode::Instantiated {
         return s;
     }
@@ -341,22 +342,121 @@ const INTERFACES: [Interface; 2] = [Interface::CoSimulation, Interface::ModelExc
 
 #[test]
 fn every_call_is_refused_exactly_where_the_state_table_says() {
+    for version in [Version::Fmi2, Version::Fmi3] {
+        for interface in INTERFACES {
+            for call in Call::ALL {
+                for mode in Mode::of(interface) {
+                    let mut s = in_mode_of(version, interface, mode);
+                    let result = invoke(&mut s, call);
+                    let refused =
+                        |why: &str| matches!(&result, Err(Fail::Refused(m)) if m.contains(why));
+                    let (ours, allowed) = (
+                        call.interface().is_none_or(|i| i == interface),
+                        call.allowed_in(version).contains(&mode),
+                    );
+                    assert_eq!(
+                        (refused("not allowed in"), refused("function, and this is")),
+                        (ours && !allowed, !ours),
+                        "{} ({version:?}) in {interface:?} {mode:?}: {result:?}",
+                        call.name()
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// FMI 3.0's state tables for the functions it shares with FMI 2.0 (the
+/// 3.0 standard's "Allowed Function Calls" of sections 2.3.2-2.3.7, 3.2.1
+/// and 4.2.1), written out by hand, for both interfaces: FMI 3.0's Step
+/// Mode is `StepComplete`. An FMI 3.0 function that returns fmi3Error
+/// enters Terminated, which `Error` is here. Co-Simulation without event
+/// mode never enters Event Mode.
+fn standard_fmi3_table(call: Call) -> &'static [Mode] {
+    use Mode::*;
+    // The super state FMU State Settable: every state.
+    const ANY: &[Mode] = &Mode::ALL;
+    const AFTER_INIT: &[Mode] = &[
+        Initialization,
+        EventMode,
+        ContinuousTimeMode,
+        Terminated,
+        Error,
+    ];
+    match call {
+        Call::SetDebugLogging
+        | Call::Reset
+        | Call::GetFMUstate
+        | Call::SetFMUstate
+        | Call::FreeFMUstate
+        | Call::SerializedFMUstateSize
+        | Call::SerializeFMUstate
+        | Call::DeSerializeFMUstate => ANY,
+        Call::SetupExperiment | Call::EnterInitializationMode => &[Instantiated],
+        Call::ExitInitializationMode => &[Initialization],
+        // The super state Initialized.
+        Call::Terminate => &[StepComplete, EventMode, ContinuousTimeMode],
+        // Start values in Instantiated, then everywhere.
+        Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => ANY,
+        // In Continuous-Time Mode, continuous-time inputs only.
+        Call::SetReal => &[
+            Instantiated,
+            Initialization,
+            StepComplete,
+            EventMode,
+            ContinuousTimeMode,
+        ],
+        Call::SetInteger | Call::SetBoolean | Call::SetString => {
+            &[Instantiated, Initialization, StepComplete, EventMode]
+        }
+        Call::GetDirectionalDerivative => &[
+            Initialization,
+            StepComplete,
+            EventMode,
+            ContinuousTimeMode,
+            Terminated,
+            Error,
+        ],
+        Call::GetRealOutputDerivatives => &[StepComplete, Terminated, Error],
+        Call::DoStep => &[StepComplete],
+        Call::EnterEventMode => &[ContinuousTimeMode],
+        Call::NewDiscreteStates | Call::EnterContinuousTimeMode => &[EventMode],
+        Call::CompletedIntegratorStep | Call::SetContinuousStates | Call::SetTime => {
+            &[ContinuousTimeMode]
+        }
+        Call::GetEventIndicators
+        | Call::GetContinuousStates
+        | Call::GetDerivatives
+        | Call::GetNominalsOfContinuousStates => AFTER_INIT,
+        // FMI 2.0's own: no FMI 3.0 function reaches them.
+        Call::SetRealInputDerivatives
+        | Call::CancelStep
+        | Call::GetStatus
+        | Call::GetRealStatus
+        | Call::GetIntegerStatus
+        | Call::GetBooleanStatus
+        | Call::GetStringStatus => &[],
+    }
+}
+
+#[test]
+fn the_fmi3_table_is_the_standards_but_for_one_stated_choice() {
+    // Refused where the standard allows, as in FMI 2.0: an instance whose
+    // model failed has no state worth saving.
+    let narrower = [(Call::GetFMUstate, Mode::Error)];
     for interface in INTERFACES {
-        for call in Call::ALL {
+        let calls = Call::ALL
+            .into_iter()
+            .filter(|c| c.interface().is_none_or(|i| i == interface) && c.fmi3_name() != c.name());
+        for call in calls {
             for mode in Mode::of(interface) {
-                let mut s = in_mode(interface, mode);
-                let result = invoke(&mut s, call);
-                let refused =
-                    |why: &str| matches!(&result, Err(Fail::Refused(m)) if m.contains(why));
-                let (ours, allowed) = (
-                    call.interface().is_none_or(|i| i == interface),
-                    call.allowed().contains(&mode),
-                );
+                let expected =
+                    standard_fmi3_table(call).contains(&mode) && !narrower.contains(&(call, mode));
                 assert_eq!(
-                    (refused("not allowed in"), refused("function, and this is")),
-                    (ours && !allowed, !ours),
-                    "{} in {interface:?} {mode:?}: {result:?}",
-                    call.name()
+                    call.allowed_in(Version::Fmi3).contains(&mode),
+                    expected,
+                    "{} in {interface:?} {mode:?}",
+                    call.fmi3_name()
                 );
             }
         }

@@ -21,7 +21,7 @@ use super::description::{instantiation_token, time_vr, type_name};
 use crate::ffi::{
     self as two, Function, Logger, array, array_mut, category_names, put, refuse, run, status, text,
 };
-use crate::{Call, Fail, Interface, Model, Slave};
+use crate::{Call, Fail, Interface, Model, Slave, Version};
 
 /// Runs `body` as `function` on the instance `c`.
 fn call<M: Model>(
@@ -157,7 +157,7 @@ unsafe fn instantiate<M: Model>(
                 theirs.unwrap_or("(null)")
             ));
         }
-        Slave::<M>::instantiate(interface, logging_on)
+        Slave::<M>::instantiate_in(Version::Fmi3, interface, logging_on)
             .map_err(|why| format!("cannot instantiate: {why}"))
     })
 }
