@@ -56,6 +56,7 @@ def test_only_fmi3_symbols_are_exported(fmu3, model3, tmp_path):
                 "documentation/index.html"} <= set(z.namelist())
         html = z.read("documentation/index.html").decode()
     assert "FMI 3.0 Co-Simulation and Model Exchange" in html and model3.guid in html
+    assert "<td>Float64</td>" in html and "<td>Real</td>" not in html and "fmi3Error" in html
     assert all(f"<code>{v.name}</code>" in html for v in model3.modelVariables if v.name != "time")
     symbols = exported_symbols(fmu3, "binaries/x86_64-linux/suspension.so", tmp_path)
     assert symbols and all(s.startswith("fmi3") for s in symbols), sorted(symbols)

@@ -271,28 +271,46 @@ pub(crate) fn write_units(w: &mut String, units: &[crate::Unit]) {
 pub(crate) fn write_categories<M: Model>(w: &mut String, error: &str) {
     let _ = writeln!(w, "  <LogCategories>");
     for c in Category::ALL {
-        let text = match c {
-            Category::StatusError => format!("Why a call returned {error}"),
-            _ => c.description::<M>().to_string(),
-        };
         let _ = writeln!(
             w,
             r#"    <Category name="{}" description="{}"/>"#,
             c.name(),
-            escape(&text)
+            escape(&category_text::<M>(c, error))
         );
     }
     let _ = writeln!(w, "  </LogCategories>");
 }
 
-/// `documentation/index.html`: every variable with its unit and meaning.
-pub fn documentation_html<M: Model>() -> String {
-    documentation::<M>("FMI 2.0", ("GUID", guid::<M>()))
+/// What a log category holds, in a version whose error status is `error`.
+fn category_text<M: Model>(c: Category, error: &str) -> String {
+    match c {
+        Category::StatusError => format!("Why a call returned {error}"),
+        _ => c.description::<M>().to_string(),
+    }
 }
 
-/// The documentation of the FMU of FMI `version`, whose description
-/// carries `token` (the attribute's name and value).
-pub(crate) fn documentation<M: Model>(version: &str, token: (&str, &str)) -> String {
+/// How a version of the standard names what the documentation shows: its
+/// name, the attribute that carries its token and the token, its error
+/// status and its type of each variable.
+pub(crate) struct Dialect<M: 'static> {
+    pub fmi: &'static str,
+    pub token: (&'static str, &'static str),
+    pub error: &'static str,
+    pub type_name: fn(&Access<M>) -> &'static str,
+}
+
+/// `documentation/index.html`: every variable with its unit and meaning.
+pub fn documentation_html<M: Model>() -> String {
+    documentation(&Dialect::<M> {
+        fmi: "FMI 2.0",
+        token: ("GUID", guid::<M>()),
+        error: "fmi2Error",
+        type_name: Access::type_name,
+    })
+}
+
+/// The documentation of the FMU that speaks `dialect`.
+pub(crate) fn documentation<M: Model>(dialect: &Dialect<M>) -> String {
     let info = &M::INFO;
     let fresh = M::default();
     let mut h = String::new();
@@ -315,8 +333,8 @@ th {{ background: #eee; }}
 <h1>{name}</h1>
 <p>{description}</p>
 <p>{fmi} {interfaces}, model identifier <code>{id}</code>, version {version}, {token_name} <code>{token}</code>.</p>"#,
-        fmi = version,
-        token_name = token.0,
+        fmi = dialect.fmi,
+        token_name = dialect.token.0,
         interfaces = if has_model_exchange::<M>() {
             "Co-Simulation and Model Exchange"
         } else {
@@ -326,7 +344,7 @@ th {{ background: #eee; }}
         description = escape(info.description),
         id = escape(info.model_identifier),
         version = escape(info.version),
-        token = escape(token.1),
+        token = escape(dialect.token.1),
     );
     for (title, causality) in [
         ("Parameters", Causality::Parameter),
@@ -356,7 +374,7 @@ th {{ background: #eee; }}
                 "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
                 escape(v.name),
                 v.vr,
-                type_name(v),
+                (dialect.type_name)(&v.access),
                 escape(v.unit),
                 start_value(v, &fresh).unwrap_or_default(),
                 range,
@@ -371,7 +389,7 @@ th {{ background: #eee; }}
             w,
             "<li><code>{}</code>: {}</li>",
             c.name(),
-            escape(c.description::<M>())
+            escape(&category_text::<M>(c, dialect.error))
         );
     }
     let _ = writeln!(w, "</ul>\n</body>\n</html>");

@@ -7,7 +7,7 @@ use std::fmt::Write;
 use std::sync::Mutex;
 
 use crate::description::{
-    Tokens, causality_name, documentation, escape, initial, start_and_range, token,
+    Dialect, Tokens, causality_name, documentation, escape, initial, start_and_range, token,
     variability_name, write_categories, write_units,
 };
 use crate::{Access, Causality, Model, Table, Variable};
@@ -41,10 +41,12 @@ pub fn model_description<M: Model>() -> Result<String, String> {
 
 /// `documentation/index.html` of the FMI 3.0 FMU.
 pub fn documentation_html<M: Model>() -> String {
-    documentation::<M>(
-        "FMI 3.0",
-        ("instantiation token", instantiation_token::<M>()),
-    )
+    documentation(&Dialect::<M> {
+        fmi: "FMI 3.0",
+        token: ("instantiation token", instantiation_token::<M>()),
+        error: "fmi3Error",
+        type_name,
+    })
 }
 
 fn xml_with_token<M: Model>(token: &str) -> String {
