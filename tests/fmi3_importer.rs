@@ -5,11 +5,11 @@
 
 #![forbid(unsafe_code)]
 
+use fmi::EventFlags;
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::instance::InstanceCS;
-use fmi::fmi3::{CoSimulation, Common, Fmi3Error, Fmi3Model, GetSet};
+use fmi::fmi3::{CoSimulation, Common, Fmi3Error, Fmi3Model, GetSet, ModelExchange};
 use fmi::traits::FmiImport;
-use interop::rk4;
 use suspension::model::{Car, Params, STATES};
 
 fn import() -> Fmi3Import {
@@ -134,9 +134,13 @@ fn fmi3_importer_model_exchange_stepped_as_the_fmu_steps_equals_the_native_model
     .unwrap();
     fmu.enter_initialization_mode(None, 0.0, None).unwrap();
     fmu.exit_initialization_mode().unwrap();
-    let first = rk4::Exchange::<STATES>::take_events(&mut fmu);
+    // Initialization ends in Event Mode, which FMI 3.0 does not enter again.
+    let mut flags = EventFlags::default();
+    fmu.update_discrete_states(&mut flags).unwrap();
+    fmu.enter_continuous_time_mode().unwrap();
+    let first = flags.next_event_time;
     let mut x = [0.0; STATES];
-    fmi::fmi3::ModelExchange::get_continuous_states(&mut fmu, &mut x).unwrap();
+    fmu.get_continuous_states(&mut x).unwrap();
     let acc = [vr(&import, "acc_corner1"), vr(&import, "acc_wheel3")];
     interop::assert_exchange_matches_native(&mut fmu, x, first, |fmu| {
         let mut got = [0.0; 2];

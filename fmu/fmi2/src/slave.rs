@@ -409,22 +409,10 @@ impl Call {
             (
                 Version::Fmi3,
                 Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString,
-            ) => &[
-                Instantiated,
-                Initialization,
-                StepComplete,
-                EventMode,
-                ContinuousTimeMode,
-                Terminated,
-                Error,
-            ],
-            (Version::Fmi3, Call::GetNominalsOfContinuousStates) => &[
-                Initialization,
-                EventMode,
-                ContinuousTimeMode,
-                Terminated,
-                Error,
-            ],
+            ) => &Mode::ALL,
+            (Version::Fmi3, Call::GetNominalsOfContinuousStates) => {
+                Call::GetContinuousStates.allowed()
+            }
             (Version::Fmi3, Call::EnterEventMode) => &[ContinuousTimeMode],
             (Version::Fmi3, _) => self.allowed(),
         }
