@@ -197,6 +197,7 @@ def test_illegal_fmi3_calls_are_errors_with_a_logged_reason(fmu3, model3, vr3):
     refused(lambda: s.setFloat64([vr3["k1"]], [1.0]), ["k1", "fixed"])
     refused(lambda: s.getFloat64([4242]), ["fmi3GetFloat64", "unknown value reference 4242"])
     refused(lambda: s.getFloat32([vr3["k1"]]), ["fmi3GetFloat32", "Float64, not Float32"])
+    refused(lambda: s.getFloat64([vr3["fault_corner"]]), ["fmi3GetFloat64", "Int32, not Float64"])
     refused(lambda: s.setFloat64([vr3["time"]], [1.0]), ["independent", "fmi3SetTime"])
     refused(lambda: s.doStep(1.0, H), ["currentCommunicationPoint"])
     refused(lambda: s.doStep(0.0, -H), ["communicationStepSize"])

@@ -6,7 +6,7 @@ use std::any::TypeId;
 use std::fmt::Write;
 use std::sync::Mutex;
 
-use super::{Access, Category, Causality, Model, Table, Variable};
+use super::{Access, Category, Causality, Model, Table, Variable, Version};
 
 /// Attribute-safe text.
 pub(crate) fn escape(text: &str) -> String {
@@ -39,10 +39,6 @@ pub(crate) fn variability_name<M>(v: &Variable<M>) -> &'static str {
         (_, Access::Real { .. }) => "continuous",
         _ => "discrete",
     }
-}
-
-fn type_name<M>(v: &Variable<M>) -> &'static str {
-    v.access.type_name()
 }
 
 /// The start value of a variable: what a fresh model holds. Calculated
@@ -183,7 +179,7 @@ fn xml_with_guid<M: Model>(guid: &str) -> String {
     canRunAsynchronuously="false"/>"#
     );
     write_units(w, info.units);
-    write_categories::<M>(w, "fmi2Error");
+    write_categories::<M>(w, Version::Fmi2);
     let (start, stop, step) = info.default_experiment;
     let _ = writeln!(
         w,
@@ -210,7 +206,11 @@ fn xml_with_guid<M: Model>(guid: &str) -> String {
         if let Some(state) = v.derivative.and_then(index) {
             let _ = write!(attrs, r#" derivative="{state}""#);
         }
-        let _ = writeln!(w, "      <{}{attrs}/>", type_name(v));
+        let _ = writeln!(
+            w,
+            "      <{}{attrs}/>",
+            v.access.type_name_in(Version::Fmi2)
+        );
         let _ = writeln!(w, "    </ScalarVariable>");
     }
     let _ = writeln!(w, "  </ModelVariables>");
@@ -267,50 +267,28 @@ pub(crate) fn write_units(w: &mut String, units: &[crate::Unit]) {
     let _ = writeln!(w, "  </UnitDefinitions>");
 }
 
-/// `<LogCategories>`; `error` names the version's error status.
-pub(crate) fn write_categories<M: Model>(w: &mut String, error: &str) {
+/// `<LogCategories>`, in `version`'s words.
+pub(crate) fn write_categories<M: Model>(w: &mut String, version: Version) {
     let _ = writeln!(w, "  <LogCategories>");
     for c in Category::ALL {
         let _ = writeln!(
             w,
             r#"    <Category name="{}" description="{}"/>"#,
             c.name(),
-            escape(&category_text::<M>(c, error))
+            escape(&c.description::<M>(version))
         );
     }
     let _ = writeln!(w, "  </LogCategories>");
 }
 
-/// What a log category holds, in a version whose error status is `error`.
-fn category_text<M: Model>(c: Category, error: &str) -> String {
-    match c {
-        Category::StatusError => format!("Why a call returned {error}"),
-        _ => c.description::<M>().to_string(),
-    }
-}
-
-/// How a version of the standard names what the documentation shows: its
-/// name, the attribute that carries its token and the token, its error
-/// status and its type of each variable.
-pub(crate) struct Dialect<M: 'static> {
-    pub fmi: &'static str,
-    pub token: (&'static str, &'static str),
-    pub error: &'static str,
-    pub type_name: fn(&Access<M>) -> &'static str,
-}
-
 /// `documentation/index.html`: every variable with its unit and meaning.
 pub fn documentation_html<M: Model>() -> String {
-    documentation(&Dialect::<M> {
-        fmi: "FMI 2.0",
-        token: ("GUID", guid::<M>()),
-        error: "fmi2Error",
-        type_name: Access::type_name,
-    })
+    documentation::<M>(Version::Fmi2, ("GUID", guid::<M>()))
 }
 
-/// The documentation of the FMU that speaks `dialect`.
-pub(crate) fn documentation<M: Model>(dialect: &Dialect<M>) -> String {
+/// The documentation of `version`'s FMU, whose description carries `token`
+/// (the attribute's name and value).
+pub(crate) fn documentation<M: Model>(version: Version, token: (&str, &str)) -> String {
     let info = &M::INFO;
     let fresh = M::default();
     let mut h = String::new();
@@ -333,8 +311,8 @@ th {{ background: #eee; }}
 <h1>{name}</h1>
 <p>{description}</p>
 <p>{fmi} {interfaces}, model identifier <code>{id}</code>, version {version}, {token_name} <code>{token}</code>.</p>"#,
-        fmi = dialect.fmi,
-        token_name = dialect.token.0,
+        fmi = version.name(),
+        token_name = token.0,
         interfaces = if has_model_exchange::<M>() {
             "Co-Simulation and Model Exchange"
         } else {
@@ -344,7 +322,7 @@ th {{ background: #eee; }}
         description = escape(info.description),
         id = escape(info.model_identifier),
         version = escape(info.version),
-        token = escape(dialect.token.1),
+        token = escape(token.1),
     );
     for (title, causality) in [
         ("Parameters", Causality::Parameter),
@@ -374,7 +352,7 @@ th {{ background: #eee; }}
                 "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
                 escape(v.name),
                 v.vr,
-                (dialect.type_name)(&v.access),
+                v.access.type_name_in(version),
                 escape(v.unit),
                 start_value(v, &fresh).unwrap_or_default(),
                 range,
@@ -389,7 +367,7 @@ th {{ background: #eee; }}
             w,
             "<li><code>{}</code>: {}</li>",
             c.name(),
-            escape(&category_text::<M>(c, dialect.error))
+            escape(&c.description::<M>(version))
         );
     }
     let _ = writeln!(w, "</ul>\n</body>\n</html>");

@@ -499,10 +499,7 @@ pub unsafe fn fmi2SetString<M: Model>(
 ///
 /// # Safety
 /// `slot` is valid for writes; a non-null `*slot` came from this module.
-pub(crate) unsafe fn store<M: Model>(
-    slot: *mut fmi2FMUstate,
-    snapshot: Snapshot<M>,
-) -> Result<(), Fail> {
+unsafe fn store<M: Model>(slot: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> Result<(), Fail> {
     if slot.is_null() {
         return refuse("null FMUstate pointer");
     }
@@ -520,7 +517,7 @@ pub(crate) unsafe fn store<M: Model>(
 
 /// # Safety
 /// A non-null `state` came from this module and is not freed.
-pub(crate) unsafe fn snapshot<'a, M: Model>(state: fmi2FMUstate) -> Result<&'a Snapshot<M>, Fail> {
+unsafe fn snapshot<'a, M: Model>(state: fmi2FMUstate) -> Result<&'a Snapshot<M>, Fail> {
     if state.is_null() {
         return Err(Fail::Refused("null FMUstate".into()));
     }

@@ -98,12 +98,14 @@ pub enum Access<M> {
 }
 
 impl<M> Access<M> {
-    /// The FMI type name, as in the model description.
-    pub fn type_name(&self) -> &'static str {
-        match self {
-            Access::Real { .. } => "Real",
-            Access::Integer { .. } => "Integer",
-            Access::Boolean { .. } => "Boolean",
+    /// The type name in `version`'s model description.
+    pub fn type_name_in(&self, version: Version) -> &'static str {
+        match (self, version) {
+            (Access::Real { .. }, Version::Fmi2) => "Real",
+            (Access::Real { .. }, Version::Fmi3) => "Float64",
+            (Access::Integer { .. }, Version::Fmi2) => "Integer",
+            (Access::Integer { .. }, Version::Fmi3) => "Int32",
+            (Access::Boolean { .. }, _) => "Boolean",
         }
     }
 }

@@ -32,6 +32,23 @@ pub enum Version {
     Fmi3,
 }
 
+impl Version {
+    pub fn name(self) -> &'static str {
+        match self {
+            Version::Fmi2 => "FMI 2.0",
+            Version::Fmi3 => "FMI 3.0",
+        }
+    }
+
+    /// The name of its error status, as its logs and descriptions say it.
+    pub fn error_status(self) -> &'static str {
+        match self {
+            Version::Fmi2 => "fmi2Error",
+            Version::Fmi3 => "fmi3Error",
+        }
+    }
+}
+
 /// The standard's states of a Co-Simulation slave and a Model Exchange
 /// model; an instance is only ever in those of its interface and the
 /// shared ones.
@@ -441,11 +458,12 @@ impl Category {
         }
     }
 
-    pub fn description<M: Model>(self) -> &'static str {
+    /// What the category holds, in `version`'s words.
+    pub fn description<M: Model>(self, version: Version) -> String {
         match self {
-            Category::Events => M::INFO.events,
-            Category::StatusError => "Why a call returned fmi2Error",
-            Category::Calls => "Every FMI function call",
+            Category::Events => M::INFO.events.to_string(),
+            Category::StatusError => format!("Why a call returned {}", version.error_status()),
+            Category::Calls => "Every FMI function call".to_string(),
         }
     }
 
@@ -551,6 +569,11 @@ impl<M: Model> Slave<M> {
 
     pub fn model(&self) -> &M {
         &self.model
+    }
+
+    /// The checked variable table the instance serves.
+    pub fn table(&self) -> &Table<M> {
+        &self.table
     }
 
     /// Takes the messages logged since the last call, enabled categories only.
@@ -746,7 +769,8 @@ impl<M: Model> Slave<M> {
         self.require(call)?;
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             let access = &self.lookup(*vr)?.access;
-            *value = read(access, &self.model).ok_or_else(|| wrong_type(*vr, access, call))?;
+            *value = read(access, &self.model)
+                .ok_or_else(|| wrong_type(*vr, access, call, self.version))?;
         }
         Ok(())
     }
@@ -770,6 +794,22 @@ impl<M: Model> Slave<M> {
             Access::Boolean { get, .. } => Some(get(m)),
             _ => None,
         })
+    }
+
+    /// A getter or setter of `asked`, a type no variable of the model has
+    /// (FMI 3.0's Float32, Int8, ...): allowed in the states of `row`, and
+    /// any value reference is of another type or unknown.
+    pub fn none_of_type(&self, row: Call, asked: &str, vrs: &[u32]) -> Result<(), Fail> {
+        self.require(row)?;
+        match vrs.first() {
+            Some(vr) => Err(wrong_type_named(
+                *vr,
+                &self.lookup(*vr)?.access,
+                asked,
+                self.version,
+            )),
+            None => Ok(()),
+        }
     }
 
     /// No model here has String variables: any reference is unknown.
@@ -830,7 +870,8 @@ impl<M: Model> Slave<M> {
         let mut setters = Vec::with_capacity(vrs.len());
         for (vr, value) in vrs.iter().zip(values) {
             let var = self.lookup(*vr)?;
-            let set = setter(&var.access).ok_or_else(|| wrong_type(*vr, &var.access, call))?;
+            let set = setter(&var.access)
+                .ok_or_else(|| wrong_type(*vr, &var.access, call, self.version))?;
             self.check_set(var, as_f64(*value))?;
             setters.push((
                 set.expect("the table gives settable causalities a setter"),
@@ -1189,17 +1230,24 @@ fn check_value<M>(var: &Variable<M>, value: f64) -> Result<(), Fail> {
     Ok(())
 }
 
-/// `call` asked for a type that variable `vr` is not.
-fn wrong_type<M>(vr: u32, is: &Access<M>, call: Call) -> Fail {
-    let asked = match call {
-        Call::GetReal | Call::SetReal => "Real",
-        Call::GetInteger | Call::SetInteger => "Integer",
-        Call::GetBoolean | Call::SetBoolean => "Boolean",
+/// `call` asked for a type that variable `vr` is not, both named in
+/// `version`'s words.
+fn wrong_type<M>(vr: u32, is: &Access<M>, call: Call, version: Version) -> Fail {
+    let asked = match (call, version) {
+        (Call::GetReal | Call::SetReal, Version::Fmi2) => "Real",
+        (Call::GetReal | Call::SetReal, Version::Fmi3) => "Float64",
+        (Call::GetInteger | Call::SetInteger, Version::Fmi2) => "Integer",
+        (Call::GetInteger | Call::SetInteger, Version::Fmi3) => "Int32",
+        (Call::GetBoolean | Call::SetBoolean, _) => "Boolean",
         _ => "String",
     };
+    wrong_type_named(vr, is, asked, version)
+}
+
+fn wrong_type_named<M>(vr: u32, is: &Access<M>, asked: &str, version: Version) -> Fail {
     Fail::Refused(format!(
         "value reference {vr} is {}, not {asked}",
-        is.type_name()
+        is.type_name_in(version)
     ))
 }
 

@@ -97,6 +97,12 @@ impl<M: Model> Table<M> {
         self.variables
     }
 
+    /// The value reference after the table's last: free for a variable the
+    /// glue adds (FMI 3.0's `time`).
+    pub fn vr_after_last(&self) -> u32 {
+        self.by_vr.last().map_or(0, |(vr, _)| vr + 1)
+    }
+
     pub fn get(&self, vr: u32) -> Option<&'static Variable<M>> {
         let variables = self.variables;
         self.by_vr

@@ -7,49 +7,36 @@ use std::fmt::Write;
 use std::sync::Mutex;
 
 use crate::description::{
-    Dialect, Tokens, causality_name, documentation, escape, initial, start_and_range, token,
+    Tokens, causality_name, documentation, escape, initial, start_and_range, token,
     variability_name, write_categories, write_units,
 };
-use crate::{Access, Causality, Model, Table, Variable};
-
-/// The FMI 3.0 element of a variable's type.
-pub fn type_name<M>(access: &Access<M>) -> &'static str {
-    match access {
-        Access::Real { .. } => "Float64",
-        Access::Integer { .. } => "Int32",
-        Access::Boolean { .. } => "Boolean",
-    }
-}
-
-/// The value reference of `time`: the one after the table's last.
-pub fn time_vr<M: Model>() -> u32 {
-    M::variables().iter().map(|v| v.vr + 1).max().unwrap_or(0)
-}
+use crate::{Causality, Model, Table, Variable, Version};
 
 /// The instantiation token: a name-based UUID of this description itself,
-/// made once per model type and process.
+/// made once per model type and process. (A table that does not check
+/// out has no FMU to instantiate, and so no token worth the name.)
 pub fn instantiation_token<M: Model>() -> &'static str {
     static MADE: Tokens = Mutex::new(Vec::new());
-    token::<M>(&MADE, || xml_with_token::<M>(""))
+    token::<M>(&MADE, || {
+        Table::<M>::new().map_or_else(|_| String::new(), |table| xml_with_token(&table, ""))
+    })
 }
 
 /// The complete FMI 3.0 `modelDescription.xml`, once the table is checked.
 pub fn model_description<M: Model>() -> Result<String, String> {
-    Table::<M>::new()?;
-    Ok(xml_with_token::<M>(instantiation_token::<M>()))
+    let table = Table::<M>::new()?;
+    Ok(xml_with_token(&table, instantiation_token::<M>()))
 }
 
 /// `documentation/index.html` of the FMI 3.0 FMU.
 pub fn documentation_html<M: Model>() -> String {
-    documentation(&Dialect::<M> {
-        fmi: "FMI 3.0",
-        token: ("instantiation token", instantiation_token::<M>()),
-        error: "fmi3Error",
-        type_name,
-    })
+    documentation::<M>(
+        Version::Fmi3,
+        ("instantiation token", instantiation_token::<M>()),
+    )
 }
 
-fn xml_with_token<M: Model>(token: &str) -> String {
+fn xml_with_token<M: Model>(table: &Table<M>, token: &str) -> String {
     let info = &M::INFO;
     let fresh = M::default();
     let variables = M::variables();
@@ -122,7 +109,7 @@ fn xml_with_token<M: Model>(token: &str) -> String {
         );
     }
     let _ = writeln!(w, "  </TypeDefinitions>");
-    write_categories::<M>(w, "fmi3Error");
+    write_categories::<M>(w, Version::Fmi3);
     let (start, stop, step) = info.default_experiment;
     let _ = writeln!(
         w,
@@ -137,7 +124,7 @@ fn xml_with_token<M: Model>(token: &str) -> String {
     let _ = writeln!(
         w,
         r#"    <Float64 name="time" valueReference="{}" causality="independent" variability="continuous" description="Simulation time"{seconds}/>"#,
-        time_vr::<M>()
+        table.vr_after_last()
     );
     for v in variables {
         let initial = initial(v.causality);
@@ -151,7 +138,7 @@ fn xml_with_token<M: Model>(token: &str) -> String {
         let _ = writeln!(
             w,
             r#"    <{} name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{initial}{attrs}/>"#,
-            type_name(&v.access),
+            v.access.type_name_in(Version::Fmi3),
             escape(v.name),
             v.vr,
             escape(v.description),

@@ -17,7 +17,7 @@ use std::ffi::c_char;
 
 use fmi_sys::fmi3::*;
 
-use super::description::{instantiation_token, time_vr, type_name};
+use super::description::instantiation_token;
 use crate::ffi::{
     self as two, Function, Logger, array, array_mut, category_names, put, refuse, run, status, text,
 };
@@ -74,9 +74,7 @@ fn same_count(n_vr: usize, n_values: usize) -> Result<(), Fail> {
     }
 }
 
-/// A getter or setter of a type no variable of the model has: allowed in
-/// the states of `row`, and any value reference is of another type or
-/// unknown.
+/// A getter or setter of a type no variable of the model has.
 ///
 /// # Safety
 /// `vr` holds `n` value references.
@@ -89,20 +87,8 @@ unsafe fn absent<M: Model>(
     n: usize,
 ) -> fmi3Status {
     call::<M>(c, Function::Named(name), |s| {
-        s.require(row)?;
         // SAFETY: `vr` holds `n` elements by the contract.
-        let Some(first) = unsafe { array(vr, n) }?.first() else {
-            return Ok(());
-        };
-        Err(Fail::Refused(
-            match M::variables().iter().find(|v| v.vr == *first) {
-                Some(v) => format!(
-                    "value reference {first} is {}, not {asked}",
-                    type_name(&v.access)
-                ),
-                None => format!("unknown value reference {first}"),
-            },
-        ))
+        s.none_of_type(row, asked, unsafe { array(vr, n) }?)
     })
 }
 
@@ -297,7 +283,8 @@ pub unsafe fn fmi3GetFloat64<M: Model>(
         // SAFETY: the arrays hold as many elements as stated, by the contract.
         let (vrs, values) =
             unsafe { scalars_out((valueReferences, nValueReferences), (values, nValues)) }?;
-        let time = time_vr::<M>();
+        // `time`, FMI 3.0's independent variable, is not in the table.
+        let time = s.table().vr_after_last();
         if !vrs.contains(&time) {
             return s.get_real(vrs, values);
         }
@@ -324,7 +311,7 @@ pub unsafe fn fmi3SetFloat64<M: Model>(
         // SAFETY: the arrays hold as many elements as stated, by the contract.
         let (vrs, values) =
             unsafe { scalars_in((valueReferences, nValueReferences), (values, nValues)) }?;
-        if vrs.contains(&time_vr::<M>()) {
+        if vrs.contains(&s.table().vr_after_last()) {
             return refuse("time is the independent variable: fmi3SetTime sets it");
         }
         s.set_real(vrs, values)
@@ -745,13 +732,15 @@ pub unsafe fn fmi3GetNumberOfContinuousStates<M: Model>(
     call::<M>(
         instance,
         Function::Named("fmi3GetNumberOfContinuousStates"),
-        |_| {
-            let n = M::variables()
-                .iter()
-                .filter(|v| v.derivative.is_some())
-                .count();
+        |s| {
             // SAFETY: the importer's writable count, checked for null.
-            unsafe { put(nContinuousStates, "nContinuousStates", n) }
+            unsafe {
+                put(
+                    nContinuousStates,
+                    "nContinuousStates",
+                    s.table().states().len(),
+                )
+            }
         },
     )
 }
