@@ -111,7 +111,7 @@ def test_model_exchange_runs_agree_with_the_fmi2_co_simulation_runs(fmu, fmu3, m
 def test_fmi3_runs_get_the_fmi2_runs_verdict(fmu, fmu3, paper_dir, tmp_path, start, want):
     cs2 = simulate_fmu(fmu, fmi_type="CoSimulation", stop_time=40.0, output_interval=H,
                        start_values=start, output=["acc_corner1"])
-    cs3, me3 = both(fmu3, start, output=["acc_corner1"])
+    cs3, me3 = both(fmu3, start, output=["acc_corner1"], on_grid=False)
     verdicts = []
     for i, run in enumerate([cs2, cs3, me3]):
         path = tmp_path / f"{i}.csv"

@@ -39,16 +39,16 @@ def on_the_grid(result, h):
     return result[last & grid]
 
 
-def both(fmu, start, stop=40.0, h=0.01, me_fmu=None, output=None):
+def both(fmu, start, stop=40.0, h=0.01, me_fmu=None, output=None, on_grid=True):
     """A CS run of `fmu` and an ME run (of `me_fmu`, by default the same)
-    at the output grid."""
+    at the output grid, or as fmpy records it (`on_grid=False`)."""
     cs = simulate_fmu(fmu, fmi_type="CoSimulation", stop_time=stop, output_interval=h,
                       start_values=start, output=output)
     me = simulate_fmu(
         me_fmu or fmu, fmi_type="ModelExchange", solver="CVode", relative_tolerance=TOLERANCE,
         stop_time=stop, output_interval=h, start_values=start, output=output,
     )
-    return cs, on_the_grid(me, h)
+    return cs, on_the_grid(me, h) if on_grid else me
 
 
 def assert_agree(cs, me, name):
@@ -77,8 +77,12 @@ def test_cvode_and_the_fmus_own_step_agree_on_every_output(fmu, name):
 
 @pytest.mark.parametrize("start, want", [({"fault_reduction": 0.2}, "Good"), ({"fault_reduction": 0.7}, "Fail")])
 def test_a_model_exchange_run_gets_the_co_simulation_runs_verdict(fmu, paper_dir, tmp_path, start, want):
+    """fmpy's ME file as it writes it: the fault's instant twice, before
+    and after the event."""
+    runs = both(fmu, start, on_grid=False)
+    assert len(runs[1]) > len(runs[0])
     verdicts = []
-    for i, run in enumerate(both(fmu, start)):
+    for i, run in enumerate(runs):
         path = tmp_path / f"{i}.csv"
         write_csv(str(path), run[["time", "acc_corner1"]])
         verdicts.append(diagnose(path, paper_dir / "model.json"))
@@ -101,7 +105,7 @@ def test_the_field_model_gives_a_model_exchange_drive_the_co_simulation_drives_v
     # A trained road class and speed, a new seed, the fault from the start.
     values = {"road_class": 2, "road_amplitude": 0.0, "road_seed": 4242, "V": 20.0, "fault_time": 0.0}
     verdicts = []
-    for i, run in enumerate(both(fmu, {**values, **start}, stop=30.0)):
+    for i, run in enumerate(both(fmu, {**values, **start}, stop=30.0, on_grid=False)):
         path = tmp_path / f"{i}.csv"
         write_csv(str(path), run[["time", *CHANNELS]])
         verdicts.append(diagnose_json(field / "model.json", path, "--speed", 20))

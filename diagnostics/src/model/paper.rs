@@ -750,13 +750,7 @@ impl PaperModel {
         let x = DMatrix::from_fn(rows.len(), self.feature_names.len(), |r, c| rows[r][c]);
         let w = self.windows(&x);
         let classes = self.labels.len();
-        let mut mean_probability = vec![0.0; classes];
-        for p in &w.probabilities {
-            mean_probability
-                .iter_mut()
-                .zip(p)
-                .for_each(|(m, v)| *m += v / rows.len() as f64);
-        }
+        let mean_probability = column_means(&w.probabilities, classes);
         let class = (0..classes)
             .max_by(|&a, &b| mean_probability[a].total_cmp(&mean_probability[b]))
             .unwrap_or(0);
@@ -1056,9 +1050,29 @@ impl Verdict {
     }
 }
 
+/// The mean of each of `columns` over `rows`: summed, then divided once,
+/// so that rows of probabilities never average above 1 (adding each
+/// row's share instead made 18 windows of probability 1 average
+/// 1.0000000000000002).
+fn column_means(rows: &[Vec<f64>], columns: usize) -> Vec<f64> {
+    let mut sums = vec![0.0; columns];
+    for row in rows {
+        sums.iter_mut().zip(row).for_each(|(s, v)| *s += v);
+    }
+    sums.iter().map(|s| s / rows.len() as f64).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn certain_windows_average_to_a_confidence_of_exactly_one() {
+        for n in 1..=200 {
+            let rows = vec![vec![0.0, 1.0, 0.0]; n];
+            assert_eq!(column_means(&rows, 3), [0.0, 1.0, 0.0], "{n} windows");
+        }
+    }
 
     #[test]
     fn clusters_go_by_severity_and_those_of_unknown_reduction_last() {
