@@ -1,13 +1,15 @@
-"""The car in fmusim, the C simulator of the Modelica Reference FMUs (written
-by the FMI standard's maintainers, and a reader of FMI 3.0, which
-FMUComplianceChecker is not), on the FMI 2.0 and the FMI 3.0 file, in
-Co-Simulation and in Model Exchange under its CVODE.
+"""The FMUs in fmusim, the C simulator of the Modelica Reference FMUs
+(written by the FMI standard's maintainers, and a reader of FMI 3.0, which
+FMUComplianceChecker is not): the car's FMI 2.0 and FMI 3.0 files in
+Co-Simulation and in Model Exchange under its CVODE, and the tool chain's
+road and controller.
 
 fmusim is on no package registry, so CI cannot have it: these tests are
 skipped unless FMUSIM names a build of it (`tests/fmusim/build.sh`)."""
 
 import csv
 import os
+import pathlib
 import subprocess
 
 import numpy as np
@@ -31,8 +33,9 @@ def car(request, fmu, fmu3):
 
 
 def fmusim(fmu, start, path, interface, stop=40.0):
-    """fmusim's run of `fmu` from `start` as a record array of its CSV; its
-    log must hold neither an error nor a warning."""
+    """fmusim's run of `fmu` from `start`: the CSV's header and rows. fmusim
+    first validates the model description against the standard's XSD and
+    its own rules, so its log must hold neither an error nor a warning."""
     args = [FMUSIM, "--interface-type", interface, "--stop-time", str(stop),
             "--output-interval", str(H), "--output-file", str(path)]
     if interface == "me":
@@ -153,3 +156,17 @@ def test_fmusims_files_as_written_get_the_fmi2_co_simulation_runs_verdict(
     found = [(v["class"], v["unknown_pattern"]) for v in verdicts]
     assert found[0] == (want, False), found
     assert len(set(found)) == 1, found
+
+
+@pytest.mark.parametrize("name", ["road", "controller"])
+def test_fmusim_runs_the_tool_chains_road_and_controller(fmu, tmp_path, name):
+    """Their descriptions pass fmusim's checks, their CS runs end well, and
+    every output is fmpy's run's within 1e-9 (the two step sequences
+    differ in their last bits)."""
+    path = str(pathlib.Path(fmu).with_name(f"{name}.fmu"))
+    header, rows = fmusim(path, {}, tmp_path / "cs.csv", "cs", stop=10.0)
+    assert len(rows) == 1001 and header[0] == "time" and len(header) > 1
+    ours = simulate_fmu(path, fmi_type="CoSimulation", stop_time=10.0, output_interval=H, output=header[1:])
+    for j, column in enumerate(header[1:], start=1):
+        theirs = np.array([float(row[j]) for row in rows])
+        np.testing.assert_allclose(theirs, ours[column], rtol=1e-9, atol=1e-12, err_msg=column)

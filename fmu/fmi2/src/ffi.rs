@@ -438,7 +438,7 @@ pub unsafe fn fmi2GetString<M: Model>(
 ) -> fmi2Status {
     // SAFETY: `vr` holds `nvr` elements by the contract.
     call::<M>(c, Call::GetString, |s| {
-        s.no_strings(Call::GetString, unsafe { array(vr, nvr) }?)
+        s.none_of_type(Call::GetString, "String", unsafe { array(vr, nvr) }?)
     })
 }
 
@@ -491,7 +491,7 @@ pub unsafe fn fmi2SetString<M: Model>(
 ) -> fmi2Status {
     // SAFETY: `vr` holds `nvr` elements by the contract.
     call::<M>(c, Call::SetString, |s| {
-        s.no_strings(Call::SetString, unsafe { array(vr, nvr) }?)
+        s.none_of_type(Call::SetString, "String", unsafe { array(vr, nvr) }?)
     })
 }
 

@@ -797,8 +797,8 @@ impl<M: Model> Slave<M> {
     }
 
     /// A getter or setter of `asked`, a type no variable of the model has
-    /// (FMI 3.0's Float32, Int8, ...): allowed in the states of `row`, and
-    /// any value reference is of another type or unknown.
+    /// (String, and FMI 3.0's Float32, Int8, ...): allowed in the states of
+    /// `row`, and any value reference is of another type or unknown.
     pub fn none_of_type(&self, row: Call, asked: &str, vrs: &[u32]) -> Result<(), Fail> {
         self.require(row)?;
         match vrs.first() {
@@ -808,15 +808,6 @@ impl<M: Model> Slave<M> {
                 asked,
                 self.version,
             )),
-            None => Ok(()),
-        }
-    }
-
-    /// No model here has String variables: any reference is unknown.
-    pub fn no_strings(&self, call: Call, vrs: &[u32]) -> Result<(), Fail> {
-        self.require(call)?;
-        match vrs.first() {
-            Some(vr) => Err(Fail::Refused(format!("unknown value reference {vr}"))),
             None => Ok(()),
         }
     }

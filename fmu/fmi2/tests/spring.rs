@@ -265,7 +265,7 @@ fn invoke(s: &mut Slave<Spring>, call: Call) -> Result<(), Fail> {
         Call::GetReal => s.get_real(&[X], &mut [0.0]),
         Call::GetInteger => s.get_integer(&[STEPS], &mut [0]),
         Call::GetBoolean => s.get_boolean(&[RISING], &mut [false]),
-        Call::GetString | Call::SetString => s.no_strings(call, &[]),
+        Call::GetString | Call::SetString => s.none_of_type(call, "String", &[]),
         Call::SetReal => s.set_real(&[100], &[1.0]),
         Call::SetInteger => s.set_integer(&[], &[]),
         Call::SetBoolean => s.set_boolean(&[], &[]),
