@@ -1,6 +1,6 @@
 #!/bin/bash
-# Builds fmusim, the Modelica Reference FMUs' simulator, for
-# tests/python/test_fmusim.py, which no package registry carries:
+# Builds fmusim, the Modelica Reference FMUs' simulator (no package registry
+# carries it), for tests/python/test_fmusim.py:
 #
 #   bash tests/fmusim/build.sh REFERENCE_FMUS_CHECKOUT OUT
 #   FMUSIM=OUT .venv/bin/python -m pytest tests/python/test_fmusim.py
