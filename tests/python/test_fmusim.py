@@ -15,6 +15,7 @@ import subprocess
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
+from fmpy.simulation import apply_start_values
 from fmpy.util import write_csv
 
 from test_diagnostics import diagnose
@@ -64,15 +65,12 @@ def constant_steps(fmu, model, start, outputs):
     each n·H, as fmusim's FMI 2.0 loop does; `outputs` at every point."""
     s = slave(fmu, model)
     s.instantiate()
-    variables = {v.name: v for v in model.modelVariables}
-    for name, value in start.items():
-        v = variables[name]
-        setter = {"Real": s.setReal, "Integer": s.setInteger, "Boolean": s.setBoolean}[v.type]
-        setter([v.valueReference], [value])
+    assert apply_start_values(s, model, start) == {}, "every start value set"
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
     s.exitInitializationMode()
-    vrs = [variables[name].valueReference for name in outputs]
+    variables = {v.name: v.valueReference for v in model.modelVariables}
+    vrs = [variables[name] for name in outputs]
     rows = [[0.0, *s.getReal(vrs)]]
     for n in range(4000):
         s.doStep(currentCommunicationPoint=n * H, communicationStepSize=H)

@@ -97,16 +97,42 @@ pub enum Access<M> {
     },
 }
 
+/// The value types of the getters and setters, which each version of the
+/// standard names in its own words.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ValueType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl ValueType {
+    /// The type's name in `version`'s model description and functions.
+    pub fn name_in(self, version: Version) -> &'static str {
+        match (self, version) {
+            (ValueType::Real, Version::Fmi2) => "Real",
+            (ValueType::Real, Version::Fmi3) => "Float64",
+            (ValueType::Integer, Version::Fmi2) => "Integer",
+            (ValueType::Integer, Version::Fmi3) => "Int32",
+            (ValueType::Boolean, _) => "Boolean",
+            (ValueType::String, _) => "String",
+        }
+    }
+}
+
 impl<M> Access<M> {
+    pub fn value_type(&self) -> ValueType {
+        match self {
+            Access::Real { .. } => ValueType::Real,
+            Access::Integer { .. } => ValueType::Integer,
+            Access::Boolean { .. } => ValueType::Boolean,
+        }
+    }
+
     /// The type name in `version`'s model description.
     pub fn type_name_in(&self, version: Version) -> &'static str {
-        match (self, version) {
-            (Access::Real { .. }, Version::Fmi2) => "Real",
-            (Access::Real { .. }, Version::Fmi3) => "Float64",
-            (Access::Integer { .. }, Version::Fmi2) => "Integer",
-            (Access::Integer { .. }, Version::Fmi3) => "Int32",
-            (Access::Boolean { .. }, _) => "Boolean",
-        }
+        self.value_type().name_in(version)
     }
 }
 

@@ -4,7 +4,7 @@
 //! error state, from which only fmi2Reset, fmi2SetFMUstate, the getters and
 //! fmi2FreeInstance lead on.
 
-use super::{Access, Causality, Model, Table, Variable, description};
+use super::{Access, Causality, Model, Table, ValueType, Variable, description};
 
 /// The interface an instance was made for (fmi2Instantiate's fmuType).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -1224,15 +1224,13 @@ fn check_value<M>(var: &Variable<M>, value: f64) -> Result<(), Fail> {
 /// `call` asked for a type that variable `vr` is not, both named in
 /// `version`'s words.
 fn wrong_type<M>(vr: u32, is: &Access<M>, call: Call, version: Version) -> Fail {
-    let asked = match (call, version) {
-        (Call::GetReal | Call::SetReal, Version::Fmi2) => "Real",
-        (Call::GetReal | Call::SetReal, Version::Fmi3) => "Float64",
-        (Call::GetInteger | Call::SetInteger, Version::Fmi2) => "Integer",
-        (Call::GetInteger | Call::SetInteger, Version::Fmi3) => "Int32",
-        (Call::GetBoolean | Call::SetBoolean, _) => "Boolean",
-        _ => "String",
+    let asked = match call {
+        Call::GetReal | Call::SetReal => ValueType::Real,
+        Call::GetInteger | Call::SetInteger => ValueType::Integer,
+        Call::GetBoolean | Call::SetBoolean => ValueType::Boolean,
+        _ => ValueType::String,
     };
-    wrong_type_named(vr, is, asked, version)
+    wrong_type_named(vr, is, asked.name_in(version), version)
 }
 
 fn wrong_type_named<M>(vr: u32, is: &Access<M>, asked: &str, version: Version) -> Fail {
