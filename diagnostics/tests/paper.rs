@@ -192,6 +192,9 @@ fn roads_fed_back_are_learned_and_the_usual_road_is_not_unlearned() {
     assert_eq!(f.holdout_accuracy_after, f.holdout_accuracy_before);
 
     let (learned, dataset) = run.learned.as_ref().unwrap();
+    // The refit's starts race, and its file says so; a first fit's do not.
+    assert!(learned.provenance.train.mlp.race);
+    assert!(!run.model.provenance.train.mlp.race);
     let fed = &learned.provenance.learned;
     assert_eq!(fed.len(), 1);
     assert_eq!(fed[0].windows, f.windows);

@@ -12,8 +12,8 @@ use std::sync::{Arc, Mutex};
 
 use argmin::core::observers::{Observe, ObserverMode};
 use argmin::core::{
-    CostFunction, Executor, Gradient, IterState, KV, Problem, Solver, State, TerminationReason,
-    TerminationStatus,
+    CostFunction, Executor, Gradient, IterState, KV, OptimizationResult, Problem, Solver, State,
+    TerminationReason, TerminationStatus,
 };
 use argmin::solver::linesearch::MoreThuenteLineSearch;
 use argmin::solver::quasinewton::LBFGS;
@@ -45,6 +45,11 @@ pub struct MlpParams {
     /// training runs to convergence or `max_iter`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stall: Option<Stall>,
+    /// The starts race: once one has converged, a start that at its pace
+    /// over the last round would not come down to that loss within
+    /// `max_iter` is abandoned, its iterations spent for nothing.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub race: bool,
 }
 
 /// A training has stalled when its loss fell by less than `relative` of
@@ -107,7 +112,10 @@ where
         let Some(stall) = self.stall else {
             return TerminationStatus::NotTerminated;
         };
-        self.losses.push(state.get_cost());
+        // A run resumed after a round looks at its last iteration again.
+        if self.losses.len() as u64 <= state.get_iter() {
+            self.losses.push(state.get_cost());
+        }
         let n = self.losses.len();
         if n > stall.iterations {
             let (then, now) = (self.losses[n - 1 - stall.iterations], self.losses[n - 1]);
@@ -125,6 +133,10 @@ fn is_zero(v: &f64) -> bool {
     *v == 0.0
 }
 
+fn is_false(v: &bool) -> bool {
+    !v
+}
+
 fn one() -> usize {
     1
 }
@@ -139,6 +151,7 @@ impl Default for MlpParams {
             starts: 4,
             alpha: 0.0,
             stall: None,
+            race: false,
         }
     }
 }
@@ -343,7 +356,7 @@ pub fn loss_and_gradient(
 }
 
 struct Objective<'a> {
-    sizes: &'a [usize],
+    sizes: Vec<usize>,
     x: &'a DMatrix<f64>,
     y: &'a [usize],
     alpha: f64,
@@ -364,7 +377,7 @@ impl Objective<'_> {
         {
             return pick(*loss, gradient);
         }
-        let (loss, gradient) = loss_and_gradient(self.sizes, p, self.x, self.y, self.alpha);
+        let (loss, gradient) = loss_and_gradient(&self.sizes, p, self.x, self.y, self.alpha);
         let value = pick(loss, &gradient);
         *last = Some((p.to_vec(), loss, gradient));
         value
@@ -403,23 +416,8 @@ impl MlpParams {
     /// Trains on `x` with labels `y` in `0..classes`: the best of the
     /// starts, the earliest among equals.
     pub fn fit(&self, x: &DMatrix<f64>, y: &[usize], classes: usize) -> Result<Mlp> {
-        if self.starts == 0 {
-            bail!("MLP: starts = 0; at least one training is needed");
-        }
-        // The starts train in parallel; the choice among them is made in
-        // their order, so it is the same on any number of threads.
-        let trained = (0..self.starts as u64)
-            .into_par_iter()
-            .map(|start| {
-                MlpParams {
-                    seed: self.seed.wrapping_add(start),
-                    ..self.clone()
-                }
-                .fit_once(x, y, classes)
-            })
-            .collect::<Result<Vec<Mlp>>>()?;
         let mut best: Option<Mlp> = None;
-        for mlp in trained {
+        for mlp in self.train_starts(x, y, classes, ROUND)? {
             if best.as_ref().is_none_or(|b| mlp.loss < b.loss) {
                 best = Some(mlp);
             }
@@ -427,7 +425,21 @@ impl MlpParams {
         best.context("MLP: no training")
     }
 
-    fn fit_once(&self, x: &DMatrix<f64>, y: &[usize], classes: usize) -> Result<Mlp> {
+    /// Every start's training, in their order, abandoned ones included.
+    ///
+    /// The starts train in parallel, `round` iterations at a time, and
+    /// what ends one is decided between rounds from their losses alone, so
+    /// each is the same on any number of threads.
+    fn train_starts(
+        &self,
+        x: &DMatrix<f64>,
+        y: &[usize],
+        classes: usize,
+        round: u64,
+    ) -> Result<Vec<Mlp>> {
+        if self.starts == 0 {
+            bail!("MLP: starts = 0; at least one training is needed");
+        }
         if x.nrows() != y.len() || x.nrows() == 0 {
             bail!("MLP: {} samples but {} labels", x.nrows(), y.len());
         }
@@ -437,35 +449,194 @@ impl MlpParams {
         let mut sizes = vec![x.ncols()];
         sizes.extend(&self.hidden);
         sizes.push(classes);
+        let mut trainings: Vec<Training> = (0..self.starts as u64)
+            .map(|start| Training::new(self, self.seed.wrapping_add(start), &sizes, x, y))
+            .collect();
+        let mut end = 0;
+        // One round at least (with no iterations, L-BFGS's first loss),
+        // and none past the cap, whatever a run does.
+        loop {
+            end = (end + round.max(1)).min(self.max_iter);
+            trainings
+                .par_iter_mut()
+                .filter(|t| t.running())
+                .try_for_each(|t| t.advance(end))?;
+            let converged = trainings
+                .iter()
+                .filter(|t| t.converged())
+                .map(Training::loss)
+                .reduce(f64::min);
+            if let (Some(best), true) = (converged, self.race) {
+                let left = self.max_iter - end;
+                for t in trainings.iter_mut().filter(|t| t.running()) {
+                    if !t.can_reach(best, left) {
+                        t.abandoned = true;
+                    }
+                }
+            }
+            if end == self.max_iter || !trainings.iter().any(Training::running) {
+                break;
+            }
+        }
+        trainings.into_iter().map(Training::finish).collect()
+    }
+}
+
+/// Iterations a start runs between two looks at all of them.
+const ROUND: u64 = 25;
+
+type Run<'a> = OptimizationResult<Objective<'a>, Stalling<Lbfgs>, LbfgsState>;
+type Lbfgs = LBFGS<MoreThuenteLineSearch<Vec<f64>, Vec<f64>, f64>, Vec<f64>, Vec<f64>, f64>;
+
+/// One start's training, run a round at a time: argmin's executor resumed
+/// where it stopped, on the same problem, solver and state, so that the
+/// rounds take the very steps of one uninterrupted run.
+struct Training<'a> {
+    sizes: Vec<usize>,
+    /// The iteration cap of the whole training.
+    cap: u64,
+    /// None only after a round failed.
+    at: Option<Stage<'a>>,
+    history: Arc<Mutex<Vec<TrainingStep>>>,
+    abandoned: bool,
+    /// The iteration and the loss when the last round began.
+    before: (u64, f64),
+}
+
+enum Stage<'a> {
+    /// The problem, the solver and the initial weights.
+    Unstarted(Box<(Objective<'a>, Stalling<Lbfgs>, Vec<f64>)>),
+    Started(Box<Run<'a>>),
+}
+
+impl<'a> Training<'a> {
+    fn new(
+        params: &MlpParams,
+        seed: u64,
+        sizes: &[usize],
+        x: &'a DMatrix<f64>,
+        y: &'a [usize],
+    ) -> Self {
         let objective = Objective {
-            sizes: &sizes,
+            sizes: sizes.to_vec(),
             x,
             y,
-            alpha: self.alpha,
+            alpha: params.alpha,
             last: Mutex::new(None),
         };
         let solver = Stalling {
-            inner: LBFGS::new(MoreThuenteLineSearch::new(), self.memory),
-            stall: self.stall,
+            inner: LBFGS::new(MoreThuenteLineSearch::new(), params.memory),
+            stall: params.stall,
             losses: Vec::new(),
         };
-        let init = self.initial_weights(&sizes);
-        let history = Arc::new(Mutex::new(Vec::new()));
-        let result = Executor::new(objective, solver)
-            .configure(|state| state.param(init).max_iters(self.max_iter))
-            .add_observer(History(history.clone()), ObserverMode::Always)
-            .run()
-            .context("L-BFGS failed")?;
-        let state = result.state();
+        let init = MlpParams {
+            seed,
+            ..params.clone()
+        }
+        .initial_weights(sizes);
+        Training {
+            sizes: sizes.to_vec(),
+            cap: params.max_iter,
+            at: Some(Stage::Unstarted(Box::new((objective, solver, init)))),
+            history: Arc::new(Mutex::new(Vec::new())),
+            abandoned: false,
+            before: (0, f64::INFINITY),
+        }
+    }
+
+    /// Runs on to iteration `end` at most.
+    fn advance(&mut self, end: u64) -> Result<()> {
+        let history = History(self.history.clone());
+        self.before = (self.iterations(), self.loss());
+        let run = match self.at.take().context("MLP: a failed training")? {
+            Stage::Unstarted(start) => {
+                let (objective, solver, init) = *start;
+                Executor::new(objective, solver)
+                    .configure(|state| state.param(init).max_iters(end))
+                    .add_observer(history, ObserverMode::Always)
+                    .run()
+            }
+            Stage::Started(run) => {
+                let Run {
+                    mut problem,
+                    solver,
+                    mut state,
+                } = *run;
+                let objective = problem.take_problem().context("L-BFGS lost its problem")?;
+                // Paused by the round's cap, which is all that ended it.
+                state.termination_status = TerminationStatus::NotTerminated;
+                Executor::new(objective, solver)
+                    .configure(|_| state.max_iters(end))
+                    .add_observer(history, ObserverMode::Always)
+                    .run()
+            }
+        };
+        self.at = Some(Stage::Started(Box::new(run.context("L-BFGS failed")?)));
+        Ok(())
+    }
+
+    fn state(&self) -> Option<&LbfgsState> {
+        match &self.at {
+            Some(Stage::Started(run)) => Some(&run.state),
+            _ => None,
+        }
+    }
+
+    fn ended_by(&self, reason: TerminationReason) -> bool {
+        self.state()
+            .is_some_and(|s| *s.get_termination_status() == TerminationStatus::Terminated(reason))
+    }
+
+    /// Whether it goes on: not abandoned, and not ended by its own rules
+    /// (converged, stalled) or the whole training's cap.
+    fn running(&self) -> bool {
+        !self.abandoned
+            && match self.state() {
+                None => true,
+                Some(s) => {
+                    self.ended_by(TerminationReason::MaxItersReached) && s.get_iter() < self.cap
+                }
+            }
+    }
+
+    fn converged(&self) -> bool {
+        self.ended_by(TerminationReason::SolverConverged)
+    }
+
+    fn loss(&self) -> f64 {
+        self.state().map_or(f64::INFINITY, |s| s.get_best_cost())
+    }
+
+    /// Whether, at the pace of its last round, its loss comes down to
+    /// `target` within `left` iterations. L-BFGS never raises the loss, and
+    /// a start that gains decades a round is on its way to a fit: one
+    /// caught on a plateau gains a few per cent, and at that pace needs
+    /// thousands of iterations to come down to a converged start's loss.
+    fn can_reach(&self, target: f64, left: u64) -> bool {
+        let (then, before) = self.before;
+        let now = self.loss();
+        let decades_an_iteration = (before / now).log10() / (self.iterations() - then) as f64;
+        decades_an_iteration > 0.0 && (now / target).log10() / decades_an_iteration <= left as f64
+    }
+
+    fn iterations(&self) -> u64 {
+        self.state().map_or(0, |s| s.get_iter())
+    }
+
+    fn finish(self) -> Result<Mlp> {
+        let Some(Stage::Started(run)) = self.at else {
+            bail!("MLP: a start never ran");
+        };
+        let state = run.state;
         let weights = state
             .get_best_param()
             .context("L-BFGS returned no parameters")?
             .clone();
-        let history = history.lock().map(|h| h.clone()).unwrap_or_default();
+        let history = self.history.lock().map(|h| h.clone()).unwrap_or_default();
         Ok(Mlp {
             loss: state.get_best_cost(),
             iterations: state.get_iter(),
-            sizes,
+            sizes: self.sizes,
             weights,
             history,
         })
@@ -502,13 +673,8 @@ mod tests {
 
     #[test]
     fn a_training_that_stalls_is_stopped_and_one_that_converges_is_not() {
-        // Every point twice, under two labels: no network gets below a loss
-        // of ln 2, and L-BFGS creeps towards it.
         let (x, y) = toy();
-        let doubled = DMatrix::from_fn(120, 3, |r, c| x[(r % 60, c)]);
-        let labels: Vec<usize> = (0..120)
-            .map(|i| if i < 60 { y[i] } else { (y[i - 60] + 1) % 3 })
-            .collect();
+        let (doubled, labels) = contradictory();
         let params = MlpParams {
             hidden: vec![8],
             starts: 1,
@@ -539,12 +705,98 @@ mod tests {
         assert_eq!(fit(&stalling), fit(&params));
     }
 
+    /// Every point twice, under two labels: no network gets below a loss
+    /// of ln 2, and L-BFGS creeps towards it.
+    fn contradictory() -> (DMatrix<f64>, Vec<usize>) {
+        let (x, y) = toy();
+        let doubled = DMatrix::from_fn(120, 3, |r, c| x[(r % 60, c)]);
+        let labels: Vec<usize> = (0..120)
+            .map(|i| if i < 60 { y[i] } else { (y[i - 60] + 1) % 3 })
+            .collect();
+        (doubled, labels)
+    }
+
+    #[test]
+    fn a_training_in_rounds_takes_the_steps_of_one_run() {
+        // Stalled, converged and capped starts, each resumed after every
+        // round: the same weights, losses and histories however long the
+        // rounds are, as long as one run's.
+        let (x, y) = toy();
+        let (doubled, labels) = contradictory();
+        let params = MlpParams {
+            hidden: vec![8],
+            starts: 3,
+            stall: Some(Stall::default()),
+            ..MlpParams::default()
+        };
+        let capped = MlpParams {
+            max_iter: 40,
+            ..params.clone()
+        };
+        for (p, x, y) in [
+            (&params, &doubled, &labels),
+            (&params, &x, &y),
+            (&capped, &x, &y),
+        ] {
+            let whole = p.train_starts(x, y, 3, p.max_iter).unwrap();
+            for round in [1, 7, 25] {
+                assert_eq!(
+                    p.train_starts(x, y, 3, round).unwrap(),
+                    whole,
+                    "rounds of {round}"
+                );
+            }
+        }
+        assert!(params.train_starts(&doubled, &labels, 3, 1000).unwrap()[0].iterations > 100);
+        let none = MlpParams {
+            max_iter: 0,
+            starts: 1,
+            ..params
+        };
+        let initial = none.fit(&x, &y, 3).unwrap();
+        assert_eq!(initial.iterations, 0);
+        assert_eq!(initial.weights, none.initial_weights(&initial.sizes));
+    }
+
+    #[test]
+    fn a_start_that_cannot_catch_up_is_abandoned_and_the_winner_kept() {
+        let (x, y) = toy();
+        let racing = |hidden: Vec<usize>, race: bool| {
+            let p = MlpParams {
+                hidden,
+                starts: 2,
+                seed: 11,
+                race,
+                ..MlpParams::default()
+            };
+            (
+                p.train_starts(&x, &y, 3, ROUND).unwrap(),
+                p.fit(&x, &y, 3).unwrap(),
+            )
+        };
+        // Start 0 fits in 31 iterations; start 1 creeps along a loss of
+        // 0.45 for 358 and is stopped at the first look after the fit.
+        let ((all, best), (raced, raced_best)) = (racing(vec![2], false), racing(vec![2], true));
+        assert_eq!((all[0].iterations, all[1].iterations), (31, 358));
+        assert!(all[0].loss < 1e-8 && all[1].loss > 0.4);
+        assert_eq!(raced[0], all[0]);
+        assert_eq!(raced[1].iterations, 2 * ROUND);
+        assert_eq!(raced_best, best);
+        // Start 0 ends at once, its ReLUs dead, at the loss of a guess
+        // (ln 3); start 1, already below that loss, runs on to its fit.
+        let ((all, best), (raced, raced_best)) =
+            (racing(vec![4, 2], false), racing(vec![4, 2], true));
+        assert!(all[0].iterations < 5 && (all[0].loss - 3f64.ln()).abs() < 0.01);
+        assert!(all[1].iterations > 300 && all[1].loss < 1e-10);
+        assert_eq!((raced, raced_best), (all, best));
+    }
+
     #[test]
     fn the_objective_gives_each_points_own_loss_and_gradient() {
         let (x, y) = toy();
         let sizes = [3, 5, 3];
         let objective = Objective {
-            sizes: &sizes,
+            sizes: sizes.to_vec(),
             x: &x,
             y: &y,
             alpha: 0.0,
