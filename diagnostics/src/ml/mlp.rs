@@ -45,9 +45,11 @@ pub struct MlpParams {
     /// training runs to convergence or `max_iter`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stall: Option<Stall>,
-    /// The starts race: once one has converged, a start that at its pace
-    /// over the last round would not come down to that loss within
-    /// `max_iter` is abandoned, its iterations spent for nothing.
+    /// The starts race: between rounds of iterations, once one has
+    /// converged, a start that at its last round's pace would not come
+    /// down to that loss within `max_iter` is stopped where it is. A
+    /// guess, not a bound (L-BFGS can speed up near a fit, so a start
+    /// stopped might have won); nothing is stopped while none converged.
     #[serde(default, skip_serializing_if = "is_false")]
     pub race: bool,
 }
