@@ -642,12 +642,12 @@ impl PaperModel {
         provenance.learned.push(learned);
         // A refit's starts race. With the fed-back windows most starts
         // creep along a loss of 1e-3 to 1e-1; where one converges (on five
-        // of eleven noise seeds tried), the others mostly crept on for
+        // of eleven noise seeds tried) the others mostly crept on for
         // hundreds of iterations, and racing changed no refitted network
-        // on any of the eleven. A first fit's starts all converge, and there a start
-        // still at 1e-5 can speed up and end lowest: racing changed the
-        // deployed network on three of ten seeds, so a first fit does not
-        // race.
+        // on any of the eleven. A first fit's starts all converge, and a
+        // start still at 1e-5 can speed up and end lowest: racing changed
+        // the deployed network on three of ten seeds, so a first fit does
+        // not race.
         provenance.train.mlp.race = true;
         let params = provenance.train.clone();
         let parts = Parts::fit(
