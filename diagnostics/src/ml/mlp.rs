@@ -358,7 +358,7 @@ pub fn loss_and_gradient(
 }
 
 struct Objective<'a> {
-    sizes: Vec<usize>,
+    sizes: &'a [usize],
     x: &'a DMatrix<f64>,
     y: &'a [usize],
     alpha: f64,
@@ -379,7 +379,7 @@ impl Objective<'_> {
         {
             return pick(*loss, gradient);
         }
-        let (loss, gradient) = loss_and_gradient(&self.sizes, p, self.x, self.y, self.alpha);
+        let (loss, gradient) = loss_and_gradient(self.sizes, p, self.x, self.y, self.alpha);
         let value = pick(loss, &gradient);
         *last = Some((p.to_vec(), loss, gradient));
         value
@@ -494,9 +494,7 @@ type Lbfgs = LBFGS<MoreThuenteLineSearch<Vec<f64>, Vec<f64>, f64>, Vec<f64>, Vec
 /// where it stopped, on the same problem, solver and state, so that the
 /// rounds take the very steps of one uninterrupted run.
 struct Training<'a> {
-    sizes: Vec<usize>,
-    /// The iteration cap of the whole training.
-    cap: u64,
+    sizes: &'a [usize],
     /// None only after a round failed.
     at: Option<Stage<'a>>,
     history: Arc<Mutex<Vec<TrainingStep>>>,
@@ -515,12 +513,12 @@ impl<'a> Training<'a> {
     fn new(
         params: &MlpParams,
         seed: u64,
-        sizes: &[usize],
+        sizes: &'a [usize],
         x: &'a DMatrix<f64>,
         y: &'a [usize],
     ) -> Self {
         let objective = Objective {
-            sizes: sizes.to_vec(),
+            sizes,
             x,
             y,
             alpha: params.alpha,
@@ -537,8 +535,7 @@ impl<'a> Training<'a> {
         }
         .initial_weights(sizes);
         Training {
-            sizes: sizes.to_vec(),
-            cap: params.max_iter,
+            sizes,
             at: Some(Stage::Unstarted(Box::new((objective, solver, init)))),
             history: Arc::new(Mutex::new(Vec::new())),
             abandoned: false,
@@ -589,16 +586,12 @@ impl<'a> Training<'a> {
             .is_some_and(|s| *s.get_termination_status() == TerminationStatus::Terminated(reason))
     }
 
-    /// Whether it goes on: not abandoned, and not ended by its own rules
-    /// (converged, stalled) or the whole training's cap.
+    /// Whether it goes on: not abandoned, and paused by a round's end
+    /// rather than ended by its own rules (converged, stalled). The last
+    /// round ends at the whole training's cap.
     fn running(&self) -> bool {
         !self.abandoned
-            && match self.state() {
-                None => true,
-                Some(s) => {
-                    self.ended_by(TerminationReason::MaxItersReached) && s.get_iter() < self.cap
-                }
-            }
+            && (self.state().is_none() || self.ended_by(TerminationReason::MaxItersReached))
     }
 
     fn converged(&self) -> bool {
@@ -638,7 +631,7 @@ impl<'a> Training<'a> {
         Ok(Mlp {
             loss: state.get_best_cost(),
             iterations: state.get_iter(),
-            sizes: self.sizes,
+            sizes: self.sizes.to_vec(),
             weights,
             history,
         })
@@ -798,7 +791,7 @@ mod tests {
         let (x, y) = toy();
         let sizes = [3, 5, 3];
         let objective = Objective {
-            sizes: sizes.to_vec(),
+            sizes: &sizes,
             x: &x,
             y: &y,
             alpha: 0.0,
