@@ -43,6 +43,9 @@ struct Package {
     platform: &'static str,
     description: fn() -> Result<String, String>,
     documentation: fn() -> String,
+    /// The environment variable that writes the description's token into
+    /// the library, and the token.
+    token: (&'static str, fn() -> &'static str),
 }
 
 impl Package {
@@ -57,6 +60,7 @@ impl Package {
             platform: "linux64",
             description: description::model_description::<M>,
             documentation: description::documentation_html::<M>,
+            token: ("FMU_GUID", description::guid::<M>),
         }
     }
 
@@ -68,6 +72,10 @@ impl Package {
             platform: "x86_64-linux",
             description: fmi3::description::model_description::<M>,
             documentation: fmi3::description::documentation_html::<M>,
+            token: (
+                "FMU_INSTANTIATION_TOKEN",
+                fmi3::description::instantiation_token::<M>,
+            ),
             ..Package::of::<M>(name, library)
         }
     }
@@ -175,7 +183,8 @@ fn bundle_one(package: &Package) -> Result<PathBuf, String> {
             package.feature,
             "--target-dir",
         ])
-        .arg(&build_dir))?;
+        .arg(&build_dir)
+        .env(package.token.0, (package.token.1)()))?;
     let id = package.identifier;
     let library = build_dir.join("release").join(package.library);
     let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;

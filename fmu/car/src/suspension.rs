@@ -7,7 +7,7 @@
 use std::cell::OnceCell;
 
 use crate::model::{Car, Component, MAX_SUBSTEPS, Outputs, Regime, STATES};
-use fmi2_export::{Model, ModelInfo, StepLimits, Unit, Variable, si};
+use fmi2_export::{Model, ModelInfo, StepLimits, Unit, si};
 
 /// The car plus a cache of its outputs, so that reading 24 outputs after a
 /// step evaluates the model once, not 24 times.
@@ -49,6 +49,9 @@ impl Suspension {
     /// Tells `event` of each time event passed between regimes `before`
     /// and `after`.
     fn announce(&self, before: Regime, after: Regime, event: &mut dyn FnMut(String)) {
+        if before == after {
+            return;
+        }
         let newly = |was: bool, is: bool| is && !was;
         let p = &self.car.params;
         let fault = p.fault.time;
@@ -358,10 +361,6 @@ impl Model for Suspension {
         default_experiment: (0.0, 40.0, 0.01),
     };
 
-    fn variables() -> &'static [Variable<Self>] {
-        VARIABLES
-    }
-
     fn set_start_time(&mut self, time: f64) {
         self.car.time = time;
         self.touch();
@@ -390,7 +389,8 @@ impl Model for Suspension {
 
     fn do_step(&mut self, h: f64, event: &mut dyn FnMut(String)) -> Result<(), String> {
         let before = self.car.regime_at(self.car.time);
-        self.touch();
+        // The outputs go stale; `advance` follows the road's parameters.
+        self.cache.take();
         let result = self.car.advance(h).map_err(|e| e.to_string());
         self.announce(before, self.car.regime_at(self.car.time), event);
         result

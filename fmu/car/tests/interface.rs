@@ -6,7 +6,7 @@
 mod common;
 
 use common::vr;
-use fmi2_export::{Causality, Fail, Mode, Model, Slave, Snapshot, description};
+use fmi2_export::{Causality, Fail, Mode, Model, Slave, Snapshot, Variables, description};
 use suspension::suspension::Suspension as Fmu;
 
 fn running() -> Slave<Fmu> {
@@ -324,6 +324,39 @@ fn a_non_finite_state_is_an_error_state() {
     assert!(s.do_step(t, 0.5).is_err(), "no stepping in the error state");
     s.reset().unwrap();
     assert_eq!(s.mode(), Mode::Instantiated);
+}
+
+/// The check after every step, written out by `variables!`, finds the
+/// output that reading each one through the table finds first.
+#[test]
+fn the_check_of_the_outputs_finds_the_first_non_finite_one_in_table_order() {
+    let through_table = |s: &Fmu| {
+        Fmu::variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| (v.name, v.get_f64(s)))
+            .find(|(_, value)| !value.is_finite())
+    };
+    let mut checked = 0;
+    for i in 0..suspension::model::STATES {
+        for bad in [f64::NAN, f64::INFINITY, 1e300] {
+            let mut s = Fmu::default();
+            s.car.state[i] = bad;
+            let (written, read) = (s.non_finite_output(), through_table(&s));
+            assert_eq!(
+                written.map(|(name, _)| name),
+                read.map(|(name, _)| name),
+                "state {i} = {bad}"
+            );
+            if let (Some((_, a)), Some((_, b))) = (written, read) {
+                assert_eq!(a.to_bits(), b.to_bits(), "state {i} = {bad}");
+                checked += 1;
+            }
+        }
+    }
+    // Every state breaks an output when not a number; not every one when
+    // large (a velocity of 1e300 m/s still has a finite position).
+    assert!(checked >= 2 * suspension::model::STATES, "{checked}");
 }
 
 /// 0.1 s with a fault at 0.05 s: one event.

@@ -80,7 +80,10 @@ pub(crate) fn start_and_range<M: Model>(v: &Variable<M>, fresh: &M) -> String {
 /// The instantiation token: a name-based UUID of the model description
 /// itself, so it changes whenever the interface does. Made once per model
 /// type and process: writing and hashing the description took as long as
-/// a hundred steps, and every instantiation checks it.
+/// a hundred steps, and every instantiation checks it. A bundled FMU's
+/// library carries it from its build ([`crate::ffi::Built`]), since an
+/// importer that loads the library anew for each instance would have it
+/// made again each time.
 pub fn guid<M: Model>() -> &'static str {
     static MADE: Tokens = Mutex::new(Vec::new());
     token::<M>(&MADE, || xml_with_guid::<M>(""))

@@ -232,7 +232,16 @@ pub unsafe fn fmi2GetVersion<M: Model>() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-pub unsafe fn fmi2Instantiate<M: Model>(
+/// The GUID a build wrote into the library: `cargo xtask bundle` builds
+/// each FMU with the GUID of the description it zips beside it (in
+/// `FMU_GUID`), so that an instantiation need not write and hash the
+/// description again, which took a quarter of a millisecond each time an
+/// importer loaded the library. `None` (any other build): it is made.
+pub trait Built {
+    const GUID: Option<&'static str>;
+}
+
+pub unsafe fn fmi2Instantiate<M: Model + Built>(
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
@@ -265,7 +274,7 @@ pub unsafe fn fmi2Instantiate<M: Model>(
         } else {
             return Err(format!("unknown fmuType {fmuType}"));
         };
-        let ours = description::guid::<M>();
+        let ours = M::GUID.unwrap_or_else(description::guid::<M>);
         // SAFETY: as above.
         let theirs = unsafe { text(fmuGUID) };
         if theirs != Some(ours) {
@@ -963,5 +972,9 @@ macro_rules! export_fmi2 {
         }
         #[cfg(feature = "export")]
         type Fmi2Model = $model;
+        #[cfg(feature = "export")]
+        impl $crate::ffi::Built for $model {
+            const GUID: Option<&'static str> = option_env!("FMU_GUID");
+        }
     };
 }

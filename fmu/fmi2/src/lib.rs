@@ -240,13 +240,28 @@ pub struct ModelInfo {
     pub default_experiment: (f64, f64, f64),
 }
 
-/// A model that can be exported as an FMI 2.0 Co-Simulation FMU and, if its
-/// table has derivative rows, as a Model Exchange one.
-pub trait Model: Clone + Default + Send + 'static {
-    const INFO: ModelInfo;
-
+/// A model's FMI variables: what [`variables!`] declares.
+pub trait Variables: Sized + 'static {
     /// The variable table.
     fn variables() -> &'static [Variable<Self>];
+
+    /// The first output in table order that is not a finite number, with
+    /// its value: a step or a set that leaves one is undone. It runs after
+    /// every step, so [`variables!`] writes it as straight-line code over
+    /// the output rows; this default reads each output through the table.
+    fn non_finite_output(&self) -> Option<(&'static str, f64)> {
+        Self::variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| (v.name, v.get_f64(self)))
+            .find(|(_, value)| !value.is_finite())
+    }
+}
+
+/// A model that can be exported as an FMI 2.0 Co-Simulation FMU and, if its
+/// table has derivative rows, as a Model Exchange one.
+pub trait Model: Variables + Clone + Default + Send {
+    const INFO: ModelInfo;
 
     /// Sets the time the run starts from (fmi2EnterInitializationMode).
     fn set_start_time(&mut self, time: f64);

@@ -938,6 +938,7 @@ impl<M: Model> Slave<M> {
         let undone = match change(&mut self.model) {
             Err(why) => Some(why),
             Ok(()) => self
+                .model
                 .non_finite_output()
                 .map(|(name, value)| non_finite(name, value, self.model.time())),
         };
@@ -948,15 +949,6 @@ impl<M: Model> Slave<M> {
             }
             None => Ok(()),
         }
-    }
-
-    /// The first output that is not a finite number, if any.
-    fn non_finite_output(&self) -> Option<(&'static str, f64)> {
-        self.table
-            .outputs()
-            .iter()
-            .map(|v| (v.name, v.get_f64(&self.model)))
-            .find(|(_, value)| !value.is_finite())
     }
 
     pub fn do_step(&mut self, communication_point: f64, h: f64) -> Result<(), Fail> {

@@ -8,8 +8,6 @@ pub struct Table<M: 'static> {
     variables: &'static [Variable<M>],
     /// (value reference, position in `variables`), sorted.
     by_vr: Vec<(u32, usize)>,
-    /// The outputs, in table order: checked after every step.
-    outputs: Vec<&'static Variable<M>>,
     /// The continuous states and their derivatives, in the order of the
     /// derivative rows: Model Exchange's state vector.
     states: Vec<(&'static Variable<M>, &'static Variable<M>)>,
@@ -44,14 +42,9 @@ impl<M: Model> Table<M> {
         for v in variables {
             check_variable::<M>(v, &fresh)?;
         }
-        let outputs = variables
-            .iter()
-            .filter(|v| v.causality == Causality::Output)
-            .collect();
         let mut table = Table {
             variables,
             by_vr,
-            outputs,
             states: Vec::new(),
         };
         for derivative in variables {
@@ -87,10 +80,6 @@ impl<M: Model> Table<M> {
     /// for a model that is Co-Simulation only.
     pub fn states(&self) -> &[(&'static Variable<M>, &'static Variable<M>)] {
         &self.states
-    }
-
-    pub fn outputs(&self) -> &[&'static Variable<M>] {
-        &self.outputs
     }
 
     pub fn variables(&self) -> &'static [Variable<M>] {

@@ -107,7 +107,31 @@ macro_rules! variables {
             &[$($vr),*],
             &[$($crate::variables!(@name $name)),*],
         );
+        impl $crate::Variables for $model {
+            fn variables() -> &'static [$crate::Variable<Self>] {
+                $table
+            }
+
+            fn non_finite_output(&self) -> Option<(&'static str, f64)> {
+                let $s = self;
+                $($crate::variables!(@finite $causality $name, [$($ty)?], $get);)*
+                None
+            }
+        }
     };
+
+    // Only a Real output can be non-finite.
+    (@finite output $name:tt, [$($ty:ident)?], $get:expr) => {
+        $crate::variables!(@finite_real [$($ty)?], $crate::variables!(@name $name), $get)
+    };
+    (@finite $causality:ident $name:tt, [$($ty:ident)?], $get:expr) => {};
+    (@finite_real [$(f64)?], $name:expr, $get:expr) => {
+        let value: f64 = $get;
+        if !value.is_finite() {
+            return Some(($name, value));
+        }
+    };
+    (@finite_real [$ty:ident], $name:expr, $get:expr) => {};
 
     (@name $name:ident) => { stringify!($name) };
     (@name $name:literal) => { $name };

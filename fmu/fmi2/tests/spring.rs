@@ -4,7 +4,7 @@
 
 use fmi2_export::{
     Access, Call, Causality, Fail, Interface, Mode, Model, ModelInfo, Slave, Snapshot, StepLimits,
-    Table, Unit, Variable, Version, description, si,
+    Table, Unit, Variable, Variables, Version, description, si,
 };
 
 /// x'' = -(k / m) x, stepped by its exact propagator, so that after any
@@ -92,10 +92,6 @@ const INFO: ModelInfo = ModelInfo {
 
 impl Model for Spring {
     const INFO: ModelInfo = INFO;
-
-    fn variables() -> &'static [Variable<Self>] {
-        VARIABLES
-    }
 
     fn set_start_time(&mut self, time: f64) {
         self.time = time;
@@ -197,6 +193,22 @@ fn the_mass_moves_as_the_closed_form_says() {
     assert_eq!(steps, [300]);
     // v = -0.2 sin(2t): at t = 3 s, sin(6) < 0, so the mass rises.
     assert!(boolean(&s, RISING));
+}
+
+/// What the glue checks after a step: the Real outputs only, by name.
+#[test]
+fn only_a_real_output_that_is_not_finite_stops_a_step() {
+    let mut s = Spring::default();
+    assert_eq!(s.non_finite_output(), None);
+    // A non-finite local (v) or parameter (k) is no output.
+    s.v = f64::INFINITY;
+    s.k = f64::NAN;
+    assert_eq!(s.non_finite_output(), None);
+    s.x = f64::NEG_INFINITY;
+    assert_eq!(s.non_finite_output(), Some(("x", f64::NEG_INFINITY)));
+    s.x = f64::NAN;
+    let (name, value) = s.non_finite_output().unwrap();
+    assert!(name == "x" && value.is_nan(), "{name} = {value}");
 }
 
 #[test]
@@ -708,14 +720,11 @@ fn the_description_declares_model_exchange_from_the_derivative_rows() {
 }
 
 /// `$model`, a wrapper of the spring, steps as the spring does under the
-/// variable table `$table`.
+/// variable table it has.
 macro_rules! spring_under {
-    ($model:ident, $table:ident) => {
+    ($model:ident) => {
         impl Model for $model {
             const INFO: ModelInfo = INFO;
-            fn variables() -> &'static [Variable<Self>] {
-                $table
-            }
             fn set_start_time(&mut self, time: f64) {
                 self.0.set_start_time(time)
             }
@@ -768,7 +777,13 @@ static CLASHING: &[Variable<Clash>] = &[
     .unit("m"),
 ];
 
-spring_under!(Clash, CLASHING);
+impl Variables for Clash {
+    fn variables() -> &'static [Variable<Self>] {
+        CLASHING
+    }
+}
+
+spring_under!(Clash);
 
 #[test]
 fn a_duplicate_value_reference_is_refused_when_the_table_is_built() {
@@ -797,7 +812,7 @@ macro_rules! misdeclared {
             $($rows)*
         }
 
-        spring_under!($model, $table);
+        spring_under!($model);
     };
 }
 

@@ -2,7 +2,7 @@
 //! input, outputs `road1..4`. Value references: parameters from 0, inputs
 //! from 100, outputs from 200.
 
-use fmi2_export::{Model, ModelInfo, StepLimits, Unit, Variable, si};
+use fmi2_export::{Model, ModelInfo, StepLimits, Unit, si};
 
 use crate::profile::{Profile, Road};
 use crate::travel::Travel;
@@ -107,10 +107,6 @@ impl Model for RoadFmu {
         units: UNITS,
         default_experiment: (0.0, 40.0, 0.01),
     };
-
-    fn variables() -> &'static [Variable<Self>] {
-        VARIABLES
-    }
 
     fn set_start_time(&mut self, time: f64) {
         self.time = time;

@@ -109,11 +109,18 @@ pub unsafe fn fmi3SetDebugLogging<M: Model>(
     })
 }
 
+/// The instantiation token a build wrote into the library, as
+/// [`crate::ffi::Built`] says for FMI 2.0's GUID (here in
+/// `FMU_INSTANTIATION_TOKEN`).
+pub trait Built {
+    const TOKEN: Option<&'static str>;
+}
+
 /// An instance of `interface`, if `token` is this FMU's.
 ///
 /// # Safety
 /// Both strings are NUL-terminated or null.
-unsafe fn instantiate<M: Model>(
+unsafe fn instantiate<M: Model + Built>(
     function: &str,
     interface: Interface,
     (instanceName, token): (fmi3String, fmi3String),
@@ -134,7 +141,7 @@ unsafe fn instantiate<M: Model>(
         if unsafe { text(instanceName) }.is_none() {
             return Err("instanceName is null".into());
         }
-        let ours = instantiation_token::<M>();
+        let ours = M::TOKEN.unwrap_or_else(instantiation_token::<M>);
         // SAFETY: as above.
         let theirs = unsafe { text(token) };
         if theirs != Some(ours) {
@@ -148,7 +155,7 @@ unsafe fn instantiate<M: Model>(
     })
 }
 
-pub unsafe fn fmi3InstantiateModelExchange<M: Model>(
+pub unsafe fn fmi3InstantiateModelExchange<M: Model + Built>(
     instanceName: fmi3String,
     instantiationToken: fmi3String,
     _resourcePath: fmi3String,
@@ -171,7 +178,7 @@ pub unsafe fn fmi3InstantiateModelExchange<M: Model>(
     }
 }
 
-pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
+pub unsafe fn fmi3InstantiateCoSimulation<M: Model + Built>(
     instanceName: fmi3String,
     instantiationToken: fmi3String,
     _resourcePath: fmi3String,

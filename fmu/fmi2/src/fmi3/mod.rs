@@ -113,5 +113,9 @@ macro_rules! export_fmi3 {
         }
         #[cfg(feature = "export-fmi3")]
         type Fmi3Model = $model;
+        #[cfg(feature = "export-fmi3")]
+        impl $crate::fmi3::ffi::Built for $model {
+            const TOKEN: Option<&'static str> = option_env!("FMU_INSTANTIATION_TOKEN");
+        }
     };
 }
