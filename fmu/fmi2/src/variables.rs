@@ -18,6 +18,10 @@
 /// [`Table::new`](crate::Table::new) checks the rest (units declared,
 /// ranges ordered, start values in range).
 ///
+/// The macro implements [`Variables`](crate::Variables) for the model: the
+/// table, and the check after every step that each Real output is finite,
+/// written out row by row.
+///
 /// ```
 /// #[derive(Default)]
 /// struct Spring { k: f64, x: f64, v: f64, held: bool, steps: i32 }
