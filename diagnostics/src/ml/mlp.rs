@@ -17,11 +17,13 @@ use argmin::core::{
 };
 use argmin::solver::linesearch::MoreThuenteLineSearch;
 use argmin::solver::quasinewton::LBFGS;
-use nalgebra::{DMatrix, DMatrixView};
+use nalgebra::DMatrix;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
+
+use super::product::{Columns, product, transposed_product};
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MlpParams {
@@ -218,11 +220,11 @@ pub fn parameter_count(sizes: &[usize]) -> usize {
 fn layers<'a>(
     sizes: &'a [usize],
     p: &'a [f64],
-) -> impl Iterator<Item = (DMatrixView<'a, f64>, &'a [f64])> + 'a {
+) -> impl Iterator<Item = (Columns<'a>, &'a [f64])> + 'a {
     let mut offset = 0;
     sizes.windows(2).map(move |w| {
         let (n_in, n_out) = (w[0], w[1]);
-        let transposed = DMatrixView::from_slice(&p[offset..offset + n_out * n_in], n_in, n_out);
+        let transposed = Columns::new(&p[offset..offset + n_out * n_in], n_in, n_out);
         offset += n_out * n_in;
         let bias = &p[offset..offset + n_out];
         offset += n_out;
@@ -257,7 +259,7 @@ fn forward(sizes: &[usize], p: &[f64], x: &DMatrix<f64>) -> Forward {
     };
     for (l, (weights, bias)) in layers(sizes, p).enumerate() {
         let input = if l == 0 { x } else { &pass.a[l - 1] };
-        let mut z = input * weights;
+        let mut z = product(input.into(), weights);
         for (column, b) in columns_mut(&mut z).zip(bias) {
             column.iter_mut().for_each(|v| *v += b);
         }
@@ -320,7 +322,7 @@ pub fn loss_and_gradient(
         let (n_in, n_out) = (sizes[l], sizes[l + 1]);
         offset -= n_out * n_in + n_out;
         let input = if l == 0 { x } else { &pass.a[l - 1] };
-        let gw = delta.transpose() * input;
+        let gw = transposed_product((&delta).into(), input.into());
         let (to_w, to_b) = flat[offset..offset + n_out * n_in + n_out].split_at_mut(n_out * n_in);
         for (row, to) in gw.row_iter().zip(to_w.chunks_exact_mut(n_in)) {
             to.iter_mut().zip(row.iter()).for_each(|(t, g)| *t = *g);
@@ -334,7 +336,7 @@ pub fn loss_and_gradient(
         }
         if l > 0 {
             let weights = DMatrix::from_row_slice(n_out, n_in, &p[offset..offset + n_out * n_in]);
-            let mut back = &delta * weights;
+            let mut back = product((&delta).into(), (&weights).into());
             // The ReLU passes the error back only where it was active.
             for (d, z) in back.as_mut_slice().iter_mut().zip(pass.z[l - 1].as_slice()) {
                 *d = if *z <= 0.0 { 0.0 } else { *d };

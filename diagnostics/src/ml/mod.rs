@@ -6,6 +6,7 @@ pub mod isotonic;
 pub mod kmeans;
 pub mod mlp;
 pub mod pca;
+pub mod product;
 pub mod scaler;
 
 pub use isotonic::Isotonic;

@@ -97,6 +97,9 @@ impl Logger {
 
 impl<M: Model> Component<M> {
     fn flush(&mut self) {
+        if !self.slave.has_log() {
+            return;
+        }
         for record in self.slave.drain_log() {
             self.logger
                 .send(record.error, record.category.name(), &record.message);

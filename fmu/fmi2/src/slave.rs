@@ -576,6 +576,11 @@ impl<M: Model> Slave<M> {
         &self.table
     }
 
+    /// Whether anything was logged since the last drain.
+    pub fn has_log(&self) -> bool {
+        !self.log.is_empty()
+    }
+
     /// Takes the messages logged since the last call, enabled categories only.
     pub fn drain_log(&mut self) -> Vec<LogRecord> {
         std::mem::take(&mut self.log)

@@ -118,6 +118,11 @@ macro_rules! variables {
 
             fn non_finite_output(&self) -> Option<(&'static str, f64)> {
                 let $s = self;
+                // One branch when all are finite; only a failed check reads
+                // the rows again, in order, to name the first.
+                if true $(& $crate::variables!(@is_finite $causality [$($ty)?], $get))* {
+                    return None;
+                }
                 $($crate::variables!(@finite $causality $name, [$($ty)?], $get);)*
                 None
             }
@@ -129,6 +134,8 @@ macro_rules! variables {
         $crate::variables!(@finite_real [$($ty)?], $crate::variables!(@name $name), $get)
     };
     (@finite $causality:ident $name:tt, [$($ty:ident)?], $get:expr) => {};
+    (@is_finite output [$(f64)?], $get:expr) => { f64::is_finite($get) };
+    (@is_finite $causality:ident [$($ty:ident)?], $get:expr) => { true };
     (@finite_real [$(f64)?], $name:expr, $get:expr) => {
         let value: f64 = $get;
         if !value.is_finite() {
