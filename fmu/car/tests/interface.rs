@@ -326,8 +326,9 @@ fn a_non_finite_state_is_an_error_state() {
     assert_eq!(s.mode(), Mode::Instantiated);
 }
 
-/// The check after every step, written out by `variables!`, finds the
-/// output that reading each one through the table finds first.
+/// The check after every step, its rows tested in one branch by
+/// `variables!`, finds a non-finite output exactly where reading each one
+/// through the table does, and names the same first one.
 #[test]
 fn the_check_of_the_outputs_finds_the_first_non_finite_one_in_table_order() {
     let through_table = |s: &Fmu| {

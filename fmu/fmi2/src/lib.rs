@@ -247,14 +247,10 @@ pub trait Variables: Sized + 'static {
 
     /// The first output in table order that is not a finite number, with
     /// its value: a step or a set that leaves one is undone. It runs after
-    /// every step, so [`variables!`] writes it as straight-line code over
-    /// the output rows; this default reads each output through the table.
+    /// every step, so [`variables!`] first tests its output rows in one
+    /// branch; this default reads each output through the table.
     fn non_finite_output(&self) -> Option<(&'static str, f64)> {
-        Self::variables()
-            .iter()
-            .filter(|v| v.causality == Causality::Output)
-            .map(|v| (v.name, v.get_f64(self)))
-            .find(|(_, value)| !value.is_finite())
+        variables::first_non_finite_output(self)
     }
 }
 

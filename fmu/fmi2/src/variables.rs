@@ -20,7 +20,7 @@
 ///
 /// The macro implements [`Variables`](crate::Variables) for the model: the
 /// table, and the check after every step that each Real output is finite,
-/// written out row by row.
+/// its rows' tests written out in one branch.
 ///
 /// ```
 /// #[derive(Default)]
@@ -118,31 +118,19 @@ macro_rules! variables {
 
             fn non_finite_output(&self) -> Option<(&'static str, f64)> {
                 let $s = self;
-                // One branch when all are finite; only a failed check reads
-                // the rows again, in order, to name the first.
+                // The Real output rows' tests in one branch; only a failed
+                // check walks the table to name the first.
                 if true $(& $crate::variables!(@is_finite $causality [$($ty)?], $get))* {
                     return None;
                 }
-                $($crate::variables!(@finite $causality $name, [$($ty)?], $get);)*
-                None
+                $crate::variables::first_non_finite_output(self)
             }
         }
     };
 
     // Only a Real output can be non-finite.
-    (@finite output $name:tt, [$($ty:ident)?], $get:expr) => {
-        $crate::variables!(@finite_real [$($ty)?], $crate::variables!(@name $name), $get)
-    };
-    (@finite $causality:ident $name:tt, [$($ty:ident)?], $get:expr) => {};
     (@is_finite output [$(f64)?], $get:expr) => { f64::is_finite($get) };
     (@is_finite $causality:ident [$($ty:ident)?], $get:expr) => { true };
-    (@finite_real [$(f64)?], $name:expr, $get:expr) => {
-        let value: f64 = $get;
-        if !value.is_finite() {
-            return Some(($name, value));
-        }
-    };
-    (@finite_real [$ty:ident], $name:expr, $get:expr) => {};
 
     (@name $name:ident) => { stringify!($name) };
     (@name $name:literal) => { $name };
@@ -189,6 +177,17 @@ macro_rules! variables {
     (@typed $m:ty, $s:ident, [bool], $get:expr, $set:expr) => {
         $crate::Access::Boolean { get: |$s: &$m| $get, set: $set }
     };
+}
+
+/// The first output in table order that is not a finite number, with its
+/// value, read through the table.
+#[doc(hidden)]
+pub fn first_non_finite_output<M: crate::Variables>(model: &M) -> Option<(&'static str, f64)> {
+    M::variables()
+        .iter()
+        .filter(|v| v.causality == crate::Causality::Output)
+        .map(|v| (v.name, v.get_f64(model)))
+        .find(|(_, value)| !value.is_finite())
 }
 
 /// A doc comment as a description: its lines joined, the space that
