@@ -18,9 +18,9 @@ const SMALL_DIM: usize = 5;
 /// A column-major matrix borrowed as a slice.
 #[derive(Clone, Copy, Debug)]
 pub struct Columns<'a> {
-    pub data: &'a [f64],
-    pub rows: usize,
-    pub cols: usize,
+    data: &'a [f64],
+    rows: usize,
+    cols: usize,
 }
 
 impl<'a> Columns<'a> {
