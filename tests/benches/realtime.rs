@@ -1,6 +1,7 @@
 //! A 40 s run at 100 Hz (4000 communication steps, acc_corner1 read after
 //! each), natively and through the bundled FMUs' C API via the `fmi`
-//! importer (FMI 2.0, and FMI 3.0 Co-Simulation), in Co-Simulation and in
+//! importer (FMI 2.0, and FMI 3.0 Co-Simulation; FMI 2.0 also on one
+//! instance reset before each run), in Co-Simulation and in
 //! Model Exchange stepped as the FMU
 //! steps (RK4 at 1 ms, four right-hand sides per substep), and natively on
 //! an ISO 8608 class C road (roughness synthesis included); and one
@@ -9,9 +10,11 @@
 
 #![forbid(unsafe_code)]
 
+use std::cell::RefCell;
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, ModelExchange};
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS, ModelExchange};
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model, GetSet};
 use fmi::traits::FmiImport;
@@ -41,6 +44,19 @@ fn native_on(road_class: i32) -> f64 {
 
 fn through_fmu(import: &Fmi2Import, vrs: [u32; 2]) -> f64 {
     let mut fmu = import.instantiate_cs("bench", false, false).unwrap();
+    run_cs(&mut fmu, vrs)
+}
+
+/// The same run on one instance, reset before it: the C API's cost without
+/// the importer's, which loads the library for every instance it makes.
+fn through_reset(fmu: &mut InstanceCS, vrs: [u32; 2]) -> f64 {
+    fmu.reset().unwrap();
+    run_cs(fmu, vrs)
+}
+
+/// The run on a fresh or reset instance; `vrs` are the value references of
+/// fault_reduction and acc_corner1.
+fn run_cs(fmu: &mut InstanceCS, vrs: [u32; 2]) -> f64 {
     fmu.set_real(&[vrs[0]], &[0.5]).unwrap();
     fmu.setup_experiment(None, 0.0, None).unwrap();
     fmu.enter_initialization_mode().unwrap();
@@ -193,6 +209,18 @@ fn right_hand_side(c: &mut Criterion, import: &Fmi2Import) {
 /// against Co-Simulation's.
 fn ratio(import: &Fmi2Import, vrs: [u32; 2]) {
     median(&native, &|| through_fmu(import, vrs), "FMU C API / native");
+    let fmu = RefCell::new(import.instantiate_cs("bench", false, false).unwrap());
+    through_reset(&mut fmu.borrow_mut(), vrs);
+    assert_eq!(
+        native(),
+        through_reset(&mut fmu.borrow_mut(), vrs),
+        "a reset instance computes the same run again"
+    );
+    median(
+        &native,
+        &|| through_reset(&mut fmu.borrow_mut(), vrs),
+        "FMU C API, one instance reset before each run / native",
+    );
     median(
         &|| through_fmu(import, vrs),
         &|| through_model_exchange(import, vrs),

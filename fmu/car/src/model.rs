@@ -7,6 +7,7 @@
 //! out, as in the paper.
 
 use nalgebra::{SMatrix, SVector};
+use road::Reader;
 pub use road::{Profile, Road, Travel};
 
 /// Number of wheels.
@@ -460,15 +461,12 @@ impl Car {
 
     /// Road height under each wheel at `t`, inputs included.
     fn road_at(&self, t: f64, regime: Regime) -> [f64; CORNERS] {
-        let p = &self.params;
-        let steps = [regime.front_step, regime.rear_step];
-        let built_in = if p.built_in_road {
-            self.profile
-                .heights(&p.road, &self.travel, p.wheelbase(), t, steps)
-        } else {
-            [0.0; CORNERS]
-        };
-        std::array::from_fn(|i| built_in[i] + self.inputs.road_ext[i])
+        self.ground().at(t, regime)
+    }
+
+    /// The road under the wheels while the speed and the inputs hold.
+    fn ground(&self) -> Ground<'_> {
+        Ground::new(&self.params, &self.profile, &self.travel, &self.inputs)
     }
 
     /// The outputs at the current time and state.
@@ -482,9 +480,9 @@ impl Car {
         let road = self.road_at(self.time, regime);
         let forces = Forces::new(&self.params, &self.inputs, regime);
         let s = &self.state;
-        let (acc, defl) = forces.accelerations(s, &road);
-        let (sth, cth) = s[1].sin_cos();
-        let (sph, cph) = s[2].sin_cos();
+        let attitude = Attitude::of(s);
+        let (acc, defl) = forces.accelerations(s, attitude, &road);
+        let Attitude { sth, cth, sph, cph } = attitude;
         let (x, l) = (self.params.lever_x(), self.params.lever_l());
         // Vertical acceleration of the body point ahead by x and at lateral
         // lever l: the second derivative of z + x sin(theta) + l sin(phi).
@@ -492,7 +490,7 @@ impl Car {
         let roll = cph * acc[2] - sph * s[9] * s[9];
         let point = |x: f64, l: f64| acc[0] + x * pitch + l * roll;
         let vel_corner: [f64; CORNERS] =
-            std::array::from_fn(|i| body_point(s, (sth, cth, sph, cph), x[i], l[i]).1);
+            std::array::from_fn(|i| body_point(s, attitude, x[i], l[i]).1);
         Outputs {
             z: s[0],
             theta: s[1],
@@ -524,31 +522,48 @@ impl Car {
         let mut k = 0u64;
         let mut last_road = None;
         // The speed holds over the step, so the events stay where they are,
-        // and the forces change only where the regime does.
+        // and the forces change only where the regime does. A step with no
+        // event where `reached` could turn or a substep could end at it
+        // keeps its first regime and whole substeps.
         let events = self.events();
+        let eventful = events.iter().any(|&e| {
+            let turns = start < e - eps && e - eps < end;
+            let splits = e > start + eps && e < end - eps;
+            turns || splits
+        });
         let mut regime = self.regime_among(events, t);
         let mut forces = Forces::new(&self.params, &self.inputs, regime);
+        let ground = Ground::new(&self.params, &self.profile, &self.travel, &self.inputs);
         while t < end - eps {
             let mut grid = start + (k + 1) as f64 * dt;
             if grid > end - eps {
                 grid = end;
             }
-            let event = events
-                .into_iter()
-                .filter(|&e| e > t + eps && e < grid - eps)
-                .fold(f64::INFINITY, f64::min);
+            let event = if eventful {
+                events
+                    .into_iter()
+                    .filter(|&e| e > t + eps && e < grid - eps)
+                    .fold(f64::INFINITY, f64::min)
+            } else {
+                f64::INFINITY
+            };
             let target = if event.is_finite() {
                 event
             } else {
                 k += 1;
                 grid
             };
-            let now = self.regime_among(events, t);
-            if now != regime {
-                regime = now;
-                forces = Forces::new(&self.params, &self.inputs, regime);
+            if eventful {
+                let now = self.regime_among(events, t);
+                if now != regime {
+                    regime = now;
+                    forces = Forces::new(&self.params, &self.inputs, regime);
+                }
             }
-            last_road = Some(self.rk4(t, target - t, (regime, &forces), last_road));
+            let road = (regime, |t: f64| ground.at(t, regime));
+            let (state, reached) = rk4(&self.state, t, target - t, &forces, road, last_road);
+            self.state = state;
+            last_road = Some(reached);
             t = target;
             if !self.state.iter().all(|v| v.is_finite()) {
                 self.time = t;
@@ -558,42 +573,73 @@ impl Car {
         self.time = end;
         Ok(())
     }
+}
 
-    /// One RK4 step with the forces of `regime`, that of `t0`; the caller
-    /// guarantees no event inside (t0, t0 + h). `last` is the road at the
-    /// end of the substep before: this one's start when neither the instant
-    /// nor the regime differs, which saves two of a substep's six sines,
-    /// bit for bit. The instants are compared rather than assumed equal:
-    /// `t0 + (t1 - t0)` is `t1` when the difference is exact, which
-    /// rounding does not promise.
-    fn rk4(
-        &mut self,
-        t0: f64,
-        h: f64,
-        (regime, forces): (Regime, &Forces),
-        last: Option<RoadAt>,
-    ) -> RoadAt {
-        let road0 = match last {
-            Some(r) if r.time == t0 && r.regime == regime => r.heights,
-            _ => self.road_at(t0, regime),
-        };
-        let road_mid = self.road_at(t0 + 0.5 * h, regime);
-        let road1 = self.road_at(t0 + h, regime);
-        let s0 = self.state;
-        let f =
-            |s: &[f64; STATES], road: &[f64; CORNERS]| rate(s, &forces.accelerations(s, road).0);
-        let axpy = |a: f64, k: &[f64; STATES]| std::array::from_fn(|i| s0[i] + a * k[i]);
-        let k1 = f(&s0, &road0);
-        let k2 = f(&axpy(0.5 * h, &k1), &road_mid);
-        let k3 = f(&axpy(0.5 * h, &k2), &road_mid);
-        let k4 = f(&axpy(h, &k3), &road1);
-        self.state =
-            std::array::from_fn(|i| s0[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]));
-        RoadAt {
-            time: t0 + h,
-            regime,
-            heights: road1,
+/// One RK4 step from state `s0` at `t0` with the forces of `regime`, that
+/// of `t0`, on the road `road` reads; the caller guarantees no event inside
+/// (t0, t0 + h). `last` is the road at the end of the substep before: this
+/// one's start when neither the instant nor the regime differs, which saves
+/// two of a substep's six sines, bit for bit. The instants are compared
+/// rather than assumed equal: `t0 + (t1 - t0)` is `t1` when the difference
+/// is exact, which rounding does not promise.
+#[inline]
+fn rk4(
+    s0: &[f64; STATES],
+    t0: f64,
+    h: f64,
+    forces: &Forces,
+    (regime, road): (Regime, impl Fn(f64) -> [f64; CORNERS]),
+    last: Option<RoadAt>,
+) -> ([f64; STATES], RoadAt) {
+    let road0 = match last {
+        Some(r) if r.time == t0 && r.regime == regime => r.heights,
+        _ => road(t0),
+    };
+    let road_mid = road(t0 + 0.5 * h);
+    let road1 = road(t0 + h);
+    let f = |s: &[f64; STATES], road: &[f64; CORNERS]| {
+        rate(s, &forces.accelerations(s, Attitude::of(s), road).0)
+    };
+    let axpy = |a: f64, k: &[f64; STATES]| std::array::from_fn(|i| s0[i] + a * k[i]);
+    let k1 = f(s0, &road0);
+    let k2 = f(&axpy(0.5 * h, &k1), &road_mid);
+    let k3 = f(&axpy(0.5 * h, &k2), &road_mid);
+    let k4 = f(&axpy(h, &k3), &road1);
+    let state = std::array::from_fn(|i| s0[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]));
+    let reached = RoadAt {
+        time: t0 + h,
+        regime,
+        heights: road1,
+    };
+    (state, reached)
+}
+
+/// The road under the wheels, the inputs' included, while the speed and
+/// the inputs hold.
+struct Ground<'a> {
+    /// The built-in road, if it is under the wheels.
+    built_in: Option<Reader<'a>>,
+    road_ext: [f64; CORNERS],
+}
+
+impl<'a> Ground<'a> {
+    fn new(p: &Params, profile: &'a Profile, travel: &Travel, inputs: &Inputs) -> Self {
+        Ground {
+            built_in: p
+                .built_in_road
+                .then(|| profile.reader(&p.road, travel, p.wheelbase())),
+            road_ext: inputs.road_ext,
         }
+    }
+
+    /// Road height under each wheel at `t`, with the steps of `regime`.
+    #[inline]
+    fn at(&self, t: f64, regime: Regime) -> [f64; CORNERS] {
+        let built_in = match &self.built_in {
+            Some(reader) => reader.heights(t, [regime.front_step, regime.rear_step]),
+            None => [0.0; CORNERS],
+        };
+        std::array::from_fn(|i| built_in[i] + self.road_ext[i])
     }
 }
 
@@ -626,11 +672,30 @@ fn rate(s: &[f64; STATES], acc: &[f64; DOF]) -> [f64; STATES] {
     ds
 }
 
+/// The sines and cosines of a state's pitch and roll: the forces and the
+/// outputs both need them, and they are the model's costliest numbers.
+#[derive(Clone, Copy)]
+struct Attitude {
+    sth: f64,
+    cth: f64,
+    sph: f64,
+    cph: f64,
+}
+
+impl Attitude {
+    #[inline]
+    fn of(s: &[f64; STATES]) -> Self {
+        let (sth, cth) = s[1].sin_cos();
+        let (sph, cph) = s[2].sin_cos();
+        Attitude { sth, cth, sph, cph }
+    }
+}
+
 /// Height and vertical velocity of the body point ahead by `x` and at
-/// lateral lever `l`, given (sin, cos) of pitch and of roll.
+/// lateral lever `l`, in state `s` of attitude `a`.
 #[inline]
-fn body_point(s: &[f64; STATES], trig: (f64, f64, f64, f64), x: f64, l: f64) -> (f64, f64) {
-    let (sth, cth, sph, cph) = trig;
+fn body_point(s: &[f64; STATES], a: Attitude, x: f64, l: f64) -> (f64, f64) {
+    let Attitude { sth, cth, sph, cph } = a;
     (
         s[0] + x * sth + l * sph,
         s[7] + x * cth * s[8] + l * cph * s[9],
@@ -722,20 +787,20 @@ impl Forces {
     }
 
     /// Generalised accelerations `[z'', theta'', phi'', y1''..y4'']` and the
-    /// suspension deflections, from Eq. 1-9.
+    /// suspension deflections in state `s` of attitude `attitude`, from Eq.
+    /// 1-9.
     #[inline]
     fn accelerations(
         &self,
         s: &[f64; STATES],
+        attitude: Attitude,
         road: &[f64; CORNERS],
     ) -> ([f64; DOF], [f64; CORNERS]) {
-        let (sth, cth) = s[1].sin_cos();
-        let (sph, cph) = s[2].sin_cos();
         let mut acc = [0.0; DOF];
         let mut defl = [0.0; CORNERS];
         let (mut heave, mut pitch, mut roll) = (0.0, 0.0, 0.0);
         for i in 0..CORNERS {
-            let (body, body_rate) = body_point(s, (sth, cth, sph, cph), self.x[i], self.l[i]);
+            let (body, body_rate) = body_point(s, attitude, self.x[i], self.l[i]);
             let d = body - s[3 + i];
             let rate = body_rate - s[10 + i];
             let spring = self.spring(i, d);
@@ -749,8 +814,8 @@ impl Forces {
             defl[i] = d;
         }
         acc[0] = heave * self.inv_body_mass;
-        acc[1] = cth * pitch * self.inv_pitch_inertia;
-        acc[2] = cph * roll * self.inv_roll_inertia;
+        acc[1] = attitude.cth * pitch * self.inv_pitch_inertia;
+        acc[2] = attitude.cph * roll * self.inv_roll_inertia;
         (acc, defl)
     }
 }

@@ -13,7 +13,7 @@ pub mod profile;
 pub mod roughness;
 pub mod travel;
 
-pub use profile::{Profile, Road};
+pub use profile::{Profile, Reader, Road};
 pub use travel::Travel;
 
 fmi2_export::export_fmi2!(fmu::RoadFmu);

@@ -130,10 +130,9 @@ impl Profile {
 
     /// Height under each wheel (front left, front right, rear left, rear
     /// right) at `t`, m, for a car travelling as `travel` says with
-    /// `wheelbase`; `steps`
-    /// tells whether the front and the rear wheels have reached the step
-    /// (the caller decides, so that an integrator's substeps can end exactly
-    /// there).
+    /// `wheelbase`; `steps` tells whether the front and the rear wheels
+    /// have reached the step (the caller decides, so that an integrator's
+    /// substeps can end exactly there).
     pub fn heights(
         &self,
         road: &Road,
@@ -142,11 +141,46 @@ impl Profile {
         t: f64,
         steps: [bool; 2],
     ) -> [f64; 4] {
-        let step = |reached: bool| if reached { road.step_height } else { 0.0 };
-        let k = 2.0 * PI / road.wavelength;
-        let (front, rear) = (travel.front(t), travel.rear(t, wheelbase));
-        let front_height = road.amplitude * (k * front).sin() + step(steps[0]);
-        let rear_height = road.amplitude * (k * rear).sin() + step(steps[1]);
+        self.reader(road, travel, wheelbase).heights(t, steps)
+    }
+
+    /// The road as a car travelling as `travel` says reads it, for as long
+    /// as its speed holds.
+    pub fn reader<'a>(&'a self, road: &Road, travel: &Travel, wheelbase: f64) -> Reader<'a> {
+        Reader {
+            surface: &self.surface,
+            travel: *travel,
+            amplitude: road.amplitude,
+            wavenumber: 2.0 * PI / road.wavelength,
+            step_height: road.step_height,
+            lag: travel.lag(wheelbase),
+        }
+    }
+}
+
+/// [`Profile::heights`] with what does not change from instant to instant
+/// (the sine's wavenumber, the rear wheels' lag, two divisions) worked out
+/// once: an integrator reads the road at up to three instants a substep.
+/// The same bits as [`Profile::heights`], which reads through one.
+#[derive(Clone, Copy)]
+pub struct Reader<'a> {
+    surface: &'a Surface,
+    travel: Travel,
+    amplitude: f64,
+    wavenumber: f64,
+    step_height: f64,
+    lag: f64,
+}
+
+impl Reader<'_> {
+    /// Height under each wheel at `t`, m; `steps` as for
+    /// [`Profile::heights`].
+    #[inline]
+    pub fn heights(&self, t: f64, steps: [bool; 2]) -> [f64; 4] {
+        let step = |reached: bool| if reached { self.step_height } else { 0.0 };
+        let (front, rear) = (self.travel.front(t), self.travel.rear_lagging(t, self.lag));
+        let front_height = self.amplitude * (self.wavenumber * front).sin() + step(steps[0]);
+        let rear_height = self.amplitude * (self.wavenumber * rear).sin() + step(steps[1]);
         let ([fl, fr], [rl, rr]) = (self.surface.at(front), self.surface.at(rear));
         [
             front_height + fl,

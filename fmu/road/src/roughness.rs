@@ -124,6 +124,7 @@ impl Surface {
     }
 
     /// Heights of the left and right tracks at distance `s`, m.
+    #[inline]
     pub fn at(&self, s: f64) -> [f64; 2] {
         match &self.tracks {
             Some(t) => [t[0].at(s), t[1].at(s)],

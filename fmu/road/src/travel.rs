@@ -63,7 +63,19 @@ impl Travel {
     /// number, and at constant speed from t = 0 the same bits as
     /// `speed * (t - wheelbase / speed)`.
     pub fn rear(&self, time: f64, wheelbase: f64) -> f64 {
-        self.at + self.speed * ((time - self.since) - wheelbase / self.speed)
+        self.rear_lagging(time, self.lag(wheelbase))
+    }
+
+    /// How long the rear wheels take to reach where the front ones are, at
+    /// the current speed, s.
+    pub fn lag(&self, wheelbase: f64) -> f64 {
+        wheelbase / self.speed
+    }
+
+    /// Distance of the rear wheels at `time`, [`Travel::lag`] `lag` behind
+    /// the front ones, m: [`Travel::rear`] with its division done once.
+    pub fn rear_lagging(&self, time: f64, lag: f64) -> f64 {
+        self.at + self.speed * ((time - self.since) - lag)
     }
 
     /// When the rear wheels reach the place the front wheels were at
