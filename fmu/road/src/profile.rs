@@ -179,8 +179,8 @@ impl Reader<'_> {
     pub fn heights(&self, t: f64, steps: [bool; 2]) -> [f64; 4] {
         let step = |reached: bool| if reached { self.step_height } else { 0.0 };
         let (front, rear) = (self.travel.front(t), self.travel.rear_lagging(t, self.lag));
-        let front_height = self.amplitude * (self.wavenumber * front).sin() + step(steps[0]);
-        let rear_height = self.amplitude * (self.wavenumber * rear).sin() + step(steps[1]);
+        let front_height = self.wave(front, step(steps[0]));
+        let rear_height = self.wave(rear, step(steps[1]));
         let ([fl, fr], [rl, rr]) = (self.surface.at(front), self.surface.at(rear));
         [
             front_height + fl,
@@ -188,5 +188,56 @@ impl Reader<'_> {
             rear_height + rl,
             rear_height + rr,
         ]
+    }
+
+    /// The sine and the step at distance `s`: `amplitude sin(k s) + step`.
+    /// A road without a sine (the field study's rough roads) computes none:
+    /// the product would be a zero, and a zero plus the step is the step
+    /// (+0 for no step), bit for bit, unless the step is -0, or the sine's
+    /// argument is not finite (then the product is NaN).
+    #[inline]
+    fn wave(&self, s: f64, step: f64) -> f64 {
+        let x = self.wavenumber * s;
+        let negative_zero = step == 0.0 && step.is_sign_negative();
+        if self.amplitude == 0.0 && x.is_finite() && !negative_zero {
+            step + 0.0
+        } else {
+            self.amplitude * x.sin() + step
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Without a sine the road skips it, and has the bits it has with it:
+    /// every zero's sign, on both signs of the sine, with and without a step.
+    #[test]
+    fn a_road_without_a_sine_has_the_bits_of_its_product() {
+        let profile = Profile::default();
+        let travel = Travel::new(10.0);
+        for amplitude in [0.0, -0.0, 0.005] {
+            for step_height in [0.0, -0.0, 0.02, -0.02, f64::NAN] {
+                let road = Road {
+                    amplitude,
+                    step_height,
+                    ..Road::default()
+                };
+                let reader = profile.reader(&road, &travel, 2.6);
+                let k = 2.0 * PI / road.wavelength;
+                for s in [0.0, -0.0, 1.0, 3.0, 4.9, -1.0, 1e300, f64::INFINITY] {
+                    for step in [0.0, step_height] {
+                        let product = amplitude * (k * s).sin() + step;
+                        let wave = reader.wave(s, step);
+                        assert_eq!(
+                            wave.to_bits(),
+                            product.to_bits(),
+                            "amplitude {amplitude:?}, step {step:?}, at {s} m: {wave:?} against {product:?}"
+                        );
+                    }
+                }
+            }
+        }
     }
 }
