@@ -83,8 +83,9 @@ impl Track {
     /// Height at distance `s` along the track (any sign), m.
     fn at(&self, s: f64) -> f64 {
         let spacing = LENGTH / SAMPLES as f64;
-        let u = s.rem_euclid(LENGTH) / spacing;
-        let j = (u.floor() as usize).min(SAMPLES - 1);
+        let u = period_place(s) / spacing;
+        // u >= 0 (or NaN, which both make 0), so truncation is the floor.
+        let j = (u as usize).min(SAMPLES - 1);
         let t = u - j as f64;
         let next = (j + 1) % SAMPLES;
         let (p0, p1) = (self.height[j], self.height[next]);
@@ -158,6 +159,17 @@ fn unit(g: &mut SplitMix64) -> f64 {
     (g.next_u64() >> 11) as f64 / (1u64 << 53) as f64
 }
 
+/// `s.rem_euclid(LENGTH)`, the place within the period, without its `fmod`
+/// on the first period (where a car spends most of a run), which it is.
+#[inline]
+fn period_place(s: f64) -> f64 {
+    if (0.0..LENGTH).contains(&s) {
+        s
+    } else {
+        s.rem_euclid(LENGTH)
+    }
+}
+
 /// An independent stream seed for track `index` of road `seed`.
 fn mix(seed: u64, index: u64) -> u64 {
     SplitMix64::seed_from_u64(seed ^ index.wrapping_mul(0xD1B5_4A32_D192_ED03)).next_u64()
@@ -206,6 +218,35 @@ mod tests {
                 err < 5e-5 * rms,
                 "s = {s}: error {err} against r.m.s. {rms}"
             );
+        }
+    }
+
+    /// The track is read where `rem_euclid` and `floor` put the distance,
+    /// to the bit, on and off the first period and at its edges.
+    #[test]
+    fn a_track_is_read_at_its_place_in_the_period() {
+        let track = Track::generate(256e-6, mix(7, 0));
+        let spacing = LENGTH / SAMPLES as f64;
+        let reference = |s: f64| {
+            let u = s.rem_euclid(LENGTH) / spacing;
+            let j = (u.floor() as usize).min(SAMPLES - 1);
+            let t = u - j as f64;
+            let next = (j + 1) % SAMPLES;
+            let (p0, p1) = (track.height[j], track.height[next]);
+            let (m0, m1) = (track.slope[j] * spacing, track.slope[next] * spacing);
+            let (t2, t3) = (t * t, t * t * t);
+            (2.0 * t3 - 3.0 * t2 + 1.0) * p0
+                + (t3 - 2.0 * t2 + t) * m0
+                + (-2.0 * t3 + 3.0 * t2) * p1
+                + (t3 - t2) * m1
+        };
+        let places = [
+            0.0, -0.0, 1e-300, 0.013, 511.98, 1023.99, 1024.0, 1024.01, 1500.2, 2048.0, 5000.3,
+            -1e-20, -2.6, -1024.0, -3000.7, 1e9, f64::NAN,
+        ];
+        for s in places.into_iter().chain((0..2000).map(|i| i as f64 * 0.6180339887)) {
+            let (at, expected) = (track.at(s), reference(s));
+            assert_eq!(at.to_bits(), expected.to_bits(), "s = {s}: {at} against {expected}");
         }
     }
 }
