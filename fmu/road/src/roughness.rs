@@ -240,13 +240,17 @@ mod tests {
                 + (-2.0 * t3 + 3.0 * t2) * p1
                 + (t3 - t2) * m1
         };
-        let places = [
-            0.0, -0.0, 1e-300, 0.013, 511.98, 1023.99, 1024.0, 1024.01, 1500.2, 2048.0, 5000.3,
-            -1e-20, -2.6, -1024.0, -3000.7, 1e9, f64::NAN,
-        ];
-        for s in places.into_iter().chain((0..2000).map(|i| i as f64 * 0.6180339887)) {
+        let first = [0.0, -0.0, 1e-300, 0.013, 511.98, 1023.99];
+        let beyond = [1024.0, 1024.01, 1500.2, 2048.0, 5000.3, 1e9];
+        let behind = [-1e-20, -2.6, -1024.0, -3000.7, f64::NAN];
+        let walk = (0..2000).map(|i| i as f64 * 0.618);
+        for s in first.into_iter().chain(beyond).chain(behind).chain(walk) {
             let (at, expected) = (track.at(s), reference(s));
-            assert_eq!(at.to_bits(), expected.to_bits(), "s = {s}: {at} against {expected}");
+            assert_eq!(
+                at.to_bits(),
+                expected.to_bits(),
+                "s = {s}: {at} against {expected}"
+            );
         }
     }
 }
