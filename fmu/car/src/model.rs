@@ -560,8 +560,9 @@ impl Car {
                     forces = Forces::new(&self.params, &self.inputs, regime);
                 }
             }
-            let road = (regime, |t: f64| ground.at(t, regime));
-            let (state, reached) = rk4(&self.state, t, target - t, &forces, road, last_road);
+            let road = |t: f64| ground.at(t, regime);
+            let (state, reached) =
+                rk4(&self.state, t, target - t, &forces, regime, road, last_road);
             self.state = state;
             last_road = Some(reached);
             t = target;
@@ -575,8 +576,8 @@ impl Car {
     }
 }
 
-/// One RK4 step from state `s0` at `t0` with the forces of `regime`, that
-/// of `t0`, on the road `road` reads; the caller guarantees no event inside
+/// One RK4 step from state `s0` at `t0` with the `forces` of `regime`, that
+/// of `t0`, on the road `road` gives; the caller guarantees no event inside
 /// (t0, t0 + h). `last` is the road at the end of the substep before: this
 /// one's start when neither the instant nor the regime differs, which saves
 /// two of a substep's six sines, bit for bit. The instants are compared
@@ -588,7 +589,8 @@ fn rk4(
     t0: f64,
     h: f64,
     forces: &Forces,
-    (regime, road): (Regime, impl Fn(f64) -> [f64; CORNERS]),
+    regime: Regime,
+    road: impl Fn(f64) -> [f64; CORNERS],
     last: Option<RoadAt>,
 ) -> ([f64; STATES], RoadAt) {
     let road0 = match last {
@@ -614,8 +616,8 @@ fn rk4(
     (state, reached)
 }
 
-/// The road under the wheels, the inputs' included, while the speed and
-/// the inputs hold.
+/// The road under the wheels, the `road_ext` inputs added, while the speed
+/// and the inputs hold.
 struct Ground<'a> {
     /// The built-in road, if it is under the wheels.
     built_in: Option<Reader<'a>>,
@@ -672,8 +674,8 @@ fn rate(s: &[f64; STATES], acc: &[f64; DOF]) -> [f64; STATES] {
     ds
 }
 
-/// The sines and cosines of a state's pitch and roll: the forces and the
-/// outputs both need them, and they are the model's costliest numbers.
+/// The sines and cosines of a state's pitch and roll, worked out once per
+/// state: the forces and the outputs both need them.
 #[derive(Clone, Copy)]
 struct Attitude {
     sth: f64,
