@@ -86,7 +86,13 @@ impl Track {
         let u = period_place(s) / spacing;
         // u >= 0 (or NaN, which both make 0), so truncation is the floor.
         let j = (u as usize).min(SAMPLES - 1);
-        let t = u - j as f64;
+        self.between(j, u - j as f64)
+    }
+
+    /// Cubic Hermite interpolation from grid point `j` to the next, at
+    /// fraction `t` of the way.
+    fn between(&self, j: usize, t: f64) -> f64 {
+        let spacing = LENGTH / SAMPLES as f64;
         let next = (j + 1) % SAMPLES;
         let (p0, p1) = (self.height[j], self.height[next]);
         let (m0, m1) = (self.slope[j] * spacing, self.slope[next] * spacing);
@@ -230,15 +236,7 @@ mod tests {
         let reference = |s: f64| {
             let u = s.rem_euclid(LENGTH) / spacing;
             let j = (u.floor() as usize).min(SAMPLES - 1);
-            let t = u - j as f64;
-            let next = (j + 1) % SAMPLES;
-            let (p0, p1) = (track.height[j], track.height[next]);
-            let (m0, m1) = (track.slope[j] * spacing, track.slope[next] * spacing);
-            let (t2, t3) = (t * t, t * t * t);
-            (2.0 * t3 - 3.0 * t2 + 1.0) * p0
-                + (t3 - 2.0 * t2 + t) * m0
-                + (-2.0 * t3 + 3.0 * t2) * p1
-                + (t3 - t2) * m1
+            track.between(j, u - j as f64)
         };
         let first = [0.0, -0.0, 1e-300, 0.013, 511.98, 1023.99];
         let beyond = [1024.0, 1024.01, 1500.2, 2048.0, 5000.3, 1e9];
