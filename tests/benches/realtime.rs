@@ -210,6 +210,7 @@ fn right_hand_side(c: &mut Criterion, import: &Fmi2Import) {
 fn ratio(import: &Fmi2Import, vrs: [u32; 2]) {
     median(&native, &|| through_fmu(import, vrs), "FMU C API / native");
     let fmu = RefCell::new(import.instantiate_cs("bench", false, false).unwrap());
+    // One run first, so that the run checked starts from a reset after one.
     through_reset(&mut fmu.borrow_mut(), vrs);
     assert_eq!(
         native(),

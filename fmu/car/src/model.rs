@@ -480,7 +480,7 @@ impl Car {
         let road = self.road_at(self.time, regime);
         let forces = Forces::new(&self.params, &self.inputs, regime);
         let s = &self.state;
-        let attitude = Attitude::of(s);
+        let attitude = Attitude::of(s[1], s[2]);
         let (acc, defl) = forces.accelerations(s, attitude, &road);
         let Attitude { sth, cth, sph, cph } = attitude;
         let (x, l) = (self.params.lever_x(), self.params.lever_l());
@@ -600,7 +600,8 @@ fn rk4(
     let road_mid = road(t0 + 0.5 * h);
     let road1 = road(t0 + h);
     let f = |s: &[f64; STATES], road: &[f64; CORNERS]| {
-        rate(s, &forces.accelerations(s, Attitude::of(s), road).0)
+        let attitude = Attitude::of(s[1], s[2]);
+        rate(s, &forces.accelerations(s, attitude, road).0)
     };
     let axpy = |a: f64, k: &[f64; STATES]| std::array::from_fn(|i| s0[i] + a * k[i]);
     let k1 = f(s0, &road0);
@@ -686,9 +687,9 @@ struct Attitude {
 
 impl Attitude {
     #[inline]
-    fn of(s: &[f64; STATES]) -> Self {
-        let (sth, cth) = s[1].sin_cos();
-        let (sph, cph) = s[2].sin_cos();
+    fn of(pitch: f64, roll: f64) -> Self {
+        let (sth, cth) = pitch.sin_cos();
+        let (sph, cph) = roll.sin_cos();
         Attitude { sth, cth, sph, cph }
     }
 }
@@ -770,8 +771,7 @@ impl Forces {
         body: &[f64; 3],
         wheels: &[f64; CORNERS],
     ) -> (SVector<f64, 3>, SMatrix<f64, 3, 3>) {
-        let (sth, cth) = body[1].sin_cos();
-        let (sph, cph) = body[2].sin_cos();
+        let Attitude { sth, cth, sph, cph } = Attitude::of(body[1], body[2]);
         let mut force = SVector::<f64, 3>::zeros();
         let mut stiffness = SMatrix::<f64, 3, 3>::zeros();
         for (i, wheel) in wheels.iter().enumerate() {
