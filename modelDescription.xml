@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="suspension"
-  guid="{c0338935-cc44-51c8-856c-cf2f76e654e1}"
+  guid="{b15bc41d-1b98-5c77-8eac-672623ea248e}"
   description="Nonlinear 7-DOF full-car suspension with a spring, damper or tyre fault (Table 1 of the paper)"
   version="0.1.0"
   generationTool="fmi2-export 0.1.0"
@@ -230,8 +230,8 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="start_on_road" valueReference="47" description="Whether the run starts at rest on the road: every wheel on the road under it, the body in static equilibrium on its springs; false (the paper's runs): every state zero, a car dropped onto the road" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
+    <ScalarVariable name="start_on_road" valueReference="47" description="Whether the run starts at rest on the road, with no drop onto it: every wheel on the road under it, the body in static equilibrium on its springs; false (the paper's runs): every state zero, a car dropped onto the road" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="run_in" valueReference="48" description="Time the car drives the road before the run starts, from its start (on the road or dropped), so that the run starts in the state of a car that has been driving; 0: none" causality="parameter" variability="fixed" initial="exact">

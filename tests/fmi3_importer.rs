@@ -57,7 +57,8 @@ fn fmi3_importer_run_equals_the_native_model() {
     fmu.set_float64(&[vr(&import, "fault_reduction")], &[0.4])
         .unwrap();
     fmu.set_int32(&[vr(&import, "fault_corner")], &[2]).unwrap();
-    fmu.set_boolean(&[vr(&import, "start_on_road")], &[true])
+    // Dropped, not the default start on the road.
+    fmu.set_boolean(&[vr(&import, "start_on_road")], &[false])
         .unwrap();
     fmu.enter_initialization_mode(None, 0.0, None).unwrap();
     fmu.exit_initialization_mode().unwrap();
@@ -65,14 +66,14 @@ fn fmi3_importer_run_equals_the_native_model() {
     let mut params = Params::default();
     params.fault.reduction = 0.4;
     params.fault.corner = 1;
-    params.start_on_road = true;
+    params.start_on_road = false;
     let mut car = Car::new(params);
     car.start().unwrap();
     let acc = [vr(&import, "acc_corner1"), vr(&import, "acc_corner2")];
     let mut on_road = [false];
     fmu.get_boolean(&[vr(&import, "start_on_road")], &mut on_road)
         .unwrap();
-    assert_eq!(on_road, [true]);
+    assert_eq!(on_road, [false]);
     let h = 0.01;
     for i in 0..4000 {
         step(&mut fmu, i as f64 * h, h).unwrap();

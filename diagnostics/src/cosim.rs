@@ -51,6 +51,14 @@ pub const MAX_SAMPLES: f64 = 10_000_000.0;
 /// The most communication steps per sample a system run takes.
 pub const MAX_EXCHANGES: usize = 1000;
 
+/// The start value that starts a car's run dropped onto the road, every
+/// state zero, as the paper's runs start; the car FMU's own default is at
+/// rest on the road. The studies here are made so, first among their start
+/// values so that a scenario's own can change it: their models were trained
+/// on such runs, and the field model's figures move by points when its data
+/// moves by a part in 10^4.
+pub const DROPPED: (&str, f64) = ("start_on_road", 0.0);
+
 /// One run: start values, inputs that change, length and the channels to
 /// record.
 #[derive(Clone, Debug, PartialEq)]

@@ -147,7 +147,7 @@ pub struct Nominal {
 
 impl Nominal {
     /// The parameters a car draw scales.
-    fn names() -> Vec<String> {
+    pub(crate) fn names() -> Vec<String> {
         let mut names: Vec<String> = ["M", "Ix", "Iy", "a", "b"].map(String::from).to_vec();
         for prefix in ["k", "kn", "be", "bc", "kt"] {
             names.extend((1..=CORNERS).map(|i| format!("{prefix}{i}")));

@@ -7,7 +7,7 @@ use std::path::Path;
 use anyhow::{Context, Result, bail};
 use serde::{Deserialize, Serialize};
 
-use crate::cosim::{MAX_STOP_TIME, RunSpec};
+use crate::cosim::{DROPPED, MAX_STOP_TIME, RunSpec};
 use crate::features::FeatureParams;
 use crate::health::HealthParams;
 use crate::labels::LabelTable;
@@ -405,10 +405,9 @@ impl Scenario {
         road: impl IntoIterator<Item = (String, f64)>,
         channels: Vec<String>,
     ) -> RunSpec {
-        let mut start_values: Vec<(String, f64)> = self
-            .start_values
-            .iter()
-            .map(|(k, v)| (k.clone(), *v))
+        let dropped = (DROPPED.0.to_string(), DROPPED.1);
+        let mut start_values: Vec<(String, f64)> = std::iter::once(dropped)
+            .chain(self.start_values.iter().map(|(k, v)| (k.clone(), *v)))
             .collect();
         start_values.extend([
             ("fault_corner".to_string(), self.fault_corner as f64),
@@ -465,6 +464,19 @@ mod tests {
             toml::from_str::<Scenario>("chanel = \"x\"").is_err(),
             "a typo is an error"
         );
+    }
+
+    #[test]
+    fn a_run_drops_the_car_onto_the_road_unless_its_scenario_says_otherwise() {
+        // The FMU takes the last value set of a name.
+        let start = |s: &Scenario| {
+            let spec = s.spec(&s.training_runs()[0]);
+            let mut set = spec.start_values.iter().rev();
+            set.find(|(n, _)| n == "start_on_road").map(|&(_, v)| v)
+        };
+        assert_eq!(start(&Scenario::default()), Some(0.0));
+        let s: Scenario = toml::from_str("[start_values]\nstart_on_road = 1.0\n").unwrap();
+        assert_eq!(start(&s), Some(1.0));
     }
 
     #[test]

@@ -129,6 +129,7 @@ typedef int (*Setup)(Component, int, double, double, int, double);
 typedef int (*Call)(Component);
 typedef int (*SetReal)(Component, const unsigned *, size_t, const double *);
 typedef int (*GetReal)(Component, const unsigned *, size_t, double *);
+typedef int (*SetBoolean)(Component, const unsigned *, size_t, const int *);
 typedef int (*DoStep)(Component, double, double, int);
 typedef void (*Free)(Component);
 
@@ -138,6 +139,7 @@ static struct {
     Call enter, exit;
     SetReal set_real;
     GetReal get_real;
+    SetBoolean set_boolean;
     DoStep do_step;
     Free free_instance;
     const char *guid;
@@ -152,16 +154,21 @@ static void *symbol(void *lib, const char *name) {
     return f;
 }
 
-/* The value references of fault_reduction and acc_corner1 (suspension.rs). */
+/* The value references of fault_reduction, start_on_road and acc_corner1
+   (suspension.rs). */
 #define FAULT_REDUCTION 27u
+#define START_ON_ROAD 47u
 #define ACC_CORNER1 208u
 
 static double through_fmu(void) {
     Callbacks callbacks = {0};
     Component c = fmu.instantiate("bench", 1, fmu.guid, "", &callbacks, 0, 0);
-    const unsigned reduction = FAULT_REDUCTION, acc = ACC_CORNER1;
+    const unsigned reduction = FAULT_REDUCTION, on_road = START_ON_ROAD, acc = ACC_CORNER1;
     const double half = REDUCTION;
-    if (!c || fmu.set_real(c, &reduction, 1, &half) || fmu.setup(c, 0, 0.0, 0.0, 0, 0.0) ||
+    /* Dropped onto the road, every state zero, as the C run starts. */
+    const int dropped = 0;
+    if (!c || fmu.set_real(c, &reduction, 1, &half) || fmu.set_boolean(c, &on_road, 1, &dropped) ||
+        fmu.setup(c, 0, 0.0, 0.0, 0, 0.0) ||
         fmu.enter(c) || fmu.exit(c)) {
         fprintf(stderr, "rk4: the FMU did not start\n");
         exit(2);
@@ -207,6 +214,7 @@ int main(int argc, char **argv) {
     fmu.exit = (Call)symbol(lib, "fmi2ExitInitializationMode");
     fmu.set_real = (SetReal)symbol(lib, "fmi2SetReal");
     fmu.get_real = (GetReal)symbol(lib, "fmi2GetReal");
+    fmu.set_boolean = (SetBoolean)symbol(lib, "fmi2SetBoolean");
     fmu.do_step = (DoStep)symbol(lib, "fmi2DoStep");
     fmu.free_instance = (Free)symbol(lib, "fmi2FreeInstance");
     fmu.guid = argv[2];

@@ -80,6 +80,15 @@ def constant_steps(fmu, model, start, outputs):
     return np.array(rows).T
 
 
+# fmusim parses a Boolean start value into the first byte of a buffer the size
+# of an fmi2Boolean, an int, and leaves its other bytes as realloc left them
+# (FMIUtil.c, FMIParseValues, b20ed8c), so an FMI 2.0 file may get a false as
+# any int whose first byte is 0: this car got -1443529216, which C reads as
+# true. FMI 3.0's fmi3Boolean is one byte, and gets it right.
+def garbled_in_fmi2(name):
+    return any(v is False for v in RUNS[name].values())
+
+
 @pytest.mark.parametrize("name", RUNS)
 def test_fmusim_co_simulation_prints_fmpys_run_making_the_same_calls(fmu, fmu3, model, tmp_path, name):
     """fmusim prints 16 significant digits. Its FMI 2.0 loop steps exactly
@@ -90,8 +99,9 @@ def test_fmusim_co_simulation_prints_fmpys_run_making_the_same_calls(fmu, fmu3, 
     do the runs, by 1.2e-10 of an output's r.m.s. at most)."""
     header, rows = fmusim(fmu, RUNS[name], tmp_path / "cs2.csv", "cs")
     assert len(rows) == 4001 and header[0] == "time" and len(header) > 30
-    for j, column in enumerate(constant_steps(fmu, model, RUNS[name], header[1:])):
-        assert [row[j] for row in rows] == printed(column), ("FMI 2.0", header[j])
+    if not garbled_in_fmi2(name):
+        for j, column in enumerate(constant_steps(fmu, model, RUNS[name], header[1:])):
+            assert [row[j] for row in rows] == printed(column), ("FMI 2.0", header[j])
     header3, rows3 = fmusim(fmu3, RUNS[name], tmp_path / "cs3.csv", "cs")
     assert header3 == header and len(rows3) == 4001
     ours = simulate_fmu(fmu, fmi_type="CoSimulation", stop_time=40.0, output_interval=H,
@@ -126,6 +136,8 @@ def model_exchange_against_co_simulation(fmu, car, tmp_path, name):
 def test_fmusim_model_exchange_agrees_with_the_fmi2_co_simulation_run(fmu, car, tmp_path, name):
     """Within the tolerance Model Exchange keeps against the FMU's own step,
     as under fmpy's CVODE."""
+    if car == fmu and garbled_in_fmi2(name):
+        pytest.skip("fmusim garbles an FMI 2.0 Boolean start value")
     assert_agree(*model_exchange_against_co_simulation(fmu, car, tmp_path, name), f"fmusim ME, {name}")
 
 

@@ -24,7 +24,8 @@ RUNS = {
     "step": {"road_amplitude": 0.0, "step_height": 0.02, "step_time": 10.0, "fault_reduction": 0.5},
     "class C, corner 1 spring": {"road_class": 3, "fault_reduction": 0.6},
     "class C, corner 3 damper": {"road_class": 3, "fault_corner": 3, "fault_component": 2, "fault_reduction": 0.7},
-    "class C, on the road after a 5 s run-in": {"road_class": 3, "start_on_road": True, "run_in": 5.0},
+    "class C, on the road after a 5 s run-in": {"road_class": 3, "run_in": 5.0},
+    "class C, dropped onto it": {"road_class": 3, "start_on_road": False},
 }
 RELATIVE_RMS = 1e-4
 TOLERANCE = 1e-7
@@ -55,7 +56,7 @@ def assert_agree(cs, me, name):
     """Every output of the ME run `me` within the stated tolerance of the CS
     run `cs`, in r.m.s. and sample for sample."""
     np.testing.assert_allclose(me["time"], cs["time"], atol=1e-9)
-    worst = 0.0
+    worst = worst_sample = 0.0
     for output in cs.dtype.names[1:]:
         a, b = cs[output], me[output]
         rms = math.sqrt(np.mean(a**2))
@@ -66,8 +67,10 @@ def assert_agree(cs, me, name):
         worst = max(worst, gap)
         assert gap < RELATIVE_RMS, f"{output}: r.m.s. differ by {gap:.2e} of it"
         # Sample for sample too, not only in the mean.
-        assert math.sqrt(np.mean((a - b) ** 2)) < 1e-3 * rms, output
-    print(f"{name}: worst relative r.m.s. difference {worst:.1e}")
+        sample = math.sqrt(np.mean((a - b) ** 2)) / rms
+        worst_sample = max(worst_sample, sample)
+        assert sample < 1e-3, output
+    print(f"{name}: worst relative r.m.s. difference {worst:.1e}, sample for sample {worst_sample:.1e}")
 
 
 @pytest.mark.parametrize("name", RUNS)

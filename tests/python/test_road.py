@@ -162,12 +162,12 @@ def kick(result, wheel):
 
 @pytest.mark.parametrize("road_class", [2, 3, 5])
 @pytest.mark.parametrize("speed", [10.0, 25.0])
-def test_a_run_starts_at_rest_on_the_road_if_asked(fmu, road_class, speed):
+def test_a_run_starts_at_rest_on_the_road_unless_the_car_is_dropped(fmu, road_class, speed):
     wheels = range(1, 5)
     output = [f"{q}{i}" for q in ("y", "road", "acc_wheel") for i in wheels]
     start = {"road_amplitude": 0.0, "road_class": road_class, "road_seed": 1, "V": speed}
-    on_road = simulate(fmu, {**start, "start_on_road": True}, 10.1, output)
-    dropped = simulate(fmu, start, 10.1, output)  # the default
+    on_road = simulate(fmu, start, 10.1, output)  # the default
+    dropped = simulate(fmu, {**start, "start_on_road": False}, 10.1, output)
     for i in wheels:
         assert abs(on_road[f"y{i}"][0] - on_road[f"road{i}"][0]) < 1e-4, f"wheel {i}"
         assert kick(on_road, i) <= 3.0, f"wheel {i}: {kick(on_road, i):.2f}"

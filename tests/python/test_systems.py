@@ -204,33 +204,34 @@ def run_rust(ssp, channels, tmp_path):
     return np.column_stack([table[c] for c in channels])[1:]
 
 
-DROPPED = '<ssv:Parameter name="road_built_in"><ssv:Boolean value="false"/></ssv:Parameter>'
-ON_ROAD = DROPPED + '<ssv:Parameter name="start_on_road"><ssv:Boolean value="true"/></ssv:Parameter>'
+AS_FILED = '<ssv:Parameter name="road_built_in"><ssv:Boolean value="false"/></ssv:Parameter>'
+DROPPED = AS_FILED + '<ssv:Parameter name="start_on_road"><ssv:Boolean value="false"/></ssv:Parameter>'
 
 
-def starting_on_the_road(ssp, folder):
-    """A copy of the archive whose car starts at rest on the road: on the
-    road FMU's, which it sees only if its master passes the road's outputs
-    on in initialization mode."""
+def dropping_the_car(ssp, folder):
+    """A copy of the archive whose car starts dropped onto the road, every
+    state zero, rather than at rest on the road FMU's road as filed (which
+    it finds only if its master passes the road's outputs on in
+    initialization mode)."""
     copy = folder / ssp.name
     with zipfile.ZipFile(ssp) as source, zipfile.ZipFile(copy, "w") as target:
         for item in source.infolist():
             data = source.read(item)
             if item.filename == "SystemStructure.ssd":
                 text = data.decode()
-                assert text.count(DROPPED) == 1
-                data = text.replace(DROPPED, ON_ROAD).encode()
+                assert text.count(AS_FILED) == 1
+                data = text.replace(AS_FILED, DROPPED).encode()
             target.writestr(item, data)
     return copy
 
 
-@pytest.mark.parametrize("start", ["dropped", "on the road"])
+@pytest.mark.parametrize("start", ["on the road", "dropped"])
 @pytest.mark.parametrize("name", list(CHANNELS))
 def test_four_masters_run_the_system_alike(systems, name, start, tmp_path):
     ssp, channels = systems[name], CHANNELS[name]
-    if start == "on the road":
-        dropped = run_fmpy(ssp, channels, tmp_path / "dropped")
-        ssp = starting_on_the_road(ssp, tmp_path)
+    if start == "dropped":
+        on_the_road = run_fmpy(ssp, channels, tmp_path / "on-the-road")
+        ssp = dropping_the_car(ssp, tmp_path)
     runs = {
         "libcosim": run_libcosim(ssp, channels),
         "fmpy": run_fmpy(ssp, channels, tmp_path),
@@ -239,8 +240,8 @@ def test_four_masters_run_the_system_alike(systems, name, start, tmp_path):
     }
     reference = runs["fmpy"]
     assert reference.shape == (STEPS, len(channels))
-    if start == "on the road":
-        assert np.max(np.abs(reference[0] - dropped[0])) > 1e-3, "the start is another"
+    if start == "dropped":
+        assert np.max(np.abs(reference[0] - on_the_road[0])) > 1e-3, "the start is another"
     # The road is rough and the car moves: a trace that stood still would
     # agree trivially.
     assert np.all(np.std(reference, axis=0) > 0)

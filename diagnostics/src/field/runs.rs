@@ -4,7 +4,7 @@
 use anyhow::{Context, Result};
 use serde::{Deserialize, Serialize};
 
-use crate::cosim::{Fmu, RunSpec, Schedule};
+use crate::cosim::{DROPPED, Fmu, RunSpec, Schedule};
 use crate::model::field::{Condition, DriveSpeed, FieldModel, FieldVerdict, Sample};
 use crate::noise::Noise;
 use crate::population::{CarDraw, Nominal};
@@ -87,7 +87,8 @@ impl FieldRun {
     /// The FMU run on `nominal`'s car as drawn: the condition held from the
     /// start.
     pub fn spec(&self, plan: &FieldPlan, nominal: &Nominal) -> RunSpec {
-        let mut start_values = self.car.start_values(nominal);
+        let mut start_values = vec![(DROPPED.0.to_string(), DROPPED.1)];
+        start_values.extend(self.car.start_values(nominal));
         start_values.extend(self.road.start_values(self.road_seed, plan.seconds));
         let [from, to] = self.ramp.unwrap_or([self.speed; 2]);
         start_values.push(("V".into(), from));
@@ -163,4 +164,27 @@ pub(crate) fn judge_all<'a>(
             })
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::population::Population;
+
+    #[test]
+    fn every_field_run_drops_its_car_onto_the_road() {
+        let plan = FieldPlan::default();
+        let values: Vec<_> = Nominal::names().into_iter().map(|n| (n, 1.0)).collect();
+        let nominal = Nominal::from_start_values(&values).unwrap();
+        let drawn = FieldRun {
+            car: Population::default().draw(7),
+            ..plan.runs(&plan.training, 0)[0].clone()
+        };
+        for run in [&plan.runs(&plan.training, 0)[0], &drawn] {
+            let spec = run.spec(&plan, &nominal);
+            let mut set = spec.start_values.iter().rev();
+            let start = set.find(|(n, _)| n == "start_on_road").map(|&(_, v)| v);
+            assert_eq!(start, Some(0.0), "{:?}", run.car);
+        }
+    }
 }

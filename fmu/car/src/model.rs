@@ -61,9 +61,10 @@ pub struct Params {
     pub built_in_road: bool,
     /// Fixed internal RK4 step, s.
     pub solver_step: f64,
-    /// Whether a run starts at rest on the road ([`Car::settle`]) or, the
-    /// default, with every state zero, a car dropped onto it, as the
-    /// paper's runs start.
+    /// Whether a run starts at rest on the road ([`Car::settle`]), the
+    /// default, so that a recording from its start shows no drop; or with
+    /// every state zero, a car dropped onto the road, as the paper's runs
+    /// start.
     pub start_on_road: bool,
     /// Seconds of road the car drives before the run starts, from that
     /// start, so that it starts as a car that has been driving; 0: none.
@@ -149,7 +150,7 @@ impl Default for Params {
             road: Road::default(),
             built_in_road: true,
             solver_step: 1e-3,
-            start_on_road: false,
+            start_on_road: true,
             run_in: 0.0,
         }
     }

@@ -190,9 +190,9 @@ fmi2_export::variables! {
     /// Whether the built-in road (sine, step, roughness) is under the wheels; false: only the
     /// road_ext inputs, a road from outside
     parameter road_built_in #39: bool = s.car.params.built_in_road;
-    /// Whether the run starts at rest on the road: every wheel on the road under it, the body in
-    /// static equilibrium on its springs; false (the paper's runs): every state zero, a car
-    /// dropped onto the road
+    /// Whether the run starts at rest on the road, with no drop onto it: every wheel on the road
+    /// under it, the body in static equilibrium on its springs; false (the paper's runs): every
+    /// state zero, a car dropped onto the road
     parameter start_on_road #47: bool = s.car.params.start_on_road;
     /// Time the car drives the road before the run starts, from its start (on the road or
     /// dropped), so that the run starts in the state of a car that has been driving; 0: none

@@ -1,6 +1,7 @@
-//! How a run starts: dropped onto the road (the default), at rest on it in
-//! static equilibrium, or after a run-in as a car already driving, so that
-//! the first second looks like any other of a drive.
+//! How a run starts: at rest on the road in static equilibrium (the
+//! default), dropped onto it with every state zero (the paper's runs), or
+//! after a run-in as a car already driving, so that the first second looks
+//! like any other of a drive.
 
 #![forbid(unsafe_code)]
 
@@ -183,11 +184,10 @@ fn initialising(start: f64, reals: &[(&str, f64)]) -> Slave<Fmu> {
 }
 
 #[test]
-fn exit_initialization_puts_the_fmu_on_the_road_if_asked_and_else_leaves_it_at_zero() {
-    // The paper's sine road: the rear axle, a wheelbase behind, starts on it
-    // 0.6 mm up.
+fn exit_initialization_puts_the_fmu_on_the_road_unless_it_is_to_be_dropped() {
+    // The default, on the paper's sine road: the rear axle, a wheelbase
+    // behind, starts on it 0.6 mm up.
     let mut s = initialising(0.0, &[]);
-    s.set_boolean(&[vr("start_on_road")], &[true]).unwrap();
     s.exit_initialization_mode().unwrap();
     let o = *s.model().outputs();
     assert!(
@@ -202,8 +202,9 @@ fn exit_initialization_puts_the_fmu_on_the_road_if_asked_and_else_leaves_it_at_z
             i + 1
         );
     }
-    // The default: dropped.
+    // Dropped, as the paper's runs start.
     let mut s = initialising(0.0, &[]);
+    s.set_boolean(&[vr("start_on_road")], &[false]).unwrap();
     s.exit_initialization_mode().unwrap();
     assert_eq!(s.model().car.state, [0.0; 14]);
 }
