@@ -16,7 +16,7 @@ import zipfile
 import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
-from fmpy.fmi3 import FMU3Model, FMU3Slave
+from fmpy.fmi3 import FMU3Model, FMU3Slave, fmi3Boolean, fmi3ValueReference
 from fmpy.util import write_csv
 from fmpy.validation import validate_fmu
 
@@ -191,6 +191,11 @@ def test_illegal_fmi3_calls_are_errors_with_a_logged_reason(fmu3, model3, vr3):
     s = slave3(fmu3, model3, messages)
     refused = lambda call, words: expect_refused3(messages, call, words)
     refused(lambda: s.doStep(0.0, H), ["fmi3DoStep", "Instantiated"])
+    # A byte that is no C bool: not read as true.
+    byte = ctypes.cast((ctypes.c_uint8 * 1)(2), ctypes.POINTER(fmi3Boolean))
+    on_road = (fmi3ValueReference * 1)(vr3["start_on_road"])
+    refused(lambda: s.fmi3SetBoolean(s.component, on_road, 1, byte, 1),
+            ["start_on_road = 2", "0 (false) or 1 (true)"])
     refused(lambda: s.enterInitializationMode(startTime=math.nan), ["fmi3EnterInitializationMode", "startTime", "NaN"])
     s.enterInitializationMode(startTime=0.0, stopTime=5.0)
     s.exitInitializationMode()

@@ -170,6 +170,10 @@ def test_illegal_calls_are_errors_with_a_logged_reason(fmu, model, vr):
         assert messages[-1][0] == 3 and messages[-1][1] == "logStatusError"
 
     refused(lambda: s.doStep(0.0, 0.01), ["fmi2DoStep", "Instantiated"])
+    # A false in the first byte of an int whose other bytes are garbage, as
+    # fmusim passes one: not read as true.
+    refused(lambda: s.setBoolean([vr["start_on_road"]], [-1443529216]),
+            ["start_on_road = -1443529216", "0 (false) or 1 (true)"])
     start(s, stop=5.0)
     refused(lambda: s.setReal([vr["k1"]], [1.0]), ["k1", "fixed"])
     refused(lambda: s.getReal([4242]), ["unknown value reference 4242"])

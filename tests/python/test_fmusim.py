@@ -33,10 +33,8 @@ def car(request, fmu, fmu3):
     return {"fmi2": fmu, "fmi3": fmu3}[request.param]
 
 
-def fmusim(fmu, start, path, interface, stop=40.0):
-    """fmusim's run of `fmu` from `start`: the CSV's header and rows. fmusim
-    first validates the model description against the standard's XSD and
-    its own rules, so its log must hold neither an error nor a warning."""
+def fmusim_run(fmu, start, path, interface, stop=40.0):
+    """fmusim run on `fmu` from `start`: its exit status and its log."""
     args = [FMUSIM, "--interface-type", interface, "--stop-time", str(stop),
             "--output-interval", str(H), "--output-file", str(path)]
     if interface == "me":
@@ -44,8 +42,15 @@ def fmusim(fmu, start, path, interface, stop=40.0):
     for name, value in start.items():
         args += ["--start-value", name, str(value).lower()]
     run = subprocess.run([*args, fmu], capture_output=True, text=True)
-    log = run.stdout + run.stderr
-    assert run.returncode == 0, log
+    return run.returncode, run.stdout + run.stderr
+
+
+def fmusim(fmu, start, path, interface, stop=40.0):
+    """fmusim's run of `fmu` from `start`: the CSV's header and rows. fmusim
+    first validates the model description against the standard's XSD and
+    its own rules, so its log must hold neither an error nor a warning."""
+    status, log = fmusim_run(fmu, start, path, interface, stop)
+    assert status == 0, log
     assert "[Error]" not in log and "[Warning]" not in log, log
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
@@ -82,11 +87,18 @@ def constant_steps(fmu, model, start, outputs):
 
 # fmusim parses a Boolean start value into the first byte of a buffer the size
 # of an fmi2Boolean, an int, and leaves its other bytes as realloc left them
-# (FMIUtil.c, FMIParseValues, b20ed8c), so an FMI 2.0 file may get a false as
-# any int whose first byte is 0: this car got -1443529216, which C reads as
-# true. FMI 3.0's fmi3Boolean is one byte, and gets it right.
+# (FMIUtil.c, FMIParseValues, b20ed8c), so an FMI 2.0 file gets a false as an
+# int whose first byte is 0 and whose others change from run to run
+# (-1443529216 once), which C would read as true. FMI 3.0's fmi3Boolean is
+# one byte, and gets it right.
 def garbled_in_fmi2(name):
     return any(v is False for v in RUNS[name].values())
+
+
+def test_fmusims_garbled_fmi2_boolean_is_refused_not_read_as_true(fmu, tmp_path):
+    status, log = fmusim_run(fmu, {"start_on_road": False}, tmp_path / "cs.csv", "cs", stop=0.01)
+    assert status != 0, log
+    assert "start_on_road = " in log and "a Boolean is 0 (false) or 1 (true)" in log, log
 
 
 @pytest.mark.parametrize("name", RUNS)
@@ -97,16 +109,16 @@ def test_fmusim_co_simulation_prints_fmpys_run_making_the_same_calls(fmu, fmu3, 
     the FMI 2.0 file's run through fmpy making the same calls, every output
     of every row (the two step sequences differ in their last bits, and so
     do the runs, by 1.2e-10 of an output's r.m.s. at most)."""
-    header, rows = fmusim(fmu, RUNS[name], tmp_path / "cs2.csv", "cs")
-    assert len(rows) == 4001 and header[0] == "time" and len(header) > 30
+    header3, rows3 = fmusim(fmu3, RUNS[name], tmp_path / "cs3.csv", "cs")
+    assert len(rows3) == 4001 and header3[0] == "time" and len(header3) > 30
     if not garbled_in_fmi2(name):
+        header, rows = fmusim(fmu, RUNS[name], tmp_path / "cs2.csv", "cs")
+        assert header == header3 and len(rows) == 4001
         for j, column in enumerate(constant_steps(fmu, model, RUNS[name], header[1:])):
             assert [row[j] for row in rows] == printed(column), ("FMI 2.0", header[j])
-    header3, rows3 = fmusim(fmu3, RUNS[name], tmp_path / "cs3.csv", "cs")
-    assert header3 == header and len(rows3) == 4001
     ours = simulate_fmu(fmu, fmi_type="CoSimulation", stop_time=40.0, output_interval=H,
-                        start_values=RUNS[name], output=header[1:])
-    for j, column in enumerate(header):
+                        start_values=RUNS[name], output=header3[1:])
+    for j, column in enumerate(header3):
         assert [row[j] for row in rows3] == printed(ours[column]), ("FMI 3.0", column)
 
 

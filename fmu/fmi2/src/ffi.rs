@@ -489,9 +489,7 @@ pub unsafe fn fmi2SetBoolean<M: Model>(
     call::<M>(c, Call::SetBoolean, |s| {
         // SAFETY: both arrays hold `nvr` elements by the contract.
         let (vr, value) = unsafe { (array(vr, nvr)?, array(value, nvr)?) };
-        // Any non-zero value is true, as C reads it.
-        let value: Vec<bool> = value.iter().map(|b| *b != 0).collect();
-        s.set_boolean(vr, &value)
+        s.set_c_boolean(vr, value)
     })
 }
 

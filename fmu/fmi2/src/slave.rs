@@ -901,6 +901,31 @@ impl<M: Model> Slave<M> {
         })
     }
 
+    /// Sets Booleans as C passes them. Any value but the standard's false
+    /// (0) and true (1) is refused by name rather than read as true, so
+    /// that a master's garbled buffer shows.
+    pub fn set_c_boolean<T: Copy + Into<i64>>(
+        &mut self,
+        vrs: &[u32],
+        values: &[T],
+    ) -> Result<(), Fail> {
+        self.require(Call::SetBoolean)?;
+        let mut booleans = Vec::with_capacity(values.len());
+        for (&vr, &value) in vrs.iter().zip(values) {
+            booleans.push(match value.into() {
+                0 => false,
+                1 => true,
+                other => {
+                    let name = self.lookup(vr)?.name;
+                    return Err(Fail::Refused(format!(
+                        "{name} = {other}: a Boolean is 0 (false) or 1 (true)"
+                    )));
+                }
+            });
+        }
+        self.set_boolean(vrs, &booleans)
+    }
+
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Fail> {
         self.set(
             Call::SetBoolean,

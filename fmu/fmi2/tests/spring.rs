@@ -212,6 +212,36 @@ fn only_a_real_output_that_is_not_finite_stops_a_step() {
 }
 
 #[test]
+fn a_c_boolean_is_0_or_1_and_anything_else_is_refused_by_name() {
+    let initialized = |set: &dyn Fn(&mut Slave<Spring>)| {
+        let mut s = Slave::<Spring>::new(false).unwrap();
+        set(&mut s);
+        s.setup_experiment(0.0, None).unwrap();
+        s.enter_initialization_mode().unwrap();
+        boolean(&s, HELD)
+    };
+    // As FMI 2.0's int and FMI 3.0's byte.
+    assert!(initialized(&|s| s.set_c_boolean(&[HELD], &[1i32]).unwrap()));
+    assert!(!initialized(&|s| s.set_c_boolean(&[HELD], &[0u8]).unwrap()));
+    // -1443529216: a false in the first byte of an int whose others are
+    // garbage.
+    for garbage in [-1_443_529_216i32, 2, -1] {
+        let held = initialized(&|s| {
+            s.set_c_boolean(&[HELD], &[1i32]).unwrap();
+            let refused = s.set_c_boolean(&[HELD], &[garbage]).unwrap_err();
+            let words = format!("held = {garbage}: a Boolean is 0 (false) or 1 (true)");
+            assert_eq!(refused.message(), words);
+        });
+        assert!(held, "a refused value sets nothing");
+    }
+    let mut s = Slave::<Spring>::new(false).unwrap();
+    let refused = s.set_c_boolean(&[HELD], &[2u8]).unwrap_err();
+    assert!(refused.message().contains("held = 2"), "{refused:?}");
+    let refused = s.set_c_boolean(&[4242], &[2u8]).unwrap_err();
+    assert!(refused.message().contains("unknown value reference 4242"));
+}
+
+#[test]
 fn a_boolean_is_set_read_saved_and_restored() {
     let mut s = Slave::<Spring>::new(false).unwrap();
     s.set_boolean(&[HELD], &[true]).unwrap();

@@ -380,16 +380,15 @@ pub unsafe fn fmi3SetBoolean<M: Model>(
 ) -> fmi3Status {
     call::<M>(instance, Function::Of(Call::SetBoolean), |s| {
         // SAFETY: the arrays hold as many elements as stated, by the
-        // contract. The values are read as bytes, any non-zero one true, as
-        // C reads it: not every byte is a Rust bool.
+        // contract. The values are read as bytes: not every byte is a Rust
+        // bool.
         let (vrs, bytes) = unsafe {
             scalars_in(
                 (valueReferences, nValueReferences),
                 (values as *const u8, nValues),
             )
         }?;
-        let values: Vec<bool> = bytes.iter().map(|b| *b != 0).collect();
-        s.set_boolean(vrs, &values)
+        s.set_c_boolean(vrs, bytes)
     })
 }
 
