@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Model, FMU2Slave
-from fmpy.fmi3 import FMU3Model, FMU3Slave
+from fmpy.fmi3 import FMU3Model, FMU3Slave, fmi3Boolean, fmi3ValueReference
 
 SEQUENCES = 200
 CALLS = 80
@@ -48,12 +48,22 @@ def value(rng, variable):
     return rng.uniform(max(low, -1e3), min(high, 1e3))
 
 
-def snapshot(api, s, reals, integers):
+def snapshot(api, s, reals, integers, booleans):
     """Every variable's value, or None where the instance reads none."""
     try:
-        return getattr(s, api.get_real)(reals), getattr(s, api.get_integer)(integers)
+        return (getattr(s, api.get_real)(reals), getattr(s, api.get_integer)(integers),
+                s.getBoolean(booleans))
     except Exception:
         return None
+
+
+def set_boolean(version, s, vr, n):
+    """Sets Boolean `vr` to the C value `n`: an int in FMI 2.0, a byte in
+    3.0, passed as it is, not as fmpy would make it 0 or 1 first."""
+    if version == "2.0":
+        return s.setBoolean([vr], [n])
+    byte = ctypes.cast((ctypes.c_uint8 * 1)(n), ctypes.POINTER(fmi3Boolean))
+    return s.fmi3SetBoolean(s.component, (fmi3ValueReference * 1)(vr), 1, byte, 1)
 
 
 def exchange_call(api, rng, s, kind, nx, time_now):
@@ -92,6 +102,9 @@ def test_random_call_sequences_keep_the_fmi_promises(fmu, fmu3, interface, versi
     reals = [v for v in variables if v.type == api.real and v.causality != "independent"]
     settable = [v for v in reals if v.causality in ("parameter", "input")]
     integers = [v for v in variables if v.type == api.integer]
+    booleans = [v.valueReference for v in variables if v.type == "Boolean"]
+    # Beside false and true, what a garbled buffer holds.
+    c_booleans = [0, 0, 1, 1, 2, 255] + ([-1, -1443529216] if version == "2.0" else [])
     outputs = [v.valueReference for v in reals if v.causality == "output"]
     real_vrs = [v.valueReference for v in reals]
     integer_vrs = [v.valueReference for v in integers]
@@ -111,7 +124,7 @@ def test_random_call_sequences_keep_the_fmi_promises(fmu, fmu3, interface, versi
             own = (["eventMode", "newDiscreteStates", "continuousTime", "setTime", "setTime",
                     "setStates", "setStates", "derivatives", "completed"]
                    if exchange else ["step", "step", "step"])
-            kind = rng.choice(["setReal", "setInteger", "enter", "exit", "getState",
+            kind = rng.choice(["setReal", "setInteger", "setBoolean", "enter", "exit", "getState",
                                "setState", "serialize", "reset", "terminate"] + setup + own)
             t = time_now
             if kind in own and exchange:
@@ -123,6 +136,9 @@ def test_random_call_sequences_keep_the_fmi_promises(fmu, fmu3, interface, versi
                 v = rng.choice(integers)
                 n = rng.choice([-(2**31), -1, 0, 1, 2, 3, 4, 5, 8, 9, 2**31 - 1])
                 call = lambda v=v, n=n: getattr(s, api.set_integer)([v.valueReference], [n])
+            elif kind == "setBoolean":
+                vr, n = rng.choice(booleans), rng.choice(c_booleans)
+                call = lambda vr=vr, n=n: set_boolean(version, s, vr, n)
             elif kind in ("setup", "enter") and (kind == "setup" or version == "3.0"):
                 t0 = rng.choice([0.0, 0.0, 1.0, 1e13, -1.0, 1e308, math.nan])
                 stop = rng.choice([None, 5.0, 50.0, -1.0, math.inf])
@@ -154,7 +170,7 @@ def test_random_call_sequences_keep_the_fmi_promises(fmu, fmu3, interface, versi
                 call = s.reset
             else:
                 call = s.terminate
-            before = snapshot(api, s, real_vrs, integer_vrs)
+            before = snapshot(api, s, real_vrs, integer_vrs, booleans)
             began = time.monotonic()
             try:
                 call()
@@ -177,20 +193,20 @@ def test_random_call_sequences_keep_the_fmi_promises(fmu, fmu3, interface, versi
                     time_now = 0.0
                 elif kind == "setState":
                     time_now = state_time
-                read = snapshot(api, s, outputs, [])
+                read = snapshot(api, s, outputs, [], [])
                 if read is not None:
                     bad = [x for x in read[0] if not math.isfinite(x)]
                     assert not bad, f"{kind} returned OK with outputs {bad}"
             else:
                 refusals += 1
-                after = snapshot(api, s, real_vrs, integer_vrs)
+                after = snapshot(api, s, real_vrs, integer_vrs, booleans)
                 if before is not None and after is not None:
                     same = all(a == b or (a != a and b != b) for a, b in zip(before[0], after[0]))
-                    assert same and before[1] == after[1], f"a refused {kind} changed values"
+                    assert same and before[1:] == after[1:], f"a refused {kind} changed values"
         s.freeInstance()
     print(f"{calls} calls: {oks} OK, {refusals} refused")
     # The sequences reach every state in which a kind of call is allowed.
-    kinds = {"setReal", "setInteger", "enter", "exit", "getState", "setState",
+    kinds = {"setReal", "setInteger", "setBoolean", "enter", "exit", "getState", "setState",
              "serialize", "reset", "terminate"} | set(setup) | set(own)
     assert ok_kinds == kinds, kinds - ok_kinds
     assert calls > 0.9 * SEQUENCES * CALLS and oks > 0 and refusals > 0, (calls, oks, refusals)
