@@ -71,6 +71,12 @@ pub struct RunSpec {
 }
 
 impl RunSpec {
+    /// The start value `name` the FMU gets: the last one set.
+    pub fn start_value(&self, name: &str) -> Option<f64> {
+        let mut set = self.start_values.iter().rev();
+        set.find(|(n, _)| n == name).map(|&(_, v)| v)
+    }
+
     /// A run that ends, in bounded memory, at a communication step the FMU
     /// can take.
     pub fn check(&self) -> Result<()> {

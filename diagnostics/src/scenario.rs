@@ -468,12 +468,7 @@ mod tests {
 
     #[test]
     fn a_run_drops_the_car_onto_the_road_unless_its_scenario_says_otherwise() {
-        // The FMU takes the last value set of a name.
-        let start = |s: &Scenario| {
-            let spec = s.spec(&s.training_runs()[0]);
-            let mut set = spec.start_values.iter().rev();
-            set.find(|(n, _)| n == "start_on_road").map(|&(_, v)| v)
-        };
+        let start = |s: &Scenario| s.spec(&s.training_runs()[0]).start_value("start_on_road");
         assert_eq!(start(&Scenario::default()), Some(0.0));
         let s: Scenario = toml::from_str("[start_values]\nstart_on_road = 1.0\n").unwrap();
         assert_eq!(start(&s), Some(1.0));

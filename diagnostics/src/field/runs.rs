@@ -181,9 +181,7 @@ mod tests {
             ..plan.runs(&plan.training, 0)[0].clone()
         };
         for run in [&plan.runs(&plan.training, 0)[0], &drawn] {
-            let spec = run.spec(&plan, &nominal);
-            let mut set = spec.start_values.iter().rev();
-            let start = set.find(|(n, _)| n == "start_on_road").map(|&(_, v)| v);
+            let start = run.spec(&plan, &nominal).start_value("start_on_road");
             assert_eq!(start, Some(0.0), "{:?}", run.car);
         }
     }

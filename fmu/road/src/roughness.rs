@@ -27,6 +27,8 @@ pub const LENGTH: f64 = 1024.0;
 /// wavelength; cubic Hermite interpolation then errs by about 1e-5 of the
 /// track's r.m.s. (tested).
 const SAMPLES: usize = 32_768;
+/// Distance between grid points, m.
+const SPACING: f64 = LENGTH / SAMPLES as f64;
 
 /// Gd(n0) of ISO 8608 class 1..=8 (A-H), the class's geometric mean, m^3.
 pub fn class_gd0(class: i32) -> Option<f64> {
@@ -82,8 +84,7 @@ impl Track {
 
     /// Height at distance `s` along the track (any sign), m.
     fn at(&self, s: f64) -> f64 {
-        let spacing = LENGTH / SAMPLES as f64;
-        let u = period_place(s) / spacing;
+        let u = period_place(s) / SPACING;
         // u >= 0 (or NaN, which both make 0), so truncation is the floor.
         let j = (u as usize).min(SAMPLES - 1);
         self.between(j, u - j as f64)
@@ -92,10 +93,9 @@ impl Track {
     /// Cubic Hermite interpolation from grid point `j` to the next, at
     /// fraction `t` of the way.
     fn between(&self, j: usize, t: f64) -> f64 {
-        let spacing = LENGTH / SAMPLES as f64;
         let next = (j + 1) % SAMPLES;
         let (p0, p1) = (self.height[j], self.height[next]);
-        let (m0, m1) = (self.slope[j] * spacing, self.slope[next] * spacing);
+        let (m0, m1) = (self.slope[j] * SPACING, self.slope[next] * SPACING);
         let (t2, t3) = (t * t, t * t * t);
         (2.0 * t3 - 3.0 * t2 + 1.0) * p0
             + (t3 - 2.0 * t2 + t) * m0
@@ -232,9 +232,8 @@ mod tests {
     #[test]
     fn a_track_is_read_at_its_place_in_the_period() {
         let track = Track::generate(256e-6, mix(7, 0));
-        let spacing = LENGTH / SAMPLES as f64;
         let reference = |s: f64| {
-            let u = s.rem_euclid(LENGTH) / spacing;
+            let u = s.rem_euclid(LENGTH) / SPACING;
             let j = (u.floor() as usize).min(SAMPLES - 1);
             track.between(j, u - j as f64)
         };
