@@ -33,13 +33,15 @@ pub mod fmi3;
 pub mod ffi;
 pub mod si;
 mod slave;
+mod snapshot;
+mod states;
 mod table;
 #[doc(hidden)]
 pub mod variables;
 
-pub use slave::{
-    Call, Category, Fail, Failed, Interface, LogRecord, Mode, Slave, Snapshot, Version,
-};
+pub use slave::{Category, Fail, Failed, LogRecord, Slave};
+pub use snapshot::Snapshot;
+pub use states::{Call, Interface, Mode, Version};
 pub use table::Table;
 
 /// The FMI 2.0 C types, for the code [`export_fmi2!`] writes.
