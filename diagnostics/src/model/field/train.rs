@@ -207,13 +207,14 @@ fn out_of_fold(
             let others: Vec<usize> = (0..extra.nrows())
                 .filter(|i| i % params.folds == k)
                 .collect();
-            let scaler = Scaler::fit(&pick(x, &train));
+            let scaler = Scaler::fit(&x.select_rows(&train));
             let labels: Vec<usize> = train.iter().map(|&i| classes[i]).collect();
-            let network = params
-                .mlp
-                .fit(&scaler.transform(&pick(x, &train)), &labels, CLASSES)?;
+            let network =
+                params
+                    .mlp
+                    .fit(&scaler.transform(&x.select_rows(&train)), &labels, CLASSES)?;
             let rows = |m: &DMatrix<f64>, at: &[usize]| -> Rows {
-                let p = network.predict_proba(&scaler.transform(&pick(m, at)));
+                let p = network.predict_proba(&scaler.transform(&m.select_rows(at)));
                 at.iter()
                     .enumerate()
                     .map(|(r, &i)| (i, p.row(r).iter().copied().collect()))
@@ -257,11 +258,6 @@ fn alarm_threshold(held_out: &DMatrix<f64>, classes: &[usize], params: &TrainPar
     healthy.sort_by(f64::total_cmp);
     let at = ((healthy.len() - 1) as f64 * params.false_alarm_rate).round() as usize;
     healthy[at].min(0.5)
-}
-
-/// Rows `rows` of `x`.
-fn pick(x: &DMatrix<f64>, rows: &[usize]) -> DMatrix<f64> {
-    DMatrix::from_fn(rows.len(), x.ncols(), |r, c| x[(rows[r], c)])
 }
 
 /// The quantile `q` of the references' distances to their nearest other

@@ -20,8 +20,13 @@ mod training;
 mod verdict;
 
 pub use training::{GapPrediction, KFold, RunHoldout, TrainParams, Validation, holdout_mask};
-use training::{Parts, pick, row, scaled_rows, train_and_validate};
+use training::{Parts, scaled_rows, train_and_validate};
 pub use verdict::{ClusterDistance, Observation, RunFault, Verdict};
+
+/// Row `i` of `m` as a vector.
+fn row(m: &DMatrix<f64>, i: usize) -> Vec<f64> {
+    m.row(i).iter().copied().collect()
+}
 
 /// Version of the model file format; a file of another version is refused.
 pub const SCHEMA_VERSION: u32 = 2;
@@ -118,8 +123,8 @@ impl Classifier {
         params: &MlpParams,
         classes: usize,
     ) -> Result<Self> {
-        let scaler = Scaler::fit(&pick(x, scale));
-        let network = params.fit(&scaler.transform(&pick(x, train)), labels, classes)?;
+        let scaler = Scaler::fit(&x.select_rows(scale));
+        let network = params.fit(&scaler.transform(&x.select_rows(train)), labels, classes)?;
         Ok(Classifier { scaler, network })
     }
 
@@ -275,7 +280,10 @@ impl PaperModel {
         let classes = self.labels.len();
         let rows: Vec<usize> = (0..y.len()).filter(|&i| y[i].is_none()).collect();
         let mut gaps: Vec<GapPrediction> = Vec::new();
-        for (&i, class) in rows.iter().zip(self.classifier.predict(&pick(x, &rows))) {
+        for (&i, class) in rows
+            .iter()
+            .zip(self.classifier.predict(&x.select_rows(&rows)))
+        {
             let reduction = data.rows[i].reduction;
             if gaps.last().is_none_or(|g| g.reduction != reduction) {
                 gaps.push(GapPrediction {

@@ -9,7 +9,7 @@ use nalgebra::DMatrix;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::{Classifier, Cluster, PaperModel, Provenance, SCHEMA_VERSION};
+use super::{Classifier, Cluster, PaperModel, Provenance, SCHEMA_VERSION, row};
 use crate::dataset::Dataset;
 use crate::evaluate::{Score, run_holdout, stratified_folds, stratified_holdout};
 use crate::features::FeatureParams;
@@ -137,15 +137,6 @@ fn labels_of(data: &Dataset, table: &LabelTable) -> Result<Vec<Option<usize>>> {
     data.rows.iter().map(|r| r.class(table)).collect()
 }
 
-/// Rows `rows` of `x`.
-pub(super) fn pick(x: &DMatrix<f64>, rows: &[usize]) -> DMatrix<f64> {
-    DMatrix::from_fn(rows.len(), x.ncols(), |r, c| x[(rows[r], c)])
-}
-
-pub(super) fn row(m: &DMatrix<f64>, i: usize) -> Vec<f64> {
-    m.row(i).iter().copied().collect()
-}
-
 /// One training of the classifier: scaler on rows `scale`, network on rows
 /// `train`, predictions for rows `test`.
 pub(super) struct Split {
@@ -184,7 +175,7 @@ impl Split {
     }
 
     fn tested(&self, x: &DMatrix<f64>, classifier: Classifier) -> Result<Trained> {
-        let predicted = classifier.predict(&pick(x, &self.test));
+        let predicted = classifier.predict(&x.select_rows(&self.test));
         Ok(Trained {
             classifier,
             predicted,
@@ -390,8 +381,8 @@ impl Parts {
             train: fitted.iter().copied().filter(|&i| y[i].is_some()).collect(),
             test: (0..y.len()).filter(|&i| held[i]).collect(),
         };
-        let scaler = Scaler::fit(&pick(&x, &fitted));
-        let z = scaler.transform(&pick(&x, &fitted));
+        let scaler = Scaler::fit(&x.select_rows(&fitted));
+        let z = scaler.transform(&x.select_rows(&fitted));
         let pca = params.pca.fit(&z)?;
         let scores = pca.transform(&z);
         let kmeans = params.kmeans.fit(&scores)?;
