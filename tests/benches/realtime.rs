@@ -1,7 +1,8 @@
 //! A 40 s run at 100 Hz (4000 communication steps, acc_corner1 read after
 //! each), natively and through the bundled FMUs' C API via the `fmi`
-//! importer (FMI 2.0, and FMI 3.0 Co-Simulation; FMI 2.0 also on one
-//! instance reset before each run), in Co-Simulation and in
+//! importer (FMI 2.0, and FMI 3.0 Co-Simulation; FMI 2.0 also with the
+//! library kept loaded, and on one instance reset before each run), in
+//! Co-Simulation and in
 //! Model Exchange stepped as the FMU
 //! steps (RK4 at 1 ms, four right-hand sides per substep), and natively on
 //! an ISO 8608 class C road (roughness synthesis included); and one
@@ -209,6 +210,18 @@ fn right_hand_side(c: &mut Criterion, import: &Fmi2Import) {
 /// against Co-Simulation's.
 fn ratio(import: &Fmi2Import, vrs: [u32; 2]) {
     median(&native, &|| through_fmu(import, vrs), "FMU C API / native");
+    // The `fmi` importer loads the library for each instance it makes and
+    // unloads it after; a binding held here keeps it loaded, so that each
+    // run pays for every C call of its own instance, fmi2Instantiate and
+    // fmi2FreeInstance included, and not for mapping the library again.
+    let cs = import.model_description().co_simulation.as_ref().unwrap();
+    let loaded = import.binding(&cs.model_identifier).unwrap();
+    median(
+        &native,
+        &|| through_fmu(import, vrs),
+        "FMU C API, a new instance each run, the library kept loaded / native",
+    );
+    drop(loaded);
     let fmu = RefCell::new(import.instantiate_cs("bench", false, false).unwrap());
     // One run first, so that the run checked starts from a reset after one.
     through_reset(&mut fmu.borrow_mut(), vrs);

@@ -22,9 +22,9 @@ pub struct Suspension {
     cache: OnceCell<Outputs>,
 }
 
-/// A copy starts with no outputs cached: the glue copies the car before
-/// every step, to put it back if the step breaks, and the copy's outputs
-/// are made again only if it is.
+/// A copy starts with no outputs cached: the glue copies the car to save an
+/// FMU state and before a set, to put it back if the set breaks, and the
+/// copy's outputs are made again only if it is.
 impl Clone for Suspension {
     fn clone(&self) -> Self {
         Suspension {
@@ -389,10 +389,18 @@ impl Model for Suspension {
 
     fn do_step(&mut self, h: f64, event: &mut dyn FnMut(String)) -> Result<(), String> {
         let before = self.car.regime_at(self.car.time);
-        // The outputs go stale; `advance` follows the road's parameters.
-        self.cache.take();
+        // `advance` follows the road's parameters.
         let result = self.car.advance(h).map_err(|e| e.to_string());
-        self.announce(before, self.car.regime_at(self.car.time), event);
+        let after = self.car.regime_at(self.car.time);
+        self.announce(before, after, event);
+        // Made here, written over the last step's in place, rather than on
+        // the first read, which moves them into the cache twice: the glue
+        // reads them after every step.
+        let regime = self.held.unwrap_or(after);
+        match self.cache.get_mut() {
+            Some(outputs) => *outputs = self.car.outputs_in(regime),
+            None => self.cache = OnceCell::from(self.car.outputs_in(regime)),
+        }
         result
     }
 
@@ -422,15 +430,14 @@ impl Model for Suspension {
 
     /// The time, the 14 states, where the car is along the road and the
     /// regime held (-1: none; else 4 faulted + 2 front step + 1 rear step).
-    fn hidden_state(&self) -> Vec<f64> {
+    fn hidden_state(&self, into: &mut Vec<f64>) {
         let held = self.held.map_or(-1.0, |r| {
             f64::from(4 * u8::from(r.faulted) + 2 * u8::from(r.front_step) + u8::from(r.rear_step))
         });
-        std::iter::once(self.car.time)
-            .chain(self.car.state)
-            .chain(self.car.travel.hidden())
-            .chain([held])
-            .collect()
+        into.push(self.car.time);
+        into.extend_from_slice(&self.car.state);
+        into.extend_from_slice(&self.car.travel.hidden());
+        into.push(held);
     }
 
     fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String> {

@@ -42,7 +42,7 @@ pub mod variables;
 pub use slave::{Category, Fail, Failed, LogRecord, Slave};
 pub use snapshot::Snapshot;
 pub use states::{Call, Interface, Mode, Version};
-pub use table::Table;
+pub use table::{Table, VR_LIMIT};
 
 /// The FMI 2.0 C types, for the code [`export_fmi2!`] writes.
 #[doc(hidden)]
@@ -314,11 +314,14 @@ pub trait Model: Variables + Clone + Default + Send {
     /// model's time; `event` is told of each.
     fn update_discrete_states(&mut self, _event: &mut dyn FnMut(String)) {}
 
-    /// The state that no variable exposes (time, integrator states), so
-    /// that an FMU state can be serialized as variables plus this. The
-    /// default is a model whose variables are all its state but the time.
-    fn hidden_state(&self) -> Vec<f64> {
-        vec![self.time()]
+    /// Appends to `into` the state that no variable exposes (time,
+    /// integrator states): with the settable variables, all that the model
+    /// is. An FMU state is serialized as both; a step, an event or a new
+    /// time or state that breaks, which sets no variable, is put back with
+    /// this alone. The default is a model whose variables are all its state
+    /// but the time.
+    fn hidden_state(&self, into: &mut Vec<f64>) {
+        into.push(self.time());
     }
 
     /// Restores what [`Model::hidden_state`] gave. The default restores the

@@ -89,6 +89,9 @@ pub struct Slave<M: Model> {
     table: Table<M>,
     logging: [bool; Category::ALL.len()],
     log: Vec<LogRecord>,
+    /// The model's hidden state before the change under way, to put back
+    /// if it breaks; kept between changes so that a step allocates nothing.
+    saved: Vec<f64>,
 }
 
 impl<M: Model> Slave<M> {
@@ -127,6 +130,7 @@ impl<M: Model> Slave<M> {
             table,
             logging,
             log: Vec::new(),
+            saved: Vec::new(),
         })
     }
 
@@ -517,37 +521,55 @@ impl<M: Model> Slave<M> {
             set(&mut self.model);
             return Ok(());
         }
-        self.change_or_undo(
+        // A set changes variables, which the hidden state does not hold:
+        // the whole model is kept to put back.
+        let before = self.model.clone();
+        let result = self.changed(
             |model| {
                 set(model);
                 Ok(())
             },
             |name, value, _| format!("the values set would make the output {name} {value}"),
-        )
-        .map_err(Fail::Refused)
+        );
+        if result.is_err() {
+            self.model = before;
+        }
+        result.map_err(Fail::Refused)
     }
 
-    /// Runs `change` on the model; if it fails, or leaves an output
-    /// non-finite (`name`, `value`, at model time: described by
-    /// `non_finite`), the model is put back as it was and the reason given.
+    /// Runs `change`, which sets no variable, on the model; if it breaks
+    /// (see [`Slave::changed`]), the model's hidden state is put back, and
+    /// with it the model as it was.
     fn change_or_undo(
         &mut self,
         change: impl FnOnce(&mut M) -> Result<(), String>,
         non_finite: impl FnOnce(&str, f64, f64) -> String,
     ) -> Result<(), String> {
-        let before = self.model.clone();
-        let undone = match change(&mut self.model) {
-            Err(why) => Some(why),
-            Ok(()) => self
-                .model
-                .non_finite_output()
-                .map(|(name, value)| non_finite(name, value, self.model.time())),
+        let mut saved = std::mem::take(&mut self.saved);
+        saved.clear();
+        self.model.hidden_state(&mut saved);
+        let result = self.changed(change, non_finite);
+        let restored = match &result {
+            Err(why) => self.model.set_hidden_state(&saved).map_err(|e| {
+                format!("{why}; and the model refused its own hidden state back: {e}")
+            }),
+            Ok(()) => Ok(()),
         };
-        match undone {
-            Some(why) => {
-                self.model = before;
-                Err(why)
-            }
+        self.saved = saved;
+        restored.and(result)
+    }
+
+    /// Runs `change` on the model: its error, or an output it left
+    /// non-finite (`name`, `value`, at model time: described by
+    /// `non_finite`), is the reason it broke.
+    fn changed(
+        &mut self,
+        change: impl FnOnce(&mut M) -> Result<(), String>,
+        non_finite: impl FnOnce(&str, f64, f64) -> String,
+    ) -> Result<(), String> {
+        change(&mut self.model)?;
+        match self.model.non_finite_output() {
+            Some((name, value)) => Err(non_finite(name, value, self.model.time())),
             None => Ok(()),
         }
     }

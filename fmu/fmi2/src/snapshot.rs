@@ -27,7 +27,8 @@ impl<M: Model> Snapshot<M> {
             .filter(|v| v.is_settable())
             .map(|v| v.get_f64(&self.model))
             .collect();
-        let hidden = self.model.hidden_state();
+        let mut hidden = Vec::new();
+        self.model.hidden_state(&mut hidden);
         let mut out = Vec::with_capacity(64 + 8 * (vars.len() + hidden.len()));
         out.extend_from_slice(SNAPSHOT_MAGIC);
         out.extend_from_slice(&(guid.len() as u32).to_le_bytes());

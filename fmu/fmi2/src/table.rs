@@ -3,11 +3,16 @@
 
 use super::{Access, Causality, Model, Variable};
 
+/// Value references are below this, so that a table can index them: a
+/// lookup is then one read, not a search, for every value of every call.
+pub const VR_LIMIT: u32 = 1 << 16;
+
 /// The checked variable table of model `M`, indexed by value reference.
 pub struct Table<M: 'static> {
     variables: &'static [Variable<M>],
-    /// (value reference, position in `variables`), sorted.
-    by_vr: Vec<(u32, usize)>,
+    /// At each value reference, its variable's position in `variables`
+    /// (`u16::MAX`: none); up to the last value reference.
+    by_vr: Vec<u16>,
     /// The continuous states and their derivatives, in the order of the
     /// derivative rows: Model Exchange's state vector.
     states: Vec<(&'static Variable<M>, &'static Variable<M>)>,
@@ -33,6 +38,19 @@ impl<M: Model> Table<M> {
                 a.vr, a.name, b.name
             ));
         }
+        if let Some(v) = variables.iter().find(|v| v.vr >= VR_LIMIT) {
+            return Err(format!(
+                "{} has value reference {}; they must be below {VR_LIMIT}",
+                v.name, v.vr
+            ));
+        }
+        if variables.len() >= usize::from(u16::MAX) {
+            return Err(format!("{} variables are too many", variables.len()));
+        }
+        let mut index = vec![u16::MAX; by_vr.last().map_or(0, |(vr, _)| *vr as usize + 1)];
+        for (vr, i) in by_vr {
+            index[vr as usize] = i as u16;
+        }
         let mut names: Vec<&str> = variables.iter().map(|v| v.name).collect();
         names.sort_unstable();
         if let Some(pair) = names.windows(2).find(|w| w[0] == w[1]) {
@@ -44,7 +62,7 @@ impl<M: Model> Table<M> {
         }
         let mut table = Table {
             variables,
-            by_vr,
+            by_vr: index,
             states: Vec::new(),
         };
         for derivative in variables {
@@ -89,15 +107,12 @@ impl<M: Model> Table<M> {
     /// The value reference after the table's last: free for a variable the
     /// glue adds (FMI 3.0's `time`).
     pub fn vr_after_last(&self) -> u32 {
-        self.by_vr.last().map_or(0, |(vr, _)| vr + 1)
+        self.by_vr.len() as u32
     }
 
     pub fn get(&self, vr: u32) -> Option<&'static Variable<M>> {
-        let variables = self.variables;
-        self.by_vr
-            .binary_search_by_key(&vr, |(vr, _)| *vr)
-            .ok()
-            .map(|i| &variables[self.by_vr[i].1])
+        let i = *self.by_vr.get(usize::try_from(vr).ok()?)?;
+        self.variables.get(usize::from(i))
     }
 }
 

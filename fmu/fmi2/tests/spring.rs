@@ -134,8 +134,8 @@ impl Model for Spring {
         }
     }
 
-    fn hidden_state(&self) -> Vec<f64> {
-        vec![self.x, self.v, self.time, self.steps as f64]
+    fn hidden_state(&self, into: &mut Vec<f64>) {
+        into.extend([self.x, self.v, self.time, self.steps as f64]);
     }
 
     fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String> {
@@ -209,6 +209,32 @@ fn only_a_real_output_that_is_not_finite_stops_a_step() {
     s.x = f64::NAN;
     let (name, value) = s.non_finite_output().unwrap();
     assert!(name == "x" && value.is_nan(), "{name} = {value}");
+}
+
+/// An event that leaves an output non-finite is undone: the model is put
+/// back through its hidden state, bit for bit, and what can be read is
+/// the state before the event.
+#[test]
+fn a_change_that_breaks_the_model_is_undone() {
+    let mut s = Slave::<Spring>::instantiate(Interface::ModelExchange, false).unwrap();
+    s.set_real(&[X0, BREAKS_AFTER], &[0.2, 0.5]).unwrap();
+    s.setup_experiment(0.0, None).unwrap();
+    s.enter_initialization_mode().unwrap();
+    s.exit_initialization_mode().unwrap();
+    s.new_discrete_states().unwrap();
+    s.enter_continuous_time_mode().unwrap();
+    s.set_time(1.0).unwrap();
+    s.set_continuous_states(&[0.1, -0.3]).unwrap();
+    s.enter_event_mode().unwrap();
+    let before = s.get_state().unwrap().serialize();
+    // The event after breaks_after makes x NaN.
+    let broken = s.new_discrete_states();
+    assert!(
+        matches!(&broken, Err(Fail::Broken(m)) if m.contains("output x NaN")),
+        "{broken:?}"
+    );
+    assert_eq!(s.get_state().unwrap().serialize(), before);
+    assert_eq!((real(&s, X), real(&s, 300)), (0.1, -0.3));
 }
 
 #[test]
@@ -767,8 +793,8 @@ macro_rules! spring_under {
             fn do_step(&mut self, h: f64, event: &mut dyn FnMut(String)) -> Result<(), String> {
                 self.0.do_step(h, event)
             }
-            fn hidden_state(&self) -> Vec<f64> {
-                self.0.hidden_state()
+            fn hidden_state(&self, into: &mut Vec<f64>) {
+                self.0.hidden_state(into)
             }
             fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String> {
                 self.0.set_hidden_state(values)
@@ -829,6 +855,47 @@ fn a_duplicate_value_reference_is_refused_when_the_table_is_built() {
     assert_eq!(xml.matches("<ScalarVariable").count(), VARIABLES.len());
     assert!(xml.contains(r#"<Boolean start="false"/>"#), "{xml}");
     assert!(xml.contains(r#"name="rising" valueReference="202" description="Moving up" causality="output" variability="discrete""#));
+}
+
+/// The spring with its position at a value reference the table cannot
+/// index.
+#[derive(Clone, Default)]
+struct Far(Spring);
+
+static FAR: &[Variable<Far>] = &[Variable::new(
+    "x",
+    fmi2_export::VR_LIMIT,
+    Causality::Output,
+    "Position",
+    Access::Real {
+        get: |s: &Far| s.0.x,
+        set: None,
+    },
+)
+.unit("m")];
+
+impl Variables for Far {
+    fn variables() -> &'static [Variable<Self>] {
+        FAR
+    }
+}
+
+spring_under!(Far);
+
+#[test]
+fn a_value_reference_past_the_limit_is_refused_when_the_table_is_built() {
+    let why = "x has value reference 65536; they must be below 65536";
+    assert_eq!(Table::<Far>::new().err().as_deref(), Some(why));
+    assert_eq!(Slave::<Far>::new(false).err().as_deref(), Some(why));
+    // Below it, every reference the table lacks, in its gaps and past its
+    // last, is unknown.
+    let table = Table::<Spring>::new().unwrap();
+    for vr in [4, 99, 101, 199, 203, 299, 1 << 15, u32::MAX] {
+        assert!(table.get(vr).is_none(), "{vr}");
+    }
+    for v in VARIABLES {
+        assert_eq!(table.get(v.vr).map(|t| t.name), Some(v.name));
+    }
 }
 
 /// The spring under a table whose derivative rows are misdeclared.

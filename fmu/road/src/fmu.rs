@@ -143,10 +143,9 @@ impl Model for RoadFmu {
         Ok(())
     }
 
-    fn hidden_state(&self) -> Vec<f64> {
-        std::iter::once(self.time)
-            .chain(self.travel.hidden())
-            .collect()
+    fn hidden_state(&self, into: &mut Vec<f64>) {
+        into.push(self.time);
+        into.extend_from_slice(&self.travel.hidden());
     }
 
     fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String> {
