@@ -2,11 +2,10 @@
 //! each), natively and through the bundled FMUs' C API via the `fmi`
 //! importer (FMI 2.0, and FMI 3.0 Co-Simulation; FMI 2.0 also with the
 //! library kept loaded, and on one instance reset before each run), in
-//! Co-Simulation and in
-//! Model Exchange stepped as the FMU
-//! steps (RK4 at 1 ms, four right-hand sides per substep), and natively on
-//! an ISO 8608 class C road (roughness synthesis included); and one
-//! right-hand side, natively and through the Model Exchange calls.
+//! Co-Simulation and in Model Exchange stepped as the FMU steps (RK4 at
+//! 1 ms, four right-hand sides per substep), and natively on an ISO 8608
+//! class C road (roughness synthesis included); and one right-hand side,
+//! natively and through the Model Exchange calls.
 //! Real-time factor = 40 s / the time per run.
 
 #![forbid(unsafe_code)]
