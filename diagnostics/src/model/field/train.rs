@@ -207,12 +207,12 @@ fn out_of_fold(
             let others: Vec<usize> = (0..extra.nrows())
                 .filter(|i| i % params.folds == k)
                 .collect();
-            let scaler = Scaler::fit(&x.select_rows(&train));
+            let fitted = x.select_rows(&train);
+            let scaler = Scaler::fit(&fitted);
             let labels: Vec<usize> = train.iter().map(|&i| classes[i]).collect();
-            let network =
-                params
-                    .mlp
-                    .fit(&scaler.transform(&x.select_rows(&train)), &labels, CLASSES)?;
+            let network = params
+                .mlp
+                .fit(&scaler.transform(&fitted), &labels, CLASSES)?;
             let rows = |m: &DMatrix<f64>, at: &[usize]| -> Rows {
                 let p = network.predict_proba(&scaler.transform(&m.select_rows(at)));
                 at.iter()

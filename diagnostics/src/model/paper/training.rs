@@ -381,8 +381,9 @@ impl Parts {
             train: fitted.iter().copied().filter(|&i| y[i].is_some()).collect(),
             test: (0..y.len()).filter(|&i| held[i]).collect(),
         };
-        let scaler = Scaler::fit(&x.select_rows(&fitted));
-        let z = scaler.transform(&x.select_rows(&fitted));
+        let x_fitted = x.select_rows(&fitted);
+        let scaler = Scaler::fit(&x_fitted);
+        let z = scaler.transform(&x_fitted);
         let pca = params.pca.fit(&z)?;
         let scores = pca.transform(&z);
         let kmeans = params.kmeans.fit(&scores)?;
