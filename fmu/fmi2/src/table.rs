@@ -11,8 +11,8 @@ pub const VR_LIMIT: u32 = 1 << 16;
 pub struct Table<M: 'static> {
     variables: &'static [Variable<M>],
     /// At each value reference, its variable's position in `variables`
-    /// (`u16::MAX`: none); up to the last value reference.
-    by_vr: Vec<u16>,
+    /// (`u32::MAX`: none); up to the last value reference.
+    by_vr: Vec<u32>,
     /// The continuous states and their derivatives, in the order of the
     /// derivative rows: Model Exchange's state vector.
     states: Vec<(&'static Variable<M>, &'static Variable<M>)>,
@@ -44,12 +44,11 @@ impl<M: Model> Table<M> {
                 v.name, v.vr
             ));
         }
-        if variables.len() >= usize::from(u16::MAX) {
-            return Err(format!("{} variables are too many", variables.len()));
-        }
-        let mut index = vec![u16::MAX; by_vr.last().map_or(0, |(vr, _)| *vr as usize + 1)];
+        // Unique and below the limit, the references number at most
+        // VR_LIMIT, so that every position fits below the sentinel.
+        let mut index = vec![u32::MAX; by_vr.last().map_or(0, |(vr, _)| *vr as usize + 1)];
         for (vr, i) in by_vr {
-            index[vr as usize] = i as u16;
+            index[vr as usize] = i as u32;
         }
         let mut names: Vec<&str> = variables.iter().map(|v| v.name).collect();
         names.sort_unstable();
@@ -112,7 +111,7 @@ impl<M: Model> Table<M> {
 
     pub fn get(&self, vr: u32) -> Option<&'static Variable<M>> {
         let i = *self.by_vr.get(usize::try_from(vr).ok()?)?;
-        self.variables.get(usize::from(i))
+        self.variables.get(usize::try_from(i).ok()?)
     }
 }
 
