@@ -4,7 +4,7 @@
 //! refit spends most of its time in.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use diagnostics::ml::MlpParams;
+use diagnostics::kernel::ml::MlpParams;
 use nalgebra::DMatrix;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;

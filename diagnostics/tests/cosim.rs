@@ -1,6 +1,6 @@
 //! The master's inputs through the car's FMU.
 
-use diagnostics::cosim::{Fmu, RunSpec, Schedule};
+use diagnostics::kernel::sim::cosim::{Fmu, RunSpec, Schedule};
 
 fn ramp_run(input: &str) -> RunSpec {
     RunSpec {

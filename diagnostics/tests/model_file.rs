@@ -5,7 +5,8 @@
 
 use std::path::{Path, PathBuf};
 
-use diagnostics::model::paper::{PaperModel, RunFault};
+use diagnostics::kernel::sim::source::RunFault;
+use diagnostics::paper::model::PaperModel;
 
 fn committed() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data/paper-model.json")

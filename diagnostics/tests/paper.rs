@@ -5,12 +5,13 @@
 
 use std::sync::OnceLock;
 
-use diagnostics::cosim::Fmu;
-use diagnostics::dataset::{Dataset, measure_runs};
-use diagnostics::labels::LabelTable;
-use diagnostics::model::paper::{Cluster, PaperModel, Provenance, TrainParams};
-use diagnostics::paper::{self, PaperRun};
-use diagnostics::scenario::Scenario;
+use diagnostics::kernel::sim::cosim::Fmu;
+use diagnostics::paper::dataset::{Dataset, measure_runs};
+use diagnostics::paper::labels::LabelTable;
+use diagnostics::paper::model::{Cluster, PaperModel, Provenance, TrainParams};
+use diagnostics::paper::plan::Scenario;
+use diagnostics::paper::study as paper;
+use diagnostics::paper::study::PaperRun;
 
 fn paper_on(threads: usize) -> PaperRun {
     let pool = rayon::ThreadPoolBuilder::new()
@@ -233,12 +234,12 @@ fn the_usual_road_is_trusted_whatever_the_sensor_noise() {
     // fresh noise seeds, each run read right and inside the clusters.
     let run = paper_run();
     let scenario = Scenario::default();
-    let fmu = diagnostics::cosim::Fmu::open(&interop::fmu_path()).unwrap();
+    let fmu = diagnostics::kernel::sim::cosim::Fmu::open(&interop::fmu_path()).unwrap();
     for (reduction, class) in [(30.0, "Good"), (100.0, "Fail high")] {
         let test = scenario
             .test_runs()
             .into_iter()
-            .find(|r| r.road == diagnostics::scenario::Road::Usual && r.reduction == reduction)
+            .find(|r| r.road == diagnostics::paper::plan::Road::Usual && r.reduction == reduction)
             .unwrap();
         let series = fmu.simulate(&scenario.spec(&test), "noise").unwrap();
         for seed in 0..30 {
@@ -256,14 +257,14 @@ fn the_usual_road_is_trusted_whatever_the_sensor_noise() {
 
 /// The exposure study: every road at every severity, judged as ISO 2631-1
 /// says, and physically sound.
-fn driver_exposure(rows: &[diagnostics::exposure::ExposureRow]) {
-    use diagnostics::health::Zone;
+fn driver_exposure(rows: &[diagnostics::exposure::study::ExposureRow]) {
+    use diagnostics::exposure::iso2631::Zone;
     assert_eq!(rows.len(), 3 * 11, "sine, class A, class C at 0-100 %");
     assert!(
         rows.iter().all(|r| r.channel == "acc_seat"),
         "the seat by default"
     );
-    let of = |road: &str| -> Vec<&diagnostics::exposure::ExposureRow> {
+    let of = |road: &str| -> Vec<&diagnostics::exposure::study::ExposureRow> {
         rows.iter().filter(|r| r.road == road).collect()
     };
     let (sine, a, c) = (of("sine"), of("class_a"), of("class_c"));

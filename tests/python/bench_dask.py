@@ -3,7 +3,7 @@ LocalCluster of 1 worker and of 2 workers (one thread, so one core, each),
 the speed-up, what one more shard costs, and from the measured cost per run
 what the full study would take on 2, 16 and 128 cores.
 
-    cargo build --release -p diagnostics && cargo xtask bundle
+    cargo build --release -p diagnostics-cli && cargo xtask bundle
     .venv/bin/python tests/python/bench_dask.py
 
 Every run's study is checked to be the one-machine study's."""
@@ -50,7 +50,7 @@ def shard_of_full_study(count, tmp):
 
 def main():
     if not (BIN.exists() and FMU.exists()):
-        sys.exit("build first: cargo build --release -p diagnostics && cargo xtask bundle")
+        sys.exit("build first: cargo build --release -p diagnostics-cli && cargo xtask bundle")
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
         one, _ = timed([BIN, "field", "--fmu", FMU, "--plan", PLAN, "--out", tmp / "one"], RAYON_NUM_THREADS="1")

@@ -13,11 +13,15 @@
 //! - `screenshot`: `docs/viewer-*.png`, each tab of the paper, field and
 //!   tool-chain recordings in the web viewer, in headless Chromium, and
 //!   `docs/screenshots.json`, what they show;
+//! - `layout`: every crate's import circles and its functions over 80
+//!   lines (see `layout.rs`);
 //! - `test`: format and lint checks, bundle, then every test: Rust
 //!   (`cargo test`) and the Python clients in `tests/python` (fmpy,
 //!   libcosimpy, ecospy) from the `.venv` that `.ci/setup` makes.
 
 #![forbid(unsafe_code)]
+
+mod layout;
 
 use std::io::Write;
 use std::os::unix::fs::PermissionsExt;
@@ -306,7 +310,7 @@ fn write_zip(path: &Path, entries: &[(String, &[u8])]) -> Result<(), String> {
 fn paper(fmu: &Path, out: &Path, profile: &str) -> Result<(), String> {
     let mut build = cargo();
     if profile == "release" {
-        build.args(["build", "--release", "--package", "diagnostics"]);
+        build.args(["build", "--release", "--package", "diagnostics-cli"]);
     } else {
         // Every target of the workspace, so that the dev-dependencies'
         // features unify as in `cargo test` and its builds are reused; the
@@ -333,7 +337,7 @@ fn toolchain() -> Result<(), String> {
     if !model.exists() {
         paper(&fmu, &paper_dir, "release")?;
     }
-    run(cargo().args(["build", "--release", "--package", "diagnostics"]))?;
+    run(cargo().args(["build", "--release", "--package", "diagnostics-cli"]))?;
     let systems = target_dir().join("systems");
     run(Command::new(target_dir().join("release/diagnostics"))
         .arg("toolchain")
@@ -351,7 +355,7 @@ fn toolchain() -> Result<(), String> {
 /// evaluated through the bundled car.
 fn field() -> Result<(), String> {
     let fmu = bundle()?;
-    run(cargo().args(["build", "--release", "--package", "diagnostics"]))?;
+    run(cargo().args(["build", "--release", "--package", "diagnostics-cli"]))?;
     run(Command::new(target_dir().join("release/diagnostics"))
         .arg("field")
         .arg("--fmu")
@@ -372,7 +376,7 @@ fn screenshot() -> Result<(), String> {
             "run",
             "--release",
             "--package",
-            "diagnostics",
+            "diagnostics-rerun",
             "--example",
             "tab_recordings",
             "--",
@@ -387,6 +391,63 @@ fn screenshot() -> Result<(), String> {
         .arg(target_dir().join("release/viewer"))
         .arg(&recordings)
         .arg(root().join("docs")))
+}
+
+/// The root file of each crate of the workspace: `src/lib.rs`,
+/// `src/main.rs` or `lib.rs` in each folder (or folder of `fmu/`) that holds
+/// a `Cargo.toml`.
+fn crate_roots() -> Vec<PathBuf> {
+    let mut roots = Vec::new();
+    for parent in [root(), root().join("fmu")] {
+        let Ok(entries) = std::fs::read_dir(&parent) else {
+            continue;
+        };
+        let mut dirs: Vec<PathBuf> = entries.flatten().map(|e| e.path()).collect();
+        dirs.sort();
+        for dir in dirs.iter().filter(|d| d.join("Cargo.toml").exists()) {
+            for file in ["src/lib.rs", "src/main.rs", "lib.rs"] {
+                if dir.join(file).exists() {
+                    roots.push(dir.join(file));
+                }
+            }
+        }
+    }
+    roots
+}
+
+/// Every crate's import circles and its functions over 80 lines outside
+/// tests, and with `--edges` every import between modules; an error if any
+/// crate has a circle.
+fn layout(edges: bool) -> Result<(), String> {
+    let mut circles = 0;
+    for file in crate_roots() {
+        let graph = layout::graph(&file)?;
+        let shown = file
+            .strip_prefix(root())
+            .unwrap_or(&file)
+            .display()
+            .to_string();
+        for (from, tos) in graph.edges.iter().filter(|_| edges) {
+            for to in tos {
+                println!("{shown}: {} -> {}", from.join("::"), to.join("::"));
+            }
+        }
+        for c in layout::circles(&graph) {
+            println!("{shown}: circle {c}");
+            circles += 1;
+        }
+        for f in layout::long_functions(&graph, 80)? {
+            println!(
+                "long function {}",
+                f.strip_prefix(&format!("{}/", root().display()))
+                    .unwrap_or(&f)
+            );
+        }
+    }
+    match circles {
+        0 => Ok(()),
+        n => Err(format!("{n} import circles")),
+    }
 }
 
 fn test() -> Result<(), String> {
@@ -436,9 +497,10 @@ fn main() -> ExitCode {
         "field" => field(),
         "screenshot" => screenshot(),
         "toolchain" => toolchain(),
+        "layout" => layout(std::env::args().nth(2).as_deref() == Some("--edges")),
         "test" => test(),
         _ => Err(
-            "usage: cargo xtask <bundle | field | model-description | paper | screenshot | test | toolchain>"
+            "usage: cargo xtask <bundle | field | layout | model-description | paper | screenshot | test | toolchain>"
                 .into(),
         ),
     };
@@ -472,5 +534,68 @@ mod tests {
         assert_ne!(first, changed, "another archive replaces it");
         let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
         assert_eq!(names.len(), 1, "no partial file stays behind");
+    }
+
+    #[test]
+    fn no_crate_has_an_import_circle() {
+        let roots = crate_roots();
+        assert!(roots.len() >= 8, "every crate is found: {roots:?}");
+        for file in roots {
+            let graph = layout::graph(&file).unwrap();
+            let circles = layout::circles(&graph);
+            assert!(circles.is_empty(), "{}: {circles:#?}", file.display());
+        }
+    }
+
+    /// A crate of `files` (name, text), its circles.
+    fn circles_of(files: &[(&str, &str)]) -> Vec<String> {
+        let dir = tempfile::tempdir().unwrap();
+        for (name, text) in files {
+            let path = dir.path().join(name);
+            std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+            std::fs::write(path, text).unwrap();
+        }
+        layout::circles(&layout::graph(&dir.path().join("lib.rs")).unwrap())
+    }
+
+    #[test]
+    fn two_modules_that_import_each_other_are_a_circle() {
+        let lib = "mod a;\nmod b;\n";
+        let a = "use crate::b::B;\npub struct A;\n";
+        let b = "pub struct B;\nfn f() -> super::a::A { todo!() }\n";
+        assert_eq!(
+            circles_of(&[("lib.rs", lib), ("a.rs", a), ("b.rs", b)]),
+            ["a -> b -> a"]
+        );
+        let b_alone = "pub struct B;\n#[cfg(test)]\nmod tests { use crate::a::A; }\n";
+        assert!(circles_of(&[("lib.rs", lib), ("a.rs", a), ("b.rs", b_alone)]).is_empty());
+    }
+
+    #[test]
+    fn a_module_may_use_its_parent_but_folders_may_not_circle() {
+        let lib = "mod kernel;\nmod study;\npub struct Root;\n";
+        let kernel = "pub mod signal;\nuse crate::Root;\n";
+        let signal = "use super::super::Root;\npub struct S;\n";
+        let study = "mod plan;\nmod run;\n";
+        let plan = "use crate::kernel::signal::S;\npub struct P;\n";
+        let run = "use super::plan::P;\n";
+        let files = [
+            ("lib.rs", lib),
+            ("kernel/mod.rs", kernel),
+            ("kernel/signal.rs", signal),
+            ("study/mod.rs", study),
+            ("study/plan.rs", plan),
+            ("study/run.rs", run),
+        ];
+        assert!(circles_of(&files).is_empty());
+        let signal_names_a_study = "use crate::study::run;\npub struct S;\n";
+        let mut files = files;
+        files[2] = ("kernel/signal.rs", signal_names_a_study);
+        let run_alone = "pub fn run() {}\n";
+        files[5] = ("study/run.rs", run_alone);
+        assert_eq!(
+            circles_of(&files),
+            ["kernel -> study -> kernel (folder crate)"]
+        );
     }
 }

@@ -6,13 +6,14 @@ use std::collections::HashMap;
 
 use anyhow::{Result, bail};
 
-use crate::baseline_study;
-use crate::feedback_study;
-use crate::model::field::{Component, Condition};
-use crate::noise::Noise;
-use crate::population::CarDraw;
+use crate::field::baseline_study;
+use crate::field::feedback_study;
+use crate::field::model::{Component, Condition};
+use crate::field::population::CarDraw;
+use crate::kernel::signal::noise::Noise;
 
-use super::{FieldPlan, FieldRun};
+use crate::field::plan::FieldPlan;
+use crate::field::runs::FieldRun;
 
 /// What a study keeps of a run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

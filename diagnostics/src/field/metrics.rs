@@ -1,10 +1,11 @@
 //! The figures of a group of judged runs, and their calibration.
 
+use anyhow::Result;
 use serde::{Deserialize, Serialize};
 
-use crate::model::field::{CLASSES, Component, Condition};
+use crate::field::model::{CLASSES, Component, Condition, FieldModel, FieldVerdict, Sample};
 
-use super::FieldRun;
+use crate::field::runs::FieldRun;
 
 /// A held-out run and what the model said of it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -227,4 +228,21 @@ pub struct Group {
     pub description: String,
     #[serde(flatten)]
     pub metrics: Metrics,
+}
+/// What `model` says of each run from its sample.
+pub(crate) fn judge_all<'a>(
+    model: &FieldModel,
+    runs: impl IntoIterator<Item = (&'a FieldRun, &'a Sample)>,
+) -> Result<Vec<Judged>> {
+    runs.into_iter()
+        .map(|(run, s)| {
+            let v: FieldVerdict = model.judge(&s.features, run.drive())?;
+            Ok(Judged {
+                run: run.clone(),
+                predicted: v.condition(),
+                unknown: v.unknown,
+                confidence: v.confidence,
+            })
+        })
+        .collect()
 }

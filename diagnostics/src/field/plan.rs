@@ -6,16 +6,12 @@ use std::path::Path;
 use anyhow::{Context, Result, bail};
 use serde::{Deserialize, Serialize};
 
-use crate::baseline_study::BaselinePlan;
-use crate::cosim::MAX_STOP_TIME;
-use crate::feedback_study::FeedbackPlan;
-use crate::model::field::{Component, Condition, DriveSpeed, FeatureParams, Sensors, TrainParams};
-use crate::noise::{Noise, seeds};
-use crate::population::Population;
-use crate::scenario::{Road, Sweep, read_toml};
-
-use super::runs::{CAR_STREAM, Drive, FieldRun};
-use super::targets::Goals;
+use crate::field::model::baseline::BaselineParams;
+use crate::field::model::{Component, Condition, FeatureParams, Sensors, TrainParams};
+use crate::field::population::Population;
+use crate::kernel::config::{Sweep, read_toml};
+use crate::kernel::sim::cosim::MAX_STOP_TIME;
+use crate::paper::plan::Road;
 
 /// A road of the field study.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -379,7 +375,7 @@ impl FieldPlan {
     }
 
     /// Every condition a set runs, healthy ones first.
-    fn conditions(&self) -> Vec<Condition> {
+    pub fn conditions(&self) -> Vec<Condition> {
         let mut all = vec![Condition::HEALTHY; self.healthy_runs];
         for corner in 1..=4 {
             for component in Component::ALL {
@@ -402,67 +398,169 @@ impl FieldPlan {
     pub fn population_of<'a>(&'a self, set: &'a RunSet) -> &'a Population {
         set.population.as_ref().unwrap_or(&self.population)
     }
+}
 
-    /// The runs of `set`, each with its own road and noise seeds and its own
-    /// car, drawn in order from the plan's seed and the set's place, so that
-    /// any thread count makes the same runs. The cars come from a stream of
-    /// their own: the roads and noise of a plan do not depend on its
-    /// population.
-    pub fn runs(&self, set: &RunSet, place: usize) -> Vec<FieldRun> {
-        let mut draws = seeds(self.seed.wrapping_add(place as u64 * 1_000_003));
-        let mut cars = seeds(self.seed.wrapping_add(place as u64 * 1_000_003) ^ CAR_STREAM);
-        let population = self.population_of(set);
-        let conditions = self.conditions();
-        let mut runs = Vec::new();
-        let drives = set
-            .speeds
-            .iter()
-            .map(|v| [*v, *v])
-            .chain(set.ramps.iter().copied());
-        for road in &set.roads {
-            for [from, to] in drives.clone() {
-                let ramp = (from != to).then_some([from, to]);
-                let speed = self.analysed_speed(from, to);
-                for repeat in 0..set.repeats {
-                    for &condition in &conditions {
-                        let rms = set.noise[runs.len() % set.noise.len()];
-                        let id = format!(
-                            "{}/{}/{}/{}/{}",
-                            set.name,
-                            road,
-                            Drive::new(ramp, speed),
-                            repeat,
-                            runs.len()
-                        );
-                        runs.push(FieldRun {
-                            id,
-                            set: set.name.clone(),
-                            road: *road,
-                            speed,
-                            ramp,
-                            // The FMU's seed is a 31-bit Integer.
-                            road_seed: (draws.next().expect("endless") >> 33) as i32,
-                            noise: Noise {
-                                rms,
-                                seed: draws.next().expect("endless"),
-                            },
-                            condition,
-                            car: population.draw(cars.next().expect("endless")),
-                        });
-                    }
-                }
-            }
+/// What the study must reach: data of the plan (its `[goals]` table), each
+/// a bound on a figure it measures. Shares are percent of the runs counted.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Goals {
+    /// Faults of at least 30 % in the target region whose corner and
+    /// component are named right, at least, %.
+    pub min_located_30: f64,
+    /// Healthy cars of the target region called faulty, at most, %.
+    pub max_false_alarms: f64,
+    /// Healthy cars of the target region flagged unknown, at most, %.
+    pub max_healthy_unknown: f64,
+    /// Expected calibration error of the confidence, at most.
+    pub max_calibration_error: f64,
+    /// Verdicts of confidence 0.9 or more that are right, at least, %.
+    pub min_right_at_090: f64,
+    /// Mean absolute error of the severity, faults of at least 30 %, at
+    /// most, percentage points.
+    pub max_severity_error_30: f64,
+    /// Faults of at least 50 % anywhere called healthy and not unknown, at
+    /// most.
+    pub max_missed_50: usize,
+    /// Injected sensor faults of the kind found least often that are
+    /// reported as sensor faults, at least, %.
+    pub min_sensor_faults_reported: f64,
+    /// Sound recordings the sensor check calls faulty, at most.
+    pub max_sound_flagged: usize,
+    /// Faulty sensors read as a confident suspension fault, at most.
+    pub max_sensor_faults_misread: usize,
+    /// `[reduction, detected]`: faults of this reduction, %, a car's own
+    /// baseline must detect, at least, %.
+    pub baseline_detected: Vec<[f64; 2]>,
+    /// False alarms of the fleet model and a car's baseline together, at
+    /// most, %.
+    pub max_baseline_false_alarms: f64,
+}
+
+impl Default for Goals {
+    fn default() -> Self {
+        Goals {
+            min_located_30: 95.0,
+            max_false_alarms: 2.0,
+            max_healthy_unknown: 10.0,
+            max_calibration_error: 0.05,
+            min_right_at_090: 90.0,
+            max_severity_error_30: 8.0,
+            max_missed_50: 0,
+            min_sensor_faults_reported: 95.0,
+            max_sound_flagged: 0,
+            max_sensor_faults_misread: 0,
+            baseline_detected: vec![[20.0, 80.0], [10.0, 50.0]],
+            max_baseline_false_alarms: 2.0,
         }
-        runs
     }
 }
 
-impl TargetRegion {
-    pub(super) fn holds(&self, run: &FieldRun) -> bool {
-        let DriveSpeed { low, high, .. } = run.drive();
-        matches!(run.road, FieldRoad::Iso(c) if self.classes.contains(&c))
-            && low >= self.speed_min - 1e-9
-            && high <= self.speed_max + 1e-9
-            && run.noise.rms <= self.noise_max + 1e-12
+impl Goals {
+    pub fn check(&self) -> Result<()> {
+        let percents = [
+            ("min_located_30", self.min_located_30),
+            ("max_false_alarms", self.max_false_alarms),
+            ("max_healthy_unknown", self.max_healthy_unknown),
+            ("min_right_at_090", self.min_right_at_090),
+            (
+                "min_sensor_faults_reported",
+                self.min_sensor_faults_reported,
+            ),
+            ("max_baseline_false_alarms", self.max_baseline_false_alarms),
+        ];
+        let detected = self.baseline_detected.iter().flat_map(|[r, d]| {
+            [
+                ("baseline_detected reduction", *r),
+                ("baseline_detected share", *d),
+            ]
+        });
+        for (name, v) in percents.into_iter().chain(detected) {
+            if !(0.0..=100.0).contains(&v) {
+                bail!("goals.{name} = {v} must be a percentage 0-100");
+            }
+        }
+        for (name, v) in [
+            ("max_calibration_error", self.max_calibration_error),
+            ("max_severity_error_30", self.max_severity_error_30),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                bail!("goals.{name} = {v} must be >= 0");
+            }
+        }
+        Ok(())
     }
+}
+
+/// How many cars, drives and faults the baseline study runs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BaselinePlan {
+    /// How the fleet baseline is fitted, and how many drives a car's
+    /// baseline learns from.
+    pub fit: BaselineParams,
+    /// Cars whose healthy drives set how far a drive strays from its car's
+    /// baseline, and the threshold of a change.
+    pub calibration_cars: usize,
+    /// Healthy drives of each calibration car after its baseline ones.
+    pub calibration_tests: usize,
+    /// Cars judged, each with a corner and component of its own that fails.
+    pub cars: usize,
+    /// Healthy drives of each judged car after its baseline ones.
+    pub healthy_tests: usize,
+    /// The reductions each judged car's fault is driven at, percent.
+    pub reductions: Vec<f64>,
+    /// The share of a drive that is a ramp between two speeds.
+    pub ramp_share: f64,
+}
+
+impl Default for BaselinePlan {
+    fn default() -> Self {
+        BaselinePlan {
+            fit: BaselineParams::default(),
+            calibration_cars: 100,
+            calibration_tests: 3,
+            cars: 100,
+            healthy_tests: 4,
+            reductions: vec![10.0, 20.0],
+            ramp_share: 0.25,
+        }
+    }
+}
+
+impl BaselinePlan {
+    pub fn check(&self) -> Result<()> {
+        self.fit.check()?;
+        if self.calibration_cars < 2 || self.calibration_tests == 0 {
+            bail!("baseline: calibration_cars >= 2 and calibration_tests >= 1 are needed");
+        }
+        if self.cars == 0 || self.healthy_tests == 0 {
+            bail!("baseline: cars and healthy_tests must be at least 1");
+        }
+        if let Some(r) = self
+            .reductions
+            .iter()
+            .find(|r| !(r.is_finite() && **r > 0.0 && **r <= 100.0))
+        {
+            bail!("baseline.reductions: {r} % must be in (0, 100]");
+        }
+        if !(0.0..=1.0).contains(&self.ramp_share) {
+            bail!(
+                "baseline.ramp_share = {} must be in [0, 1]",
+                self.ramp_share
+            );
+        }
+        Ok(())
+    }
+}
+
+/// The runs fed back and the runs that judge the result.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FeedbackPlan {
+    /// Runs of a condition not trained on; those called unknown are fed
+    /// back, labelled with their true condition.
+    pub learn: RunSet,
+    /// Held-out runs of the same condition.
+    pub test: RunSet,
 }

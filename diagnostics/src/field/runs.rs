@@ -4,13 +4,13 @@
 use anyhow::{Context, Result};
 use serde::{Deserialize, Serialize};
 
-use crate::cosim::{DROPPED, Fmu, RunSpec, Schedule};
-use crate::model::field::{Condition, DriveSpeed, FieldModel, FieldVerdict, Sample};
-use crate::noise::Noise;
-use crate::population::{CarDraw, Nominal};
-use crate::series::TimeSeries;
+use crate::field::model::{Condition, DriveSpeed, Sample};
+use crate::field::population::{CarDraw, Nominal};
+use crate::kernel::signal::noise::{Noise, seeds};
+use crate::kernel::signal::series::TimeSeries;
+use crate::kernel::sim::cosim::{DROPPED, Fmu, RunSpec, Schedule};
 
-use super::{FieldPlan, FieldRoad, Judged};
+use crate::field::plan::{FieldPlan, FieldRoad, RunSet, TargetRegion};
 
 /// One simulated recording of the field study.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -148,28 +148,75 @@ impl FieldRun {
     }
 }
 
-/// What `model` says of each run from its sample.
-pub(crate) fn judge_all<'a>(
-    model: &FieldModel,
-    runs: impl IntoIterator<Item = (&'a FieldRun, &'a Sample)>,
-) -> Result<Vec<Judged>> {
-    runs.into_iter()
-        .map(|(run, s)| {
-            let v: FieldVerdict = model.judge(&s.features, run.drive())?;
-            Ok(Judged {
-                run: run.clone(),
-                predicted: v.condition(),
-                unknown: v.unknown,
-                confidence: v.confidence,
-            })
-        })
-        .collect()
+impl FieldPlan {
+    /// The runs of `set`, each with its own road and noise seeds and its own
+    /// car, drawn in order from the plan's seed and the set's place, so that
+    /// any thread count makes the same runs. The cars come from a stream of
+    /// their own: the roads and noise of a plan do not depend on its
+    /// population.
+    pub fn runs(&self, set: &RunSet, place: usize) -> Vec<FieldRun> {
+        let mut draws = seeds(self.seed.wrapping_add(place as u64 * 1_000_003));
+        let mut cars = seeds(self.seed.wrapping_add(place as u64 * 1_000_003) ^ CAR_STREAM);
+        let population = self.population_of(set);
+        let conditions = self.conditions();
+        let mut runs = Vec::new();
+        let drives = set
+            .speeds
+            .iter()
+            .map(|v| [*v, *v])
+            .chain(set.ramps.iter().copied());
+        for road in &set.roads {
+            for [from, to] in drives.clone() {
+                let ramp = (from != to).then_some([from, to]);
+                let speed = self.analysed_speed(from, to);
+                for repeat in 0..set.repeats {
+                    for &condition in &conditions {
+                        let rms = set.noise[runs.len() % set.noise.len()];
+                        let id = format!(
+                            "{}/{}/{}/{}/{}",
+                            set.name,
+                            road,
+                            Drive::new(ramp, speed),
+                            repeat,
+                            runs.len()
+                        );
+                        runs.push(FieldRun {
+                            id,
+                            set: set.name.clone(),
+                            road: *road,
+                            speed,
+                            ramp,
+                            // The FMU's seed is a 31-bit Integer.
+                            road_seed: (draws.next().expect("endless") >> 33) as i32,
+                            noise: Noise {
+                                rms,
+                                seed: draws.next().expect("endless"),
+                            },
+                            condition,
+                            car: population.draw(cars.next().expect("endless")),
+                        });
+                    }
+                }
+            }
+        }
+        runs
+    }
+}
+
+impl TargetRegion {
+    pub fn holds(&self, run: &FieldRun) -> bool {
+        let DriveSpeed { low, high, .. } = run.drive();
+        matches!(run.road, FieldRoad::Iso(c) if self.classes.contains(&c))
+            && low >= self.speed_min - 1e-9
+            && high <= self.speed_max + 1e-9
+            && run.noise.rms <= self.noise_max + 1e-12
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::population::Population;
+    use crate::field::population::Population;
 
     #[test]
     fn every_field_run_drops_its_car_onto_the_road() {

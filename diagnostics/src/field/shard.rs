@@ -14,10 +14,15 @@ use anyhow::{Context, Result, bail};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::model::field::Sample;
-use crate::series::TimeSeries;
+use crate::field::model::Sample;
+use crate::kernel::signal::series::TimeSeries;
 
-use super::{FieldPlan, FieldRun, Job, Keep, ShardCost, Simulated, Simulator, jobs};
+use crate::field::jobs::jobs;
+use crate::field::jobs::{Job, Keep};
+use crate::field::plan::FieldPlan;
+use crate::field::runs::FieldRun;
+use crate::field::simulator::{Simulated, Simulator};
+use crate::field::study::ShardCost;
 
 /// Shard `index` of `count`, written `I/N`, counting from 1.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -149,7 +154,7 @@ impl Shard {
     pub fn save(&self, dir: &Path) -> Result<PathBuf> {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
         let path = dir.join(self.file_name());
-        crate::atomic::write_atomically(&path, |file| {
+        crate::kernel::atomic::write_atomically(&path, |file| {
             let mut w = std::io::BufWriter::new(file);
             serde_json::to_writer(&mut w, self)?;
             std::io::Write::flush(&mut w)?;

@@ -7,12 +7,13 @@ use std::path::Path;
 use anyhow::Result;
 use rayon::prelude::*;
 
-use crate::cosim::Fmu;
-use crate::model::field::Sample;
-use crate::population::Nominal;
-use crate::series::TimeSeries;
+use crate::field::model::Sample;
+use crate::field::population::Nominal;
+use crate::kernel::signal::series::TimeSeries;
+use crate::kernel::sim::cosim::Fmu;
 
-use super::{FieldPlan, FieldRun};
+use crate::field::plan::FieldPlan;
+use crate::field::runs::FieldRun;
 
 /// The recordings of a study's runs.
 pub trait Simulator: Sync {
@@ -49,7 +50,7 @@ impl Simulator for Simulated<'_> {
 
     /// In parallel, one FMU instance per run.
     fn samples(&self, runs: &[FieldRun], what: &str) -> Result<Vec<Sample>> {
-        let bar = crate::progress::bar(runs.len(), what);
+        let bar = crate::kernel::progress::bar(runs.len(), what);
         let samples = runs
             .par_iter()
             .map(|run| {

@@ -1,12 +1,12 @@
 //! What the study is judged against: the plan's goals, and each target
 //! with the figure measured for it.
 
-use anyhow::{Result, bail};
 use serde::{Deserialize, Serialize};
 
-use crate::sensor_study::SensorStudy;
+use crate::field::sensor_study::SensorStudy;
 
-use super::{Metrics, Reliability};
+use crate::field::metrics::{Metrics, Reliability};
+use crate::field::plan::Goals;
 
 /// A target of the field diagnosis and what was measured.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -15,98 +15,6 @@ pub struct Target {
     pub goal: String,
     pub measured: String,
     pub met: bool,
-}
-
-/// What the study must reach: data of the plan (its `[goals]` table), each
-/// a bound on a figure it measures. Shares are percent of the runs counted.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct Goals {
-    /// Faults of at least 30 % in the target region whose corner and
-    /// component are named right, at least, %.
-    pub min_located_30: f64,
-    /// Healthy cars of the target region called faulty, at most, %.
-    pub max_false_alarms: f64,
-    /// Healthy cars of the target region flagged unknown, at most, %.
-    pub max_healthy_unknown: f64,
-    /// Expected calibration error of the confidence, at most.
-    pub max_calibration_error: f64,
-    /// Verdicts of confidence 0.9 or more that are right, at least, %.
-    pub min_right_at_090: f64,
-    /// Mean absolute error of the severity, faults of at least 30 %, at
-    /// most, percentage points.
-    pub max_severity_error_30: f64,
-    /// Faults of at least 50 % anywhere called healthy and not unknown, at
-    /// most.
-    pub max_missed_50: usize,
-    /// Injected sensor faults of the kind found least often that are
-    /// reported as sensor faults, at least, %.
-    pub min_sensor_faults_reported: f64,
-    /// Sound recordings the sensor check calls faulty, at most.
-    pub max_sound_flagged: usize,
-    /// Faulty sensors read as a confident suspension fault, at most.
-    pub max_sensor_faults_misread: usize,
-    /// `[reduction, detected]`: faults of this reduction, %, a car's own
-    /// baseline must detect, at least, %.
-    pub baseline_detected: Vec<[f64; 2]>,
-    /// False alarms of the fleet model and a car's baseline together, at
-    /// most, %.
-    pub max_baseline_false_alarms: f64,
-}
-
-impl Default for Goals {
-    fn default() -> Self {
-        Goals {
-            min_located_30: 95.0,
-            max_false_alarms: 2.0,
-            max_healthy_unknown: 10.0,
-            max_calibration_error: 0.05,
-            min_right_at_090: 90.0,
-            max_severity_error_30: 8.0,
-            max_missed_50: 0,
-            min_sensor_faults_reported: 95.0,
-            max_sound_flagged: 0,
-            max_sensor_faults_misread: 0,
-            baseline_detected: vec![[20.0, 80.0], [10.0, 50.0]],
-            max_baseline_false_alarms: 2.0,
-        }
-    }
-}
-
-impl Goals {
-    pub fn check(&self) -> Result<()> {
-        let percents = [
-            ("min_located_30", self.min_located_30),
-            ("max_false_alarms", self.max_false_alarms),
-            ("max_healthy_unknown", self.max_healthy_unknown),
-            ("min_right_at_090", self.min_right_at_090),
-            (
-                "min_sensor_faults_reported",
-                self.min_sensor_faults_reported,
-            ),
-            ("max_baseline_false_alarms", self.max_baseline_false_alarms),
-        ];
-        let detected = self.baseline_detected.iter().flat_map(|[r, d]| {
-            [
-                ("baseline_detected reduction", *r),
-                ("baseline_detected share", *d),
-            ]
-        });
-        for (name, v) in percents.into_iter().chain(detected) {
-            if !(0.0..=100.0).contains(&v) {
-                bail!("goals.{name} = {v} must be a percentage 0-100");
-            }
-        }
-        for (name, v) in [
-            ("max_calibration_error", self.max_calibration_error),
-            ("max_severity_error_30", self.max_severity_error_30),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                bail!("goals.{name} = {v} must be >= 0");
-            }
-        }
-        Ok(())
-    }
 }
 
 /// `>= 95 %` for a goal of 95 and a share measured as 0.95.
@@ -205,7 +113,8 @@ pub(super) fn of(
 /// What the sensor check must reach.
 pub(super) fn of_sensors(s: &SensorStudy, goals: &Goals) -> Vec<Target> {
     let runs: usize = s.injections.iter().map(|i| i.runs).sum();
-    let share = |i: &crate::sensor_study::InjectionResult| i.reported as f64 / i.runs.max(1) as f64;
+    let share =
+        |i: &crate::field::sensor_study::InjectionResult| i.reported as f64 / i.runs.max(1) as f64;
     let worst = s
         .injections
         .iter()
@@ -244,7 +153,7 @@ pub(super) fn of_sensors(s: &SensorStudy, goals: &Goals) -> Vec<Target> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::field::FieldPlan;
+    use crate::field::plan::FieldPlan;
 
     /// Figures exactly at the default goals, which a goal as a percentage
     /// must compare as the share it is.

@@ -1,0 +1,178 @@
+//! A recording of the field study (`field`): the feature space with the
+//! training cloud and every held-out run, each corner's transmissibility
+//! healthy against faulty, the confusion matrix and the report.
+
+use std::path::Path;
+
+use anyhow::Result;
+use nalgebra::DMatrix;
+use rerun::blueprint::Blueprint;
+
+use crate::chart;
+use crate::entities as e;
+use crate::save;
+use diagnostics::field::model::{CORNERS, FieldModel, FieldVerdict, class_names};
+use diagnostics::field::study::FieldRunOutput;
+use diagnostics::kernel::ml::PcaParams;
+use diagnostics::kernel::output::RecordingSummary;
+use diagnostics::kernel::signal::series::TimeSeries;
+use diagnostics::kernel::signal::transmissibility::Curve;
+
+/// One colour per class: grey for healthy, then a hue per corner, light
+/// for the spring, mid for the damper and dark for the tyre.
+fn class_color(class: usize) -> rerun::Rgba32 {
+    const CORNERS: [[[u8; 3]; 3]; 4] = [
+        [[150, 190, 255], [40, 100, 230], [10, 30, 120]],
+        [[255, 190, 130], [230, 110, 10], [130, 50, 0]],
+        [[160, 230, 160], [40, 160, 60], [0, 80, 20]],
+        [[240, 170, 240], [180, 60, 180], [90, 10, 90]],
+    ];
+    let [r, g, b] = match class {
+        0 => [150, 150, 150],
+        c => CORNERS[((c - 1) / 3) % 4][(c - 1) % 3],
+    };
+    rerun::Rgba32::from_rgb(r, g, b)
+}
+
+/// The class of each point by id: its name and colour, which the viewer
+/// shows as a legend and on hover.
+fn class_context() -> rerun::AnnotationContext {
+    let names = class_names();
+    rerun::AnnotationContext::new(
+        names
+            .iter()
+            .enumerate()
+            .map(|(class, name)| (class as u16, name.as_str(), class_color(class))),
+    )
+}
+
+pub fn write(path: &Path, out: &FieldRunOutput, markdown: &str) -> Result<RecordingSummary> {
+    write_with_layout(path, out, markdown, crate::blueprint::field())
+}
+
+/// The field recording laid out by `layout`.
+pub fn write_with_layout(
+    path: &Path,
+    out: &FieldRunOutput,
+    markdown: &str,
+    layout: Blueprint,
+) -> Result<RecordingSummary> {
+    save(path, "suspension_field", Some(layout), |w| {
+        let model = &out.model;
+        let z = DMatrix::from_fn(model.references.len(), model.input_names.len(), |r, c| {
+            model.references[r].inputs[c]
+        });
+        let pca = PcaParams { components: 3 }.fit(&z)?;
+        let point =
+            |m: &DMatrix<f64>, i: usize| [m[(i, 0)] as f32, m[(i, 1)] as f32, m[(i, 2)] as f32];
+        let train = pca.transform(&z);
+        let space = w.entity(e::FIELD_SPACE);
+        w.rec.log_static(space, &class_context())?;
+        let reach = (0..train.nrows())
+            .flat_map(|i| point(&train, i))
+            .fold(0.0f32, |m, v| m.max(v.abs()));
+        let axes = w.entity(e::FIELD_AXES);
+        w.rec.log_static(
+            axes,
+            &rerun::Arrows3D::from_vectors([
+                [reach, 0.0, 0.0],
+                [0.0, reach, 0.0],
+                [0.0, 0.0, reach],
+            ])
+            .with_labels(["principal axis 1", "principal axis 2", "principal axis 3"])
+            .with_colors([rerun::Color::from_rgb(110, 110, 110)]),
+        )?;
+        let path = w.entity(e::FIELD_TRAINING);
+        w.rec.log_static(
+            path,
+            &rerun::Points3D::new((0..train.nrows()).map(|i| point(&train, i)))
+                .with_class_ids(model.references.iter().map(|r| r.class as u16))
+                .with_radii([0.03]),
+        )?;
+        let held: Vec<Vec<f64>> = out
+            .held_out
+            .iter()
+            .map(|s| model.scaled(&s.features, s.speed))
+            .collect();
+        let h = DMatrix::from_fn(held.len(), model.input_names.len(), |r, c| held[r][c]);
+        let scores = pca.transform(&h);
+        for (entity, unknown) in [(e::FIELD_HELD_OUT, false), (e::FIELD_UNKNOWN, true)] {
+            let rows: Vec<usize> = (0..out.judged.len())
+                .filter(|&i| out.judged[i].unknown == unknown)
+                .collect();
+            let path = w.entity(entity);
+            let labels = rows.iter().map(|&i| {
+                let j = &out.judged[i];
+                format!(
+                    "{}: {}",
+                    j.run.id,
+                    if j.right() { "right" } else { "wrong" }
+                )
+            });
+            w.rec.log_static(
+                path,
+                &rerun::Points3D::new(rows.iter().map(|&i| point(&scores, i)))
+                    .with_class_ids(
+                        rows.iter()
+                            .map(|&i| out.judged[i].run.condition.class() as u16),
+                    )
+                    .with_radii([if unknown { 0.09 } else { 0.06 }])
+                    .with_labels(labels)
+                    .with_show_labels(false),
+            )?;
+            w.summary.pca_points += rows.len();
+        }
+        w.summary.pca_points += train.nrows();
+        for corner in 0..CORNERS {
+            let curves: Vec<chart::Curve> = out
+                .examples
+                .iter()
+                .map(|example| chart::Curve {
+                    name: &example.name,
+                    label: &example.label,
+                    frequency: &example.frequency,
+                    magnitude: &example.magnitude[corner],
+                })
+                .collect();
+            w.chart(&e::transmissibility(corner + 1), &curves)?;
+        }
+        let r = &out.report;
+        w.confusion(
+            e::FIELD_CONFUSION_IMAGE,
+            e::FIELD_CONFUSION_TABLE,
+            &r.classes,
+            &r.target.metrics.confusion,
+        )?;
+        w.text(e::FIELD_REPORT, markdown)
+    })
+}
+
+/// A recording of one field diagnosis: the channels, each corner's
+/// transmissibility the verdict was read from (sensor noise included), and
+/// the verdict.
+pub fn write_diagnosis(
+    path: &Path,
+    model: &FieldModel,
+    series: &TimeSeries,
+    (verdict, curves): (&FieldVerdict, &[Curve]),
+) -> Result<RecordingSummary> {
+    save(path, "suspension_field_diagnosis", None, |w| {
+        for name in model.sensors.channels() {
+            w.trace(
+                &format!("{}/{name}", e::DIAGNOSIS),
+                &series.time,
+                series.channel(&name)?,
+            )?;
+        }
+        for (corner, curve) in curves.iter().enumerate() {
+            let measured = chart::Curve {
+                name: "measured",
+                label: "measured, its sensor noise included",
+                frequency: &curve.frequency,
+                magnitude: &curve.magnitude,
+            };
+            w.chart(&e::transmissibility(corner + 1), &[measured])?;
+        }
+        w.text(e::VERDICT, verdict.text())
+    })
+}

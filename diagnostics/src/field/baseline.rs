@@ -1,0 +1,102 @@
+//! A car's own baseline in use: learned from its healthy drives through
+//! the fleet model, and a later drive judged against it. The statistics
+//! are the fleet model's ([`crate::field::model::baseline`]).
+
+use anyhow::{Context, Result, bail};
+
+use crate::field::model::baseline::{BaselineVerdict, CarBaseline, DriveInputs};
+use crate::field::model::{DriveSpeed, FieldModel, FieldVerdict};
+use crate::kernel::signal::series::TimeSeries;
+use crate::kernel::signal::transmissibility::Curve;
+
+/// The fleet model's confidence in a fault at which a drive is refused
+/// for a baseline: such verdicts are right at least nine times in ten.
+pub const REFUSED_AT: f64 = 0.9;
+
+/// One car's baseline from its healthy drives' recordings, each named and
+/// at its speed, and a note for each drive the fleet model called faulty
+/// with less confidence (a car unlike the fleet's is what a baseline is
+/// for). A drive with a sensor fault, one the fleet model calls faulty at
+/// [`REFUSED_AT`] or more, or one beyond the trained speeds is refused by
+/// name: a baseline learns a sound car's healthy signature.
+pub fn learn_car(
+    model: &FieldModel,
+    drives: &[(String, TimeSeries, DriveSpeed)],
+) -> Result<(CarBaseline, Vec<String>)> {
+    let fleet = model.baseline.as_ref().context(
+        "the model has no fleet baseline: a field model fitted by `diagnostics field` has one",
+    )?;
+    let mut inputs = Vec::with_capacity(drives.len());
+    let mut notes = Vec::new();
+    for (name, series, speed) in drives {
+        let (verdict, curves) = model
+            .diagnose_traced(series, *speed, None)
+            .with_context(|| name.clone())?;
+        if let Some(f) = &verdict.sensor_fault {
+            bail!(
+                "{name}: {} ({}); a baseline learns from sound drives",
+                f.channel,
+                f.why
+            );
+        }
+        if speed.low < model.speed_min || speed.high > model.speed_max {
+            bail!(
+                "{name}: its speeds {:.1}-{:.1} m/s are beyond the trained {}-{} m/s",
+                speed.low,
+                speed.high,
+                model.speed_min,
+                model.speed_max
+            );
+        }
+        if !verdict.healthy && !verdict.unknown {
+            let call = format!(
+                "the fleet model calls it {} (confidence {:.2})",
+                verdict.class, verdict.confidence
+            );
+            if verdict.confidence >= REFUSED_AT {
+                bail!("{name}: {call}; a baseline learns from a healthy car");
+            }
+            notes.push(format!("{name}: {call}; learned as this car's healthy"));
+        }
+        let features = model.features.of_curves(&curves)?;
+        inputs.push(DriveInputs::of(model, &features, *speed));
+    }
+    let names: Vec<&String> = drives.iter().map(|(name, _, _)| name).collect();
+    let car = fleet.learn(
+        &inputs,
+        serde_json::json!({
+            "drives": names,
+            "notes": notes,
+            "tool": format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
+        }),
+    )?;
+    Ok((car, notes))
+}
+
+/// What a drive whose field verdict is `verdict` (its spectra `curves`)
+/// says against `car`'s baseline; not judged when a sensor is faulty.
+pub fn against(
+    model: &FieldModel,
+    car: &CarBaseline,
+    verdict: &FieldVerdict,
+    curves: &[Curve],
+) -> Result<BaselineVerdict> {
+    let fleet = model.baseline.as_ref().context(
+        "the model has no fleet baseline: a field model fitted by `diagnostics field` has one",
+    )?;
+    let speed = DriveSpeed {
+        mean: verdict.speed,
+        low: verdict.speed_range[0],
+        high: verdict.speed_range[1],
+    };
+    let features = model.features.of_curves(curves)?;
+    let mut v = fleet.judge(car, &DriveInputs::of(model, &features, speed))?;
+    if let Some(f) = &verdict.sensor_fault {
+        v.changed = false;
+        v.corner = None;
+        v.component = None;
+        v.reduction = 0.0;
+        v.unknown_reason = Some(format!("a sensor is faulty ({})", f.channel));
+    }
+    Ok(v)
+}

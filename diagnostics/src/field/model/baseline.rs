@@ -1,0 +1,653 @@
+//! A car's own baseline, as condition monitoring keeps one for any machine.
+//!
+//! The fleet model must allow for every car of the population, so a 10-20 %
+//! loss hides in the tolerances. A car's own healthy drives say where its
+//! inputs lie; a later drive is judged by how far it moved from there, and
+//! whether the move is one a fault makes.
+//!
+//! All of it is in the field model's scaled inputs, the speed left out:
+//! - the fleet's healthy mean at speed v, a quadratic in ln v;
+//! - a car's offset from it, the mean over its baseline drives;
+//! - a drive's residual, its inputs less the fleet's mean at its speed and
+//!   less its car's offset;
+//! - how each fault moves the inputs per percent (its direction), from the
+//!   fleet's training runs of small and moderate faults;
+//! - how a healthy car's residuals spread from drive to drive (payload,
+//!   road, speed, noise), from calibration cars;
+//! - the statistic: the largest, over the faults, squared projection of
+//!   the residual on a fault's direction, whitened by that spread (the
+//!   generalized likelihood ratio of a fault of unknown size), and its
+//!   threshold, which a given share of healthy calibration drives exceed.
+
+use anyhow::{Context, Result, bail};
+use nalgebra::{DMatrix, DVector};
+use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
+
+use crate::field::model::FieldModel;
+use crate::field::model::condition::{CLASSES, Component, Condition, class_names};
+use crate::field::model::speed::DriveSpeed;
+
+/// How a fleet baseline is fitted.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BaselineParams {
+    /// Healthy drives a car's baseline needs, as its calibration had.
+    pub drives: usize,
+    /// The share of healthy calibration drives the threshold lets through.
+    pub false_alarm_rate: f64,
+    /// Of the spread's covariance, the share moved onto its diagonal: 64
+    /// inputs from a few hundred drives need it to be invertible and to hold
+    /// on cars it was not fitted on.
+    pub shrinkage: f64,
+    /// Faults up to this reduction, percent, give the directions: large
+    /// enough that the car-to-car spread of the training runs averages out,
+    /// small enough that a fault still moves the inputs in proportion.
+    pub direction_max_reduction: f64,
+    /// A drive is judged against its car's baseline only within this factor
+    /// of the baseline drives' speeds: how a car differs from the fleet
+    /// changes with speed, and a few drives say it only where they went.
+    pub speed_margin: f64,
+}
+
+impl Default for BaselineParams {
+    fn default() -> Self {
+        BaselineParams {
+            drives: 5,
+            false_alarm_rate: 0.01,
+            shrinkage: 0.05,
+            direction_max_reduction: 40.0,
+            speed_margin: 1.2,
+        }
+    }
+}
+
+impl BaselineParams {
+    pub fn check(&self) -> Result<()> {
+        if self.drives < 2 {
+            bail!("baseline.fit.drives = {} must be at least 2", self.drives);
+        }
+        if !(self.false_alarm_rate > 0.0 && self.false_alarm_rate < 0.5) {
+            bail!(
+                "baseline.fit.false_alarm_rate = {} must be in (0, 0.5)",
+                self.false_alarm_rate
+            );
+        }
+        if !(self.shrinkage > 0.0 && self.shrinkage <= 1.0) {
+            bail!(
+                "baseline.fit.shrinkage = {} must be in (0, 1]",
+                self.shrinkage
+            );
+        }
+        if !(self.direction_max_reduction > 0.0 && self.direction_max_reduction <= 100.0) {
+            bail!(
+                "baseline.fit.direction_max_reduction = {} % must be in (0, 100]",
+                self.direction_max_reduction
+            );
+        }
+        if !(self.speed_margin.is_finite() && self.speed_margin >= 1.0) {
+            bail!(
+                "baseline.fit.speed_margin = {} must be >= 1",
+                self.speed_margin
+            );
+        }
+        Ok(())
+    }
+}
+
+/// What the fleet knows of every car's baseline; part of a field model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FleetBaseline {
+    pub params: BaselineParams,
+    /// Input by input, the healthy fleet's mean in (1, ln v, ln² v).
+    pub healthy: Vec<[f64; 3]>,
+    /// Fault class by fault class (1, 2, ...), how one percent moves the
+    /// inputs.
+    pub directions: Vec<Vec<f64>>,
+    /// The inverse of the covariance of a healthy drive's residual, row by
+    /// row.
+    pub precision: Vec<f64>,
+    /// Beyond this statistic a drive has changed.
+    pub threshold: f64,
+    /// The healthy calibration drives, and the share beyond the threshold.
+    pub calibration_drives: usize,
+    pub calibration_false_alarms: f64,
+}
+
+/// One car's healthy signature: its own file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CarBaseline {
+    pub schema_version: u32,
+    pub kind: String,
+    /// The fleet baseline it was learned against, by a hash of it: another
+    /// model's inputs are scaled otherwise.
+    pub model: String,
+    /// How many drives it learned from, and the speeds they went at, m/s.
+    pub drives: usize,
+    pub speed_range: [f64; 2],
+    /// Its mean offset from the fleet's healthy mean, input by input.
+    pub offset: Vec<f64>,
+    /// Where it came from, for people.
+    pub provenance: serde_json::Value,
+}
+
+pub const CAR_KIND: &str = "car-baseline";
+const CAR_SCHEMA_VERSION: u32 = 1;
+
+/// What a drive says against its car's baseline.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BaselineVerdict {
+    /// The drive moved from its car's baseline as a fault does, beyond the
+    /// threshold.
+    pub changed: bool,
+    /// The fault whose direction fits the move best, and its size, percent.
+    pub corner: Option<usize>,
+    pub component: Option<Component>,
+    pub reduction: f64,
+    pub statistic: f64,
+    pub threshold: f64,
+    /// The share of healthy calibration drives beyond the threshold.
+    pub false_alarm_rate: f64,
+    /// Why the drive was not judged against the baseline, if it was not.
+    pub unknown_reason: Option<String>,
+    pub drives: usize,
+}
+
+impl BaselineVerdict {
+    pub fn text(&self) -> String {
+        let against = format!("against this car's baseline of {} drives", self.drives);
+        if let Some(why) = &self.unknown_reason {
+            return format!("{against}: not judged, {why}\n");
+        }
+        match (self.changed, self.corner, self.component) {
+            (true, Some(corner), Some(component)) => format!(
+                "{against}: CHANGED, as corner {corner} {} {:.0} % weaker does \
+                 (statistic {:.1} > {:.1}, which {:.1} % of healthy drives exceed)\n",
+                component.name(),
+                self.reduction,
+                self.statistic,
+                self.threshold,
+                100.0 * self.false_alarm_rate
+            ),
+            _ => format!(
+                "{against}: no change (statistic {:.1} <= {:.1})\n",
+                self.statistic, self.threshold
+            ),
+        }
+    }
+}
+
+/// The speed basis of the healthy mean.
+fn basis(speed: f64) -> [f64; 3] {
+    let l = speed.ln();
+    [1.0, l, l * l]
+}
+
+/// A drive: the model's scaled inputs, the speed left out, and its speed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DriveInputs {
+    pub inputs: Vec<f64>,
+    pub speed: DriveSpeed,
+}
+
+impl DriveInputs {
+    pub fn of(model: &FieldModel, features: &[f64], speed: DriveSpeed) -> Self {
+        let mut inputs = model.scaled(features, speed.mean);
+        inputs.pop();
+        DriveInputs { inputs, speed }
+    }
+}
+
+impl FleetBaseline {
+    /// From the fleet's `training` runs (the healthy mean and the fault
+    /// directions) and `calibration` cars' healthy drives (the spread and
+    /// the threshold): each drive in turn is judged against the baseline of
+    /// the car's first `drives` others.
+    pub fn fit(
+        training: &[(DriveInputs, Condition)],
+        calibration: &[Vec<DriveInputs>],
+        params: &BaselineParams,
+    ) -> Result<Self> {
+        params.check()?;
+        let n = training.first().context("no training runs")?.0.inputs.len();
+        let healthy: Vec<&DriveInputs> = training
+            .iter()
+            .filter(|(_, c)| c.is_healthy())
+            .map(|(d, _)| d)
+            .collect();
+        if healthy.len() < 10 {
+            bail!("a fleet baseline needs at least 10 healthy training runs");
+        }
+        let design = DMatrix::from_fn(healthy.len(), 3, |i, j| basis(healthy[i].speed.mean)[j]);
+        let targets = DMatrix::from_fn(healthy.len(), n, |i, j| healthy[i].inputs[j]);
+        let coefficients = design
+            .clone()
+            .svd(true, true)
+            .solve(&targets, 1e-12)
+            .map_err(|e| anyhow::anyhow!("the healthy mean cannot be fitted: {e}"))?;
+        let mut fleet = FleetBaseline {
+            params: params.clone(),
+            healthy: (0..n)
+                .map(|j| std::array::from_fn(|k| coefficients[(k, j)]))
+                .collect(),
+            directions: Vec::new(),
+            precision: Vec::new(),
+            threshold: 0.0,
+            calibration_drives: 0,
+            calibration_false_alarms: 0.0,
+        };
+        for class in 1..CLASSES {
+            let mut sum = vec![0.0; n];
+            let mut runs = 0;
+            for (d, c) in training.iter().filter(|(_, c)| {
+                c.class() == class && c.reduction <= params.direction_max_reduction
+            }) {
+                for (j, r) in fleet.off_fleet(d).iter().enumerate() {
+                    sum[j] += r / c.reduction;
+                }
+                runs += 1;
+            }
+            if runs == 0 {
+                bail!(
+                    "no training run of {} at {} % or less gives its direction",
+                    class_names()[class],
+                    params.direction_max_reduction
+                );
+            }
+            fleet
+                .directions
+                .push(sum.iter().map(|v| v / runs as f64).collect());
+        }
+        let residuals: Vec<(Vec<f64>, bool)> = calibration
+            .iter()
+            .filter(|car| car.len() > params.drives)
+            .flat_map(|car| {
+                let fleet = &fleet;
+                (0..car.len()).map(move |i| {
+                    let others: Vec<&DriveInputs> = (0..car.len())
+                        .filter(|&j| j != i)
+                        .take(params.drives)
+                        .map(|j| &car[j])
+                        .collect();
+                    let baseline = fleet.learn_from(&others);
+                    let covered = baseline.covers(car[i].speed, params.speed_margin);
+                    (fleet.residual(&baseline, &car[i]), covered)
+                })
+            })
+            .filter(|(_, covered)| *covered)
+            .collect();
+        if residuals.len() < 2 * n {
+            bail!(
+                "{} calibration drives within their baselines' speeds; a fleet baseline of {n} \
+                 inputs needs at least {}",
+                residuals.len(),
+                2 * n
+            );
+        }
+        let m = residuals.len();
+        let r = DMatrix::from_fn(m, n, |i, j| residuals[i].0[j]);
+        let mut covariance = (r.transpose() * &r) / (m - 1) as f64;
+        for i in 0..n {
+            for j in 0..n {
+                if i != j {
+                    covariance[(i, j)] *= 1.0 - params.shrinkage;
+                }
+            }
+        }
+        let precision = covariance
+            .cholesky()
+            .context("the calibration drives' spread is singular")?
+            .inverse();
+        fleet.precision = precision.iter().copied().collect();
+        // Column-major and symmetric: row by row is the same.
+        let mut statistics: Vec<f64> = residuals
+            .iter()
+            .map(|(r, _)| fleet.best_fault(r).0)
+            .collect();
+        statistics.sort_by(f64::total_cmp);
+        // The largest value that no more than the given share exceed.
+        let exceed = (params.false_alarm_rate * m as f64).floor() as usize;
+        fleet.threshold = statistics[m - 1 - exceed];
+        fleet.calibration_drives = m;
+        fleet.calibration_false_alarms =
+            statistics.iter().filter(|s| **s > fleet.threshold).count() as f64 / m as f64;
+        Ok(fleet)
+    }
+
+    /// A drive's inputs less the fleet's healthy mean at its speed.
+    fn off_fleet(&self, drive: &DriveInputs) -> Vec<f64> {
+        let b = basis(drive.speed.mean);
+        drive
+            .inputs
+            .iter()
+            .zip(&self.healthy)
+            .map(|(x, c)| x - (c[0] * b[0] + c[1] * b[1] + c[2] * b[2]))
+            .collect()
+    }
+
+    /// The baseline of `drives` of one car, without a file's bookkeeping:
+    /// `learn` names the fleet baseline it belongs to, which fitting, still
+    /// building it, has no use for.
+    fn learn_from(&self, drives: &[&DriveInputs]) -> CarBaseline {
+        let n = self.healthy.len();
+        let mut offset = vec![0.0; n];
+        for d in drives {
+            for (o, r) in offset.iter_mut().zip(self.off_fleet(d)) {
+                *o += r / drives.len() as f64;
+            }
+        }
+        let low = drives
+            .iter()
+            .map(|d| d.speed.low)
+            .fold(f64::INFINITY, f64::min);
+        let high = drives.iter().map(|d| d.speed.high).fold(0.0, f64::max);
+        CarBaseline {
+            schema_version: CAR_SCHEMA_VERSION,
+            kind: CAR_KIND.into(),
+            model: String::new(),
+            drives: drives.len(),
+            speed_range: [low, high],
+            offset,
+            provenance: serde_json::Value::Null,
+        }
+    }
+
+    /// `drive` less the fleet's mean and less its car's offset.
+    fn residual(&self, car: &CarBaseline, drive: &DriveInputs) -> Vec<f64> {
+        self.off_fleet(drive)
+            .iter()
+            .zip(&car.offset)
+            .map(|(r, o)| r - o)
+            .collect()
+    }
+
+    /// The statistic of `residual`, the fault class (1, ...) that gives it
+    /// and that fault's size, percent.
+    fn best_fault(&self, residual: &[f64]) -> (f64, usize, f64) {
+        let n = residual.len();
+        let w = DMatrix::from_column_slice(n, n, &self.precision);
+        let r = DVector::from_column_slice(residual);
+        let wr = &w * &r;
+        let mut best = (0.0, 0, 0.0);
+        for (k, d) in self.directions.iter().enumerate() {
+            let d = DVector::from_column_slice(d);
+            let (along, norm) = (d.dot(&wr), d.dot(&(&w * &d)));
+            // A fault weakens a part: only a positive size is one.
+            let statistic = if along > 0.0 {
+                along * along / norm
+            } else {
+                0.0
+            };
+            if statistic > best.0 {
+                best = (statistic, k + 1, along / norm);
+            }
+        }
+        best
+    }
+
+    /// The hash a car's baseline names its fleet baseline by.
+    pub fn id(&self) -> String {
+        let json = serde_json::to_vec(self).expect("a fleet baseline serializes");
+        let digest = Sha256::digest(&json);
+        digest[..8].iter().map(|b| format!("{b:02x}")).collect()
+    }
+
+    /// One car's baseline from its healthy `drives`.
+    pub fn learn(
+        &self,
+        drives: &[DriveInputs],
+        provenance: serde_json::Value,
+    ) -> Result<CarBaseline> {
+        if drives.len() < self.params.drives {
+            bail!(
+                "{} drives given; a car's baseline needs at least {}, as its calibration had",
+                drives.len(),
+                self.params.drives
+            );
+        }
+        let refs: Vec<&DriveInputs> = drives.iter().collect();
+        Ok(CarBaseline {
+            model: self.id(),
+            provenance,
+            ..self.learn_from(&refs)
+        })
+    }
+
+    /// What `drive` says against `car`'s baseline.
+    pub fn judge(&self, car: &CarBaseline, drive: &DriveInputs) -> Result<BaselineVerdict> {
+        if car.model != self.id() {
+            bail!(
+                "the car's baseline was learned with another model ({}; this one is {})",
+                car.model,
+                self.id()
+            );
+        }
+        let (statistic, class, size) = self.best_fault(&self.residual(car, drive));
+        let unknown_reason = (!car.covers(drive.speed, self.params.speed_margin)).then(|| {
+            format!(
+                "its speeds {:.1}-{:.1} m/s are beyond the baseline's {:.1}-{:.1} m/s by more \
+                 than a factor {}",
+                drive.speed.low,
+                drive.speed.high,
+                car.speed_range[0],
+                car.speed_range[1],
+                self.params.speed_margin
+            )
+        });
+        let changed = statistic > self.threshold && unknown_reason.is_none();
+        let fault = Condition::of_class(class, 0.0);
+        Ok(BaselineVerdict {
+            changed,
+            corner: fault.corner.filter(|_| changed),
+            component: fault.component.filter(|_| changed),
+            reduction: if changed { size.clamp(0.0, 100.0) } else { 0.0 },
+            statistic,
+            threshold: self.threshold,
+            false_alarm_rate: self.calibration_false_alarms,
+            unknown_reason,
+            drives: car.drives,
+        })
+    }
+
+    pub fn check(&self, inputs: usize) -> Result<()> {
+        self.params.check()?;
+        if self.healthy.len() != inputs
+            || self.directions.len() != CLASSES - 1
+            || self.directions.iter().any(|d| d.len() != inputs)
+            || self.precision.len() != inputs * inputs
+        {
+            bail!(
+                "baseline: {inputs} inputs need a healthy mean of {inputs}, {} directions of \
+                 {inputs} and a precision of {inputs} x {inputs}",
+                CLASSES - 1
+            );
+        }
+        let numbers = self
+            .healthy
+            .iter()
+            .flatten()
+            .chain(self.directions.iter().flatten())
+            .chain(&self.precision)
+            .chain([&self.threshold]);
+        if numbers.into_iter().any(|x| !x.is_finite()) || self.threshold <= 0.0 {
+            bail!("baseline: a number is not finite, or the threshold is not above 0");
+        }
+        Ok(())
+    }
+}
+
+impl CarBaseline {
+    /// Whether `speed` lies within `margin` of the baseline drives' speeds.
+    fn covers(&self, speed: DriveSpeed, margin: f64) -> bool {
+        speed.low >= self.speed_range[0] / margin && speed.high <= self.speed_range[1] * margin
+    }
+
+    pub fn save(&self, path: &std::path::Path) -> Result<()> {
+        crate::kernel::model_file::save(path, self)
+    }
+
+    pub fn load(path: &std::path::Path) -> Result<Self> {
+        crate::kernel::model_file::load(path)
+    }
+}
+
+impl crate::kernel::model_file::ModelFile for CarBaseline {
+    const SCHEMA_VERSION: u32 = CAR_SCHEMA_VERSION;
+
+    fn check(&self) -> Result<()> {
+        if self.kind != CAR_KIND {
+            bail!("kind is '{}', not '{CAR_KIND}'", self.kind);
+        }
+        let [low, high] = self.speed_range;
+        if self.drives < 2 || !(low > 0.0 && low <= high && high.is_finite()) {
+            bail!("a car's baseline needs 2 drives or more and speeds 0 < low <= high");
+        }
+        if self.offset.iter().any(|x| !x.is_finite()) || self.offset.is_empty() {
+            bail!("its offset holds a number that is not finite");
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+    use rand_distr::{Distribution, Normal};
+
+    /// Twelve inputs: fault class k moves input k - 1 by 0.05 per percent;
+    /// the healthy mean rises with ln v on input 0; cars differ from one
+    /// another by 0.5 on every input (a 10 % fault's move), a car's drives
+    /// by 0.1.
+    struct Fleet {
+        rng: ChaCha8Rng,
+    }
+
+    const N: usize = CLASSES - 1;
+
+    impl Fleet {
+        fn car(&mut self) -> Vec<f64> {
+            let between = Normal::new(0.0, 0.5).unwrap();
+            (0..N).map(|_| between.sample(&mut self.rng)).collect()
+        }
+
+        fn drive(&mut self, car: &[f64], speed: f64, fault: Condition) -> DriveInputs {
+            let within = Normal::new(0.0, 0.1).unwrap();
+            let mut inputs: Vec<f64> = car
+                .iter()
+                .map(|o| o + within.sample(&mut self.rng))
+                .collect();
+            inputs[0] += 0.3 * speed.ln();
+            if !fault.is_healthy() {
+                inputs[fault.class() - 1] += 0.05 * fault.reduction;
+            }
+            DriveInputs {
+                inputs,
+                speed: speed.into(),
+            }
+        }
+
+        fn fitted() -> (Self, FleetBaseline) {
+            let mut fleet = Fleet {
+                rng: ChaCha8Rng::seed_from_u64(7),
+            };
+            let mut training = Vec::new();
+            for i in 0..1300 {
+                let speed = 8.0 + (i % 9) as f64 * 2.0;
+                let condition = match i % 13 {
+                    0 => Condition::HEALTHY,
+                    c => Condition::of_class(c, 10.0 + 10.0 * (i % 4) as f64),
+                };
+                let car = fleet.car();
+                training.push((fleet.drive(&car, speed, condition), condition));
+            }
+            for _ in 0..30 {
+                let car = fleet.car();
+                training.push((
+                    fleet.drive(&car, 12.0, Condition::HEALTHY),
+                    Condition::HEALTHY,
+                ));
+            }
+            let calibration: Vec<Vec<DriveInputs>> = (0..40)
+                .map(|_| {
+                    let car = fleet.car();
+                    (0..8)
+                        .map(|i| fleet.drive(&car, 9.0 + i as f64 * 2.0, Condition::HEALTHY))
+                        .collect()
+                })
+                .collect();
+            let baseline = FleetBaseline::fit(&training, &calibration, &BaselineParams::default());
+            (fleet, baseline.unwrap())
+        }
+    }
+
+    #[test]
+    fn a_small_fault_is_found_against_the_cars_own_baseline_though_cars_differ_as_much() {
+        let (mut fleet, baseline) = Fleet::fitted();
+        baseline.check(N).unwrap();
+        assert!(baseline.calibration_false_alarms <= 0.01);
+        let mut false_alarms = 0;
+        let mut errors = Vec::new();
+        for _ in 0..50 {
+            let car = fleet.car();
+            let drives: Vec<DriveInputs> = (0..5)
+                .map(|i| fleet.drive(&car, 9.0 + 2.5 * i as f64, Condition::HEALTHY))
+                .collect();
+            let own = baseline.learn(&drives, serde_json::Value::Null).unwrap();
+            let healthy = fleet.drive(&car, 15.0, Condition::HEALTHY);
+            false_alarms += baseline.judge(&own, &healthy).unwrap().changed as usize;
+            // 15 %: 0.75 on one input, 1.5 car-to-car spreads.
+            let fault = Condition::fault(3, Component::Damper, 15.0);
+            let v = baseline
+                .judge(&own, &fleet.drive(&car, 15.0, fault))
+                .unwrap();
+            assert!(v.unknown_reason.is_none());
+            if v.changed {
+                assert_eq!((v.corner, v.component), (Some(3), Some(Component::Damper)));
+                errors.push((v.reduction - 15.0).abs());
+            }
+        }
+        assert!(
+            false_alarms <= 2,
+            "{false_alarms} of 50 healthy drives changed"
+        );
+        assert!(errors.len() >= 48, "{} of 50 faults found", errors.len());
+        // A drive's spread, 0.1 on each input, is 2 % of this fault's size.
+        let mae = errors.iter().sum::<f64>() / errors.len() as f64;
+        assert!(mae < 3.0, "the reduction is {mae} points off on average");
+    }
+
+    #[test]
+    fn a_drive_beyond_the_baselines_speeds_is_not_judged_and_another_models_is_refused() {
+        let (mut fleet, baseline) = Fleet::fitted();
+        let car = fleet.car();
+        let drives: Vec<DriveInputs> = (0..5)
+            .map(|_| fleet.drive(&car, 10.0, Condition::HEALTHY))
+            .collect();
+        let e = baseline
+            .learn(&drives[..4], serde_json::Value::Null)
+            .unwrap_err();
+        assert!(e.to_string().contains("needs at least 5"), "{e}");
+        let own = baseline.learn(&drives, serde_json::Value::Null).unwrap();
+        let fault = Condition::fault(1, Component::Tyre, 50.0);
+        let fast = baseline
+            .judge(&own, &fleet.drive(&car, 13.0, fault))
+            .unwrap();
+        assert!(!fast.changed && fast.corner.is_none());
+        let why = fast.unknown_reason.unwrap();
+        assert!(why.contains("beyond the baseline's 10.0-10.0 m/s"), "{why}");
+        let near = baseline
+            .judge(&own, &fleet.drive(&car, 11.5, fault))
+            .unwrap();
+        assert!(near.changed && near.corner == Some(1));
+        let other = FleetBaseline {
+            threshold: baseline.threshold * 1.01,
+            ..baseline.clone()
+        };
+        let e = other.judge(&own, &drives[0]).unwrap_err().to_string();
+        assert!(e.contains("learned with another model"), "{e}");
+    }
+}

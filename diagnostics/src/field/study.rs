@@ -1,0 +1,515 @@
+//! Diagnosis in the field, end to end: a training sweep through the FMU over
+//! a population of cars, random roads, speeds, sensor noise, corners,
+//! components and severities;
+//! the field model fitted on it; and an evaluation on runs it never saw,
+//! held out by road seed, speed, road class and noise level, and on the
+//! paper's roads. What it computes is data, which the report and recording
+//! modules render.
+
+use std::path::Path;
+use std::time::Instant;
+
+use anyhow::Result;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::field::baseline_study;
+use crate::field::baseline_study::{BaselineStudy, CarDrive};
+use crate::field::feedback_study;
+use crate::field::feedback_study::FeedbackStudy;
+use crate::field::jobs::{ExampleRun, evaluation_runs, example_runs, sensor_runs, timed_runs};
+use crate::field::metrics::{Group, Judged, Metrics, Reliability, judge_all};
+use crate::field::model::{Condition, DriveSpeed, FieldModel, Sample, class_names, inputs};
+use crate::field::plan::{FieldPlan, FieldRoad, iso_letter};
+use crate::field::runs::FieldRun;
+use crate::field::sensor_study::SensorStudy;
+use crate::field::simulator::{Simulated, Simulator};
+use crate::field::targets::{self, Target};
+use crate::kernel::signal::transmissibility::Curve;
+
+/// What the run cost, s.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Cost {
+    pub runs: usize,
+    pub simulate_training: f64,
+    pub fit: f64,
+    pub simulate_evaluation: f64,
+    /// The baseline study: its drives simulated, the fleet baseline fitted
+    /// and the cars judged.
+    pub baseline: f64,
+    /// One diagnosis of one recording (features and verdict, from its
+    /// channels), the median over the evaluation runs, ms.
+    pub diagnosis_ms: f64,
+    pub total: f64,
+    pub threads: usize,
+    /// Of a study merged from shards: what the shards cost; the times
+    /// above are then the merge's own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shards: Option<ShardCost>,
+}
+
+/// What a study's shards cost.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ShardCost {
+    pub count: usize,
+    /// Each shard's time simulating its runs, summed, s.
+    pub simulated: f64,
+}
+
+impl Cost {
+    /// One line: what the run cost and where the time went.
+    pub fn summary(&self) -> String {
+        format!(
+            "{} runs on {} threads in {:.0} s (training sweep {:.0} s, fit {:.0} s, \
+             evaluation sweep {:.0} s, baseline study {:.0} s); one diagnosis {:.1} ms (median)",
+            self.runs,
+            self.threads,
+            self.total,
+            self.simulate_training,
+            self.fit,
+            self.simulate_evaluation,
+            self.baseline,
+            self.diagnosis_ms
+        )
+    }
+
+    /// Of a merged study, "; merged from N shards, ..."; else nothing.
+    pub fn merged(&self) -> String {
+        match &self.shards {
+            Some(s) => format!(
+                "; merged from {} shards, which simulated for {:.0} s in all",
+                s.count, s.simulated
+            ),
+            None => String::new(),
+        }
+    }
+}
+
+/// An example of the features: a corner's transmissibility, healthy and
+/// faulty, on one road at one speed.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Example {
+    /// Names its entity in the recording.
+    pub name: String,
+    pub label: String,
+    pub condition: Condition,
+    /// Corner by corner.
+    pub frequency: Vec<f64>,
+    pub magnitude: Vec<Vec<f64>>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FieldReport {
+    pub plan: FieldPlan,
+    pub fmu_guid: String,
+    pub classes: Vec<String>,
+    pub training_runs: usize,
+    pub novelty_radius: f64,
+    pub alarm_threshold: f64,
+    pub speed_range: [f64; 2],
+    /// Every held-out run in the target region.
+    pub target: Group,
+    /// The confidence against the share right, in the target region.
+    pub reliability: Reliability,
+    /// The sensor check on target-region recordings, sound and faulty.
+    pub sensors: SensorStudy,
+    /// Cars judged against their own baseline.
+    pub baseline: BaselineStudy,
+    /// Runs fed back, and what changed.
+    pub feedback: Option<FeedbackStudy>,
+    pub targets: Vec<Target>,
+    /// The runs outside training: a road class or a speed not trained on.
+    pub outside: Group,
+    pub sets: Vec<Group>,
+    pub by_road: Vec<Group>,
+    pub by_speed: Vec<Group>,
+    pub cost: Cost,
+}
+
+/// The field study's products: the model, the report, every judged run,
+/// the training samples and held-out samples (for the feature table), and
+/// examples of the features.
+pub struct FieldRunOutput {
+    pub model: FieldModel,
+    pub report: FieldReport,
+    pub training: (Vec<FieldRun>, Vec<Sample>),
+    pub judged: Vec<Judged>,
+    pub held_out: Vec<Sample>,
+    pub examples: Vec<Example>,
+    /// The baseline study's drives and their samples.
+    pub baseline: (Vec<CarDrive>, Vec<Sample>),
+}
+
+/// The judged runs' figures by `key`, in the order the keys first appear,
+/// each group named by its key.
+fn groups<K: PartialEq + std::fmt::Display>(
+    judged: &[Judged],
+    key: impl Fn(&Judged) -> K,
+) -> Vec<(K, Group)> {
+    let mut keys: Vec<K> = Vec::new();
+    for j in judged {
+        let k = key(j);
+        if !keys.contains(&k) {
+            keys.push(k);
+        }
+    }
+    keys.into_iter()
+        .map(|k| {
+            let members: Vec<&Judged> = judged.iter().filter(|j| key(j) == k).collect();
+            let group = Group {
+                name: k.to_string(),
+                description: String::new(),
+                metrics: Metrics::of(&members),
+            };
+            (k, group)
+        })
+        .collect()
+}
+
+/// Trains and evaluates the field model through the FMU at `fmu_path` as
+/// `plan` says.
+pub fn run(fmu_path: &Path, plan: &FieldPlan) -> Result<FieldRunOutput> {
+    plan.check()?;
+    study(plan, &Simulated::open(fmu_path, plan)?)
+}
+
+/// Trains and evaluates the field model on `simulator`'s recordings of
+/// `plan`'s runs.
+pub fn study(plan: &FieldPlan, simulator: &dyn Simulator) -> Result<FieldRunOutput> {
+    let start = Instant::now();
+    let training_runs = plan.runs(&plan.training, 0);
+    let training = simulator.samples(&training_runs, "training")?;
+    let simulate_training = start.elapsed().as_secs_f64();
+
+    let fit_start = Instant::now();
+    let provenance = serde_json::json!({
+        "fmu_guid": simulator.guid(),
+        "plan": plan,
+        "tool": format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
+    });
+    let mut model = FieldModel::fit(
+        &training,
+        plan.seconds,
+        plan.sensors.clone(),
+        plan.features.clone(),
+        &plan.train,
+        provenance,
+    )?;
+    let fit = fit_start.elapsed().as_secs_f64();
+
+    let eval_start = Instant::now();
+    let runs = evaluation_runs(plan);
+    let held_out = simulator.samples(&runs, "evaluation")?;
+    let simulate_evaluation = eval_start.elapsed().as_secs_f64();
+    let judged = judge_all(&model, runs.iter().zip(&held_out))?;
+    let baseline_start = Instant::now();
+    let baseline_drives = baseline_study::drives(plan);
+    let drive_runs: Vec<FieldRun> = baseline_drives.iter().map(|d| d.run.clone()).collect();
+    let drive_samples = simulator.samples(&drive_runs, "baseline drives")?;
+    let b = &plan.baseline;
+    let fleet = baseline_study::calibrate(&model, &training, &baseline_drives, &drive_samples, b)?;
+    let baseline = baseline_study::evaluate(&model, &fleet, &baseline_drives, &drive_samples, b)?;
+    model.baseline = Some(fleet);
+    let baseline_cost = baseline_start.elapsed().as_secs_f64();
+    let diagnosis_ms = diagnosis_cost(simulator, &model, &runs)?;
+    let sensors = sensor_study(plan, simulator, &model, &runs)?;
+    let examples = examples(plan, simulator)?;
+
+    let sets = groups(&judged, |j| j.run.set.clone())
+        .into_iter()
+        .map(|(name, mut g)| {
+            if let Some(set) = plan.evaluation.iter().find(|s| s.name == name) {
+                g.description = set.description.clone();
+            }
+            g
+        })
+        .collect();
+    let target_samples: Vec<(&FieldRun, &Sample)> = runs
+        .iter()
+        .zip(&held_out)
+        .filter(|(run, _)| plan.target.holds(run))
+        .collect();
+    let in_target: Vec<&Judged> = judged
+        .iter()
+        .filter(|j| plan.target.holds(&j.run))
+        .collect();
+    let feedback = match &plan.feedback {
+        Some(f) => Some(feedback_study::run(
+            plan,
+            f,
+            simulator,
+            &model,
+            &training,
+            &target_samples,
+        )?),
+        None => None,
+    };
+    let feedback_runs = feedback.as_ref().map_or(0, |f| f.runs + f.before.runs);
+    let trained_road = |r: &FieldRoad| plan.training.roads.contains(r);
+    let outside: Vec<&Judged> = judged
+        .iter()
+        .filter(|j| {
+            matches!(j.run.road, FieldRoad::Iso(_))
+                && (!trained_road(&j.run.road)
+                    || j.run.drive().low < model.speed_min
+                    || j.run.drive().high > model.speed_max)
+        })
+        .collect();
+    let t = &plan.target;
+    let target = Group {
+        name: "target region".into(),
+        description: format!(
+            "held-out runs on classes {}, {}-{} m/s, noise up to {} m/s2",
+            t.classes
+                .iter()
+                .map(|c| iso_letter(*c).to_string())
+                .collect::<Vec<_>>()
+                .join(", "),
+            t.speed_min,
+            t.speed_max,
+            t.noise_max
+        ),
+        metrics: Metrics::of(&in_target),
+    };
+    let all: Vec<&Judged> = judged.iter().collect();
+    let reliability = Reliability::of(&in_target);
+    let goals = &plan.goals;
+    let mut targets = targets::of(&target.metrics, &reliability, &Metrics::of(&all), goals);
+    targets.extend(targets::of_sensors(&sensors, goals));
+    targets.extend(baseline.targets(goals));
+    let mut by_speed = groups(&judged, |j| j.run.driven());
+    by_speed.sort_by(|a, b| a.0.order(&b.0));
+    let report = FieldReport {
+        fmu_guid: simulator.guid().to_string(),
+        classes: class_names(),
+        training_runs: training.len(),
+        novelty_radius: model.novelty_radius,
+        alarm_threshold: model.alarm_threshold,
+        speed_range: [model.speed_min, model.speed_max],
+        target,
+        reliability,
+        sensors,
+        baseline,
+        feedback,
+        targets,
+        outside: Group {
+            name: "outside training".into(),
+            description: "random roads of a class or at a speed not trained on".into(),
+            metrics: Metrics::of(&outside),
+        },
+        sets,
+        by_road: groups(&judged, |j| j.run.road)
+            .into_iter()
+            .map(|g| g.1)
+            .collect(),
+        by_speed: by_speed.into_iter().map(|g| g.1).collect(),
+        cost: Cost {
+            runs: training.len() + runs.len() + baseline_drives.len() + feedback_runs,
+            simulate_training,
+            fit,
+            simulate_evaluation,
+            baseline: baseline_cost,
+            diagnosis_ms,
+            total: start.elapsed().as_secs_f64(),
+            threads: rayon::current_num_threads(),
+            shards: None,
+        },
+        plan: plan.clone(),
+    };
+    Ok(FieldRunOutput {
+        model,
+        report,
+        training: (training_runs, training),
+        judged,
+        held_out,
+        examples,
+        baseline: (baseline_drives, drive_samples),
+    })
+}
+
+/// The sensor check on the sensor runs' recordings, each with its run's
+/// sensor noise, as recorded and with each kind of fault.
+fn sensor_study(
+    plan: &FieldPlan,
+    simulator: &dyn Simulator,
+    model: &FieldModel,
+    held_out: &[FieldRun],
+) -> Result<SensorStudy> {
+    let chosen = sensor_runs(plan, held_out);
+    let recordings = chosen
+        .par_iter()
+        .map(|run| {
+            let mut series = simulator.series(run)?;
+            let noisy = run
+                .noise
+                .on_channels(series.channels.iter().map(|(_, x)| x.as_slice()));
+            for ((_, x), noisy) in series.channels.iter_mut().zip(noisy) {
+                *x = noisy;
+            }
+            Ok(series)
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let speeds: Vec<DriveSpeed> = chosen.iter().map(|r| r.drive()).collect();
+    SensorStudy::of(model, &recordings, &speeds)
+}
+
+/// The median time of one diagnosis (features and verdict from the
+/// recording's channels) over the timed runs, ms.
+fn diagnosis_cost(
+    simulator: &dyn Simulator,
+    model: &FieldModel,
+    held_out: &[FieldRun],
+) -> Result<f64> {
+    let mut times = Vec::new();
+    for run in timed_runs(held_out) {
+        let series = simulator.series(run)?;
+        let begin = Instant::now();
+        std::hint::black_box(model.diagnose(&series, run.drive(), Some(&run.noise))?);
+        times.push(begin.elapsed().as_secs_f64() * 1e3);
+    }
+    times.sort_by(f64::total_cmp);
+    Ok(times[times.len() / 2])
+}
+
+/// Each example's transmissibility, corner by corner.
+fn examples(plan: &FieldPlan, simulator: &dyn Simulator) -> Result<Vec<Example>> {
+    example_runs(plan)
+        .into_iter()
+        .map(|ExampleRun { name, label, run }| {
+            let series = simulator.series(&run)?;
+            let channels = plan.sensors.measured(&series, Some(&run.noise))?;
+            let curves: Vec<Curve> = plan.features.curves(&channels, plan.sensors.sample_rate)?;
+            Ok(Example {
+                name,
+                label: format!("{label}, {} at {} m/s", run.road, run.speed),
+                condition: run.condition,
+                frequency: curves[0].frequency.clone(),
+                magnitude: curves.into_iter().map(|c| c.magnitude).collect(),
+            })
+        })
+        .collect()
+}
+
+impl FieldRunOutput {
+    /// The baseline study's drives: the model's inputs, then the car, what
+    /// the drive is for and its condition.
+    pub fn write_drives(&self, path: &Path) -> Result<()> {
+        let (drives, samples) = &self.baseline;
+        crate::kernel::atomic::write_atomically(path, |file| {
+            let mut w = csv::Writer::from_writer(file);
+            let mut header = self.model.input_names.clone();
+            header.extend(
+                [
+                    "car",
+                    "calibration",
+                    "role",
+                    "class",
+                    "reduction",
+                    "road",
+                    "speed",
+                    "speed_low",
+                    "speed_high",
+                    "noise",
+                    "payload",
+                ]
+                .map(String::from),
+            );
+            w.write_record(&header)?;
+            for (d, sample) in drives.iter().zip(samples) {
+                let mut record: Vec<String> = inputs(&sample.features, sample.speed)
+                    .iter()
+                    .map(|v| v.to_string())
+                    .collect();
+                let drive = d.run.drive();
+                record.extend([
+                    d.car.to_string(),
+                    (d.calibration as u8).to_string(),
+                    format!("{:?}", d.role).to_lowercase(),
+                    d.run.condition.class().to_string(),
+                    d.run.condition.reduction.to_string(),
+                    d.run.road.to_string(),
+                    drive.mean.to_string(),
+                    drive.low.to_string(),
+                    drive.high.to_string(),
+                    d.run.noise.rms.to_string(),
+                    d.run.car.payload.to_string(),
+                ]);
+                w.write_record(&record)?;
+            }
+            w.flush()?;
+            Ok(())
+        })
+    }
+
+    /// The feature table: the model's inputs (features, then `ln_speed`),
+    /// the true `class` and `reduction`, where the run comes from (`set`,
+    /// `road`, `speed`, `noise`, `run`), and for a held-out run the model's
+    /// `predicted` class and `unknown` (empty for a training run), so that
+    /// another learner can be trained and tested on the same runs.
+    pub fn write_features(&self, path: &Path) -> Result<()> {
+        let (training_runs, training) = &self.training;
+        crate::kernel::atomic::write_atomically(path, |file| {
+            let mut w = csv::Writer::from_writer(file);
+            let mut header = self.model.input_names.clone();
+            header.extend(
+                [
+                    "class",
+                    "reduction",
+                    "set",
+                    "road",
+                    "speed",
+                    "noise",
+                    "run",
+                    "predicted",
+                    "unknown",
+                    "payload",
+                ]
+                .map(String::from),
+            );
+            for part in ["tyre", "spring", "damper"] {
+                header.extend((1..=4).map(|i| format!("{part}{i}")));
+            }
+            w.write_record(&header)?;
+            let judged = self.judged.iter().map(Some);
+            let rows = training_runs
+                .iter()
+                .zip(training)
+                .zip(std::iter::repeat(None))
+                .chain(
+                    self.judged
+                        .iter()
+                        .map(|j| &j.run)
+                        .zip(&self.held_out)
+                        .zip(judged),
+                );
+            for ((run, sample), judged) in rows {
+                let mut record: Vec<String> = inputs(&sample.features, sample.speed)
+                    .iter()
+                    .map(|v| v.to_string())
+                    .collect();
+                record.push(run.condition.class().to_string());
+                record.push(run.condition.reduction.to_string());
+                record.push(run.set.clone());
+                record.push(run.road.to_string());
+                record.push(run.speed.to_string());
+                record.push(run.noise.rms.to_string());
+                record.push(run.id.clone());
+                match judged {
+                    Some(j) => {
+                        record.push(j.predicted.class().to_string());
+                        record.push((j.unknown as u8).to_string());
+                    }
+                    None => record.extend([String::new(), String::new()]),
+                }
+                let car = &run.car;
+                record.push(car.payload.to_string());
+                for part in [car.tyre, car.spring, car.damper] {
+                    record.extend(part.iter().map(|v| v.to_string()));
+                }
+                w.write_record(&record)?;
+            }
+            w.flush()?;
+            Ok(())
+        })
+    }
+}
