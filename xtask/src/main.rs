@@ -13,6 +13,7 @@
 //! - `screenshot`: `docs/viewer-*.png`, each tab of the paper, field and
 //!   tool-chain recordings in the web viewer, in headless Chromium, and
 //!   `docs/screenshots.json`, what they show;
+//! - `book`: the book of `docs/` into `target/book`, its links checked;
 //! - `layout`: every crate's import circles and its functions over 80
 //!   lines (see `layout.rs`);
 //! - `test`: format and lint checks, bundle, then every test: Rust
@@ -450,6 +451,33 @@ fn layout(edges: bool) -> Result<(), String> {
     }
 }
 
+/// The book of `docs/` into `target/book` by mdBook, with
+/// mdbook-linkcheck as a second backend: a link to a missing page, file or
+/// heading fails the build. Both are installed by `.ci/setup`.
+fn book() -> Result<(), String> {
+    let mdbook = tool("mdbook")?;
+    run(Command::new(mdbook)
+        .arg("build")
+        .arg(root().join("docs"))
+        .env("PATH", tool_path()))
+}
+
+/// `~/.cargo/bin`, where `cargo install` puts a tool, before `PATH`.
+fn tool_path() -> std::ffi::OsString {
+    let home = std::env::var_os("HOME").map(PathBuf::from).unwrap_or_default();
+    let mut paths = vec![home.join(".cargo/bin")];
+    paths.extend(std::env::split_paths(&std::env::var_os("PATH").unwrap_or_default()));
+    std::env::join_paths(paths).unwrap_or_default()
+}
+
+/// A program on [`tool_path`].
+fn tool(name: &str) -> Result<PathBuf, String> {
+    std::env::split_paths(&tool_path())
+        .map(|dir| dir.join(name))
+        .find(|p| p.exists())
+        .ok_or_else(|| format!("{name} is missing: run `bash .ci/setup` first"))
+}
+
 fn test() -> Result<(), String> {
     run(cargo().args(["fmt", "--all", "--check"]))?;
     run(cargo().args([
@@ -461,6 +489,7 @@ fn test() -> Result<(), String> {
         "-D",
         "warnings",
     ]))?;
+    book()?;
     let fmu = bundle()?;
     run(cargo()
         .args(["test", "--workspace"])
@@ -498,9 +527,10 @@ fn main() -> ExitCode {
         "screenshot" => screenshot(),
         "toolchain" => toolchain(),
         "layout" => layout(std::env::args().nth(2).as_deref() == Some("--edges")),
+        "book" => book(),
         "test" => test(),
         _ => Err(
-            "usage: cargo xtask <bundle | field | layout | model-description | paper | screenshot | test | toolchain>"
+            "usage: cargo xtask <book | bundle | field | layout | model-description | paper | screenshot | test | toolchain>"
                 .into(),
         ),
     };
@@ -545,6 +575,24 @@ mod tests {
             let circles = layout::circles(&graph);
             assert!(circles.is_empty(), "{}: {circles:#?}", file.display());
         }
+    }
+
+    #[test]
+    fn the_library_builds_and_tests_without_rerun() {
+        let tree = Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
+            .args(["tree", "--package", "diagnostics", "--edges", "normal,build,dev"])
+            .args(["--prefix", "none", "--format", "{p}"])
+            .current_dir(root())
+            .output()
+            .unwrap();
+        assert!(tree.status.success(), "{}", String::from_utf8_lossy(&tree.stderr));
+        let tree = String::from_utf8(tree.stdout).unwrap();
+        assert!(tree.lines().any(|l| l.starts_with("nalgebra ")), "{tree}");
+        let rerun: Vec<&str> = tree.lines().filter(|l| l.starts_with("re")).collect();
+        assert!(
+            !rerun.iter().any(|l| l.starts_with("rerun ") || l.starts_with("re_")),
+            "{rerun:?}"
+        );
     }
 
     /// A crate of `files` (name, text), its circles.
