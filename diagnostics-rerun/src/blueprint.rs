@@ -60,6 +60,22 @@ fn training_traces(scenario: &Scenario) -> ContainerLike {
 
 /// The tabs of [`PAPER_TABS`], in order.
 fn paper_tabs(scenario: &Scenario) -> Vec<ContainerLike> {
+    let [t, c, l, h, r] = PAPER_TABS;
+    vec![
+        Grid::new(paper_traces(scenario))
+            .with_grid_columns(3)
+            .with_name(t)
+            .into(),
+        paper_clusters().with_name(c).into(),
+        paper_training().with_name(l).into(),
+        Grid::new(paper_health(scenario)).with_name(h).into(),
+        paper_tables().with_name(r).into(),
+    ]
+}
+
+/// The training runs' traces, then each road's test runs and the road
+/// under them.
+fn paper_traces(scenario: &Scenario) -> Vec<ContainerLike> {
     let channel = &scenario.channel;
     let mut traces: Vec<ContainerLike> = vec![training_traces(scenario)];
     let tests = scenario.test_runs();
@@ -85,9 +101,14 @@ fn paper_tabs(scenario: &Scenario) -> Vec<ContainerLike> {
                 .into(),
         );
     }
+    traces
+}
 
+/// The clusters with their outlier radii, the test sets among them, and
+/// PCA 1-3.
+fn paper_clusters() -> Horizontal {
     let pca = |leaf: &str| format!("+ {}/{leaf}", e::PCA_2D);
-    let clusters = Horizontal::new([
+    Horizontal::new([
         Spatial2DView::new("clusters of the training windows (PCA 1-2), outlier radii")
             .with_origin(e::PCA_2D)
             .with_contents([
@@ -100,9 +121,12 @@ fn paper_tabs(scenario: &Scenario) -> Vec<ContainerLike> {
             .with_origin(e::PCA_2D)
             .into(),
         Spatial3DView::new("PCA 1-3").with_origin(e::PCA_3D).into(),
-    ]);
+    ])
+}
 
-    let training = Grid::new([
+/// The network's training and its hold-out confusion matrix.
+fn paper_training() -> Grid {
+    Grid::new([
         BarChartView::new("loss by L-BFGS iteration")
             .with_origin(e::LOSS_CHART)
             .into(),
@@ -115,8 +139,11 @@ fn paper_tabs(scenario: &Scenario) -> Vec<ContainerLike> {
         TextDocumentView::new("hold-out confusion matrix")
             .with_origin(e::CONFUSION_TABLE)
             .into(),
-    ]);
+    ])
+}
 
+/// The driver's A(8) by reduction on each road, and the exposure table.
+fn paper_health(scenario: &Scenario) -> Vec<ContainerLike> {
     let mut health: Vec<ContainerLike> = scenario
         .exposure
         .roads
@@ -135,8 +162,12 @@ fn paper_tabs(scenario: &Scenario) -> Vec<ContainerLike> {
             .with_origin(e::EXPOSURE_TABLE)
             .into(),
     );
+    health
+}
 
-    let tables = Tabs::new([
+/// Tables 3-5, the feedback and the whole report.
+fn paper_tables() -> Tabs {
+    Tabs::new([
         TextDocumentView::new("Table 3")
             .with_origin(e::TABLE3)
             .into(),
@@ -152,16 +183,7 @@ fn paper_tabs(scenario: &Scenario) -> Vec<ContainerLike> {
         TextDocumentView::new("report")
             .with_origin(e::REPORT)
             .into(),
-    ]);
-
-    let [t, c, l, h, r] = PAPER_TABS;
-    vec![
-        Grid::new(traces).with_grid_columns(3).with_name(t).into(),
-        clusters.with_name(c).into(),
-        training.with_name(l).into(),
-        Grid::new(health).with_name(h).into(),
-        tables.with_name(r).into(),
-    ]
+    ])
 }
 
 /// The tabs of the field recording, in order.

@@ -67,7 +67,12 @@ impl Writer {
         let all = points.iter().flatten();
         let (x0, x1) = span(all.clone().map(|p| p[0]));
         let (y0, y1) = span(all.map(|p| p[1]));
-        let (width, height) = ((x1 - x0).max(0.1), (y1 - y0).max(0.1));
+        let frame = Frame {
+            x: (x0, x1),
+            y: (y0, y1),
+            width: (x1 - x0).max(0.1),
+            height: (y1 - y0).max(0.1),
+        };
         for (i, (curve, strip)) in curves.iter().zip(&points).enumerate() {
             let path = self.entity(&format!("{base}/{}", curve.name));
             self.rec.log_static(
@@ -79,11 +84,16 @@ impl Writer {
             )?;
             self.summary.spectrum_samples += strip.len();
         }
+        self.axes(base, &frame)?;
+        self.legend(base, &frame, curves)
+    }
 
-        // Axes along the lower and left edges, a tick at each round value
-        // within the range.
-        let (left, bottom) = (x0 - 0.02 * width, y1 + 0.02 * height);
-        let tick = 0.015 * height.min(width);
+    /// Axes along the lower and left edges of `f`, a tick at each round
+    /// value within the range.
+    fn axes(&mut self, base: &str, f: &Frame) -> Result<()> {
+        let ((x0, x1), (y0, y1)) = (f.x, f.y);
+        let (left, bottom) = (x0 - 0.02 * f.width, y1 + 0.02 * f.height);
+        let tick = 0.015 * f.height.min(f.width);
         let x_ticks: Vec<f64> = FREQUENCY_TICKS
             .into_iter()
             .filter(|f| (x0..=x1).contains(&x_of(*f)))
@@ -124,21 +134,32 @@ impl Writer {
                 .with_colors([grey])
                 .with_radii([Radius::new_ui_points(0.5)]),
         )?;
+        Ok(())
+    }
 
-        // The legend: each curve's name in its colour, stacked above the
-        // curves' upper right, where no curve runs.
-        let gap = 0.06 * height;
-        let row = |i: usize| y0 - (curves.len() - i) as f32 * gap;
+    /// The legend: each curve's name in its colour, stacked above the
+    /// curves' upper right, where no curve runs.
+    fn legend(&mut self, base: &str, f: &Frame, curves: &[Curve]) -> Result<()> {
+        let gap = 0.06 * f.height;
+        let row = |i: usize| f.y.0 - (curves.len() - i) as f32 * gap;
         let legend = self.entity(&format!("{base}/legend"));
         self.rec.log_static(
             legend,
-            &rerun::Points2D::new((0..curves.len()).map(|i| [x1 - 0.2 * width, row(i)]))
+            &rerun::Points2D::new((0..curves.len()).map(|i| [f.x.1 - 0.2 * f.width, row(i)]))
                 .with_labels(curves.iter().map(|c| c.label))
                 .with_colors((0..curves.len()).map(color))
                 .with_radii([Radius::new_ui_points(0.5)]),
         )?;
         Ok(())
     }
+}
+
+/// The range the curves of a chart span, in chart coordinates.
+struct Frame {
+    x: (f32, f32),
+    y: (f32, f32),
+    width: f32,
+    height: f32,
 }
 
 fn color(i: usize) -> Color {

@@ -49,6 +49,46 @@ fn circle(center: [f32; 2], radius: f32) -> Vec<[f32; 2]> {
         .collect()
 }
 
+/// What the PCA views draw of the clusters: each centroid, its id, label
+/// and outlier radius, and each training window's nearest cluster.
+struct Geometry<'a> {
+    centroids: Vec<&'a [f64]>,
+    ids: Vec<u16>,
+    labels: Vec<String>,
+    nearest: Vec<u16>,
+    radii: Vec<f32>,
+}
+
+impl<'a> Geometry<'a> {
+    fn of(model: &'a PaperModel, training: &Windows) -> Self {
+        let centroids: Vec<&[f64]> = model
+            .clusters
+            .iter()
+            .map(|c| c.centroid.as_slice())
+            .collect();
+        let nearest = training
+            .distances
+            .iter()
+            .map(|d| {
+                (0..d.len())
+                    .min_by(|&a, &b| d[a].total_cmp(&d[b]))
+                    .unwrap_or(0) as u16
+            })
+            .collect();
+        Geometry {
+            ids: (0..centroids.len() as u16).collect(),
+            labels: (1..=centroids.len()).map(|k| k.to_string()).collect(),
+            nearest,
+            radii: model
+                .clusters
+                .iter()
+                .map(|c| model.outlier_radius(c) as f32)
+                .collect(),
+            centroids,
+        }
+    }
+}
+
 impl Writer {
     /// The clusters, the training windows (if any) and the diagnosed runs.
     pub(super) fn clusters(
@@ -57,6 +97,27 @@ impl Writer {
         training: &Windows,
         runs: &[Diagnosed],
     ) -> Result<()> {
+        self.cluster_classes(model)?;
+        self.cluster_geometry(model, training)?;
+        let farthest: Vec<Option<Farthest>> = runs.iter().map(|r| farthest(model, r)).collect();
+        let everything: Vec<&[f64]> = training
+            .scores
+            .iter()
+            .chain(runs.iter().flat_map(|r| &r.verdict.windows_analysed.scores))
+            .map(Vec::as_slice)
+            .collect();
+        let labels = [2, 3].map(|dims| labels_in(runs, &farthest, &everything, dims));
+        for (i, run) in runs.iter().enumerate() {
+            let label = [labels[0][i].as_str(), labels[1][i].as_str()];
+            let at = farthest[i].as_ref().map(|f| f.window);
+            self.diagnosed(model, &format!("set{}", i + 1), run, (at, label))?;
+        }
+        Ok(())
+    }
+
+    /// The classes the PCA views colour by: each cluster with its range of
+    /// reductions, a diagnosed window and an outlier.
+    fn cluster_classes(&mut self, model: &PaperModel) -> Result<()> {
         let mut classes: Vec<(u16, String, Rgba32)> = model
             .clusters
             .iter()
@@ -94,104 +155,84 @@ impl Writer {
             ),
         )?;
 
-        let centroids: Vec<&[f64]> = model
-            .clusters
-            .iter()
-            .map(|c| c.centroid.as_slice())
-            .collect();
-        let ids: Vec<u16> = (0..centroids.len() as u16).collect();
-        let labels: Vec<String> = (1..=centroids.len()).map(|k| k.to_string()).collect();
-        let nearest: Vec<u16> = training
-            .distances
-            .iter()
-            .map(|d| {
-                (0..d.len())
-                    .min_by(|&a, &b| d[a].total_cmp(&d[b]))
-                    .unwrap_or(0) as u16
-            })
-            .collect();
-        let radii: Vec<f32> = model
-            .clusters
-            .iter()
-            .map(|c| model.outlier_radius(c) as f32)
-            .collect();
-        let path = |base: &str, leaf: &str| format!("{base}/{leaf}");
+        Ok(())
+    }
 
-        // Training windows below, boundaries above them, centroids on top.
-        let p = self.entity(&path(PCA_2D, PCA_TRAINING));
+    /// The training windows, each coloured by its nearest cluster, the
+    /// clusters' outlier boundaries and their centroids, in 2-D and 3-D.
+    fn cluster_geometry(&mut self, model: &PaperModel, training: &Windows) -> Result<()> {
+        let g = Geometry::of(model, training);
+        self.pca_2d(&g, training)?;
+        self.pca_3d(&g, training)?;
+        self.summary.pca_points += 2 * (training.scores.len() + g.centroids.len());
+        Ok(())
+    }
+
+    /// Training windows below, boundaries above them, centroids on top.
+    fn pca_2d(&mut self, g: &Geometry, training: &Windows) -> Result<()> {
+        let p = self.entity(&format!("{PCA_2D}/{PCA_TRAINING}"));
         self.rec.log_static(
             p,
             &rerun::Points2D::new(training.scores.iter().map(|p| point2(p)))
-                .with_class_ids(nearest.iter().copied())
+                .with_class_ids(g.nearest.iter().copied())
                 .with_radii([Radius::new_ui_points(WINDOW)])
                 .with_draw_order(1.0)
                 .with_show_labels(false),
         )?;
-        let p = self.entity(&path(PCA_2D, PCA_BOUNDARIES));
+        let p = self.entity(&format!("{PCA_2D}/{PCA_BOUNDARIES}"));
         self.rec.log_static(
             p,
             &rerun::LineStrips2D::new(
-                centroids
+                g.centroids
                     .iter()
-                    .zip(&radii)
+                    .zip(&g.radii)
                     .map(|(c, r)| circle(point2(c), *r)),
             )
-            .with_class_ids(ids.clone())
+            .with_class_ids(g.ids.clone())
             .with_radii([Radius::new_ui_points(1.0)])
             .with_draw_order(2.0)
             .with_show_labels(false),
         )?;
-        let p = self.entity(&path(PCA_2D, PCA_CENTROIDS));
+        let p = self.entity(&format!("{PCA_2D}/{PCA_CENTROIDS}"));
         self.rec.log_static(
             p,
-            &rerun::Points2D::new(centroids.iter().map(|c| point2(c)))
-                .with_class_ids(ids.clone())
-                .with_labels(labels.clone())
+            &rerun::Points2D::new(g.centroids.iter().map(|c| point2(c)))
+                .with_class_ids(g.ids.clone())
+                .with_labels(g.labels.clone())
                 .with_radii([Radius::new_ui_points(CENTROID)])
                 .with_draw_order(4.0),
         )?;
-        let p = self.entity(&path(PCA_3D, PCA_TRAINING));
+        Ok(())
+    }
+
+    fn pca_3d(&mut self, g: &Geometry, training: &Windows) -> Result<()> {
+        let p = self.entity(&format!("{PCA_3D}/{PCA_TRAINING}"));
         self.rec.log_static(
             p,
             &rerun::Points3D::new(training.scores.iter().map(|p| point3(p)))
-                .with_class_ids(nearest.iter().copied())
+                .with_class_ids(g.nearest.iter().copied())
                 .with_radii([Radius::new_ui_points(WINDOW)])
                 .with_show_labels(false),
         )?;
-        let p = self.entity(&path(PCA_3D, PCA_CENTROIDS));
+        let p = self.entity(&format!("{PCA_3D}/{PCA_CENTROIDS}"));
         self.rec.log_static(
             p,
-            &rerun::Points3D::new(centroids.iter().map(|c| point3(c)))
-                .with_class_ids(ids.clone())
-                .with_labels(labels)
+            &rerun::Points3D::new(g.centroids.iter().map(|c| point3(c)))
+                .with_class_ids(g.ids.clone())
+                .with_labels(g.labels.clone())
                 .with_radii([Radius::new_ui_points(CENTROID)]),
         )?;
-        let p = self.entity(&path(PCA_3D, PCA_BOUNDARIES));
+        let p = self.entity(&format!("{PCA_3D}/{PCA_BOUNDARIES}"));
         self.rec.log_static(
             p,
             &rerun::Ellipsoids3D::from_centers_and_radii(
-                centroids.iter().map(|c| point3(c)),
-                radii.iter().copied(),
+                g.centroids.iter().map(|c| point3(c)),
+                g.radii.iter().copied(),
             )
-            .with_class_ids(ids)
+            .with_class_ids(g.ids.clone())
             .with_fill_mode(rerun::FillMode::MajorWireframe)
             .with_show_labels(false),
         )?;
-        self.summary.pca_points += 2 * (training.scores.len() + centroids.len());
-
-        let farthest: Vec<Option<Farthest>> = runs.iter().map(|r| farthest(model, r)).collect();
-        let everything: Vec<&[f64]> = training
-            .scores
-            .iter()
-            .chain(runs.iter().flat_map(|r| &r.verdict.windows_analysed.scores))
-            .map(Vec::as_slice)
-            .collect();
-        let labels = [2, 3].map(|dims| labels_in(runs, &farthest, &everything, dims));
-        for (i, run) in runs.iter().enumerate() {
-            let label = [labels[0][i].as_str(), labels[1][i].as_str()];
-            let at = farthest[i].as_ref().map(|f| f.window);
-            self.diagnosed(model, &format!("set{}", i + 1), run, (at, label))?;
-        }
         Ok(())
     }
 

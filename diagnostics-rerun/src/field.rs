@@ -10,7 +10,7 @@ use rerun::blueprint::Blueprint;
 
 use crate::chart;
 use crate::entities as e;
-use crate::save;
+use crate::{Writer, save};
 use diagnostics::field::model::{CORNERS, FieldModel, FieldVerdict, class_names};
 use diagnostics::field::study::FieldRunOutput;
 use diagnostics::kernel::ml::PcaParams;
@@ -58,71 +58,7 @@ pub fn write_with_layout(
     layout: Blueprint,
 ) -> Result<RecordingSummary> {
     save(path, "suspension_field", Some(layout), |w| {
-        let model = &out.model;
-        let z = DMatrix::from_fn(model.references.len(), model.input_names.len(), |r, c| {
-            model.references[r].inputs[c]
-        });
-        let pca = PcaParams { components: 3 }.fit(&z)?;
-        let point =
-            |m: &DMatrix<f64>, i: usize| [m[(i, 0)] as f32, m[(i, 1)] as f32, m[(i, 2)] as f32];
-        let train = pca.transform(&z);
-        let space = w.entity(e::FIELD_SPACE);
-        w.rec.log_static(space, &class_context())?;
-        let reach = (0..train.nrows())
-            .flat_map(|i| point(&train, i))
-            .fold(0.0f32, |m, v| m.max(v.abs()));
-        let axes = w.entity(e::FIELD_AXES);
-        w.rec.log_static(
-            axes,
-            &rerun::Arrows3D::from_vectors([
-                [reach, 0.0, 0.0],
-                [0.0, reach, 0.0],
-                [0.0, 0.0, reach],
-            ])
-            .with_labels(["principal axis 1", "principal axis 2", "principal axis 3"])
-            .with_colors([rerun::Color::from_rgb(110, 110, 110)]),
-        )?;
-        let path = w.entity(e::FIELD_TRAINING);
-        w.rec.log_static(
-            path,
-            &rerun::Points3D::new((0..train.nrows()).map(|i| point(&train, i)))
-                .with_class_ids(model.references.iter().map(|r| r.class as u16))
-                .with_radii([0.03]),
-        )?;
-        let held: Vec<Vec<f64>> = out
-            .held_out
-            .iter()
-            .map(|s| model.scaled(&s.features, s.speed))
-            .collect();
-        let h = DMatrix::from_fn(held.len(), model.input_names.len(), |r, c| held[r][c]);
-        let scores = pca.transform(&h);
-        for (entity, unknown) in [(e::FIELD_HELD_OUT, false), (e::FIELD_UNKNOWN, true)] {
-            let rows: Vec<usize> = (0..out.judged.len())
-                .filter(|&i| out.judged[i].unknown == unknown)
-                .collect();
-            let path = w.entity(entity);
-            let labels = rows.iter().map(|&i| {
-                let j = &out.judged[i];
-                format!(
-                    "{}: {}",
-                    j.run.id,
-                    if j.right() { "right" } else { "wrong" }
-                )
-            });
-            w.rec.log_static(
-                path,
-                &rerun::Points3D::new(rows.iter().map(|&i| point(&scores, i)))
-                    .with_class_ids(
-                        rows.iter()
-                            .map(|&i| out.judged[i].run.condition.class() as u16),
-                    )
-                    .with_radii([if unknown { 0.09 } else { 0.06 }])
-                    .with_labels(labels)
-                    .with_show_labels(false),
-            )?;
-            w.summary.pca_points += rows.len();
-        }
-        w.summary.pca_points += train.nrows();
+        w.feature_space(out)?;
         for corner in 0..CORNERS {
             let curves: Vec<chart::Curve> = out
                 .examples
@@ -145,6 +81,88 @@ pub fn write_with_layout(
         )?;
         w.text(e::FIELD_REPORT, markdown)
     })
+}
+
+/// A row of scores as a point of the 3-D feature space.
+fn point(m: &DMatrix<f64>, i: usize) -> [f32; 3] {
+    [m[(i, 0)] as f32, m[(i, 1)] as f32, m[(i, 2)] as f32]
+}
+
+impl Writer {
+    /// The model's scaled inputs on their first three principal axes: the
+    /// training runs, and the held-out runs, known and unknown.
+    fn feature_space(&mut self, out: &FieldRunOutput) -> Result<()> {
+        let model = &out.model;
+        let z = DMatrix::from_fn(model.references.len(), model.input_names.len(), |r, c| {
+            model.references[r].inputs[c]
+        });
+        let pca = PcaParams { components: 3 }.fit(&z)?;
+        let train = pca.transform(&z);
+        let space = self.entity(e::FIELD_SPACE);
+        self.rec.log_static(space, &class_context())?;
+        let reach = (0..train.nrows())
+            .flat_map(|i| point(&train, i))
+            .fold(0.0f32, |m, v| m.max(v.abs()));
+        let axes = self.entity(e::FIELD_AXES);
+        self.rec.log_static(
+            axes,
+            &rerun::Arrows3D::from_vectors([
+                [reach, 0.0, 0.0],
+                [0.0, reach, 0.0],
+                [0.0, 0.0, reach],
+            ])
+            .with_labels(["principal axis 1", "principal axis 2", "principal axis 3"])
+            .with_colors([rerun::Color::from_rgb(110, 110, 110)]),
+        )?;
+        let path = self.entity(e::FIELD_TRAINING);
+        self.rec.log_static(
+            path,
+            &rerun::Points3D::new((0..train.nrows()).map(|i| point(&train, i)))
+                .with_class_ids(model.references.iter().map(|r| r.class as u16))
+                .with_radii([0.03]),
+        )?;
+        let held: Vec<Vec<f64>> = out
+            .held_out
+            .iter()
+            .map(|s| model.scaled(&s.features, s.speed))
+            .collect();
+        let h = DMatrix::from_fn(held.len(), model.input_names.len(), |r, c| held[r][c]);
+        self.held_out(out, &pca.transform(&h))?;
+        self.summary.pca_points += train.nrows();
+        Ok(())
+    }
+
+    /// The held-out runs at their `scores`, the known ones and the unknown
+    /// ones apart, each labelled right or wrong.
+    fn held_out(&mut self, out: &FieldRunOutput, scores: &DMatrix<f64>) -> Result<()> {
+        for (entity, unknown) in [(e::FIELD_HELD_OUT, false), (e::FIELD_UNKNOWN, true)] {
+            let rows: Vec<usize> = (0..out.judged.len())
+                .filter(|&i| out.judged[i].unknown == unknown)
+                .collect();
+            let path = self.entity(entity);
+            let labels = rows.iter().map(|&i| {
+                let j = &out.judged[i];
+                format!(
+                    "{}: {}",
+                    j.run.id,
+                    if j.right() { "right" } else { "wrong" }
+                )
+            });
+            self.rec.log_static(
+                path,
+                &rerun::Points3D::new(rows.iter().map(|&i| point(scores, i)))
+                    .with_class_ids(
+                        rows.iter()
+                            .map(|&i| out.judged[i].run.condition.class() as u16),
+                    )
+                    .with_radii([if unknown { 0.09 } else { 0.06 }])
+                    .with_labels(labels)
+                    .with_show_labels(false),
+            )?;
+            self.summary.pca_points += rows.len();
+        }
+        Ok(())
+    }
 }
 
 /// A recording of one field diagnosis: the channels, each corner's

@@ -464,9 +464,13 @@ fn book() -> Result<(), String> {
 
 /// `~/.cargo/bin`, where `cargo install` puts a tool, before `PATH`.
 fn tool_path() -> std::ffi::OsString {
-    let home = std::env::var_os("HOME").map(PathBuf::from).unwrap_or_default();
+    let home = std::env::var_os("HOME")
+        .map(PathBuf::from)
+        .unwrap_or_default();
     let mut paths = vec![home.join(".cargo/bin")];
-    paths.extend(std::env::split_paths(&std::env::var_os("PATH").unwrap_or_default()));
+    paths.extend(std::env::split_paths(
+        &std::env::var_os("PATH").unwrap_or_default(),
+    ));
     std::env::join_paths(paths).unwrap_or_default()
 }
 
@@ -580,19 +584,61 @@ mod tests {
     #[test]
     fn the_library_builds_and_tests_without_rerun() {
         let tree = Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
-            .args(["tree", "--package", "diagnostics", "--edges", "normal,build,dev"])
+            .args([
+                "tree",
+                "--package",
+                "diagnostics",
+                "--edges",
+                "normal,build,dev",
+            ])
             .args(["--prefix", "none", "--format", "{p}"])
             .current_dir(root())
             .output()
             .unwrap();
-        assert!(tree.status.success(), "{}", String::from_utf8_lossy(&tree.stderr));
+        assert!(
+            tree.status.success(),
+            "{}",
+            String::from_utf8_lossy(&tree.stderr)
+        );
         let tree = String::from_utf8(tree.stdout).unwrap();
         assert!(tree.lines().any(|l| l.starts_with("nalgebra ")), "{tree}");
-        let rerun: Vec<&str> = tree.lines().filter(|l| l.starts_with("re")).collect();
-        assert!(
-            !rerun.iter().any(|l| l.starts_with("rerun ") || l.starts_with("re_")),
-            "{rerun:?}"
+        let rerun: Vec<&str> = tree
+            .lines()
+            .filter(|l| l.starts_with("rerun ") || l.starts_with("re_"))
+            .collect();
+        assert!(rerun.is_empty(), "{rerun:?}");
+    }
+
+    /// Every crate but the FMI glue, whose model-description writers and
+    /// saved-state reader are still longer.
+    #[test]
+    fn no_function_outside_tests_runs_past_80_lines() {
+        for file in crate_roots()
+            .iter()
+            .filter(|f| !f.starts_with(root().join("fmu/fmi2")))
+        {
+            let graph = layout::graph(file).unwrap();
+            let long = layout::long_functions(&graph, 80).unwrap();
+            assert!(long.is_empty(), "{long:#?}");
+        }
+    }
+
+    #[test]
+    fn a_function_is_measured_from_its_signature_to_its_closing_brace() {
+        let dir = tempfile::tempdir().unwrap();
+        let body = |n: usize| "    let _ = 1;\n".repeat(n);
+        let text = format!(
+            "fn short() {{\n{}}}\nstruct S;\nimpl S {{\n    fn long(&self) {{\n{}    }}\n}}\n\
+             #[cfg(test)]\nmod tests {{\n    fn ignored() {{\n{}    }}\n}}\n",
+            body(78),
+            body(79),
+            body(200)
         );
+        std::fs::write(dir.path().join("lib.rs"), text).unwrap();
+        let graph = layout::graph(&dir.path().join("lib.rs")).unwrap();
+        let long = layout::long_functions(&graph, 80).unwrap();
+        assert_eq!(long.len(), 1, "{long:?}");
+        assert!(long[0].ends_with(":83 long (81 lines)"), "{long:?}");
     }
 
     /// A crate of `files` (name, text), its circles.
@@ -621,7 +667,7 @@ mod tests {
 
     #[test]
     fn a_module_may_use_its_parent_but_folders_may_not_circle() {
-        let lib = "mod kernel;\nmod study;\npub struct Root;\n";
+        let lib = "mod kernel;\nmod study;\npub use kernel::signal::S;\npub struct Root;\n";
         let kernel = "pub mod signal;\nuse crate::Root;\n";
         let signal = "use super::super::Root;\npub struct S;\n";
         let study = "mod plan;\nmod run;\n";

@@ -200,8 +200,7 @@ const TRAINED_SPEEDS: [f64; 11] = [5.0, 6.0, 7.0, 8.5, 10.0, 12.0, 14.5, 17.5, 2
 
 impl Default for FieldPlan {
     fn default() -> Self {
-        use FieldRoad::{Iso, Paper};
-        let trained = [Iso(1), Iso(3)];
+        let trained = [FieldRoad::Iso(1), FieldRoad::Iso(3)];
         FieldPlan {
             seconds: 60.0,
             seed: 8608,
@@ -222,72 +221,7 @@ impl Default for FieldPlan {
                 &TRAINED_SPEEDS,
                 &[0.005, 0.02, 0.05],
             ),
-            evaluation: vec![
-                RunSet::new(
-                    "road seeds",
-                    "the trained classes, speeds and noise levels on road seeds not trained on",
-                    &trained,
-                    &[8.5, 14.5, 21.0],
-                    &[0.005, 0.02],
-                ),
-                RunSet::new(
-                    "speeds between",
-                    "speeds between the trained ones",
-                    &trained,
-                    &[7.7, 9.2, 11.0, 13.2, 16.0, 19.2, 23.0],
-                    &[0.005, 0.02],
-                ),
-                RunSet::new(
-                    "speeds beyond",
-                    "speeds below and above the trained 5-30 m/s",
-                    &trained,
-                    &[3.0, 35.0],
-                    &[0.005, 0.02],
-                ),
-                RunSet {
-                    ramps: vec![[8.0, 25.0], [25.0, 8.0], [10.0, 20.0], [20.0, 10.0]],
-                    ..RunSet::new(
-                        "speed changing",
-                        "speeding up and slowing down evenly over the run, on the trained classes",
-                        &trained,
-                        &[],
-                        &[0.005, 0.02],
-                    )
-                },
-                RunSet::new(
-                    "class between",
-                    "class B, between the trained A and C",
-                    &[Iso(2)],
-                    &[10.0, 20.0],
-                    &[0.005, 0.02],
-                ),
-                RunSet::new(
-                    "classes beyond",
-                    "classes D and E, rougher than any trained",
-                    &[Iso(4), Iso(5)],
-                    &[10.0, 20.0],
-                    &[0.005, 0.02],
-                ),
-                RunSet::new(
-                    "noise",
-                    "noise levels not trained on: 0.01 and 0.035 between, 0.1 beyond",
-                    &trained,
-                    &[15.0],
-                    &[0.01, 0.035, 0.1],
-                ),
-                RunSet::new(
-                    "paper roads",
-                    "the paper's 5 mm and 15 mm sines and its +/-1 cm steps",
-                    &[
-                        Paper(Road::Usual),
-                        Paper(Road::HighSine),
-                        Paper(Road::StepUp),
-                        Paper(Road::StepDown),
-                    ],
-                    &[10.0],
-                    &[0.01],
-                ),
-            ],
+            evaluation: evaluation_sets(&trained),
             target: TargetRegion {
                 classes: vec![1, 2, 3],
                 speed_min: 8.0,
@@ -295,24 +229,101 @@ impl Default for FieldPlan {
                 noise_max: 0.02,
             },
             baseline: BaselinePlan::default(),
-            feedback: Some(FeedbackPlan {
-                learn: RunSet::new(
-                    "35 m/s fed back",
-                    "the trained classes at 35 m/s, above the trained speeds",
-                    &trained,
-                    &[35.0],
-                    &[0.005, 0.02],
-                ),
-                test: RunSet::new(
-                    "35 m/s after feedback",
-                    "the trained classes at 35 m/s on other seeds",
-                    &trained,
-                    &[35.0],
-                    &[0.005, 0.02],
-                ),
-            }),
+            feedback: Some(feedback_sets(&trained)),
             goals: Goals::default(),
         }
+    }
+}
+
+/// The default plan's held-out sets: each a way in which a drive may
+/// differ from the trained ones.
+fn evaluation_sets(trained: &[FieldRoad]) -> Vec<RunSet> {
+    use FieldRoad::{Iso, Paper};
+    vec![
+        RunSet::new(
+            "road seeds",
+            "the trained classes, speeds and noise levels on road seeds not trained on",
+            trained,
+            &[8.5, 14.5, 21.0],
+            &[0.005, 0.02],
+        ),
+        RunSet::new(
+            "speeds between",
+            "speeds between the trained ones",
+            trained,
+            &[7.7, 9.2, 11.0, 13.2, 16.0, 19.2, 23.0],
+            &[0.005, 0.02],
+        ),
+        RunSet::new(
+            "speeds beyond",
+            "speeds below and above the trained 5-30 m/s",
+            trained,
+            &[3.0, 35.0],
+            &[0.005, 0.02],
+        ),
+        RunSet {
+            ramps: vec![[8.0, 25.0], [25.0, 8.0], [10.0, 20.0], [20.0, 10.0]],
+            ..RunSet::new(
+                "speed changing",
+                "speeding up and slowing down evenly over the run, on the trained classes",
+                trained,
+                &[],
+                &[0.005, 0.02],
+            )
+        },
+        RunSet::new(
+            "class between",
+            "class B, between the trained A and C",
+            &[Iso(2)],
+            &[10.0, 20.0],
+            &[0.005, 0.02],
+        ),
+        RunSet::new(
+            "classes beyond",
+            "classes D and E, rougher than any trained",
+            &[Iso(4), Iso(5)],
+            &[10.0, 20.0],
+            &[0.005, 0.02],
+        ),
+        RunSet::new(
+            "noise",
+            "noise levels not trained on: 0.01 and 0.035 between, 0.1 beyond",
+            trained,
+            &[15.0],
+            &[0.01, 0.035, 0.1],
+        ),
+        RunSet::new(
+            "paper roads",
+            "the paper's 5 mm and 15 mm sines and its +/-1 cm steps",
+            &[
+                Paper(Road::Usual),
+                Paper(Road::HighSine),
+                Paper(Road::StepUp),
+                Paper(Road::StepDown),
+            ],
+            &[10.0],
+            &[0.01],
+        ),
+    ]
+}
+
+/// The default plan's feedback: a speed above the trained ones.
+fn feedback_sets(trained: &[FieldRoad]) -> FeedbackPlan {
+    FeedbackPlan {
+        learn: RunSet::new(
+            "35 m/s fed back",
+            "the trained classes at 35 m/s, above the trained speeds",
+            trained,
+            &[35.0],
+            &[0.005, 0.02],
+        ),
+        test: RunSet::new(
+            "35 m/s after feedback",
+            "the trained classes at 35 m/s on other seeds",
+            trained,
+            &[35.0],
+            &[0.005, 0.02],
+        ),
     }
 }
 

@@ -14,6 +14,39 @@ use crate::kernel::markdown::{confusion, pct};
 
 pub fn markdown(r: &FieldReport) -> String {
     let mut s = String::new();
+    introduction(&mut s, r);
+    targets(&mut s, r);
+    let _ = writeln!(s, "## Confusion matrix, target region\n");
+    let _ = writeln!(
+        s,
+        "Rows: the true condition; columns: the verdict (unknown or not).\n"
+    );
+    confusion(&mut s, &r.classes, &r.target.metrics.confusion);
+    s.push('\n');
+    let _ = writeln!(s, "## Confidence, target region\n");
+    reliability(&mut s, &r.reliability);
+    let _ = writeln!(s, "## Sensor faults, target region\n");
+    sensors(&mut s, &r.sensors);
+    let _ = writeln!(s, "## Each car's own baseline\n");
+    baseline(&mut s, &r.baseline);
+    if let Some(f) = &r.feedback {
+        let _ = writeln!(s, "## Runs fed back\n");
+        feedback(&mut s, f, &r.target.metrics);
+    }
+    let _ = writeln!(s, "## Detection against severity, target region\n");
+    detection(&mut s, &r.target.metrics);
+    let _ = writeln!(s, "## By held-out set\n");
+    groups(&mut s, &r.sets, true);
+    let _ = writeln!(s, "## By road\n");
+    groups(&mut s, &r.by_road, false);
+    let _ = writeln!(s, "## By speed\n");
+    groups(&mut s, &r.by_speed, false);
+    s
+}
+
+/// What the model reads, what it was trained and tested on, and the
+/// cars it drove.
+fn introduction(s: &mut String, r: &FieldReport) {
     let p = &r.plan;
     let _ = writeln!(s, "# Diagnosis in the field\n");
     let _ = writeln!(
@@ -45,6 +78,12 @@ pub fn markdown(r: &FieldReport) -> String {
         }
     }
     s.push('\n');
+}
+
+/// The targets against what was measured, the runs outside training and
+/// what the study cost.
+fn targets(s: &mut String, r: &FieldReport) {
+    let p = &r.plan;
     let _ = writeln!(s, "## Targets\n");
     let _ = writeln!(s, "Measured on the {}.\n", r.target.description);
     let _ = writeln!(s, "| target | goal | measured | met |\n|---|---|---|---|");
@@ -69,32 +108,6 @@ pub fn markdown(r: &FieldReport) -> String {
         p.seconds,
         r.cost.merged()
     );
-    let _ = writeln!(s, "## Confusion matrix, target region\n");
-    let _ = writeln!(
-        s,
-        "Rows: the true condition; columns: the verdict (unknown or not).\n"
-    );
-    confusion(&mut s, &r.classes, &r.target.metrics.confusion);
-    s.push('\n');
-    let _ = writeln!(s, "## Confidence, target region\n");
-    reliability(&mut s, &r.reliability);
-    let _ = writeln!(s, "## Sensor faults, target region\n");
-    sensors(&mut s, &r.sensors);
-    let _ = writeln!(s, "## Each car's own baseline\n");
-    baseline(&mut s, &r.baseline);
-    if let Some(f) = &r.feedback {
-        let _ = writeln!(s, "## Runs fed back\n");
-        feedback(&mut s, f, &r.target.metrics);
-    }
-    let _ = writeln!(s, "## Detection against severity, target region\n");
-    detection(&mut s, &r.target.metrics);
-    let _ = writeln!(s, "## By held-out set\n");
-    groups(&mut s, &r.sets, true);
-    let _ = writeln!(s, "## By road\n");
-    groups(&mut s, &r.by_road, false);
-    let _ = writeln!(s, "## By speed\n");
-    groups(&mut s, &r.by_speed, false);
-    s
 }
 
 fn detection(s: &mut String, m: &Metrics) {

@@ -216,8 +216,36 @@ pub fn merge(paths: &[PathBuf]) -> Result<(FieldPlan, Recorded)> {
         .iter()
         .map(|f| Shard::read(f))
         .collect::<Result<Vec<_>>>()?;
+    let name = |i: usize| files[i].display().to_string();
+    check_alike(&shards, &name)?;
+    check_each_once(&shards, &name)?;
     let first = &shards[0];
-    let name = |i: usize| files[i].display();
+    let plan = first.plan.clone();
+    plan.check()?;
+    let all = jobs(&plan)?;
+    if all.len() != first.jobs {
+        bail!(
+            "cannot merge: the shards count {} jobs, this program's plan {}",
+            first.jobs,
+            all.len()
+        );
+    }
+    let recorded = Recorded {
+        guid: first.fmu_guid.clone(),
+        cost: ShardCost {
+            count: first.shard.count,
+            simulated: shards.iter().map(|s| s.seconds).sum(),
+        },
+        samples: HashMap::new(),
+        series: HashMap::new(),
+    };
+    Ok((plan, recorded.with_jobs(shards, &all, &name)?))
+}
+
+/// Every shard written by the same program, of the same FMU, plan and
+/// count as the first.
+fn check_alike(shards: &[Shard], name: &dyn Fn(usize) -> String) -> Result<()> {
+    let first = &shards[0];
     for (i, s) in shards.iter().enumerate() {
         let differs = if s.tool != first.tool {
             Some(format!("written by {}, not {}", s.tool, first.tool))
@@ -237,7 +265,12 @@ pub fn merge(paths: &[PathBuf]) -> Result<(FieldPlan, Recorded)> {
             bail!("cannot merge: {} is {why} ({})", name(i), name(0));
         }
     }
-    let count = first.shard.count;
+    Ok(())
+}
+
+/// Each shard of the count given once.
+fn check_each_once(shards: &[Shard], name: &dyn Fn(usize) -> String) -> Result<()> {
+    let count = shards[0].shard.count;
     let mut given: Vec<Option<usize>> = vec![None; count];
     for (i, s) in shards.iter().enumerate() {
         if let Some(j) = given[s.shard.index - 1] {
@@ -260,60 +293,54 @@ pub fn merge(paths: &[PathBuf]) -> Result<(FieldPlan, Recorded)> {
             missing.join(", ")
         );
     }
+    Ok(())
+}
 
-    let plan = first.plan.clone();
-    plan.check()?;
-    let all = jobs(&plan)?;
-    if all.len() != first.jobs {
-        bail!(
-            "cannot merge: the shards count {} jobs, this program's plan {}",
-            first.jobs,
-            all.len()
-        );
-    }
-    let mut recorded = Recorded {
-        guid: first.fmu_guid.clone(),
-        cost: ShardCost {
-            count,
-            simulated: shards.iter().map(|s| s.seconds).sum(),
-        },
-        samples: HashMap::new(),
-        series: HashMap::new(),
-    };
-    let mut seen = vec![false; all.len()];
-    for (i, s) in shards.into_iter().enumerate() {
-        for done in s.done {
-            let job = all.get(done.job).filter(|_| s.shard.holds(done.job));
-            let Some(job) = job.filter(|j| j.run.id == done.id && j.keep == done.kept.keep())
-            else {
-                bail!(
-                    "cannot merge: {} holds job {} ('{}'), not the plan's",
-                    name(i),
-                    done.job,
-                    done.id
-                );
-            };
-            if std::mem::replace(&mut seen[done.job], true) {
-                bail!("cannot merge: {} holds job {} twice", name(i), done.job);
-            }
-            let id = job.run.id.clone();
-            match done.kept {
-                Kept::Features(f) => drop(recorded.samples.insert(id, f)),
-                Kept::Series(s) => drop(recorded.series.insert(id, s)),
+impl Recorded {
+    /// These recordings with the jobs `shards` hold, each of `all` once and
+    /// in the shard it belongs to.
+    fn with_jobs(
+        mut self,
+        shards: Vec<Shard>,
+        all: &[Job],
+        name: &dyn Fn(usize) -> String,
+    ) -> Result<Self> {
+        let count = shards[0].shard.count;
+        let mut seen = vec![false; all.len()];
+        for (i, s) in shards.into_iter().enumerate() {
+            for done in s.done {
+                let job = all.get(done.job).filter(|_| s.shard.holds(done.job));
+                let Some(job) = job.filter(|j| j.run.id == done.id && j.keep == done.kept.keep())
+                else {
+                    bail!(
+                        "cannot merge: {} holds job {} ('{}'), not the plan's",
+                        name(i),
+                        done.job,
+                        done.id
+                    );
+                };
+                if std::mem::replace(&mut seen[done.job], true) {
+                    bail!("cannot merge: {} holds job {} twice", name(i), done.job);
+                }
+                let id = job.run.id.clone();
+                match done.kept {
+                    Kept::Features(f) => drop(self.samples.insert(id, f)),
+                    Kept::Series(s) => drop(self.series.insert(id, s)),
+                }
             }
         }
+        if let Some(k) = seen.iter().position(|s| !s) {
+            let shard = ShardIndex {
+                index: k % count + 1,
+                count,
+            };
+            bail!(
+                "cannot merge: job {k} ('{}') is missing from shard {shard}",
+                all[k].run.id
+            );
+        }
+        Ok(self)
     }
-    if let Some(k) = seen.iter().position(|s| !s) {
-        let shard = ShardIndex {
-            index: k % count + 1,
-            count,
-        };
-        bail!(
-            "cannot merge: job {k} ('{}') is missing from shard {shard}",
-            all[k].run.id
-        );
-    }
-    Ok((plan, recorded))
 }
 
 impl Recorded {

@@ -182,19 +182,7 @@ pub fn study(plan: &FieldPlan, simulator: &dyn Simulator) -> Result<FieldRunOutp
     let simulate_training = start.elapsed().as_secs_f64();
 
     let fit_start = Instant::now();
-    let provenance = serde_json::json!({
-        "fmu_guid": simulator.guid(),
-        "plan": plan,
-        "tool": format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
-    });
-    let mut model = FieldModel::fit(
-        &training,
-        plan.seconds,
-        plan.sensors.clone(),
-        plan.features.clone(),
-        &plan.train,
-        provenance,
-    )?;
+    let mut model = fit(plan, simulator, &training)?;
     let fit = fit_start.elapsed().as_secs_f64();
 
     let eval_start = Instant::now();
@@ -202,6 +190,7 @@ pub fn study(plan: &FieldPlan, simulator: &dyn Simulator) -> Result<FieldRunOutp
     let held_out = simulator.samples(&runs, "evaluation")?;
     let simulate_evaluation = eval_start.elapsed().as_secs_f64();
     let judged = judge_all(&model, runs.iter().zip(&held_out))?;
+
     let baseline_start = Instant::now();
     let baseline_drives = baseline_study::drives(plan);
     let drive_runs: Vec<FieldRun> = baseline_drives.iter().map(|d| d.run.clone()).collect();
@@ -211,52 +200,137 @@ pub fn study(plan: &FieldPlan, simulator: &dyn Simulator) -> Result<FieldRunOutp
     let baseline = baseline_study::evaluate(&model, &fleet, &baseline_drives, &drive_samples, b)?;
     model.baseline = Some(fleet);
     let baseline_cost = baseline_start.elapsed().as_secs_f64();
+
     let diagnosis_ms = diagnosis_cost(simulator, &model, &runs)?;
     let sensors = sensor_study(plan, simulator, &model, &runs)?;
     let examples = examples(plan, simulator)?;
+    let feedback = feedback(plan, simulator, &model, &training, &runs, &held_out)?;
+    let feedback_runs = feedback.as_ref().map_or(0, |f| f.runs + f.before.runs);
+    let cost = Cost {
+        runs: training.len() + runs.len() + baseline_drives.len() + feedback_runs,
+        simulate_training,
+        fit,
+        simulate_evaluation,
+        baseline: baseline_cost,
+        diagnosis_ms,
+        total: start.elapsed().as_secs_f64(),
+        threads: rayon::current_num_threads(),
+        shards: None,
+    };
+    let results = Results {
+        training: training.len(),
+        judged: &judged,
+        sensors,
+        baseline,
+        feedback,
+        cost,
+    };
+    let report = report(plan, simulator.guid(), &model, results);
+    Ok(FieldRunOutput {
+        model,
+        report,
+        training: (training_runs, training),
+        judged,
+        held_out,
+        examples,
+        baseline: (baseline_drives, drive_samples),
+    })
+}
 
-    let sets = groups(&judged, |j| j.run.set.clone())
-        .into_iter()
-        .map(|(name, mut g)| {
-            if let Some(set) = plan.evaluation.iter().find(|s| s.name == name) {
-                g.description = set.description.clone();
-            }
-            g
-        })
-        .collect();
+/// The field model fitted on `training`, with where it came from.
+fn fit(plan: &FieldPlan, simulator: &dyn Simulator, training: &[Sample]) -> Result<FieldModel> {
+    let provenance = serde_json::json!({
+        "fmu_guid": simulator.guid(),
+        "plan": plan,
+        "tool": format!("diagnostics {}", env!("CARGO_PKG_VERSION")),
+    });
+    FieldModel::fit(
+        training,
+        plan.seconds,
+        plan.sensors.clone(),
+        plan.features.clone(),
+        &plan.train,
+        provenance,
+    )
+}
+
+/// The feedback study, if the plan has one, on the target region's
+/// held-out runs.
+fn feedback(
+    plan: &FieldPlan,
+    simulator: &dyn Simulator,
+    model: &FieldModel,
+    training: &[Sample],
+    runs: &[FieldRun],
+    held_out: &[Sample],
+) -> Result<Option<FeedbackStudy>> {
+    let Some(f) = &plan.feedback else {
+        return Ok(None);
+    };
     let target_samples: Vec<(&FieldRun, &Sample)> = runs
         .iter()
-        .zip(&held_out)
+        .zip(held_out)
         .filter(|(run, _)| plan.target.holds(run))
         .collect();
+    feedback_study::run(plan, f, simulator, model, training, &target_samples).map(Some)
+}
+
+/// What the study found, before it is grouped into a report.
+struct Results<'a> {
+    training: usize,
+    judged: &'a [Judged],
+    sensors: SensorStudy,
+    baseline: BaselineStudy,
+    feedback: Option<FeedbackStudy>,
+    cost: Cost,
+}
+
+/// The judged runs grouped (the target region, outside training, by set,
+/// road and speed) and measured against the plan's goals.
+fn report(plan: &FieldPlan, guid: &str, model: &FieldModel, r: Results) -> FieldReport {
+    let judged = r.judged;
     let in_target: Vec<&Judged> = judged
         .iter()
         .filter(|j| plan.target.holds(&j.run))
         .collect();
-    let feedback = match &plan.feedback {
-        Some(f) => Some(feedback_study::run(
-            plan,
-            f,
-            simulator,
-            &model,
-            &training,
-            &target_samples,
-        )?),
-        None => None,
-    };
-    let feedback_runs = feedback.as_ref().map_or(0, |f| f.runs + f.before.runs);
-    let trained_road = |r: &FieldRoad| plan.training.roads.contains(r);
-    let outside: Vec<&Judged> = judged
-        .iter()
-        .filter(|j| {
-            matches!(j.run.road, FieldRoad::Iso(_))
-                && (!trained_road(&j.run.road)
-                    || j.run.drive().low < model.speed_min
-                    || j.run.drive().high > model.speed_max)
-        })
-        .collect();
+    let target = target_group(plan, &in_target);
+    let all: Vec<&Judged> = judged.iter().collect();
+    let reliability = Reliability::of(&in_target);
+    let goals = &plan.goals;
+    let mut targets = targets::of(&target.metrics, &reliability, &Metrics::of(&all), goals);
+    targets.extend(targets::of_sensors(&r.sensors, goals));
+    targets.extend(r.baseline.targets(goals));
+    let mut by_speed = groups(judged, |j| j.run.driven());
+    by_speed.sort_by(|a, b| a.0.order(&b.0));
+    FieldReport {
+        fmu_guid: guid.to_string(),
+        classes: class_names(),
+        training_runs: r.training,
+        novelty_radius: model.novelty_radius,
+        alarm_threshold: model.alarm_threshold,
+        speed_range: [model.speed_min, model.speed_max],
+        target,
+        reliability,
+        sensors: r.sensors,
+        baseline: r.baseline,
+        feedback: r.feedback,
+        targets,
+        outside: outside_group(plan, model, judged),
+        sets: set_groups(plan, judged),
+        by_road: groups(judged, |j| j.run.road)
+            .into_iter()
+            .map(|g| g.1)
+            .collect(),
+        by_speed: by_speed.into_iter().map(|g| g.1).collect(),
+        cost: r.cost,
+        plan: plan.clone(),
+    }
+}
+
+/// The held-out runs of the plan's target region.
+fn target_group(plan: &FieldPlan, in_target: &[&Judged]) -> Group {
     let t = &plan.target;
-    let target = Group {
+    Group {
         name: "target region".into(),
         description: format!(
             "held-out runs on classes {}, {}-{} m/s, noise up to {} m/s2",
@@ -269,62 +343,41 @@ pub fn study(plan: &FieldPlan, simulator: &dyn Simulator) -> Result<FieldRunOutp
             t.speed_max,
             t.noise_max
         ),
-        metrics: Metrics::of(&in_target),
-    };
-    let all: Vec<&Judged> = judged.iter().collect();
-    let reliability = Reliability::of(&in_target);
-    let goals = &plan.goals;
-    let mut targets = targets::of(&target.metrics, &reliability, &Metrics::of(&all), goals);
-    targets.extend(targets::of_sensors(&sensors, goals));
-    targets.extend(baseline.targets(goals));
-    let mut by_speed = groups(&judged, |j| j.run.driven());
-    by_speed.sort_by(|a, b| a.0.order(&b.0));
-    let report = FieldReport {
-        fmu_guid: simulator.guid().to_string(),
-        classes: class_names(),
-        training_runs: training.len(),
-        novelty_radius: model.novelty_radius,
-        alarm_threshold: model.alarm_threshold,
-        speed_range: [model.speed_min, model.speed_max],
-        target,
-        reliability,
-        sensors,
-        baseline,
-        feedback,
-        targets,
-        outside: Group {
-            name: "outside training".into(),
-            description: "random roads of a class or at a speed not trained on".into(),
-            metrics: Metrics::of(&outside),
-        },
-        sets,
-        by_road: groups(&judged, |j| j.run.road)
-            .into_iter()
-            .map(|g| g.1)
-            .collect(),
-        by_speed: by_speed.into_iter().map(|g| g.1).collect(),
-        cost: Cost {
-            runs: training.len() + runs.len() + baseline_drives.len() + feedback_runs,
-            simulate_training,
-            fit,
-            simulate_evaluation,
-            baseline: baseline_cost,
-            diagnosis_ms,
-            total: start.elapsed().as_secs_f64(),
-            threads: rayon::current_num_threads(),
-            shards: None,
-        },
-        plan: plan.clone(),
-    };
-    Ok(FieldRunOutput {
-        model,
-        report,
-        training: (training_runs, training),
-        judged,
-        held_out,
-        examples,
-        baseline: (baseline_drives, drive_samples),
-    })
+        metrics: Metrics::of(in_target),
+    }
+}
+
+/// The random-road runs of a class or at a speed the model was not
+/// trained on.
+fn outside_group(plan: &FieldPlan, model: &FieldModel, judged: &[Judged]) -> Group {
+    let trained_road = |r: &FieldRoad| plan.training.roads.contains(r);
+    let outside: Vec<&Judged> = judged
+        .iter()
+        .filter(|j| {
+            matches!(j.run.road, FieldRoad::Iso(_))
+                && (!trained_road(&j.run.road)
+                    || j.run.drive().low < model.speed_min
+                    || j.run.drive().high > model.speed_max)
+        })
+        .collect();
+    Group {
+        name: "outside training".into(),
+        description: "random roads of a class or at a speed not trained on".into(),
+        metrics: Metrics::of(&outside),
+    }
+}
+
+/// The judged runs of each evaluation set, described as the plan does.
+fn set_groups(plan: &FieldPlan, judged: &[Judged]) -> Vec<Group> {
+    groups(judged, |j| j.run.set.clone())
+        .into_iter()
+        .map(|(name, mut g)| {
+            if let Some(set) = plan.evaluation.iter().find(|s| s.name == name) {
+                g.description = set.description.clone();
+            }
+            g
+        })
+        .collect()
 }
 
 /// The sensor check on the sensor runs' recordings, each with its run's

@@ -129,6 +129,9 @@ pub struct PaperRun {
     pub learned: Option<(PaperModel, Dataset)>,
 }
 
+/// The paper's run end to end through the FMU at `fmu_path`: the sweep,
+/// the model fitted on it, Tables 3-5, the feedback and the driver's
+/// exposure.
 pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result<PaperRun> {
     let fmu = Fmu::open(fmu_path)?;
     let table = LabelTable::default();
@@ -164,27 +167,7 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
     );
     let (model, validation) = fitted?;
     let (test_runs, feedback_measured) = measured?;
-    let mut table4 = Vec::new();
-    let mut table5 = Vec::new();
-    let mut test_verdicts = Vec::new();
-    for (i, (run, measured)) in tests.iter().zip(&test_runs).enumerate() {
-        let verdict = model
-            .diagnose(&measured.signal)
-            .with_context(|| format!("test set {}", run.id))?;
-        table4.push(Table4Row {
-            set: i + 1,
-            road: run.road.label().into(),
-            reduction: run.reduction,
-            judged: Judgement::from(&verdict),
-        });
-        table5.push(Table5Row {
-            set: i + 1,
-            road: run.road.label().into(),
-            reduction: run.reduction,
-            clusters: verdict.clusters.clone(),
-        });
-        test_verdicts.push((run.clone(), measured.clone(), verdict));
-    }
+    let (table4, table5, test_verdicts) = judge_tests(&model, &tests, &test_runs)?;
     // The exposure study does not depend on the model either: it fills
     // the threads the refit's network starts leave idle.
     let (fed_back, exposure) = rayon::join(
@@ -200,27 +183,18 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
         || crate::exposure::study::study(&fmu, &scenario.exposure, scenario),
     );
     let (learned, feedback) = fed_back?.unzip();
-    let exposure = exposure?;
     let report = PaperReport {
         fmu_guid: fmu.guid().to_string(),
         runs: runs.len(),
         windows: dataset.rows.len(),
         explained_variance_ratio: model.pca.explained_variance_ratio.clone(),
-        table3: model
-            .clusters
-            .iter()
-            .enumerate()
-            .map(|(k, c)| Table3Row {
-                cluster: k + 1,
-                stats: c.clone(),
-            })
-            .collect(),
+        table3: table3(&model),
         validation,
         paper_accuracy: PAPER_ACCURACY,
         boundary_margin: model.boundary_margin,
         table4,
         table5,
-        exposure,
+        exposure: exposure?,
         feedback,
     };
     Ok(PaperRun {
@@ -232,6 +206,52 @@ pub fn run(fmu_path: &Path, scenario: &Scenario, params: &TrainParams) -> Result
         tests: test_verdicts,
         learned,
     })
+}
+
+/// Table 3: the clusters in severity order.
+fn table3(model: &PaperModel) -> Vec<Table3Row> {
+    model
+        .clusters
+        .iter()
+        .enumerate()
+        .map(|(k, c)| Table3Row {
+            cluster: k + 1,
+            stats: c.clone(),
+        })
+        .collect()
+}
+
+/// A test set, as measured and as judged.
+type Tested = (Run, Measured, Verdict);
+
+/// Tables 4 and 5: each test set as `model` judges it, and the verdicts.
+fn judge_tests(
+    model: &PaperModel,
+    tests: &[Run],
+    measured: &[Measured],
+) -> Result<(Vec<Table4Row>, Vec<Table5Row>, Vec<Tested>)> {
+    let mut table4 = Vec::new();
+    let mut table5 = Vec::new();
+    let mut verdicts = Vec::new();
+    for (i, (run, measured)) in tests.iter().zip(measured).enumerate() {
+        let verdict = model
+            .diagnose(&measured.signal)
+            .with_context(|| format!("test set {}", run.id))?;
+        table4.push(Table4Row {
+            set: i + 1,
+            road: run.road.label().into(),
+            reduction: run.reduction,
+            judged: Judgement::from(&verdict),
+        });
+        table5.push(Table5Row {
+            set: i + 1,
+            road: run.road.label().into(),
+            reduction: run.reduction,
+            clusters: verdict.clusters.clone(),
+        });
+        verdicts.push((run.clone(), measured.clone(), verdict));
+    }
+    Ok((table4, table5, verdicts))
 }
 
 /// Feeds the scenario's feedback `runs`, as `measured`, back into

@@ -200,6 +200,29 @@ impl DriveInputs {
     }
 }
 
+/// The fleet's healthy mean of each input, a quadratic in ln v, fitted by
+/// least squares on the healthy `training` runs.
+fn healthy_mean(training: &[(DriveInputs, Condition)]) -> Result<Vec<[f64; 3]>> {
+    let n = training.first().context("no training runs")?.0.inputs.len();
+    let healthy: Vec<&DriveInputs> = training
+        .iter()
+        .filter(|(_, c)| c.is_healthy())
+        .map(|(d, _)| d)
+        .collect();
+    if healthy.len() < 10 {
+        bail!("a fleet baseline needs at least 10 healthy training runs");
+    }
+    let design = DMatrix::from_fn(healthy.len(), 3, |i, j| basis(healthy[i].speed.mean)[j]);
+    let targets = DMatrix::from_fn(healthy.len(), n, |i, j| healthy[i].inputs[j]);
+    let coefficients = design
+        .svd(true, true)
+        .solve(&targets, 1e-12)
+        .map_err(|e| anyhow::anyhow!("the healthy mean cannot be fitted: {e}"))?;
+    Ok((0..n)
+        .map(|j| std::array::from_fn(|k| coefficients[(k, j)]))
+        .collect())
+}
+
 impl FleetBaseline {
     /// From the fleet's `training` runs (the healthy mean and the fault
     /// directions) and `calibration` cars' healthy drives (the spread and
@@ -211,73 +234,76 @@ impl FleetBaseline {
         params: &BaselineParams,
     ) -> Result<Self> {
         params.check()?;
-        let n = training.first().context("no training runs")?.0.inputs.len();
-        let healthy: Vec<&DriveInputs> = training
-            .iter()
-            .filter(|(_, c)| c.is_healthy())
-            .map(|(d, _)| d)
-            .collect();
-        if healthy.len() < 10 {
-            bail!("a fleet baseline needs at least 10 healthy training runs");
-        }
-        let design = DMatrix::from_fn(healthy.len(), 3, |i, j| basis(healthy[i].speed.mean)[j]);
-        let targets = DMatrix::from_fn(healthy.len(), n, |i, j| healthy[i].inputs[j]);
-        let coefficients = design
-            .clone()
-            .svd(true, true)
-            .solve(&targets, 1e-12)
-            .map_err(|e| anyhow::anyhow!("the healthy mean cannot be fitted: {e}"))?;
         let mut fleet = FleetBaseline {
             params: params.clone(),
-            healthy: (0..n)
-                .map(|j| std::array::from_fn(|k| coefficients[(k, j)]))
-                .collect(),
+            healthy: healthy_mean(training)?,
             directions: Vec::new(),
             precision: Vec::new(),
             threshold: 0.0,
             calibration_drives: 0,
             calibration_false_alarms: 0.0,
         };
-        for class in 1..CLASSES {
-            let mut sum = vec![0.0; n];
-            let mut runs = 0;
-            for (d, c) in training.iter().filter(|(_, c)| {
-                c.class() == class && c.reduction <= params.direction_max_reduction
-            }) {
-                for (j, r) in fleet.off_fleet(d).iter().enumerate() {
-                    sum[j] += r / c.reduction;
-                }
-                runs += 1;
+        fleet.directions = (1..CLASSES)
+            .map(|class| fleet.direction(training, class))
+            .collect::<Result<_>>()?;
+        let residuals = fleet.calibration_residuals(calibration);
+        fleet.calibrate(&residuals)?;
+        Ok(fleet)
+    }
+
+    /// How the faults of `class` move a drive's inputs per percent: the
+    /// mean over the training runs of small and moderate such faults.
+    fn direction(&self, training: &[(DriveInputs, Condition)], class: usize) -> Result<Vec<f64>> {
+        let n = self.healthy.len();
+        let mut sum = vec![0.0; n];
+        let mut runs = 0;
+        for (d, c) in training.iter().filter(|(_, c)| {
+            c.class() == class && c.reduction <= self.params.direction_max_reduction
+        }) {
+            for (j, r) in self.off_fleet(d).iter().enumerate() {
+                sum[j] += r / c.reduction;
             }
-            if runs == 0 {
-                bail!(
-                    "no training run of {} at {} % or less gives its direction",
-                    class_names()[class],
-                    params.direction_max_reduction
-                );
-            }
-            fleet
-                .directions
-                .push(sum.iter().map(|v| v / runs as f64).collect());
+            runs += 1;
         }
-        let residuals: Vec<(Vec<f64>, bool)> = calibration
+        if runs == 0 {
+            bail!(
+                "no training run of {} at {} % or less gives its direction",
+                class_names()[class],
+                self.params.direction_max_reduction
+            );
+        }
+        Ok(sum.iter().map(|v| v / runs as f64).collect())
+    }
+
+    /// Each calibration drive's residual against the baseline of its car's
+    /// first `drives` others, where their speeds cover it.
+    fn calibration_residuals(&self, calibration: &[Vec<DriveInputs>]) -> Vec<Vec<f64>> {
+        let params = &self.params;
+        calibration
             .iter()
             .filter(|car| car.len() > params.drives)
             .flat_map(|car| {
-                let fleet = &fleet;
                 (0..car.len()).map(move |i| {
                     let others: Vec<&DriveInputs> = (0..car.len())
                         .filter(|&j| j != i)
                         .take(params.drives)
                         .map(|j| &car[j])
                         .collect();
-                    let baseline = fleet.learn_from(&others);
+                    let baseline = self.learn_from(&others);
                     let covered = baseline.covers(car[i].speed, params.speed_margin);
-                    (fleet.residual(&baseline, &car[i]), covered)
+                    (self.residual(&baseline, &car[i]), covered)
                 })
             })
             .filter(|(_, covered)| *covered)
-            .collect();
+            .map(|(r, _)| r)
+            .collect()
+    }
+
+    /// The spread of healthy drives' `residuals` (its precision, shrunk
+    /// towards the diagonal) and the threshold that the given share of
+    /// them exceed.
+    fn calibrate(&mut self, residuals: &[Vec<f64>]) -> Result<()> {
+        let n = self.healthy.len();
         if residuals.len() < 2 * n {
             bail!(
                 "{} calibration drives within their baselines' speeds; a fleet baseline of {n} \
@@ -287,12 +313,12 @@ impl FleetBaseline {
             );
         }
         let m = residuals.len();
-        let r = DMatrix::from_fn(m, n, |i, j| residuals[i].0[j]);
+        let r = DMatrix::from_fn(m, n, |i, j| residuals[i][j]);
         let mut covariance = (r.transpose() * &r) / (m - 1) as f64;
         for i in 0..n {
             for j in 0..n {
                 if i != j {
-                    covariance[(i, j)] *= 1.0 - params.shrinkage;
+                    covariance[(i, j)] *= 1.0 - self.params.shrinkage;
                 }
             }
         }
@@ -300,20 +326,17 @@ impl FleetBaseline {
             .cholesky()
             .context("the calibration drives' spread is singular")?
             .inverse();
-        fleet.precision = precision.iter().copied().collect();
+        self.precision = precision.iter().copied().collect();
         // Column-major and symmetric: row by row is the same.
-        let mut statistics: Vec<f64> = residuals
-            .iter()
-            .map(|(r, _)| fleet.best_fault(r).0)
-            .collect();
+        let mut statistics: Vec<f64> = residuals.iter().map(|r| self.best_fault(r).0).collect();
         statistics.sort_by(f64::total_cmp);
         // The largest value that no more than the given share exceed.
-        let exceed = (params.false_alarm_rate * m as f64).floor() as usize;
-        fleet.threshold = statistics[m - 1 - exceed];
-        fleet.calibration_drives = m;
-        fleet.calibration_false_alarms =
-            statistics.iter().filter(|s| **s > fleet.threshold).count() as f64 / m as f64;
-        Ok(fleet)
+        let exceed = (self.params.false_alarm_rate * m as f64).floor() as usize;
+        self.threshold = statistics[m - 1 - exceed];
+        self.calibration_drives = m;
+        self.calibration_false_alarms =
+            statistics.iter().filter(|s| **s > self.threshold).count() as f64 / m as f64;
+        Ok(())
     }
 
     /// A drive's inputs less the fleet's healthy mean at its speed.

@@ -324,6 +324,26 @@ impl FieldModel {
         self.train.check()?;
         self.calibration.check()?;
         let n = self.features.names().len() + 1;
+        self.check_network(n)?;
+        self.check_references(n)?;
+        let numbers = self
+            .scaler
+            .mean
+            .iter()
+            .chain(&self.network.weights)
+            .chain(self.references.iter().flat_map(|r| &r.inputs))
+            .chain([&self.novelty_radius, &self.alarm_threshold]);
+        if numbers.into_iter().any(|x| !x.is_finite()) {
+            bail!("the model holds a number that is not finite");
+        }
+        if let Some(b) = &self.baseline {
+            b.check(n - 1)?;
+        }
+        self.check_ranges()
+    }
+
+    /// The scaler and the network fit `n` inputs and the classes.
+    fn check_network(&self, n: usize) -> Result<()> {
         let dims = [
             ("input_names", self.input_names.len()),
             ("scaler.mean", self.scaler.mean.len()),
@@ -351,6 +371,11 @@ impl FieldModel {
         {
             bail!("scaler.scale {s} must be finite and > 0");
         }
+        Ok(())
+    }
+
+    /// A reference run of every class, each of `n` inputs.
+    fn check_references(&self, n: usize) -> Result<()> {
         if let Some(c) = (0..CLASSES).find(|c| !self.references.iter().any(|r| r.class == *c)) {
             bail!(
                 "the model has no reference run of the class '{}'",
@@ -364,19 +389,11 @@ impl FieldModel {
                 );
             }
         }
-        let numbers = self
-            .scaler
-            .mean
-            .iter()
-            .chain(&self.network.weights)
-            .chain(self.references.iter().flat_map(|r| &r.inputs))
-            .chain([&self.novelty_radius, &self.alarm_threshold]);
-        if numbers.into_iter().any(|x| !x.is_finite()) {
-            bail!("the model holds a number that is not finite");
-        }
-        if let Some(b) = &self.baseline {
-            b.check(n - 1)?;
-        }
+        Ok(())
+    }
+
+    /// The alarm threshold, the recording's length and the trained speeds.
+    fn check_ranges(&self) -> Result<()> {
         if !(0.0..=0.5).contains(&self.alarm_threshold) {
             bail!(
                 "alarm_threshold = {} must be a probability of being healthy in [0, 0.5]",

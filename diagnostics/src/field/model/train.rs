@@ -130,15 +130,8 @@ impl FieldModel {
                 bail!("no training run is of the class '{}'", class_names()[c]);
             }
         }
-        let matrix = |samples: &[&Sample]| {
-            let rows: Vec<Vec<f64>> = samples
-                .iter()
-                .map(|s| inputs(&s.features, s.speed))
-                .collect();
-            DMatrix::from_fn(rows.len(), n + 1, |r, c| rows[r][c])
-        };
-        let x = matrix(&samples);
-        let (held_out, mild_held_out) = out_of_fold(&x, &classes, &matrix(&mild), params)?;
+        let x = input_matrix(&samples, n);
+        let (held_out, mild_held_out) = out_of_fold(&x, &classes, &input_matrix(&mild, n), params)?;
         let alarm_threshold = alarm_threshold(&held_out, &classes, params);
         let calibration = Calibration::fit(
             &vstack(&held_out, &mild_held_out),
@@ -152,15 +145,7 @@ impl FieldModel {
         let scaler = Scaler::fit(&x);
         let z = scaler.transform(&x);
         let network = params.mlp.fit(&z, &classes, CLASSES)?;
-        let references: Vec<Reference> = samples
-            .iter()
-            .enumerate()
-            .map(|(i, s)| Reference {
-                inputs: z.row(i).iter().copied().collect(),
-                class: classes[i],
-                reduction: s.condition.reduction,
-            })
-            .collect();
+        let references = references(&samples, &z, &classes);
         let novelty_radius = novelty_radius(&references, params);
         let speeds = samples.iter().map(|s| s.speed);
         let mut input_names = features.names();
@@ -185,6 +170,28 @@ impl FieldModel {
             provenance,
         })
     }
+}
+
+/// The model's inputs of `samples`, `n` features and the speed, a row each.
+fn input_matrix(samples: &[&Sample], n: usize) -> DMatrix<f64> {
+    let rows: Vec<Vec<f64>> = samples
+        .iter()
+        .map(|s| inputs(&s.features, s.speed))
+        .collect();
+    DMatrix::from_fn(rows.len(), n + 1, |r, c| rows[r][c])
+}
+
+/// Each training run's scaled inputs `z`, its class and its reduction.
+fn references(samples: &[&Sample], z: &DMatrix<f64>, classes: &[usize]) -> Vec<Reference> {
+    samples
+        .iter()
+        .enumerate()
+        .map(|(i, s)| Reference {
+            inputs: z.row(i).iter().copied().collect(),
+            class: classes[i],
+            reduction: s.condition.reduction,
+        })
+        .collect()
 }
 
 /// Every training run's class probabilities from a network that did not

@@ -59,46 +59,17 @@ const BANDS: [f64; 9] = [0.6, 1.0, 1.6, 2.5, 4.0, 6.3, 10.0, 16.0, 25.0];
 /// 1-4) channels sampled at `rate` Hz, or none. `names` are the channels'
 /// names, body first.
 pub fn check(names: &[String], channels: &[Vec<f64>], rate: f64) -> Result<Option<SensorFault>> {
-    let fault = |i: usize, kind: Kind, why: String| {
-        Some(SensorFault {
-            channel: names[i].clone(),
-            kind,
-            why,
-        })
+    let fault = |(i, kind, why): (usize, Kind, String)| SensorFault {
+        channel: names[i].clone(),
+        kind,
+        why,
     };
-    for (i, x) in channels.iter().enumerate() {
-        let missing = x.iter().filter(|v| !v.is_finite()).count();
-        if missing > 0 {
-            return Ok(fault(
-                i,
-                Kind::Missing,
-                format!("{missing} samples are not numbers"),
-            ));
-        }
-        if x.iter().all(|v| *v == 0.0) {
-            return Ok(fault(i, Kind::Dead, "it reads zero throughout".into()));
-        }
-        let (low, high) = x
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-                (a.min(*v), b.max(*v))
-            });
-        let at_ends = x.iter().filter(|v| **v == low || **v == high).count();
-        if at_ends as f64 > CLIPPED_SHARE * x.len() as f64 && at_ends > 4 {
-            return Ok(fault(
-                i,
-                Kind::Saturated,
-                format!("{at_ends} samples sit at its extremes {low} and {high}"),
-            ));
-        }
-        let run = longest_run(x);
-        if run as f64 >= STUCK_SECONDS * rate {
-            return Ok(fault(
-                i,
-                Kind::Stuck,
-                format!("it holds one value for {:.1} s", run as f64 / rate),
-            ));
-        }
+    if let Some(found) = channels
+        .iter()
+        .enumerate()
+        .find_map(|(i, x)| in_samples(x, rate).map(|(kind, why)| (i, kind, why)))
+    {
+        return Ok(Some(fault(found)));
     }
     let welch = WelchParams::default();
     let spectra: Vec<transmissibility::Curve> = channels
@@ -108,22 +79,51 @@ pub fn check(names: &[String], channels: &[Vec<f64>], rate: f64) -> Result<Optio
     for (i, s) in spectra.iter().enumerate() {
         let flat = flatness(s, 0.5, 40.0_f64.min(0.5 * rate));
         if flat > NOISE_FLATNESS {
-            return Ok(fault(
-                i,
-                Kind::Dead,
-                format!("it holds white noise alone (spectral flatness {flat:.2})"),
-            ));
+            let why = format!("it holds white noise alone (spectral flatness {flat:.2})");
+            return Ok(Some(fault((i, Kind::Dead, why))));
         }
     }
     let corners = channels.len() / 2;
     if let Some((j, gain)) = body_gain(&channels[..corners], rate)? {
-        return Ok(fault(
-            j,
-            Kind::Gain,
-            format!("its gain is {gain:.2} times what the body's other corners say"),
-        ));
+        let why = format!("its gain is {gain:.2} times what the body's other corners say");
+        return Ok(Some(fault((j, Kind::Gain, why))));
     }
-    let low: Vec<f64> = spectra[corners..]
+    Ok(wheel_gain(&spectra[corners..])?.map(|(c, why)| fault((corners + c, Kind::Gain, why))))
+}
+
+/// A fault that one channel's samples show alone: samples that are not
+/// numbers, zero throughout, clipped at its extremes, or stuck at one value.
+fn in_samples(x: &[f64], rate: f64) -> Option<(Kind, String)> {
+    let missing = x.iter().filter(|v| !v.is_finite()).count();
+    if missing > 0 {
+        return Some((Kind::Missing, format!("{missing} samples are not numbers")));
+    }
+    if x.iter().all(|v| *v == 0.0) {
+        return Some((Kind::Dead, "it reads zero throughout".into()));
+    }
+    let (low, high) = x
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(*v), b.max(*v))
+        });
+    let at_ends = x.iter().filter(|v| **v == low || **v == high).count();
+    if at_ends as f64 > CLIPPED_SHARE * x.len() as f64 && at_ends > 4 {
+        let why = format!("{at_ends} samples sit at its extremes {low} and {high}");
+        return Some((Kind::Saturated, why));
+    }
+    let run = longest_run(x);
+    if run as f64 >= STUCK_SECONDS * rate {
+        let why = format!("it holds one value for {:.1} s", run as f64 / rate);
+        return Some((Kind::Stuck, why));
+    }
+    None
+}
+
+/// A wheel sensor whose power below wheel hop stands apart from the other
+/// wheels', scaled alike in every band against its axle partner: its
+/// index among `wheels` (the wheel channels' spectra) and why.
+fn wheel_gain(wheels: &[transmissibility::Curve]) -> Result<Option<(usize, String)>> {
+    let low: Vec<f64> = wheels
         .iter()
         .map(|s| s.input_band_mean(LOW_BAND.0, LOW_BAND.1))
         .collect::<Result<_>>()?;
@@ -132,18 +132,15 @@ pub fn check(names: &[String], channels: &[Vec<f64>], rate: f64) -> Result<Optio
     let median = 0.5 * (sorted[1] + sorted[2]);
     for (c, p) in low.iter().enumerate() {
         let ratio = p / median;
-        let partner = &spectra[corners + (c ^ 1)];
+        let partner = &wheels[c ^ 1];
         if !(1.0 / GAIN_POWER..=GAIN_POWER).contains(&ratio)
-            && scaled_alike(&spectra[corners + c], partner, ratio > 1.0)?
+            && scaled_alike(&wheels[c], partner, ratio > 1.0)?
         {
-            return Ok(fault(
-                corners + c,
-                Kind::Gain,
-                format!(
-                    "below wheel hop it moves {:.2} times as much as the other wheels, which all follow one road",
-                    ratio.sqrt()
-                ),
-            ));
+            let why = format!(
+                "below wheel hop it moves {:.2} times as much as the other wheels, which all follow one road",
+                ratio.sqrt()
+            );
+            return Ok(Some((c, why)));
         }
     }
     Ok(None)

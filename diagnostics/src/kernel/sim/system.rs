@@ -442,68 +442,13 @@ fn read_ssd(text: &str) -> Result<DescribedSystem> {
     let mut outputs = Vec::new();
     for elements in children(system, SSD, "Elements") {
         for element in elements.children().filter(|n| n.is_element()) {
-            if !element.has_tag_name((SSD, "Component")) {
-                bail!(
-                    "<{}>: only FMU components are supported, not nested systems",
-                    element.tag_name().name()
-                );
-            }
-            let name = attr(element, "name")?;
-            if name.contains('.') {
-                bail!("component name '{name}' holds a dot");
-            }
-            let kind = element
-                .attribute("type")
-                .unwrap_or("application/x-fmu-sharedlibrary");
-            if kind != "application/x-fmu-sharedlibrary" {
-                bail!("component {name} is of type {kind}, not an FMU");
-            }
-            for connectors in children(element, SSD, "Connectors") {
-                for connector in children(connectors, SSD, "Connector") {
-                    if connector.attribute("kind") == Some("output") {
-                        outputs.push((name.clone(), attr(connector, "name")?));
-                    }
-                }
-            }
-            let mut parameters = Vec::new();
-            for bindings in children(element, SSD, "ParameterBindings") {
-                for binding in children(bindings, SSD, "ParameterBinding") {
-                    if binding.attribute("source").is_some() {
-                        bail!("component {name}: parameter values from a file are not supported");
-                    }
-                    for parameter in binding
-                        .descendants()
-                        .filter(|n| n.has_tag_name((SSV, "Parameter")))
-                    {
-                        let pname = attr(parameter, "name")?;
-                        parameters
-                            .push((pname.clone(), parameter_value(parameter, &name, &pname)?));
-                    }
-                }
-            }
-            components.push(DescribedComponent {
-                source: attr(element, "source")?,
-                name,
-                parameters,
-            });
+            components.push(read_component(element, &mut outputs)?);
         }
     }
     let mut connections = Vec::new();
     for list in children(system, SSD, "Connections") {
         for c in children(list, SSD, "Connection") {
-            let end = |element: &str, connector: &str| -> Result<(String, String)> {
-                match c.attribute(element) {
-                    Some(e) => Ok((e.to_string(), attr(c, connector)?)),
-                    None => bail!(
-                        "a connection to the system's own connector {} is not supported",
-                        c.attribute(connector).unwrap_or("?")
-                    ),
-                }
-            };
-            connections.push(Described {
-                start: end("startElement", "startConnector")?,
-                end: end("endElement", "endConnector")?,
-            });
+            connections.push(read_connection(c)?);
         }
     }
     let stop_time = children(root, SSD, "DefaultExperiment")
@@ -520,6 +465,74 @@ fn read_ssd(text: &str) -> Result<DescribedSystem> {
         components,
         connections,
         outputs,
+    })
+}
+
+/// One `<Component>`: an FMU, its inline parameter values, and its output
+/// connectors added to `outputs`.
+fn read_component(
+    element: roxmltree::Node,
+    outputs: &mut Vec<(String, String)>,
+) -> Result<DescribedComponent> {
+    if !element.has_tag_name((SSD, "Component")) {
+        bail!(
+            "<{}>: only FMU components are supported, not nested systems",
+            element.tag_name().name()
+        );
+    }
+    let name = attr(element, "name")?;
+    if name.contains('.') {
+        bail!("component name '{name}' holds a dot");
+    }
+    let kind = element
+        .attribute("type")
+        .unwrap_or("application/x-fmu-sharedlibrary");
+    if kind != "application/x-fmu-sharedlibrary" {
+        bail!("component {name} is of type {kind}, not an FMU");
+    }
+    for connectors in children(element, SSD, "Connectors") {
+        for connector in children(connectors, SSD, "Connector") {
+            if connector.attribute("kind") == Some("output") {
+                outputs.push((name.clone(), attr(connector, "name")?));
+            }
+        }
+    }
+    let mut parameters = Vec::new();
+    for bindings in children(element, SSD, "ParameterBindings") {
+        for binding in children(bindings, SSD, "ParameterBinding") {
+            if binding.attribute("source").is_some() {
+                bail!("component {name}: parameter values from a file are not supported");
+            }
+            for parameter in binding
+                .descendants()
+                .filter(|n| n.has_tag_name((SSV, "Parameter")))
+            {
+                let pname = attr(parameter, "name")?;
+                parameters.push((pname.clone(), parameter_value(parameter, &name, &pname)?));
+            }
+        }
+    }
+    Ok(DescribedComponent {
+        source: attr(element, "source")?,
+        name,
+        parameters,
+    })
+}
+
+/// One `<Connection>` between two components' connectors.
+fn read_connection(c: roxmltree::Node) -> Result<Described> {
+    let end = |element: &str, connector: &str| -> Result<(String, String)> {
+        match c.attribute(element) {
+            Some(e) => Ok((e.to_string(), attr(c, connector)?)),
+            None => bail!(
+                "a connection to the system's own connector {} is not supported",
+                c.attribute(connector).unwrap_or("?")
+            ),
+        }
+    };
+    Ok(Described {
+        start: end("startElement", "startConnector")?,
+        end: end("endElement", "endConnector")?,
     })
 }
 
