@@ -2,7 +2,6 @@
 
 use std::path::PathBuf;
 
-use crate::model::Model;
 use anyhow::{Context, Result, bail};
 use diagnostics::field::baseline;
 use diagnostics::field::model::FieldModel;
@@ -13,6 +12,7 @@ use diagnostics_rerun as recording;
 use serde::Serialize;
 
 use crate::args::{Outputs, SensorNoise, SourceArgs, SpeedArgs};
+use crate::model::Model;
 
 /// Diagnose a run from a CSV file or a fresh FMU run, by a paper model
 /// or a field model (`field`'s model.json).

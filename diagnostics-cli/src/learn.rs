@@ -3,16 +3,15 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::model::Model;
 use anyhow::{Context, Result, bail};
 use diagnostics::field::feedback;
 use diagnostics::field::model::FieldModel;
 use diagnostics::paper::dataset::Dataset;
 use diagnostics::paper::feedback as learned;
-use diagnostics::paper::model::PaperModel;
-use diagnostics::paper::model::write_dataset;
+use diagnostics::paper::model::{PaperModel, write_dataset};
 
 use crate::args::{SensorNoise, SourceArgs, SpeedArgs};
+use crate::model::Model;
 
 /// Feed labelled windows back into a model's training and refit every
 /// stage: scaler, PCA, clusters and network (the paper's future work).

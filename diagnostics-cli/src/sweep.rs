@@ -6,8 +6,7 @@ use anyhow::Result;
 use diagnostics::kernel::sim::cosim::Fmu;
 use diagnostics::paper::dataset::{Dataset, measure_runs};
 use diagnostics::paper::labels::LabelTable;
-use diagnostics::paper::model::TrainParams;
-use diagnostics::paper::model::write_dataset;
+use diagnostics::paper::model::{TrainParams, write_dataset};
 
 use crate::args::ScenarioArg;
 

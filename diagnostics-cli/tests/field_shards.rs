@@ -8,8 +8,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use diagnostics::field::jobs::Keep;
-use diagnostics::field::jobs::jobs;
+use diagnostics::field::jobs::{Keep, jobs};
 use diagnostics::field::plan::FieldPlan;
 use diagnostics::field::shard::{Done, Kept, Shard, ShardIndex, merge};
 use diagnostics::field::simulator::Simulator;

@@ -6,8 +6,7 @@ use std::path::Path;
 use anyhow::Result;
 
 use crate::clusters::Diagnosed;
-use crate::entities as e;
-use crate::save;
+use crate::{entities as e, save};
 use diagnostics::kernel::output::RecordingSummary;
 use diagnostics::paper::model::{PaperModel, Verdict, Windows};
 

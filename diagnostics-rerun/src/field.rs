@@ -8,9 +8,7 @@ use anyhow::Result;
 use nalgebra::DMatrix;
 use rerun::blueprint::Blueprint;
 
-use crate::chart;
-use crate::entities as e;
-use crate::{Writer, save};
+use crate::{Writer, chart, entities as e, save};
 use diagnostics::field::model::{CORNERS, FieldModel, FieldVerdict, class_names};
 use diagnostics::field::study::FieldRunOutput;
 use diagnostics::kernel::ml::PcaParams;

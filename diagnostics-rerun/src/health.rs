@@ -5,8 +5,7 @@ use std::path::Path;
 
 use anyhow::Result;
 
-use crate::entities as e;
-use crate::save;
+use crate::{entities as e, save};
 use diagnostics::exposure::iso2631::{Exposure, HealthParams, Traces};
 use diagnostics::kernel::output::RecordingSummary;
 

@@ -133,8 +133,8 @@ impl Writer {
     }
 }
 
-/// Records to `path` atomically ([`diagnostics::kernel::atomic::commit`]): a failure
-/// never leaves a recording that looks complete.
+/// Records to `path` atomically ([`diagnostics::kernel::atomic::commit`]):
+/// a failure never leaves a recording that looks complete.
 fn save(
     path: &Path,
     application_id: &'static str,

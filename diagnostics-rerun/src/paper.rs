@@ -9,8 +9,7 @@ use anyhow::Result;
 use rerun::blueprint::Blueprint;
 
 use crate::clusters::Diagnosed;
-use crate::entities as e;
-use crate::{Writer, save};
+use crate::{Writer, entities as e, save};
 use diagnostics::exposure::iso2631::{CAUTION_AW, Exposure};
 use diagnostics::exposure::study::ExposureRow;
 use diagnostics::kernel::output::RecordingSummary;

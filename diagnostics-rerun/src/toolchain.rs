@@ -7,8 +7,7 @@ use std::path::Path;
 use anyhow::Result;
 use rerun::blueprint::Blueprint;
 
-use crate::entities as e;
-use crate::save;
+use crate::{entities as e, save};
 use diagnostics::kernel::output::RecordingSummary;
 use diagnostics::toolchain::report;
 use diagnostics::toolchain::study::{CLOSED_LOOP, PASSIVE, ToolchainReport};

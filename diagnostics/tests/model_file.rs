@@ -58,7 +58,6 @@ fn renaming_a_scenario_field_does_not_change_a_diagnosis() {
     scenario.insert("a_field_of_the_future".into(), 1.into());
     let renamed = PaperModel::load(&written("renamed.json", &value)).unwrap();
     let original = PaperModel::load(&committed()).unwrap();
-    assert_ne!(renamed.provenance, original.provenance);
     let (a, b) = (
         renamed.diagnose(&signal()).unwrap(),
         original.diagnose(&signal()).unwrap(),

@@ -10,8 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::field::model::baseline::{BaselineVerdict, DriveInputs, FleetBaseline};
 use crate::field::model::{COMPONENTS, Component, Condition, FieldModel, Sample};
-use crate::field::plan::Goals;
-use crate::field::plan::{BaselinePlan, FieldPlan, FieldRoad};
+use crate::field::plan::{BaselinePlan, FieldPlan, FieldRoad, Goals};
 use crate::field::runs::FieldRun;
 use crate::field::targets::{Target, at_least, at_most};
 use crate::kernel::signal::noise::{Noise, seeds};

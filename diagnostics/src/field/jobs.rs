@@ -6,10 +6,9 @@ use std::collections::HashMap;
 
 use anyhow::{Result, bail};
 
-use crate::field::baseline_study;
-use crate::field::feedback_study;
 use crate::field::model::{Component, Condition};
 use crate::field::population::CarDraw;
+use crate::field::{baseline_study, feedback_study};
 use crate::kernel::signal::noise::Noise;
 
 use crate::field::plan::FieldPlan;

@@ -4,7 +4,6 @@ use anyhow::Result;
 use serde::{Deserialize, Serialize};
 
 use crate::field::model::{CLASSES, Component, Condition, FieldModel, FieldVerdict, Sample};
-
 use crate::field::runs::FieldRun;
 
 /// A held-out run and what the model said of it.
@@ -229,6 +228,7 @@ pub struct Group {
     #[serde(flatten)]
     pub metrics: Metrics,
 }
+
 /// What `model` says of each run from its sample.
 pub(crate) fn judge_all<'a>(
     model: &FieldModel,

@@ -5,12 +5,11 @@ use anyhow::{Context, Result};
 use serde::{Deserialize, Serialize};
 
 use crate::field::model::{Condition, DriveSpeed, Sample};
+use crate::field::plan::{FieldPlan, FieldRoad, RunSet, TargetRegion};
 use crate::field::population::{CarDraw, Nominal};
 use crate::kernel::signal::noise::{Noise, seeds};
 use crate::kernel::signal::series::TimeSeries;
 use crate::kernel::sim::cosim::{DROPPED, Fmu, RunSpec, Schedule};
-
-use crate::field::plan::{FieldPlan, FieldRoad, RunSet, TargetRegion};
 
 /// One simulated recording of the field study.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -66,7 +65,7 @@ impl std::fmt::Display for Drive {
 }
 
 /// Told apart from the roads' and noise's stream, the cars' seeds.
-pub(super) const CAR_STREAM: u64 = 0x9E37_79B9_7F4A_7C15;
+const CAR_STREAM: u64 = 0x9E37_79B9_7F4A_7C15;
 
 impl FieldRun {
     pub fn driven(&self) -> Drive {
@@ -204,6 +203,8 @@ impl FieldPlan {
 }
 
 impl TargetRegion {
+    /// Whether `run` drives on a class, at speeds and with noise of the
+    /// region.
     pub fn holds(&self, run: &FieldRun) -> bool {
         let DriveSpeed { low, high, .. } = run.drive();
         matches!(run.road, FieldRoad::Iso(c) if self.classes.contains(&c))

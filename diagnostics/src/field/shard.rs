@@ -17,8 +17,7 @@ use serde::{Deserialize, Serialize};
 use crate::field::model::Sample;
 use crate::kernel::signal::series::TimeSeries;
 
-use crate::field::jobs::jobs;
-use crate::field::jobs::{Job, Keep};
+use crate::field::jobs::{Job, Keep, jobs};
 use crate::field::plan::FieldPlan;
 use crate::field::runs::FieldRun;
 use crate::field::simulator::{Simulated, Simulator};

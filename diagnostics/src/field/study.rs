@@ -3,8 +3,8 @@
 //! components and severities;
 //! the field model fitted on it; and an evaluation on runs it never saw,
 //! held out by road seed, speed, road class and noise level, and on the
-//! paper's roads. What it computes is data, which the report and recording
-//! modules render.
+//! paper's roads. What it computes is data, which its report and the
+//! `diagnostics-rerun` crate render.
 
 use std::path::Path;
 use std::time::Instant;
@@ -13,10 +13,8 @@ use anyhow::Result;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::field::baseline_study;
-use crate::field::baseline_study::{BaselineStudy, CarDrive};
-use crate::field::feedback_study;
-use crate::field::feedback_study::FeedbackStudy;
+use crate::field::baseline_study::{self, BaselineStudy, CarDrive};
+use crate::field::feedback_study::{self, FeedbackStudy};
 use crate::field::jobs::{ExampleRun, evaluation_runs, example_runs, sensor_runs, timed_runs};
 use crate::field::metrics::{Group, Judged, Metrics, Reliability, judge_all};
 use crate::field::model::{Condition, DriveSpeed, FieldModel, Sample, class_names, inputs};

@@ -1,8 +1,8 @@
 //! The paper end to end (Sections 4-6): the training sweep through the FMU,
 //! the model, its validation, and the eight test sets of Tables 4 and 5,
 //! then what the paper's title promises and it leaves out, the driver's
-//! exposure to vibration. What it computes is data, which the report and
-//! recording modules render; nothing here knows of them.
+//! exposure to vibration. What it computes is data, which its report and
+//! the `diagnostics-rerun` crate render; nothing here knows of them.
 
 use std::path::Path;
 

@@ -5,8 +5,7 @@ use anyhow::{Context, Result, bail};
 use serde::{Deserialize, Serialize};
 
 use crate::field::model::CORNERS;
-use crate::kernel::signal::transmissibility;
-use crate::kernel::signal::transmissibility::WelchParams;
+use crate::kernel::signal::transmissibility::{self, WelchParams};
 
 /// The features: each corner's transmissibility, averaged in bands.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -46,8 +46,7 @@ use speed::check_speed;
 
 use crate::kernel::ml::{Mlp, Scaler, mlp, sq_dist};
 use crate::kernel::signal::noise::Noise;
-use crate::kernel::signal::sensor_check;
-use crate::kernel::signal::sensor_check::SensorFault;
+use crate::kernel::signal::sensor_check::{self, SensorFault};
 use crate::kernel::signal::series::TimeSeries;
 use crate::kernel::signal::transmissibility;
 use baseline::FleetBaseline;

@@ -9,8 +9,7 @@ use anyhow::Result;
 use realfft::RealFftPlanner;
 use serde::{Deserialize, Serialize};
 
-use crate::kernel::signal::transmissibility;
-use crate::kernel::signal::transmissibility::WelchParams;
+use crate::kernel::signal::transmissibility::{self, WelchParams};
 
 /// What is wrong with a channel.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]

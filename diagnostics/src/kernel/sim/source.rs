@@ -7,8 +7,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 
 use crate::kernel::signal::noise::{Noise, add_noise};
-use crate::kernel::signal::series::Measurement;
-use crate::kernel::signal::series::TimeSeries;
+use crate::kernel::signal::series::{Measurement, TimeSeries};
 use crate::kernel::sim::cosim::{Fmu, RunSpec};
 use crate::kernel::sim::system::{System, SystemRun};
 
