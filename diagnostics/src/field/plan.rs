@@ -386,7 +386,7 @@ impl FieldPlan {
     }
 
     /// Every condition a set runs, healthy ones first.
-    pub fn conditions(&self) -> Vec<Condition> {
+    pub(crate) fn conditions(&self) -> Vec<Condition> {
         let mut all = vec![Condition::HEALTHY; self.healthy_runs];
         for corner in 1..=4 {
             for component in Component::ALL {

@@ -205,7 +205,7 @@ impl FieldPlan {
 impl TargetRegion {
     /// Whether `run` drives on a class, at speeds and with noise of the
     /// region.
-    pub fn holds(&self, run: &FieldRun) -> bool {
+    pub(crate) fn holds(&self, run: &FieldRun) -> bool {
         let DriveSpeed { low, high, .. } = run.drive();
         matches!(run.road, FieldRoad::Iso(c) if self.classes.contains(&c))
             && low >= self.speed_min - 1e-9

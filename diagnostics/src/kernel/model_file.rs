@@ -11,7 +11,7 @@ use serde::de::DeserializeOwned;
 /// Writes a model file atomically, and only one that reads back: JSON has
 /// no NaN (serde writes it as null), so a number that is none would leave
 /// a file no program reads.
-pub fn save<T: Serialize + ModelFile>(path: &Path, model: &T) -> Result<()> {
+pub(crate) fn save<T: Serialize + ModelFile>(path: &Path, model: &T) -> Result<()> {
     let json = serde_json::to_vec_pretty(model)?;
     parse::<T>(path, serde_json::from_slice(&json)?)
         .with_context(|| format!("{} not written: it would not read back", path.display()))?;
@@ -62,6 +62,6 @@ pub fn parse<T: ModelFile>(path: &Path, value: serde_json::Value) -> Result<T> {
 }
 
 /// Reads and checks a model file of kind `T`.
-pub fn load<T: ModelFile>(path: &Path) -> Result<T> {
+pub(crate) fn load<T: ModelFile>(path: &Path) -> Result<T> {
     parse(path, read(path)?)
 }
