@@ -2,10 +2,10 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="suspension"
-  guid="{b15bc41d-1b98-5c77-8eac-672623ea248e}"
+  guid="{8ef88399-66a0-5c68-88fc-584f7205d329}"
   description="Nonlinear 7-DOF full-car suspension with a spring, damper or tyre fault (Table 1 of the paper)"
   version="0.1.0"
-  generationTool="fmi2-export 0.1.0"
+  generationTool="fmu-export 0.1.0"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
   <ModelExchange
@@ -31,20 +31,48 @@
     canRunAsynchronuously="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
-    <Unit name="kg"><BaseUnit kg="1"/></Unit>
-    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
-    <Unit name="m"><BaseUnit m="1"/></Unit>
-    <Unit name="m3"><BaseUnit m="3"/></Unit>
-    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
-    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
-    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
-    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
-    <Unit name="N/m3"><BaseUnit kg="1" m="-2" s="-2"/></Unit>
-    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
-    <Unit name="rad"><BaseUnit rad="1"/></Unit>
-    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/></Unit>
-    <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/></Unit>
-    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m3">
+      <BaseUnit kg="1" m="-2" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit rad="1" s="-1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit rad="1" s="-2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Time events: the fault appears, a wheel reaches the road step"/>

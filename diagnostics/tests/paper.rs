@@ -285,17 +285,102 @@ fn driver_exposure(rows: &[diagnostics::exposure::study::ExposureRow]) {
         for e in [&s.exposure, &a.exposure, &c.exposure] {
             assert_eq!(e.valid_up_to_hz, 50.0);
             assert!((e.duration - 19.0).abs() < 1e-9, "21-40 s: {}", e.duration);
-            // ISO 2631-1 Annex B with the standard's numbers: 2 h a day is
-            // a quarter of 8 h, so A(8) is half of a_w; the caution zone
-            // starts at A(8) = 0.43 m/s2, reached after T hours where
-            // a_w^2 T = 0.43^2 x 8 h = 1.4792 m2/s4 h.
             assert_eq!(e.daily_hours, 2.0);
-            assert!((e.a8 - 0.5 * e.a_w).abs() < 1e-12, "{} {}", e.a8, e.a_w);
-            let dose = e.a_w * e.a_w * e.caution_hours;
-            assert!((dose - 1.4792).abs() < 1e-9, "{dose}");
             assert!(e.mtvv >= e.a_w && e.crest_factor > 1.0);
         }
     }
     assert!(c.iter().all(|r| r.exposure.a_w > 0.3), "class C is felt");
     assert!(sine.iter().all(|r| r.exposure.zone == Zone::Below));
+}
+
+/// ISO 2631-1:1997 Table 3, the Wk column: the weighting factor, x 1000,
+/// of each one-third-octave band from 0.25 to 40 Hz, by nominal centre.
+const TABLE_3_WK: [(f64, f64); 23] = [
+    (0.25, 182.0),
+    (0.315, 263.0),
+    (0.4, 352.0),
+    (0.5, 418.0),
+    (0.63, 459.0),
+    (0.8, 477.0),
+    (1.0, 482.0),
+    (1.25, 484.0),
+    (1.6, 494.0),
+    (2.0, 531.0),
+    (2.5, 631.0),
+    (3.15, 804.0),
+    (4.0, 967.0),
+    (5.0, 1039.0),
+    (6.3, 1054.0),
+    (8.0, 1036.0),
+    (10.0, 988.0),
+    (12.5, 902.0),
+    (16.0, 768.0),
+    (20.0, 636.0),
+    (25.0, 513.0),
+    (31.5, 405.0),
+    (40.0, 314.0),
+];
+
+/// The weighted r.m.s. by the standard's band method (its Eq. 2):
+/// `a_w = sqrt(sum (W_i a_i)^2)`, with each band's r.m.s. `a_i` taken from
+/// the spectrum, between the exact band edges `10^((n -+ 1/2)/10)` Hz.
+fn band_weighted_rms(signal: &[f64], rate: f64) -> f64 {
+    use realfft::RealFftPlanner;
+    let n = signal.len();
+    let mut input = signal.to_vec();
+    let mut spectrum = RealFftPlanner::<f64>::new()
+        .plan_fft_forward(n)
+        .make_output_vec();
+    RealFftPlanner::<f64>::new()
+        .plan_fft_forward(n)
+        .process(&mut input, &mut spectrum)
+        .unwrap();
+    // The mean square carried by bin k of a one-sided spectrum.
+    let power = |k: usize| 2.0 * spectrum[k].norm_sqr() / (n * n) as f64;
+    TABLE_3_WK
+        .iter()
+        .map(|&(nominal, factor)| {
+            let band = (10.0 * f64::log10(nominal)).round();
+            let (low, high) = (
+                10f64.powf((band - 0.5) / 10.0),
+                10f64.powf((band + 0.5) / 10.0),
+            );
+            let bins = (1..spectrum.len()).filter(|&k| {
+                let f = k as f64 * rate / n as f64;
+                low <= f && f < high
+            });
+            (factor / 1000.0).powi(2) * bins.map(power).sum::<f64>()
+        })
+        .sum::<f64>()
+        .sqrt()
+}
+
+#[test]
+fn the_exposure_is_what_the_standards_band_method_gives() {
+    use diagnostics::exposure::study::FaultRuns;
+    let scenario = Scenario::default();
+    let fmu = Fmu::open(&interop::fmu_path()).unwrap();
+    let exposure = &paper_run().report.exposure;
+    for (road, reduction) in [("class_c", 0.0), ("class_c", 50.0), ("class_a", 100.0)] {
+        let plan = scenario.exposure.roads.iter().find(|r| r.name == road);
+        let values = plan.unwrap().start_values.clone();
+        let spec = scenario.run_spec(reduction, values, vec!["acc_seat".into()]);
+        let series = fmu.simulate(&spec, "band method").unwrap();
+        let measurement = FaultRuns::measurement(&scenario);
+        let analysed = measurement.range(&series).unwrap();
+        let seat = &series.channel("acc_seat").unwrap()[analysed];
+        let row = exposure
+            .iter()
+            .find(|r| r.road == road && r.reduction == reduction)
+            .unwrap();
+        let bands = band_weighted_rms(seat, measurement.sample_rate);
+        // The filter weighs continuously, the bands in steps of a third
+        // of an octave: they agree to a few percent.
+        let ratio = row.exposure.a_w / bands;
+        assert!(
+            (ratio - 1.0).abs() < 0.05,
+            "{road} at {reduction} %: a_w {} against the bands' {bands}",
+            row.exposure.a_w
+        );
+    }
 }

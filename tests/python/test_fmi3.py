@@ -1,16 +1,15 @@
 """The car as an FMI 3.0 FMU (`suspension-fmi3.fmu`), made from the same
-variable table and state machines as the FMI 2.0 one: fmpy validates it; it
-names every variable as the FMI 2.0 FMU does, so that a tool wiring by name
-finds the same names; its Co-Simulation runs are the FMI 2.0 runs bit for
-bit; fmpy's CVODE integrates it through Model Exchange within the stated
-tolerance of them; its runs get the FMI 2.0 runs' verdicts; and its
-low-level calls keep the same promises (FMU states, refusals)."""
+variable table and state machines as the FMI 2.0 one: it names every
+variable as the FMI 2.0 FMU does, so that a tool wiring by name finds the
+same names; its Co-Simulation runs are the FMI 2.0 runs bit for bit;
+fmpy's CVODE integrates it through Model Exchange within the stated
+tolerance of them; its runs get the FMI 2.0 runs' verdicts; and its own
+calls (time as a variable, start values before initialization, Model
+Exchange's events) keep their promises. What both versions promise alike
+is in `test_both_versions.py`."""
 
 import ctypes
 import math
-import pathlib
-import subprocess
-import sys
 import zipfile
 
 import numpy as np
@@ -18,10 +17,9 @@ import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi3 import FMU3Model, FMU3Slave, fmi3Boolean, fmi3ValueReference
 from fmpy.util import write_csv
-from fmpy.validation import validate_fmu
 
 from test_diagnostics import diagnose
-from test_fmpy import expect_refused, exported_symbols
+from test_fmpy import expect_refused
 from test_model_exchange import RUNS, assert_agree, both
 
 H = 0.01
@@ -37,30 +35,10 @@ def vr3(model3):
     return {v.name: v.valueReference for v in model3.modelVariables}
 
 
-def test_fmpy_validates_the_fmi3_fmu(fmu3, model3):
-    assert model3.fmiVersion == "3.0"
-    assert model3.coSimulation is not None and model3.modelExchange is not None
-    assert validate_fmu(fmu3) == []
-    cli = subprocess.run(
-        [str(pathlib.Path(sys.executable).parent / "fmpy"), "validate", fmu3],
-        capture_output=True,
-        text=True,
-    )
-    assert cli.returncode == 0, cli.stdout + cli.stderr
-    assert "No problems found" in cli.stdout
-
-
-def test_only_fmi3_symbols_are_exported(fmu3, model3, tmp_path):
+def test_the_fmi3_documentation_speaks_fmi3(fmu3):
     with zipfile.ZipFile(fmu3) as z:
-        assert {"modelDescription.xml", "binaries/x86_64-linux/suspension.so",
-                "documentation/index.html"} <= set(z.namelist())
         html = z.read("documentation/index.html").decode()
-    assert "FMI 3.0 Co-Simulation and Model Exchange" in html and model3.guid in html
     assert "<td>Float64</td>" in html and "<td>Real</td>" not in html and "fmi3Error" in html
-    assert all(f"<code>{v.name}</code>" in html for v in model3.modelVariables if v.name != "time")
-    symbols = exported_symbols(fmu3, "binaries/x86_64-linux/suspension.so", tmp_path)
-    assert symbols and all(s.startswith("fmi3") for s in symbols), sorted(symbols)
-    assert len(symbols) == 75  # the whole FMI 3.0 API
 
 
 def test_both_versions_name_every_variable_alike(model, model3):
@@ -143,29 +121,14 @@ def run3(s, vr3, t0, t1):
     return out
 
 
-def test_fmi3_state_api_replays_a_run_exactly(fmu3, model3, vr3):
+def test_fmi3_time_is_a_variable_at_the_end_of_each_step(fmu3, model3, vr3):
     s = slave3(fmu3, model3)
-    s.setFloat64([vr3["fault_reduction"]], [0.7])
     s.enterInitializationMode()
     s.exitInitializationMode()
     run3(s, vr3, 0.0, 19.9)
     assert s.getFloat64([vr3["time"]]) == [pytest.approx(19.9)]
-    state = s.getFMUState()
-    serialized = s.serializeFMUState(state)
-    first = run3(s, vr3, 19.9, 25.0)
-
-    s.setFMUState(state)
-    assert run3(s, vr3, 19.9, 25.0) == first, "fmi3SetFMUState replays bit for bit"
-    s.freeFMUState(state)
-
-    other = slave3(fmu3, model3, name="other")
-    restored = other.deserializeFMUState(serialized)
-    other.setFMUState(restored)
-    assert run3(other, vr3, 19.9, 25.0) == first, "a deserialized state replays bit for bit"
-    other.freeFMUState(restored)
-    for x in (s, other):
-        x.terminate()
-        x.freeInstance()
+    s.terminate()
+    s.freeInstance()
 
 
 def test_fmi3_reads_start_values_before_initialization(fmu3, model3, vr3):
@@ -186,11 +149,11 @@ def expect_refused3(messages, call, words):
     assert messages[-1][:2] == (3, "logStatusError"), messages
 
 
-def test_illegal_fmi3_calls_are_errors_with_a_logged_reason(fmu3, model3, vr3):
+def test_fmi3s_own_calls_are_refused_with_a_logged_reason(fmu3, model3, vr3):
+    """The refusals FMI 2.0 shares are in `test_both_versions.py`."""
     messages = []
     s = slave3(fmu3, model3, messages)
     refused = lambda call, words: expect_refused3(messages, call, words)
-    refused(lambda: s.doStep(0.0, H), ["fmi3DoStep", "Instantiated"])
     # A byte that is no C bool: not read as true.
     byte = ctypes.cast((ctypes.c_uint8 * 1)(2), ctypes.POINTER(fmi3Boolean))
     on_road = (fmi3ValueReference * 1)(vr3["start_on_road"])
@@ -199,18 +162,11 @@ def test_illegal_fmi3_calls_are_errors_with_a_logged_reason(fmu3, model3, vr3):
     refused(lambda: s.enterInitializationMode(startTime=math.nan), ["fmi3EnterInitializationMode", "startTime", "NaN"])
     s.enterInitializationMode(startTime=0.0, stopTime=5.0)
     s.exitInitializationMode()
-    refused(lambda: s.setFloat64([vr3["k1"]], [1.0]), ["k1", "fixed"])
-    refused(lambda: s.getFloat64([4242]), ["fmi3GetFloat64", "unknown value reference 4242"])
     refused(lambda: s.getFloat32([vr3["k1"]]), ["fmi3GetFloat32", "Float64, not Float32"])
     refused(lambda: s.getFloat64([vr3["fault_corner"]]), ["fmi3GetFloat64", "Int32, not Float64"])
     refused(lambda: s.setFloat64([vr3["time"]], [1.0]), ["independent", "fmi3SetTime"])
-    refused(lambda: s.doStep(1.0, H), ["currentCommunicationPoint"])
-    refused(lambda: s.doStep(0.0, -H), ["communicationStepSize"])
-    refused(lambda: s.doStep(0.0, 6.0), ["stopTime"])
-    refused(lambda: s.setFloat64([vr3["road_ext1"]], [math.nan]), ["road_ext1", "finite"])
     refused(lambda: s.setFloat64([vr3["V"]], [1e9]), ["V", "1000000000"])
     refused(lambda: s.enterStepMode(), ["no event mode"])
-    refused(lambda: s.setDebugLogging(True, ["logNoSuchThing"]), ["logNoSuchThing"])
     # None of that touched the instance: it steps on.
     assert len(run3(s, vr3, 0.0, 1.0)) == 100
     s.terminate()
@@ -219,7 +175,6 @@ def test_illegal_fmi3_calls_are_errors_with_a_logged_reason(fmu3, model3, vr3):
 
 def test_an_fmi3_instance_is_refused_what_it_cannot_be(fmu3, model3):
     for kwargs, words in [
-        ({"token": "{00000000-0000-0000-0000-000000000000}"}, ["instantiationToken"]),
         ({"eventModeUsed": True}, ["eventModeUsed", "hasEventMode"]),
     ]:
         messages = []

@@ -1,11 +1,9 @@
-"""The FMU as fmpy sees it: validation, simulation and the low-level API."""
+"""The FMI 2.0 FMU as fmpy sees it: simulation with inputs, its own\nlow-level calls, logging, threads and the faults' physics. What it shares\nwith FMI 3.0 is in `test_both_versions.py`."""
 
 import concurrent.futures
 import math
-import pathlib
 import shutil
 import subprocess
-import sys
 import time
 import zipfile
 
@@ -13,37 +11,8 @@ import numpy as np
 import pytest
 from fmpy import extract, simulate_fmu
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-from fmpy.validation import validate_fmu
 
 from conftest import reference_run
-
-
-def test_fmpy_validate_finds_no_problem(fmu):
-    assert validate_fmu(fmu) == []
-    cli = subprocess.run(
-        [str(pathlib.Path(sys.executable).parent / "fmpy"), "validate", fmu],
-        capture_output=True,
-        text=True,
-    )
-    assert cli.returncode == 0, cli.stdout + cli.stderr
-    assert "No problems found" in cli.stdout
-
-
-def test_bundle_layout_and_documentation(fmu, model):
-    with zipfile.ZipFile(fmu) as z:
-        names = set(z.namelist())
-        assert {
-            "modelDescription.xml",
-            "binaries/linux64/suspension.so",
-            "documentation/index.html",
-        } <= names
-        html = z.read("documentation/index.html").decode()
-    assert model.coSimulation.modelIdentifier == "suspension"
-    assert model.modelExchange.modelIdentifier == "suspension"
-    for v in model.modelVariables:
-        assert f"<code>{v.name}</code>" in html
-        if v.unit:
-            assert v.unit in html
 
 
 def exported_symbols(fmu, library, tmp_path):
@@ -59,12 +28,6 @@ def exported_symbols(fmu, library, tmp_path):
         check=True,
     ).stdout
     return {line.split()[-1] for line in out.splitlines() if line.strip()}
-
-
-def test_only_fmi2_symbols_are_exported(fmu, tmp_path):
-    symbols = exported_symbols(fmu, "binaries/linux64/suspension.so", tmp_path)
-    assert symbols and all(s.startswith("fmi2") for s in symbols), sorted(symbols)
-    assert len(symbols) == 44  # the whole FMI 2.0 API: common, Co-Simulation, Model Exchange
 
 
 def test_simulate_with_start_values_and_an_input_signal(fmu):
@@ -134,32 +97,8 @@ def run(s, vr, t0, t1, h=0.01):
     return out
 
 
-def test_state_api_replays_a_run_exactly(fmu, model, vr):
-    s = slave(fmu, model)
-    s.instantiate()
-    s.setReal([vr["fault_reduction"]], [0.7])
-    start(s)
-    run(s, vr, 0.0, 19.9)
-    state = s.getFMUstate()
-    serialized = s.serializeFMUstate(state)
-    first = run(s, vr, 19.9, 25.0)
-
-    s.setFMUstate(state)
-    assert run(s, vr, 19.9, 25.0) == first, "fmi2SetFMUstate replays bit for bit"
-    s.freeFMUstate(state)
-
-    other = slave(fmu, model, "other")
-    other.instantiate()
-    restored = other.deSerializeFMUstate(serialized)
-    other.setFMUstate(restored)
-    assert run(other, vr, 19.9, 25.0) == first, "a deserialized state replays bit for bit"
-    other.freeFMUstate(restored)
-    for x in (s, other):
-        x.terminate()
-        x.freeInstance()
-
-
-def test_illegal_calls_are_errors_with_a_logged_reason(fmu, model, vr):
+def test_fmi2s_own_calls_are_refused_with_a_logged_reason(fmu, model, vr):
+    """The refusals FMI 3.0 shares are in `test_both_versions.py`."""
     messages = []
     callbacks, keep = make_logger(messages)
     s = slave(fmu, model)
@@ -169,23 +108,14 @@ def test_illegal_calls_are_errors_with_a_logged_reason(fmu, model, vr):
         expect_refused(messages, call, words)
         assert messages[-1][0] == 3 and messages[-1][1] == "logStatusError"
 
-    refused(lambda: s.doStep(0.0, 0.01), ["fmi2DoStep", "Instantiated"])
     # A false in the first byte of an int whose other bytes are garbage, as
     # fmusim passes one: not read as true.
     refused(lambda: s.setBoolean([vr["start_on_road"]], [-1443529216]),
             ["start_on_road = -1443529216", "0 (false) or 1 (true)"])
     start(s, stop=5.0)
-    refused(lambda: s.setReal([vr["k1"]], [1.0]), ["k1", "fixed"])
-    refused(lambda: s.getReal([4242]), ["unknown value reference 4242"])
     refused(lambda: s.getString([vr["k1"]]), ["fmi2GetString", f"value reference {vr['k1']} is Real, not String"])
     refused(lambda: s.setString([vr["fault_corner"]], ["x"]), ["is Integer, not String"])
     refused(lambda: s.getString([4242]), ["unknown value reference 4242"])
-    refused(lambda: s.doStep(1.0, 0.01), ["currentCommunicationPoint"])
-    refused(lambda: s.doStep(0.0, -0.01), ["communicationStepSize"])
-    refused(lambda: s.doStep(0.0, 6.0), ["stopTime"])
-    refused(lambda: s.setReal([vr["road_ext1"]], [math.nan]), ["road_ext1", "finite"])
-    refused(lambda: s.setDebugLogging(True, ["logNoSuchThing"]), ["logNoSuchThing"])
-    # None of that touched the instance: it steps on.
     assert len(run(s, vr, 0.0, 1.0)) == 100
     s.terminate()
     s.freeInstance()
@@ -228,16 +158,6 @@ def test_no_call_runs_without_end_or_returns_ok_without_progress(fmu, model, vr)
         s.setupExperiment(startTime=start_time)
         refused(s.enterInitializationMode, ["startTime", "makes the output"])
         s.freeInstance()
-    del keep
-
-
-def test_a_wrong_guid_is_refused(fmu, model):
-    messages = []
-    callbacks, keep = make_logger(messages)
-    s = slave(fmu, model, guid="{00000000-0000-0000-0000-000000000000}")
-    with pytest.raises(Exception, match="Failed to instantiate"):
-        s.instantiate(callbacks=callbacks)
-    assert any("GUID" in m for _, _, m in messages), messages
     del keep
 
 

@@ -29,7 +29,8 @@ use std::os::unix::fs::PermissionsExt;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-use fmi2_export::{Model, description, fmi3};
+use fmu_export::fmi2::description;
+use fmu_export::{Model, fmi3};
 
 type Car = suspension::suspension::Suspension;
 
@@ -609,15 +610,10 @@ mod tests {
         assert!(rerun.is_empty(), "{rerun:?}");
     }
 
-    /// Every crate but the FMI glue, whose model-description writers and
-    /// saved-state reader are still longer.
     #[test]
     fn no_function_outside_tests_runs_past_80_lines() {
-        for file in crate_roots()
-            .iter()
-            .filter(|f| !f.starts_with(root().join("fmu/fmi2")))
-        {
-            let graph = layout::graph(file).unwrap();
+        for file in crate_roots() {
+            let graph = layout::graph(&file).unwrap();
             let long = layout::long_functions(&graph, 80).unwrap();
             assert!(long.is_empty(), "{long:#?}");
         }

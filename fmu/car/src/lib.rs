@@ -5,7 +5,7 @@
 //! - [`model`]: the physics, knowing nothing of FMI, on the road of the
 //!   `road` crate;
 //! - [`suspension`]: the variable table that joins it to the FMI glue of
-//!   `fmi2_export`, which knows nothing of cars.
+//!   `fmu_export`, which knows nothing of cars.
 
 #![deny(unsafe_code)]
 
@@ -14,5 +14,5 @@ pub mod suspension;
 
 pub use road::roughness;
 
-fmi2_export::export_fmi2!(suspension::Suspension);
-fmi2_export::export_fmi3!(suspension::Suspension);
+fmu_export::export_fmi2!(suspension::Suspension);
+fmu_export::export_fmi3!(suspension::Suspension);

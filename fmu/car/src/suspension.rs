@@ -1,5 +1,5 @@
 //! The car as an FMU: the variable table that joins the physics of
-//! [`crate::model`] to the FMI glue of `fmi2_export`. Names follow Table 1
+//! [`crate::model`] to the FMI glue of `fmu_export`. Names follow Table 1
 //! of the paper. Value references: parameters from 0, inputs from 100,
 //! outputs from 200, the velocities (continuous states that are not
 //! outputs) from 300 and the state derivatives from 310, in state order.
@@ -7,7 +7,7 @@
 use std::cell::OnceCell;
 
 use crate::model::{Car, Component, MAX_SUBSTEPS, Outputs, Regime, STATES};
-use fmi2_export::{Model, ModelInfo, StepLimits, Unit, si};
+use fmu_export::{Model, ModelInfo, StepLimits, Unit, si};
 
 /// The car plus a cache of its outputs, so that reading 24 outputs after a
 /// step evaluates the model once, not 24 times.
@@ -83,7 +83,7 @@ impl Suspension {
 /// The latest time a time parameter may name, s: about four months.
 const MAX_TIME: f64 = 1e7;
 
-fmi2_export::variables! {
+fmu_export::variables! {
     static VARIABLES: [Suspension] as s, then { s.touch() };
 
     /// Body (sprung) mass
@@ -361,11 +361,6 @@ impl Model for Suspension {
         default_experiment: (0.0, 40.0, 0.01),
     };
 
-    fn set_start_time(&mut self, time: f64) {
-        self.car.time = time;
-        self.touch();
-    }
-
     fn step_limits(&self) -> StepLimits {
         StepLimits {
             resolution: self.car.event_tolerance(),
@@ -383,12 +378,9 @@ impl Model for Suspension {
         started
     }
 
-    fn time(&self) -> f64 {
-        self.car.time
-    }
-
-    fn do_step(&mut self, h: f64, event: &mut dyn FnMut(String)) -> Result<(), String> {
-        let before = self.car.regime_at(self.car.time);
+    fn do_step(&mut self, time: f64, h: f64, event: &mut dyn FnMut(String)) -> Result<(), String> {
+        self.car.time = time;
+        let before = self.car.regime_at(time);
         // `advance` follows the road's parameters.
         let result = self.car.advance(h).map_err(|e| e.to_string());
         let after = self.car.regime_at(self.car.time);
@@ -428,30 +420,29 @@ impl Model for Suspension {
         self.cache.take();
     }
 
-    /// The time, the 14 states, where the car is along the road and the
-    /// regime held (-1: none; else 4 faulted + 2 front step + 1 rear step).
+    /// The 14 states, where the car is along the road and the regime held
+    /// (-1: none; else 4 faulted + 2 front step + 1 rear step).
     fn hidden_state(&self, into: &mut Vec<f64>) {
         let held = self.held.map_or(-1.0, |r| {
             f64::from(4 * u8::from(r.faulted) + 2 * u8::from(r.front_step) + u8::from(r.rear_step))
         });
-        into.push(self.car.time);
         into.extend_from_slice(&self.car.state);
         into.extend_from_slice(&self.car.travel.hidden());
         into.push(held);
     }
 
     fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String> {
-        let expected = 1 + STATES + 3 + 1;
+        let expected = STATES + 3 + 1;
         if values.len() != expected {
             return Err(format!(
-                "expected {expected} numbers (time, {STATES} states, travel, regime), got {}",
+                "expected {expected} numbers ({STATES} states, travel, regime), got {}",
                 values.len()
             ));
         }
         if !values.iter().all(|v| v.is_finite()) {
-            return Err("non-finite time, state or travel".into());
+            return Err("non-finite state or travel".into());
         }
-        let (state, rest) = values[1..].split_at(STATES);
+        let (state, rest) = values.split_at(STATES);
         let (travel, held) = rest.split_at(3);
         let held = match held[0] {
             -1.0 => None,
@@ -469,7 +460,6 @@ impl Model for Suspension {
         self.car
             .travel
             .set_hidden(travel.try_into().expect("length checked"));
-        self.car.time = values[0];
         self.held = held;
         self.touch();
         Ok(())

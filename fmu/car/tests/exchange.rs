@@ -8,7 +8,7 @@ mod common;
 
 use common::rk4::{self, Exchange};
 use common::vr;
-use fmi2_export::{Category, Interface, Mode, Slave};
+use fmu_export::{Category, Interface, Mode, Slave};
 use suspension::model::STATES;
 use suspension::suspension::Suspension as Fmu;
 

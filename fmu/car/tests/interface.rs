@@ -6,7 +6,8 @@
 mod common;
 
 use common::vr;
-use fmi2_export::{Causality, Fail, Mode, Model, Slave, Snapshot, Variables, description};
+use fmu_export::fmi2::description;
+use fmu_export::{Causality, Fail, Mode, Model, Slave, Snapshot, Variables, start_value};
 use suspension::suspension::Suspension as Fmu;
 
 fn running() -> Slave<Fmu> {
@@ -125,7 +126,7 @@ fn start_values_are_table_1() {
     let fresh = s.model();
     let start = |name: &str| {
         let v = Fmu::variables().iter().find(|v| v.name == name).unwrap();
-        description::start_value(v, fresh).unwrap()
+        start_value(v, fresh).unwrap()
     };
     assert_eq!(start("M"), "1000");
     assert_eq!(start("m3"), "45");

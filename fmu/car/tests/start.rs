@@ -8,7 +8,7 @@
 mod common;
 
 use common::vr;
-use fmi2_export::{Fail, Slave};
+use fmu_export::{Fail, Slave};
 use suspension::model::{CORNERS, Car, DOF, Outputs, Params};
 use suspension::suspension::Suspension as Fmu;
 

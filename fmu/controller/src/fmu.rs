@@ -2,18 +2,17 @@
 //! outputs named as the car's inputs they drive. Value references:
 //! parameters from 0, inputs from 100, outputs from 200.
 
-use fmi2_export::{Model, ModelInfo, StepLimits, Unit, si};
+use fmu_export::{Model, ModelInfo, StepLimits, Unit, si};
 
 use crate::{CORNERS, Skyhook};
 
-/// The law, its inputs and time. The law has no state: each output is the
-/// law of the inputs now.
+/// The law and its inputs. The law has no state: each output is the law of
+/// the inputs now, whatever the time.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Controller {
     pub law: Skyhook,
     pub vel_corner: [f64; CORNERS],
     pub defl_rate: [f64; CORNERS],
-    pub time: f64,
 }
 
 impl Controller {
@@ -25,7 +24,7 @@ impl Controller {
 /// Velocities an input may take, m/s: far beyond any car's.
 const MAX_SPEED: f64 = 1e3;
 
-fmi2_export::variables! {
+fmu_export::variables! {
     static VARIABLES: [Controller] as c;
 
     /// Skyhook damping: of the body's vertical velocity above each wheel
@@ -81,14 +80,6 @@ impl Model for Controller {
         default_experiment: (0.0, 40.0, 0.01),
     };
 
-    fn set_start_time(&mut self, time: f64) {
-        self.time = time;
-    }
-
-    fn time(&self) -> f64 {
-        self.time
-    }
-
     fn step_limits(&self) -> StepLimits {
         StepLimits {
             resolution: 1e-9,
@@ -96,8 +87,7 @@ impl Model for Controller {
         }
     }
 
-    fn do_step(&mut self, h: f64, _event: &mut dyn FnMut(String)) -> Result<(), String> {
-        self.time += h;
+    fn do_step(&mut self, _: f64, _: f64, _: &mut dyn FnMut(String)) -> Result<(), String> {
         Ok(())
     }
 }

@@ -72,4 +72,4 @@ impl Skyhook {
     }
 }
 
-fmi2_export::export_fmi2!(fmu::Controller);
+fmu_export::export_fmi2!(fmu::Controller);

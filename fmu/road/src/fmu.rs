@@ -2,7 +2,7 @@
 //! input, outputs `road1..4`. Value references: parameters from 0, inputs
 //! from 100, outputs from 200.
 
-use fmi2_export::{Model, ModelInfo, StepLimits, Unit, si};
+use fmu_export::{Model, ModelInfo, StepLimits, Unit, si};
 
 use crate::profile::{Profile, Road};
 use crate::travel::Travel;
@@ -61,7 +61,7 @@ impl RoadFmu {
     }
 }
 
-fmi2_export::variables! {
+fmu_export::variables! {
     static VARIABLES: [RoadFmu] as r, then { r.touch() };
 
     /// Forward speed of the car; the road is read at the distance travelled
@@ -108,10 +108,6 @@ impl Model for RoadFmu {
         default_experiment: (0.0, 40.0, 0.01),
     };
 
-    fn set_start_time(&mut self, time: f64) {
-        self.time = time;
-    }
-
     fn validate(&self) -> Result<(), String> {
         self.road.validate()
     }
@@ -121,10 +117,6 @@ impl Model for RoadFmu {
         Ok(())
     }
 
-    fn time(&self) -> f64 {
-        self.time
-    }
-
     fn step_limits(&self) -> StepLimits {
         StepLimits {
             resolution: EVENT_TOLERANCE,
@@ -132,9 +124,13 @@ impl Model for RoadFmu {
         }
     }
 
-    fn do_step(&mut self, h: f64, event: &mut dyn FnMut(String)) -> Result<(), String> {
-        let before = self.steps_reached(self.time);
-        self.time += h;
+    fn set_time(&mut self, time: f64) {
+        self.time = time;
+    }
+
+    fn do_step(&mut self, time: f64, h: f64, event: &mut dyn FnMut(String)) -> Result<(), String> {
+        let before = self.steps_reached(time);
+        self.time = time + h;
         let after = self.steps_reached(self.time);
         let reached = [after[0] && !before[0], after[1] && !before[1]];
         for message in self.road.step_events(&self.travel, self.wheelbase, reached) {
@@ -143,23 +139,20 @@ impl Model for RoadFmu {
         Ok(())
     }
 
+    /// Where the car is along the road.
     fn hidden_state(&self, into: &mut Vec<f64>) {
-        into.push(self.time);
         into.extend_from_slice(&self.travel.hidden());
     }
 
     fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String> {
-        match values {
-            [time, travel @ ..] if values.iter().all(|v| v.is_finite()) => {
-                let travel = travel
-                    .try_into()
-                    .map_err(|_| format!("expected 4 numbers, got {}", values.len()))?;
-                self.time = *time;
-                self.travel.set_hidden(travel);
-                self.touch();
-                Ok(())
-            }
-            _ => Err("expected a finite time and travel".into()),
+        if !values.iter().all(|v| v.is_finite()) {
+            return Err("expected a finite travel".into());
         }
+        let travel = values
+            .try_into()
+            .map_err(|_| format!("expected 3 numbers, got {}", values.len()))?;
+        self.travel.set_hidden(travel);
+        self.touch();
+        Ok(())
     }
 }

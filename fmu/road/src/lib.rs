@@ -16,4 +16,4 @@ pub mod travel;
 pub use profile::{Profile, Reader, Road};
 pub use travel::Travel;
 
-fmi2_export::export_fmi2!(fmu::RoadFmu);
+fmu_export::export_fmi2!(fmu::RoadFmu);

@@ -3,7 +3,7 @@
 #[allow(dead_code)] // not every test binary drives a solver
 pub mod rk4;
 
-use fmi2_export::Variables;
+use fmu_export::Variables;
 use suspension::suspension::Suspension;
 
 /// The value reference of the variable `name`.

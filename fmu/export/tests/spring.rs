@@ -2,9 +2,9 @@
 //! in closed form, with a Real, an Integer and a Boolean of each causality,
 //! and its position and velocity as Model Exchange's continuous states.
 
-use fmi2_export::{
+use fmu_export::{
     Access, Call, Causality, Fail, Interface, Mode, Model, ModelInfo, Slave, Snapshot, StepLimits,
-    Table, Unit, Variable, Variables, Version, description, si,
+    Table, Unit, Variable, Variables, Version, fmi2::description, si,
 };
 
 /// x'' = -(k / m) x, stepped by its exact propagator, so that after any
@@ -48,7 +48,7 @@ impl Spring {
     }
 }
 
-fmi2_export::variables! {
+fmu_export::variables! {
     static VARIABLES: [Spring] as s;
 
     /// Stiffness
@@ -93,12 +93,8 @@ const INFO: ModelInfo = ModelInfo {
 impl Model for Spring {
     const INFO: ModelInfo = INFO;
 
-    fn set_start_time(&mut self, time: f64) {
+    fn set_time(&mut self, time: f64) {
         self.time = time;
-    }
-
-    fn time(&self) -> f64 {
-        self.time
     }
 
     fn step_limits(&self) -> StepLimits {
@@ -108,8 +104,8 @@ impl Model for Spring {
         }
     }
 
-    fn do_step(&mut self, h: f64, _event: &mut dyn FnMut(String)) -> Result<(), String> {
-        if self.time + h > self.breaks_after {
+    fn do_step(&mut self, time: f64, h: f64, _: &mut dyn FnMut(String)) -> Result<(), String> {
+        if time + h > self.breaks_after {
             return Err(format!("broke after {} s", self.breaks_after));
         }
         if !self.held {
@@ -117,7 +113,7 @@ impl Model for Spring {
             let (s, c) = (w * h).sin_cos();
             (self.x, self.v) = (c * self.x + s * self.v / w, -w * s * self.x + c * self.v);
         }
-        self.time += h;
+        self.time = time + h;
         self.steps += 1;
         Ok(())
     }
@@ -135,14 +131,14 @@ impl Model for Spring {
     }
 
     fn hidden_state(&self, into: &mut Vec<f64>) {
-        into.extend([self.x, self.v, self.time, self.steps as f64]);
+        into.extend([self.x, self.v, self.steps as f64]);
     }
 
     fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String> {
-        let [x, v, time, steps] = values else {
-            return Err("expected 4 values".into());
+        let [x, v, steps] = values else {
+            return Err("expected 3 values".into());
         };
-        (self.x, self.v, self.time, self.steps) = (*x, *v, *time, *steps as i32);
+        (self.x, self.v, self.steps) = (*x, *v, *steps as i32);
         Ok(())
     }
 }
@@ -322,7 +318,7 @@ fn each_type_is_read_and_written_only_as_itself() {
 /// allows it is beside the point.
 fn invoke(s: &mut Slave<Spring>, call: Call) -> Result<(), Fail> {
     let mut two = [0.0; 2];
-    let t = s.model().time;
+    let t = s.time();
     match call {
         Call::SetDebugLogging => s.set_debug_logging(true, &[]),
         Call::SetupExperiment => s.setup_experiment(0.0, None),
@@ -434,233 +430,6 @@ fn every_call_is_refused_exactly_where_the_state_table_says() {
     }
 }
 
-/// FMI 3.0's state tables for the functions it shares with FMI 2.0 (the
-/// 3.0 standard's "Allowed Function Calls" of sections 2.3.2-2.3.7, 3.2.1
-/// and 4.2.1), written out by hand, for both interfaces: FMI 3.0's Step
-/// Mode is `StepComplete`. An FMI 3.0 function that returns fmi3Error
-/// enters Terminated, which `Error` is here. Co-Simulation without event
-/// mode never enters Event Mode.
-fn standard_fmi3_table(call: Call) -> &'static [Mode] {
-    use Mode::*;
-    // The super state FMU State Settable: every state.
-    const ANY: &[Mode] = &Mode::ALL;
-    const AFTER_INIT: &[Mode] = &[
-        Initialization,
-        EventMode,
-        ContinuousTimeMode,
-        Terminated,
-        Error,
-    ];
-    match call {
-        Call::SetDebugLogging
-        | Call::Reset
-        | Call::GetFMUstate
-        | Call::SetFMUstate
-        | Call::FreeFMUstate
-        | Call::SerializedFMUstateSize
-        | Call::SerializeFMUstate
-        | Call::DeSerializeFMUstate => ANY,
-        Call::SetupExperiment | Call::EnterInitializationMode => &[Instantiated],
-        Call::ExitInitializationMode => &[Initialization],
-        // The super state Initialized.
-        Call::Terminate => &[StepComplete, EventMode, ContinuousTimeMode],
-        // Start values in Instantiated, then everywhere.
-        Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => ANY,
-        // In Continuous-Time Mode, continuous-time inputs only.
-        Call::SetReal => &[
-            Instantiated,
-            Initialization,
-            StepComplete,
-            EventMode,
-            ContinuousTimeMode,
-        ],
-        Call::SetInteger | Call::SetBoolean | Call::SetString => {
-            &[Instantiated, Initialization, StepComplete, EventMode]
-        }
-        Call::GetDirectionalDerivative => &[
-            Initialization,
-            StepComplete,
-            EventMode,
-            ContinuousTimeMode,
-            Terminated,
-            Error,
-        ],
-        Call::GetRealOutputDerivatives => &[StepComplete, Terminated, Error],
-        Call::DoStep => &[StepComplete],
-        Call::EnterEventMode => &[ContinuousTimeMode],
-        Call::NewDiscreteStates | Call::EnterContinuousTimeMode => &[EventMode],
-        Call::CompletedIntegratorStep | Call::SetContinuousStates | Call::SetTime => {
-            &[ContinuousTimeMode]
-        }
-        Call::GetEventIndicators
-        | Call::GetContinuousStates
-        | Call::GetDerivatives
-        | Call::GetNominalsOfContinuousStates => AFTER_INIT,
-        // FMI 2.0's own: no FMI 3.0 function reaches them.
-        Call::SetRealInputDerivatives
-        | Call::CancelStep
-        | Call::GetStatus
-        | Call::GetRealStatus
-        | Call::GetIntegerStatus
-        | Call::GetBooleanStatus
-        | Call::GetStringStatus => &[],
-    }
-}
-
-#[test]
-fn the_fmi3_table_is_the_standards_but_for_one_stated_choice() {
-    // Refused where the standard allows, as in FMI 2.0: an instance whose
-    // model failed has no state worth saving.
-    let narrower = [(Call::GetFMUstate, Mode::Error)];
-    for interface in INTERFACES {
-        let calls = Call::ALL
-            .into_iter()
-            .filter(|c| c.interface().is_none_or(|i| i == interface) && c.fmi3_name() != c.name());
-        for call in calls {
-            for mode in Mode::of(interface) {
-                let expected =
-                    standard_fmi3_table(call).contains(&mode) && !narrower.contains(&(call, mode));
-                assert_eq!(
-                    call.allowed_in(Version::Fmi3).contains(&mode),
-                    expected,
-                    "{} in {interface:?} {mode:?}",
-                    call.fmi3_name()
-                );
-            }
-        }
-    }
-}
-
-/// FMI 2.0's table of the Model Exchange calling sequence (section 3.2.3,
-/// as the standard's v2.0.x branch has it, with the 2.0.1 fixes:
-/// fmi2GetEventIndicators and fmi2GetDerivatives in Initialization Mode),
-/// written out by hand, for the functions of Model Exchange; the others are
-/// Co-Simulation's. fmi2SetTime in Event Mode is only for an FMU without
-/// continuous states, which no Model Exchange instance here is.
-fn standard_me_table(call: Call) -> &'static [Mode] {
-    use Mode::*;
-    const ALL: &[Mode] = &[
-        Instantiated,
-        Initialization,
-        EventMode,
-        ContinuousTimeMode,
-        Terminated,
-        Error,
-    ];
-    const GET: &[Mode] = &[
-        Initialization,
-        EventMode,
-        ContinuousTimeMode,
-        Terminated,
-        Error,
-    ];
-    match call {
-        Call::SetDebugLogging | Call::Reset => ALL,
-        Call::SetupExperiment | Call::EnterInitializationMode => &[Instantiated],
-        Call::ExitInitializationMode => &[Initialization],
-        Call::Terminate => &[EventMode, ContinuousTimeMode],
-        Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => GET,
-        Call::SetReal => &[Instantiated, Initialization, EventMode, ContinuousTimeMode],
-        Call::SetInteger | Call::SetBoolean | Call::SetString => {
-            &[Instantiated, Initialization, EventMode]
-        }
-        Call::GetFMUstate
-        | Call::SetFMUstate
-        | Call::FreeFMUstate
-        | Call::SerializedFMUstateSize
-        | Call::SerializeFMUstate
-        | Call::DeSerializeFMUstate => ALL,
-        Call::GetDirectionalDerivative => GET,
-        Call::EnterEventMode => &[EventMode, ContinuousTimeMode],
-        Call::NewDiscreteStates | Call::EnterContinuousTimeMode => &[EventMode],
-        Call::CompletedIntegratorStep | Call::SetContinuousStates | Call::SetTime => {
-            &[ContinuousTimeMode]
-        }
-        Call::GetEventIndicators | Call::GetContinuousStates | Call::GetDerivatives => GET,
-        Call::GetNominalsOfContinuousStates => ALL,
-        _ => &[],
-    }
-}
-
-/// FMI 2.0's table of the Co-Simulation calling sequence (section 4.2.4),
-/// written out by hand from the standard and restricted to the states this
-/// slave can be in (it has no step in progress, failed or cancelled).
-fn standard_table(call: Call) -> &'static [Mode] {
-    use Mode::*;
-    const ALL: &[Mode] = &[
-        Instantiated,
-        Initialization,
-        StepComplete,
-        Terminated,
-        Error,
-    ];
-    const SET: &[Mode] = &[Instantiated, Initialization, StepComplete];
-    const GET: &[Mode] = &[Initialization, StepComplete, Terminated, Error];
-    match call {
-        Call::SetDebugLogging | Call::Reset => ALL,
-        Call::SetupExperiment | Call::EnterInitializationMode => &[Instantiated],
-        Call::ExitInitializationMode => &[Initialization],
-        Call::Terminate | Call::DoStep => &[StepComplete],
-        Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => GET,
-        Call::SetReal | Call::SetInteger | Call::SetBoolean | Call::SetString => SET,
-        Call::GetFMUstate
-        | Call::SetFMUstate
-        | Call::FreeFMUstate
-        | Call::SerializedFMUstateSize
-        | Call::SerializeFMUstate
-        | Call::DeSerializeFMUstate => ALL,
-        Call::GetDirectionalDerivative => GET,
-        Call::SetRealInputDerivatives => SET,
-        Call::GetRealOutputDerivatives => &[StepComplete, Terminated, Error],
-        // Only while a step is in progress.
-        Call::CancelStep => &[],
-        Call::GetStatus
-        | Call::GetRealStatus
-        | Call::GetIntegerStatus
-        | Call::GetBooleanStatus
-        | Call::GetStringStatus => &[StepComplete, Terminated],
-        _ => &[],
-    }
-}
-
-#[test]
-fn the_table_is_the_standards_but_for_two_stated_choices() {
-    // Refused where the standard allows: an instance in the error state
-    // has no state worth saving.
-    let narrower = [(Call::GetFMUstate, Mode::Error)];
-    // Allowed where the standard does not say: after a step broke, the
-    // master may ask for the last successful time (the step's start).
-    let wider = [
-        (Call::GetStatus, Mode::Error),
-        (Call::GetRealStatus, Mode::Error),
-        (Call::GetIntegerStatus, Mode::Error),
-        (Call::GetBooleanStatus, Mode::Error),
-        (Call::GetStringStatus, Mode::Error),
-    ];
-    for interface in INTERFACES {
-        for call in Call::ALL {
-            if call.interface().is_some_and(|i| i != interface) {
-                continue;
-            }
-            for mode in Mode::of(interface) {
-                let standard = match interface {
-                    Interface::CoSimulation => standard_table(call),
-                    Interface::ModelExchange => standard_me_table(call),
-                }
-                .contains(&mode);
-                let expected = (standard && !narrower.contains(&(call, mode)))
-                    || wider.contains(&(call, mode));
-                assert_eq!(
-                    call.allowed().contains(&mode),
-                    expected,
-                    "{} in {interface:?} {mode:?}",
-                    call.name()
-                );
-            }
-        }
-    }
-}
-
 /// Integrates the spring by classical RK4 through the Model Exchange
 /// calls, as an importer's solver would, from `x0` over `n` steps of `h`.
 fn integrate(x0: f64, n: usize, h: f64) -> Slave<Spring> {
@@ -733,7 +502,12 @@ fn model_exchange_refuses_what_no_solver_can_mean() {
     }
     // Nothing refused changed the model, and it goes on.
     assert_eq!(s.mode(), Mode::ContinuousTimeMode);
-    assert!((s.model().time - 1.0).abs() < 1e-12);
+    assert!((s.time() - 1.0).abs() < 1e-12);
+    assert_eq!(
+        s.model().time,
+        s.time(),
+        "the model keeps the time it was told"
+    );
     s.set_time(1.05).unwrap();
     // A state saved in Model Exchange is not one a Co-Simulation slave has.
     let saved = s.get_state().unwrap();
@@ -781,17 +555,19 @@ macro_rules! spring_under {
     ($model:ident) => {
         impl Model for $model {
             const INFO: ModelInfo = INFO;
-            fn set_start_time(&mut self, time: f64) {
-                self.0.set_start_time(time)
-            }
-            fn time(&self) -> f64 {
-                self.0.time
+            fn set_time(&mut self, time: f64) {
+                self.0.set_time(time)
             }
             fn step_limits(&self) -> StepLimits {
                 self.0.step_limits()
             }
-            fn do_step(&mut self, h: f64, event: &mut dyn FnMut(String)) -> Result<(), String> {
-                self.0.do_step(h, event)
+            fn do_step(
+                &mut self,
+                time: f64,
+                h: f64,
+                event: &mut dyn FnMut(String),
+            ) -> Result<(), String> {
+                self.0.do_step(time, h, event)
             }
             fn hidden_state(&self, into: &mut Vec<f64>) {
                 self.0.hidden_state(into)
@@ -864,7 +640,7 @@ struct Far(Spring);
 
 static FAR: &[Variable<Far>] = &[Variable::new(
     "x",
-    fmi2_export::VR_LIMIT,
+    fmu_export::VR_LIMIT,
     Causality::Output,
     "Position",
     Access::Real {
@@ -904,7 +680,7 @@ macro_rules! misdeclared {
         #[derive(Clone, Default)]
         struct $model(Spring);
 
-        fmi2_export::variables! {
+        fmu_export::variables! {
             static $table: [$model] as $s;
             $($rows)*
         }

@@ -26,7 +26,7 @@
 /// #[derive(Default)]
 /// struct Spring { k: f64, x: f64, v: f64, held: bool, steps: i32 }
 ///
-/// fmi2_export::variables! {
+/// fmu_export::variables! {
 ///     static VARIABLES: [Spring] as s;
 ///
 ///     /// Stiffness
@@ -51,7 +51,7 @@
 /// #[derive(Default)]
 /// struct Spring { k: f64, x: f64 }
 ///
-/// fmi2_export::variables! {
+/// fmu_export::variables! {
 ///     static VARIABLES: [Spring] as s;
 ///
 ///     /// Stiffness
@@ -67,7 +67,7 @@
 /// #[derive(Default)]
 /// struct Spring { k: f64, x: f64 }
 ///
-/// fmi2_export::variables! {
+/// fmu_export::variables! {
 ///     static VARIABLES: [Spring] as s;
 ///
 ///     /// Stiffness

@@ -81,6 +81,9 @@ pub struct Slave<M: Model> {
     interface: Interface,
     version: Version,
     mode: Mode,
+    /// The time, which the glue keeps for the model: set at the start and
+    /// by Model Exchange's solver, moved by each step that succeeds.
+    time: f64,
     start_time: f64,
     stop_time: Option<f64>,
     /// Model Exchange: the time of the last accepted point (an event or a
@@ -124,6 +127,7 @@ impl<M: Model> Slave<M> {
             interface,
             version,
             mode: Mode::Instantiated,
+            time: 0.0,
             start_time: 0.0,
             stop_time: None,
             accepted: 0.0,
@@ -136,6 +140,11 @@ impl<M: Model> Slave<M> {
 
     pub fn mode(&self) -> Mode {
         self.mode
+    }
+
+    /// The time the instance is at.
+    pub fn time(&self) -> f64 {
+        self.time
     }
 
     pub fn interface(&self) -> Interface {
@@ -273,8 +282,9 @@ impl<M: Model> Slave<M> {
         // Outputs can be read from here on: none may be non-finite.
         let start = self.start_time;
         self.change_or_undo(
+            start,
             |model| {
-                model.set_start_time(start);
+                model.set_time(start);
                 Ok(())
             },
             |name, value, _| {
@@ -305,7 +315,7 @@ impl<M: Model> Slave<M> {
         self.model
             .start()
             .map_err(|e| Fail::Refused(format!("cannot start: {e}")))?;
-        self.accepted = self.model.time();
+        self.accepted = self.time;
         self.mode = match self.interface {
             Interface::CoSimulation => Mode::StepComplete,
             // The importer's event iteration at the start comes next.
@@ -325,6 +335,7 @@ impl<M: Model> Slave<M> {
         self.require(Call::Reset)?;
         self.model = M::default();
         self.mode = Mode::Instantiated;
+        self.time = 0.0;
         self.start_time = 0.0;
         self.stop_time = None;
         self.accepted = 0.0;
@@ -525,6 +536,7 @@ impl<M: Model> Slave<M> {
         // the whole model is kept to put back.
         let before = self.model.clone();
         let result = self.changed(
+            self.time,
             |model| {
                 set(model);
                 Ok(())
@@ -537,39 +549,48 @@ impl<M: Model> Slave<M> {
         result.map_err(Fail::Refused)
     }
 
-    /// Runs `change`, which sets no variable, on the model; if it breaks
-    /// (see [`Slave::changed`]), the model's hidden state is put back, and
-    /// with it the model as it was.
+    /// Runs `change`, which sets no variable and takes the model to time
+    /// `to`; if it breaks (see [`Slave::changed`]), the model's hidden state
+    /// and time are put back, and with them the model as it was.
     fn change_or_undo(
         &mut self,
+        to: f64,
         change: impl FnOnce(&mut M) -> Result<(), String>,
         non_finite: impl FnOnce(&str, f64, f64) -> String,
     ) -> Result<(), String> {
         let mut saved = std::mem::take(&mut self.saved);
         saved.clear();
         self.model.hidden_state(&mut saved);
-        let result = self.changed(change, non_finite);
+        let result = self.changed(to, change, non_finite);
         let restored = match &result {
-            Err(why) => self.model.set_hidden_state(&saved).map_err(|e| {
-                format!("{why}; and the model refused its own hidden state back: {e}")
-            }),
-            Ok(()) => Ok(()),
+            Err(why) => {
+                let back = self.model.set_hidden_state(&saved);
+                self.model.set_time(self.time);
+                back.map_err(|e| {
+                    format!("{why}; and the model refused its own hidden state back: {e}")
+                })
+            }
+            Ok(()) => {
+                self.time = to;
+                Ok(())
+            }
         };
         self.saved = saved;
         restored.and(result)
     }
 
-    /// Runs `change` on the model: its error, or an output it left
-    /// non-finite (`name`, `value`, at model time: described by
-    /// `non_finite`), is the reason it broke.
+    /// Runs `change` on the model, which takes it to time `to`: its error,
+    /// or an output it left non-finite (`name`, `value`, at `to`: described
+    /// by `non_finite`), is the reason it broke.
     fn changed(
         &mut self,
+        to: f64,
         change: impl FnOnce(&mut M) -> Result<(), String>,
         non_finite: impl FnOnce(&str, f64, f64) -> String,
     ) -> Result<(), String> {
         change(&mut self.model)?;
         match self.model.non_finite_output() {
-            Some((name, value)) => Err(non_finite(name, value, self.model.time())),
+            Some((name, value)) => Err(non_finite(name, value, to)),
             None => Ok(()),
         }
     }
@@ -581,7 +602,7 @@ impl<M: Model> Slave<M> {
                 "communicationStepSize must be finite and > 0, got {h}"
             )));
         }
-        let now = self.model.time();
+        let now = self.time;
         let tolerance = 1e-9 * now.abs().max(1.0);
         let gap = (communication_point - now).abs();
         if gap.is_nan() || gap > tolerance {
@@ -614,7 +635,8 @@ impl<M: Model> Slave<M> {
         // be read back, and the last successful time, are the step's start.
         let mut events = Vec::new();
         let result = self.change_or_undo(
-            |model| model.do_step(h, &mut |e| events.push(e)),
+            now + h,
+            |model| model.do_step(now, h, &mut |e| events.push(e)),
             |name, value, time| {
                 format!("the output {name} became non-finite ({value}) at t = {time} s")
             },
@@ -627,7 +649,7 @@ impl<M: Model> Slave<M> {
 
     pub fn last_successful_time(&self) -> Result<f64, Fail> {
         self.require(Call::GetRealStatus)?;
-        Ok(self.model.time())
+        Ok(self.time)
     }
 
     pub fn get_state(&self) -> Result<Snapshot<M>, Fail> {
@@ -635,6 +657,7 @@ impl<M: Model> Slave<M> {
         Ok(Snapshot {
             model: self.model.clone(),
             mode: self.mode,
+            time: self.time,
             start_time: self.start_time,
             stop_time: self.stop_time,
             accepted: self.accepted,
@@ -654,6 +677,7 @@ impl<M: Model> Slave<M> {
         }
         self.model = snapshot.model.clone();
         self.mode = snapshot.mode;
+        self.time = snapshot.time;
         self.start_time = snapshot.start_time;
         self.stop_time = snapshot.stop_time;
         self.accepted = snapshot.accepted;
@@ -686,6 +710,7 @@ impl<M: Model> Slave<M> {
         self.require(Call::NewDiscreteStates)?;
         let mut events = Vec::new();
         let result = self.change_or_undo(
+            self.time,
             |model| {
                 model.update_discrete_states(&mut |e| events.push(e));
                 Ok(())
@@ -696,7 +721,7 @@ impl<M: Model> Slave<M> {
             self.note(Category::Events, false, e);
         }
         result.map_err(Fail::Broken)?;
-        self.accepted = self.model.time();
+        self.accepted = self.time;
         Ok(self.model.next_time_event())
     }
 
@@ -711,7 +736,7 @@ impl<M: Model> Slave<M> {
     /// importer enters event mode.
     pub fn completed_integrator_step(&mut self) -> Result<bool, Fail> {
         self.require(Call::CompletedIntegratorStep)?;
-        let now = self.model.time();
+        let now = self.time;
         self.accepted = now;
         let resolution = self.model.step_limits().resolution;
         Ok(self
@@ -738,6 +763,7 @@ impl<M: Model> Slave<M> {
             )));
         }
         self.change_or_undo(
+            time,
             |model| {
                 model.set_time(time);
                 Ok(())
@@ -760,6 +786,7 @@ impl<M: Model> Slave<M> {
             )));
         }
         self.change_or_undo(
+            self.time,
             |model| model.set_continuous_states(states),
             |name, value, _| format!("the states set would make the output {name} {value}"),
         )

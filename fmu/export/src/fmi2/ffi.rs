@@ -1,6 +1,6 @@
 //! The FMI 2.0 Co-Simulation and Model Exchange C functions for any
-//! [`Model`]: with [`crate::fmi3::ffi`], the crate's only unsafe code. Each
-//! turns raw pointers into safe values, calls [`Slave`], catches any panic
+//! [`Model`]. Each turns raw pointers into safe values and runs its call
+//! on the [`Slave`] through the shared C boundary, which catches any panic
 //! (returned as an error status with a logged message) and sends the
 //! messages the slave logged through the importer's logger.
 //! [`export_fmi2!`](crate::export_fmi2) exports them, for one model, under
@@ -12,108 +12,16 @@
 //! length.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
-use std::ffi::{CStr, CString, c_char};
-use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::ffi::{CString, c_char};
 
 use fmi_sys::fmi2::*;
-use fmi_sys::fmi3::{fmi3InstanceEnvironment, fmi3LogMessageCallback};
 
-use super::{Call, Category, Fail, Interface, Model, Slave, Snapshot, description};
-
-/// What an instance pointer of either FMI version points to.
-struct Component<M: Model> {
-    slave: Slave<M>,
-    logger: Logger,
-}
-
-/// The importer's logger, as each version of the standard hands it over.
-pub(crate) enum Logger {
-    Fmi2 {
-        callback: fmi2CallbackLogger,
-        environment: fmi2ComponentEnvironment,
-        name: CString,
-    },
-    Fmi3 {
-        callback: fmi3LogMessageCallback,
-        environment: fmi3InstanceEnvironment,
-    },
-}
-
-impl Logger {
-    /// Sends one message, if the importer gave a logger.
-    pub(crate) fn send(&self, error: bool, category: &str, message: &str) {
-        let category = CString::new(category).unwrap_or_default();
-        match self {
-            Logger::Fmi2 {
-                callback,
-                environment,
-                name,
-            } => {
-                let Some(logger) = callback else { return };
-                // The text goes as the format string with no arguments, as
-                // the Reference FMUs do, so that loggers that do not format
-                // (fmpy's) read it too; '%' is escaped for those that do.
-                let message =
-                    CString::new(message.replace('\0', " ").replace('%', "%%")).unwrap_or_default();
-                let status = if error {
-                    fmi2Status_fmi2Error
-                } else {
-                    fmi2Status_fmi2OK
-                };
-                // SAFETY: `logger` is the importer's callback (FMI 2.0,
-                // 2.1.5), valid as long as the instance; every string is
-                // NUL-terminated and outlives the call; the format has no
-                // conversions, so no variadic argument is read.
-                unsafe {
-                    logger(
-                        *environment,
-                        name.as_ptr(),
-                        status,
-                        category.as_ptr(),
-                        message.as_ptr(),
-                    )
-                };
-            }
-            Logger::Fmi3 {
-                callback,
-                environment,
-            } => {
-                let Some(logger) = callback else { return };
-                let message = CString::new(message.replace('\0', " ")).unwrap_or_default();
-                let status = if error {
-                    fmi_sys::fmi3::fmi3Status_fmi3Error
-                } else {
-                    fmi_sys::fmi3::fmi3Status_fmi3OK
-                };
-                // SAFETY: `logger` is the importer's callback (FMI 3.0,
-                // 2.3.1), valid as long as the instance; both strings are
-                // NUL-terminated and outlive the call (FMI 3 messages are
-                // not format strings).
-                unsafe { logger(*environment, status, category.as_ptr(), message.as_ptr()) };
-            }
-        }
-    }
-}
-
-impl<M: Model> Component<M> {
-    fn flush(&mut self) {
-        if !self.slave.has_log() {
-            return;
-        }
-        for record in self.slave.drain_log() {
-            self.logger
-                .send(record.error, record.category.name(), &record.message);
-        }
-    }
-}
-
-fn panic_message(panic: &(dyn std::any::Any + Send)) -> String {
-    panic
-        .downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| panic.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".into())
-}
+use super::description;
+use crate::boundary::{
+    Function, Logger, array, array_mut, category_names, free, instantiate, put, refuse, run,
+    status, text,
+};
+use crate::{Call, Fail, Interface, Model, Slave, Snapshot};
 
 /// Runs `body` on the slave behind `c` as the function of `call` (named as
 /// the instance's FMI version names it). The status is FMI 2's, whose OK
@@ -124,107 +32,6 @@ fn call<M: Model>(
     body: impl FnOnce(&mut Slave<M>) -> Result<(), Fail>,
 ) -> fmi2Status {
     status(run::<M>(c, Function::Of(call), body))
-}
-
-/// The status of what [`run`] returned.
-pub(crate) fn status(ran: Option<bool>) -> fmi2Status {
-    match ran {
-        Some(true) => fmi2Status_fmi2OK,
-        _ => fmi2Status_fmi2Error,
-    }
-}
-
-/// An FMI function, as logged.
-#[derive(Clone, Copy)]
-pub(crate) enum Function {
-    /// The one of this call, in the instance's FMI version.
-    Of(Call),
-    /// An FMI 3.0 function without an FMI 2.0 counterpart.
-    Named(&'static str),
-}
-
-/// Runs `body` on the slave behind instance pointer `c` as `function`,
-/// logging the call and any failure or panic: `Some(true)` if it
-/// succeeded, `Some(false)` if it failed, `None` for a null pointer.
-pub(crate) fn run<M: Model>(
-    c: *mut std::ffi::c_void,
-    function: Function,
-    body: impl FnOnce(&mut Slave<M>) -> Result<(), Fail>,
-) -> Option<bool> {
-    if c.is_null() {
-        return None;
-    }
-    // SAFETY: a non-null pointer is the one the instantiate function returned
-    // and the importer has not freed it; FMI forbids concurrent calls on one
-    // instance, so this is the only reference to it.
-    let component = unsafe { &mut *(c as *mut Component<M>) };
-    let function = match (function, &component.logger) {
-        (Function::Named(name), _) => name,
-        (Function::Of(call), Logger::Fmi2 { .. }) => call.name(),
-        (Function::Of(call), Logger::Fmi3 { .. }) => call.fmi3_name(),
-    };
-    let outcome = catch_unwind(AssertUnwindSafe(|| {
-        let slave = &mut component.slave;
-        if slave.is_logging(Category::Calls) {
-            slave.note(Category::Calls, false, function.to_string());
-        }
-        let result = body(slave);
-        slave.finish(function, result)
-    }));
-    let succeeded = match outcome {
-        Ok(result) => result.is_ok(),
-        Err(panic) => {
-            let message = format!("internal error: {}", panic_message(&*panic));
-            let _ = component
-                .slave
-                .finish::<()>(function, Err(Fail::Broken(message)));
-            false
-        }
-    };
-    component.flush();
-    Some(succeeded)
-}
-
-/// An importer's array as a slice; empty when `n` is 0 whatever the pointer.
-///
-/// # Safety
-/// A non-null `ptr` points to `n` valid elements that outlive the call.
-pub(crate) unsafe fn array<'a, T>(ptr: *const T, n: usize) -> Result<&'a [T], Fail> {
-    if n == 0 {
-        Ok(&[])
-    } else if ptr.is_null() {
-        Err(Fail::Refused("null array".into()))
-    } else {
-        // SAFETY: non-null and, by the caller's contract, `n` elements long.
-        Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
-    }
-}
-
-/// # Safety
-/// As [`array`], and nothing else refers to the elements during the call.
-pub(crate) unsafe fn array_mut<'a, T>(ptr: *mut T, n: usize) -> Result<&'a mut [T], Fail> {
-    if n == 0 {
-        Ok(&mut [])
-    } else if ptr.is_null() {
-        Err(Fail::Refused("null array".into()))
-    } else {
-        // SAFETY: non-null, `n` elements long and exclusive by the contract.
-        Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
-    }
-}
-
-/// # Safety
-/// A non-null `ptr` is a NUL-terminated string that outlives the call.
-pub(crate) unsafe fn text<'a>(ptr: *const c_char) -> Option<&'a str> {
-    if ptr.is_null() {
-        return None;
-    }
-    // SAFETY: non-null and NUL-terminated by the caller's contract.
-    unsafe { CStr::from_ptr(ptr) }.to_str().ok()
-}
-
-pub(crate) fn refuse(message: &str) -> Result<(), Fail> {
-    Err(Fail::Refused(message.to_string()))
 }
 
 pub unsafe fn fmi2GetTypesPlatform<M: Model>() -> *const c_char {
@@ -291,42 +98,6 @@ pub unsafe fn fmi2Instantiate<M: Model + Built>(
     })
 }
 
-/// A new instance from `make`, or null with the reason sent to `logger` as
-/// that of FMI function `function`.
-pub(crate) fn instantiate<M: Model>(
-    logger: Logger,
-    function: &str,
-    make: impl FnOnce() -> Result<Slave<M>, String>,
-) -> *mut std::ffi::c_void {
-    let made = catch_unwind(AssertUnwindSafe(make))
-        .unwrap_or_else(|panic| Err(format!("internal error: {}", panic_message(&*panic))));
-    match made {
-        Ok(slave) => Box::into_raw(Box::new(Component { slave, logger })) as *mut std::ffi::c_void,
-        Err(why) => {
-            logger.send(
-                true,
-                Category::StatusError.name(),
-                &format!("{function}: {why}"),
-            );
-            std::ptr::null_mut()
-        }
-    }
-}
-
-/// Frees an instance made by [`instantiate`].
-///
-/// # Safety
-/// A non-null `c` came from [`instantiate`] and is not used again.
-pub(crate) unsafe fn free<M: Model>(c: *mut std::ffi::c_void) {
-    if c.is_null() {
-        return;
-    }
-    // SAFETY: the pointer came from Box::into_raw in `instantiate` and the
-    // standard makes this its last use.
-    let component = unsafe { Box::from_raw(c as *mut Component<M>) };
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(component)));
-}
-
 pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
     // SAFETY: the importer's component, freed once by the standard.
     unsafe { free::<M>(c) }
@@ -343,25 +114,6 @@ pub unsafe fn fmi2SetDebugLogging<M: Model>(
         let names = unsafe { category_names(categories, nCategories) }?;
         s.set_debug_logging(loggingOn != 0, &names)
     })
-}
-
-/// The log categories an importer names.
-///
-/// # Safety
-/// A non-null `categories` holds `n` NUL-terminated strings.
-pub(crate) unsafe fn category_names<'a>(
-    categories: *const *const c_char,
-    n: usize,
-) -> Result<Vec<&'a str>, Fail> {
-    // SAFETY: by the caller's contract.
-    let pointers = unsafe { array(categories, n) }?;
-    pointers
-        .iter()
-        // SAFETY: each is a NUL-terminated string by the contract.
-        .map(|p| {
-            unsafe { text(*p) }.ok_or_else(|| Fail::Refused("null or non-UTF-8 category".into()))
-        })
-        .collect()
 }
 
 pub unsafe fn fmi2SetupExperiment<M: Model>(
@@ -778,21 +530,6 @@ pub unsafe fn fmi2EnterEventMode<M: Model>(c: fmi2Component) -> fmi2Status {
     call::<M>(c, Call::EnterEventMode, |s| s.enter_event_mode())
 }
 
-/// Writes `value` through an importer's out-pointer, refusing a null one.
-///
-/// # Safety
-/// A non-null `ptr` is valid for writes.
-pub(crate) unsafe fn put<T>(ptr: *mut T, what: &str, value: T) -> Result<(), Fail> {
-    // SAFETY: by the caller's contract; null is checked.
-    match unsafe { ptr.as_mut() } {
-        Some(slot) => {
-            *slot = value;
-            Ok(())
-        }
-        None => Err(Fail::Refused(format!("null {what} pointer"))),
-    }
-}
-
 fn boolean(b: bool) -> fmi2Boolean {
     (if b { fmi2True } else { fmi2False }) as fmi2Boolean
 }
@@ -898,84 +635,4 @@ pub unsafe fn fmi2GetNominalsOfContinuousStates<M: Model>(
         // SAFETY: `x_nominal` holds `nx` elements by the contract.
         s.get_nominals(unsafe { array_mut(x_nominal, nx) }?)
     })
-}
-
-/// Exports the FMI 2.0 Co-Simulation and Model Exchange C functions for
-/// model `$model`, when
-/// the invoking crate's feature `export` is on. The compiler checks each
-/// against the standard's own header types.
-#[macro_export]
-macro_rules! export_fmi2 {
-    ($model:ty) => {
-        $crate::export_fmi2!(@each $model;
-            fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE () -> *const ::std::ffi::c_char;
-            fmi2GetVersion: fmi2GetVersionTYPE () -> *const ::std::ffi::c_char;
-            fmi2SetDebugLogging: fmi2SetDebugLoggingTYPE (c: fmi2Component, on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status;
-            fmi2Instantiate: fmi2InstantiateTYPE (name: fmi2String, kind: fmi2Type, guid: fmi2String, resources: fmi2String, functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, on: fmi2Boolean) -> fmi2Component;
-            fmi2FreeInstance: fmi2FreeInstanceTYPE (c: fmi2Component) -> ();
-            fmi2SetupExperiment: fmi2SetupExperimentTYPE (c: fmi2Component, tolerance_defined: fmi2Boolean, tolerance: fmi2Real, start: fmi2Real, stop_defined: fmi2Boolean, stop: fmi2Real) -> fmi2Status;
-            fmi2EnterInitializationMode: fmi2EnterInitializationModeTYPE (c: fmi2Component) -> fmi2Status;
-            fmi2ExitInitializationMode: fmi2ExitInitializationModeTYPE (c: fmi2Component) -> fmi2Status;
-            fmi2Terminate: fmi2TerminateTYPE (c: fmi2Component) -> fmi2Status;
-            fmi2Reset: fmi2ResetTYPE (c: fmi2Component) -> fmi2Status;
-            fmi2GetReal: fmi2GetRealTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Real) -> fmi2Status;
-            fmi2GetInteger: fmi2GetIntegerTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Integer) -> fmi2Status;
-            fmi2GetBoolean: fmi2GetBooleanTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Boolean) -> fmi2Status;
-            fmi2GetString: fmi2GetStringTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2String) -> fmi2Status;
-            fmi2SetReal: fmi2SetRealTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Real) -> fmi2Status;
-            fmi2SetInteger: fmi2SetIntegerTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Integer) -> fmi2Status;
-            fmi2SetBoolean: fmi2SetBooleanTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Boolean) -> fmi2Status;
-            fmi2SetString: fmi2SetStringTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2String) -> fmi2Status;
-            fmi2GetFMUstate: fmi2GetFMUstateTYPE (c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status;
-            fmi2SetFMUstate: fmi2SetFMUstateTYPE (c: fmi2Component, state: fmi2FMUstate) -> fmi2Status;
-            fmi2FreeFMUstate: fmi2FreeFMUstateTYPE (c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status;
-            fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE (c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status;
-            fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE (c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status;
-            fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE (c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status;
-            fmi2GetDirectionalDerivative: fmi2GetDirectionalDerivativeTYPE (c: fmi2Component, unknown: *const fmi2ValueReference, n_unknown: usize, known: *const fmi2ValueReference, n_known: usize, dv_known: *const fmi2Real, dv_unknown: *mut fmi2Real) -> fmi2Status;
-            fmi2SetRealInputDerivatives: fmi2SetRealInputDerivativesTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer, value: *const fmi2Real) -> fmi2Status;
-            fmi2GetRealOutputDerivatives: fmi2GetRealOutputDerivativesTYPE (c: fmi2Component, vr: *const fmi2ValueReference, n: usize, order: *const fmi2Integer, value: *mut fmi2Real) -> fmi2Status;
-            fmi2DoStep: fmi2DoStepTYPE (c: fmi2Component, point: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean) -> fmi2Status;
-            fmi2CancelStep: fmi2CancelStepTYPE (c: fmi2Component) -> fmi2Status;
-            fmi2GetStatus: fmi2GetStatusTYPE (c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status;
-            fmi2GetRealStatus: fmi2GetRealStatusTYPE (c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status;
-            fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE (c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status;
-            fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE (c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status;
-            fmi2GetStringStatus: fmi2GetStringStatusTYPE (c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status;
-            fmi2EnterEventMode: fmi2EnterEventModeTYPE (c: fmi2Component) -> fmi2Status;
-            fmi2NewDiscreteStates: fmi2NewDiscreteStatesTYPE (c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status;
-            fmi2EnterContinuousTimeMode: fmi2EnterContinuousTimeModeTYPE (c: fmi2Component) -> fmi2Status;
-            fmi2CompletedIntegratorStep: fmi2CompletedIntegratorStepTYPE (c: fmi2Component, no_prior: fmi2Boolean, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean) -> fmi2Status;
-            fmi2SetTime: fmi2SetTimeTYPE (c: fmi2Component, time: fmi2Real) -> fmi2Status;
-            fmi2SetContinuousStates: fmi2SetContinuousStatesTYPE (c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status;
-            fmi2GetDerivatives: fmi2GetDerivativesTYPE (c: fmi2Component, dx: *mut fmi2Real, nx: usize) -> fmi2Status;
-            fmi2GetEventIndicators: fmi2GetEventIndicatorsTYPE (c: fmi2Component, indicators: *mut fmi2Real, ni: usize) -> fmi2Status;
-            fmi2GetContinuousStates: fmi2GetContinuousStatesTYPE (c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status;
-            fmi2GetNominalsOfContinuousStates: fmi2GetNominalsOfContinuousStatesTYPE (c: fmi2Component, nominal: *mut fmi2Real, nx: usize) -> fmi2Status;
-        );
-    };
-    (@each $model:ty; $($name:ident : $check:ident ($($arg:ident : $ty:ty),*) -> $ret:ty;)*) => {
-        #[cfg(feature = "export")]
-        #[allow(non_snake_case, unsafe_code, clippy::missing_safety_doc)]
-        mod fmi2_symbols {
-            use $crate::sys::*;
-            $(
-                #[unsafe(no_mangle)]
-                pub unsafe extern "C" fn $name($($arg: $ty),*) -> $ret {
-                    // SAFETY: the importer keeps the FMI 2.0 contract of this
-                    // function, which is the contract of the one it calls.
-                    unsafe { $crate::ffi::$name::<super::Fmi2Model>($($arg),*) }
-                }
-            )*
-            const _: () = {
-                $(let _: $check = Some($name);)*
-            };
-        }
-        #[cfg(feature = "export")]
-        type Fmi2Model = $model;
-        #[cfg(feature = "export")]
-        impl $crate::ffi::Built for $model {
-            const GUID: Option<&'static str> = option_env!("FMU_GUID");
-        }
-    };
 }

@@ -18,9 +18,10 @@ use std::ffi::c_char;
 use fmi_sys::fmi3::*;
 
 use super::description::instantiation_token;
-use crate::ffi::{
-    self as two, Function, Logger, array, array_mut, category_names, put, refuse, run, status, text,
+use crate::boundary::{
+    self, Function, Logger, array, array_mut, category_names, put, refuse, run, status, text,
 };
+use crate::fmi2::ffi as two;
 use crate::{Call, Fail, Interface, Model, Slave, Version};
 
 /// Runs `body` as `function` on the instance `c`.
@@ -110,7 +111,7 @@ pub unsafe fn fmi3SetDebugLogging<M: Model>(
 }
 
 /// The instantiation token a build wrote into the library, as
-/// [`crate::ffi::Built`] says for FMI 2.0's GUID (here in
+/// [`crate::fmi2::ffi::Built`] says for FMI 2.0's GUID (here in
 /// `FMU_INSTANTIATION_TOKEN`).
 pub trait Built {
     const TOKEN: Option<&'static str>;
@@ -133,7 +134,7 @@ unsafe fn instantiate<M: Model + Built>(
         callback: logMessage,
         environment,
     };
-    two::instantiate::<M>(logger, function, || {
+    boundary::instantiate::<M>(logger, function, || {
         if let Some(why) = refuse_if {
             return Err(why);
         }
@@ -234,14 +235,14 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: Model>(
         callback: logMessage,
         environment: instanceEnvironment,
     };
-    two::instantiate::<M>(logger, "fmi3InstantiateScheduledExecution", || {
+    boundary::instantiate::<M>(logger, "fmi3InstantiateScheduledExecution", || {
         Err("this FMU is Co-Simulation and Model Exchange only".into())
     })
 }
 
 pub unsafe fn fmi3FreeInstance<M: Model>(instance: fmi3Instance) {
     // SAFETY: the importer's instance, freed once by the standard.
-    unsafe { two::free::<M>(instance) }
+    unsafe { boundary::free::<M>(instance) }
 }
 
 pub unsafe fn fmi3EnterInitializationMode<M: Model>(
@@ -298,7 +299,7 @@ pub unsafe fn fmi3GetFloat64<M: Model>(
         s.require(Call::GetReal)?;
         for (vr, value) in vrs.iter().zip(values) {
             if *vr == time {
-                *value = s.model().time();
+                *value = s.time();
             } else {
                 s.get_real(std::slice::from_ref(vr), std::slice::from_mut(value))?;
             }
@@ -796,7 +797,7 @@ pub unsafe fn fmi3DoStep<M: Model>(
             for flag in flags {
                 put(flag, "flag", false)?;
             }
-            put(lastSuccessfulTime, "lastSuccessfulTime", s.model().time())
+            put(lastSuccessfulTime, "lastSuccessfulTime", s.time())
         }
     })
 }

@@ -12,8 +12,8 @@
 //! ```ignore
 //! // Cargo.toml: crate-type = ["cdylib", "rlib"], and features `export = []`
 //! // (FMI 2.0) and `export-fmi3 = []` (FMI 3.0).
-//! fmi2_export::export_fmi2!(MyModel);
-//! fmi2_export::export_fmi3!(MyModel);
+//! fmu_export::export_fmi2!(MyModel);
+//! fmu_export::export_fmi3!(MyModel);
 //! ```
 //!
 //! The symbols are compiled only with the model crate's `export` (or
@@ -24,14 +24,15 @@
 
 #![deny(unsafe_code)]
 
-pub mod description;
-pub mod fmi3;
-// The C boundary: with `fmi3::ffi`, the only place in the crate where
-// `unsafe` is allowed.
+// The C boundary both versions share: with `fmi2::ffi` and `fmi3::ffi`,
+// the only place in the crate where `unsafe` is allowed.
 #[allow(unsafe_code)]
-#[doc(hidden)]
-pub mod ffi;
+mod boundary;
+mod description;
+pub mod fmi2;
+pub mod fmi3;
 pub mod si;
+mod signature;
 mod slave;
 mod snapshot;
 mod states;
@@ -39,6 +40,9 @@ mod table;
 #[doc(hidden)]
 pub mod variables;
 
+pub use description::start_value;
+#[doc(hidden)]
+pub use signature::{Param, Returns};
 pub use slave::{Category, Fail, Failed, LogRecord, Slave};
 pub use snapshot::Snapshot;
 pub use states::{Call, Interface, Mode, Version};
@@ -257,12 +261,11 @@ pub trait Variables: Sized + 'static {
 }
 
 /// A model that can be exported as an FMI 2.0 Co-Simulation FMU and, if its
-/// table has derivative rows, as a Model Exchange one.
+/// table has derivative rows, as a Model Exchange one. The glue keeps the
+/// time: it passes it to every step and tells the model whenever it moves
+/// otherwise, so that a model needs no clock of its own.
 pub trait Model: Variables + Clone + Default + Send {
     const INFO: ModelInfo;
-
-    /// Sets the time the run starts from (fmi2EnterInitializationMode).
-    fn set_start_time(&mut self, time: f64);
 
     /// Checks the parameters before the run (fmi2ExitInitializationMode).
     /// The default: any values in the table's ranges will do.
@@ -271,21 +274,27 @@ pub trait Model: Variables + Clone + Default + Send {
     }
 
     /// Starts the run once [`Model::validate`] passed
-    /// (fmi2ExitInitializationMode): what the start values fix for the run.
-    /// Not called when an FMU state is restored, which holds it. An error
-    /// refuses fmi2ExitInitializationMode, the parameters left to change.
+    /// (fmi2ExitInitializationMode), at the time last set: what the start
+    /// values fix for the run. Not called when an FMU state is restored,
+    /// which holds it. An error refuses fmi2ExitInitializationMode, the
+    /// parameters left to change.
     fn start(&mut self) -> Result<(), String> {
         Ok(())
     }
 
-    /// The model's current time.
-    fn time(&self) -> f64;
-
     /// What one `do_step` can do with the parameters as they are.
     fn step_limits(&self) -> StepLimits;
 
-    /// Advances by `h`; `event` is told of every time event passed.
-    fn do_step(&mut self, h: f64, event: &mut dyn FnMut(String)) -> Result<(), String>;
+    /// Advances from `time` by `h`; `event` is told of every time event
+    /// passed.
+    fn do_step(&mut self, time: f64, h: f64, event: &mut dyn FnMut(String)) -> Result<(), String>;
+
+    /// The time moved other than by a step: to the start
+    /// (fmi2EnterInitializationMode), back to a step's start when it broke,
+    /// to a restored FMU state's, or to where the importer's solver is
+    /// (Model Exchange). A model whose outputs depend on the time keeps it;
+    /// the default is a model whose outputs do not.
+    fn set_time(&mut self, _time: f64) {}
 
     /// Model Exchange: sets the continuous states, in the order of the
     /// table's derivative rows (the state rows' getters read them back).
@@ -297,42 +306,30 @@ pub trait Model: Variables + Clone + Default + Send {
         }
     }
 
-    /// Model Exchange: the time the importer's solver is at. The default
-    /// is a model whose time is only a number, as at the start.
-    fn set_time(&mut self, time: f64) {
-        self.set_start_time(time);
-    }
-
     /// Model Exchange: the earliest time event the model has not taken in
     /// [`Model::update_discrete_states`], if any; it may lie before the
-    /// model's time, if the solver passed it, and then an event is due.
+    /// time, if the solver passed it, and then an event is due.
     fn next_time_event(&self) -> Option<f64> {
         None
     }
 
     /// Model Exchange, in event mode: takes every time event reached at the
-    /// model's time; `event` is told of each.
+    /// time last set; `event` is told of each.
     fn update_discrete_states(&mut self, _event: &mut dyn FnMut(String)) {}
 
-    /// Appends to `into` the state that no variable exposes (time,
-    /// integrator states): with the settable variables, all that the model
-    /// is. An FMU state is serialized as both; a step, an event or a new
-    /// time or state that breaks, which sets no variable, is put back with
-    /// this alone. The default is a model whose variables are all its state
-    /// but the time.
-    fn hidden_state(&self, into: &mut Vec<f64>) {
-        into.push(self.time());
-    }
+    /// Appends to `into` the state that no variable exposes (integrator
+    /// states, say): with the settable variables and the time, all that
+    /// the model is. An FMU state is serialized as the three; a step, an
+    /// event or a new time or state that breaks, which sets no variable,
+    /// is put back with this and the time alone. The default is a model
+    /// whose variables are all its state.
+    fn hidden_state(&self, _into: &mut Vec<f64>) {}
 
-    /// Restores what [`Model::hidden_state`] gave. The default restores the
-    /// time through [`Model::set_start_time`].
+    /// Restores what [`Model::hidden_state`] gave.
     fn set_hidden_state(&mut self, values: &[f64]) -> Result<(), String> {
         match values {
-            [time] if time.is_finite() => {
-                self.set_start_time(*time);
-                Ok(())
-            }
-            _ => Err(format!("expected one finite time, got {values:?}")),
+            [] => Ok(()),
+            _ => Err(format!("expected no hidden state, got {values:?}")),
         }
     }
 }
