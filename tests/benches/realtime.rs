@@ -7,6 +7,10 @@
 //! class C road (roughness synthesis included); and one right-hand side,
 //! natively and through the Model Exchange calls.
 //! Real-time factor = 40 s / the time per run.
+//!
+//! The ratios, each the median of pairs of runs taken in turn, also go to
+//! `target/figures/realtime.json`, from which `cargo xtask figures` writes
+//! the book's figures page.
 
 #![forbid(unsafe_code)]
 
@@ -157,12 +161,7 @@ fn realtime(c: &mut Criterion) {
         through_model_exchange(&import, vrs),
         "Model Exchange stepped as the FMU steps computes the same run"
     );
-    ratio(&import, vrs);
-    median(
-        &|| through_fmu(&import, vrs),
-        &|| through_fmu3(&import3, vrs3),
-        "FMI 3.0 C API / FMI 2.0 C API, Co-Simulation",
-    );
+    write_figures(&ratios(&import, &import3, vrs, vrs3));
     let mut group = c.benchmark_group("40 s run at 100 Hz");
     group.sample_size(30);
     group.bench_function("native", |b| b.iter(native));
@@ -206,20 +205,26 @@ fn right_hand_side(c: &mut Criterion, import: &Fmi2Import) {
 }
 
 /// The FMU's time per run against the native model's, and Model Exchange's
-/// against Co-Simulation's.
-fn ratio(import: &Fmi2Import, vrs: [u32; 2]) {
-    median(&native, &|| through_fmu(import, vrs), "FMU C API / native");
+/// against Co-Simulation's and FMI 3.0's against FMI 2.0's.
+fn ratios(import: &Fmi2Import, import3: &Fmi3Import, vrs: [u32; 2], vrs3: [u32; 2]) -> Vec<Figure> {
+    let mut figures = vec![median(
+        &native,
+        &|| through_fmu(import, vrs),
+        "FMU C API / native",
+        None,
+    )];
     // The `fmi` importer loads the library for each instance it makes and
     // unloads it after; a binding held here keeps it loaded, so that each
     // run pays for every C call of its own instance, fmi2Instantiate and
     // fmi2FreeInstance included, and not for mapping the library again.
     let cs = import.model_description().co_simulation.as_ref().unwrap();
     let loaded = import.binding(&cs.model_identifier).unwrap();
-    median(
+    figures.push(median(
         &native,
         &|| through_fmu(import, vrs),
         "FMU C API, a new instance each run, the library kept loaded / native",
-    );
+        Some(1.05),
+    ));
     drop(loaded);
     let fmu = RefCell::new(import.instantiate_cs("bench", false, false).unwrap());
     // One run first, so that the run checked starts from a reset after one.
@@ -229,32 +234,87 @@ fn ratio(import: &Fmi2Import, vrs: [u32; 2]) {
         through_reset(&mut fmu.borrow_mut(), vrs),
         "a reset instance computes the same run again"
     );
-    median(
+    figures.push(median(
         &native,
         &|| through_reset(&mut fmu.borrow_mut(), vrs),
         "FMU C API, one instance reset before each run / native",
-    );
-    median(
+        None,
+    ));
+    figures.push(median(
         &|| through_fmu(import, vrs),
         &|| through_model_exchange(import, vrs),
         "Model Exchange RK4 / Co-Simulation, both through the C API",
-    );
+        None,
+    ));
+    figures.push(median(
+        &|| through_fmu(import, vrs),
+        &|| through_fmu3(import3, vrs3),
+        "FMI 3.0 C API / FMI 2.0 C API, Co-Simulation",
+        None,
+    ));
+    figures
 }
 
-/// The time of `of` against `against`, from runs taken in turn (so that
-/// both see the same machine), printed as a median ratio.
-fn median(against: &dyn Fn() -> f64, of: &dyn Fn() -> f64, what: &str) {
+/// One measured ratio, as the figures page shows it.
+#[derive(serde::Serialize)]
+struct Figure {
+    figure: String,
+    value: f64,
+    shown: String,
+    target: Option<String>,
+    met: Option<bool>,
+}
+
+/// The time of `of` against `against`, from 60 pairs of runs taken in turn
+/// (so that both see the same machine), printed as a median ratio with its
+/// quartiles; `at_most` is its target, if it has one.
+fn median(
+    against: &dyn Fn() -> f64,
+    of: &dyn Fn() -> f64,
+    what: &str,
+    at_most: Option<f64>,
+) -> Figure {
     let time = |f: &dyn Fn() -> f64| {
         let start = std::time::Instant::now();
         std::hint::black_box(f());
         start.elapsed().as_secs_f64()
     };
-    let mut ratios: Vec<f64> = (0..60).map(|_| time(of) / time(against)).collect();
-    ratios.sort_by(f64::total_cmp);
-    println!(
-        "{what}, median of 60 pairs of 40 s runs: {:.3} (quartiles {:.3}-{:.3})",
-        ratios[30], ratios[15], ratios[45]
+    let pairs: Vec<(f64, f64)> = (0..60).map(|_| (time(of), time(against))).collect();
+    let middle = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        (v[15], v[30], v[45])
+    };
+    let (low, ratio, high) = middle(pairs.iter().map(|(o, a)| o / a).collect());
+    let (_, of_time, _) = middle(pairs.iter().map(|p| p.0).collect());
+    let (_, against_time, _) = middle(pairs.iter().map(|p| p.1).collect());
+    let shown = format!(
+        "{ratio:.3} (quartiles {low:.3}-{high:.3}; {:.2} ms against {:.2} ms a run)",
+        1e3 * of_time,
+        1e3 * against_time
     );
+    println!("{what}, median of 60 pairs of 40 s runs: {shown}");
+    Figure {
+        figure: what.to_string(),
+        value: ratio,
+        shown,
+        target: at_most.map(|t| format!("at most {t}")),
+        met: at_most.map(|t| ratio <= t),
+    }
+}
+
+/// `target/figures/realtime.json`: the ratios, for the figures page.
+fn write_figures(figures: &[Figure]) {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/figures");
+    std::fs::create_dir_all(&dir).unwrap();
+    let source = serde_json::json!({
+        "command": "cargo xtask bundle && cargo bench -p interop --bench realtime",
+        "figures": figures,
+    });
+    std::fs::write(
+        dir.join("realtime.json"),
+        serde_json::to_string_pretty(&source).unwrap(),
+    )
+    .unwrap();
 }
 
 criterion_group!(benches, realtime);

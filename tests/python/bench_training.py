@@ -18,6 +18,7 @@ import tempfile
 import time
 
 import numpy as np
+import figures
 from sklearn.cluster import KMeans
 from sklearn.decomposition import PCA
 from sklearn.model_selection import StratifiedKFold
@@ -83,6 +84,13 @@ def main():
     print(f"training, ours (diagnostics train):  {ours:.2f} s")
     print(f"training, scikit-learn, same work:   {theirs:.2f} s")
     print(f"ratio scikit-learn / ours:           {theirs / ours:.2f}")
+    figures.write("training", "cargo xtask paper && .venv/bin/python tests/python/bench_training.py", [
+        figures.figure("the whole `paper` run, 2 threads (s)", paper, f"{paper:.2f} s", at_most=2.0),
+        figures.figure("`paper` on 2 threads against 1", serial / paper,
+                       f"{serial / paper:.2f}x ({serial:.2f} s on 1 thread)", at_least=1.7),
+        figures.figure("our training against scikit-learn's time", ours / theirs,
+                       f"{ours / theirs:.2f}x ({ours:.2f} s against {theirs:.2f} s)", at_most=0.7),
+    ])
 
 
 if __name__ == "__main__":

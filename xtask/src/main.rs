@@ -14,14 +14,21 @@
 //!   tool-chain recordings in the web viewer, in headless Chromium, and
 //!   `docs/screenshots.json`, what they show;
 //! - `book`: the book of `docs/` into `target/book`, its links checked;
+//! - `figures`: `docs/figures.md`, every figure the book gives, from the
+//!   runs' reports and the benchmarks' `target/figures/*.json` (see
+//!   `figures.rs`);
+//! - `time-library`: the library's tests from no build artifacts, timed
+//!   into `target/figures/library-tests.json`;
 //! - `layout`: every crate's import circles and its functions over 80
 //!   lines (see `layout.rs`);
 //! - `test`: format and lint checks, bundle, then every test: Rust
 //!   (`cargo test`) and the Python clients in `tests/python` (fmpy,
-//!   libcosimpy, ecospy) from the `.venv` that `.ci/setup` makes.
+//!   libcosimpy, ecospy) from the `.venv` that `.ci/setup` makes; each
+//!   step's time into `target/figures/tests.json`.
 
 #![forbid(unsafe_code)]
 
+mod figures;
 mod layout;
 
 use std::io::Write;
@@ -483,7 +490,19 @@ fn tool(name: &str) -> Result<PathBuf, String> {
         .ok_or_else(|| format!("{name} is missing: run `bash .ci/setup` first"))
 }
 
+/// The seconds from `.ci/run`'s start (`CI_STARTED`, seconds since the
+/// epoch) to now: its set-up and the build of this task.
+fn before_task() -> Option<f64> {
+    let started: u64 = std::env::var("CI_STARTED").ok()?.parse().ok()?;
+    let now = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .ok()?;
+    Some(now.as_secs().saturating_sub(started) as f64)
+}
+
 fn test() -> Result<(), String> {
+    let before = before_task();
+    let mut watch = figures::Stopwatch::new("bash .ci/run on a fresh clone");
     run(cargo().args(["fmt", "--all", "--check"]))?;
     run(cargo().args([
         "clippy",
@@ -494,11 +513,14 @@ fn test() -> Result<(), String> {
         "-D",
         "warnings",
     ]))?;
+    watch.lap("the format check and clippy, every target built");
     book()?;
     let fmu = bundle()?;
+    watch.lap("the book and the FMUs' bundle");
     run(cargo()
         .args(["test", "--workspace"])
         .env("SUSPENSION_FMU", &fmu))?;
+    watch.lap("the Rust tests (`cargo test --workspace`)");
     let python = venv("python")?;
     // The debug build the tests made: a release build of rerun would cost
     // CI another ten minutes.
@@ -509,7 +531,42 @@ fn test() -> Result<(), String> {
         .env("SUSPENSION_FMU", &fmu)
         .env("PAPER_DIR", &paper_dir)
         .env("DIAGNOSTICS", target_dir().join("debug/diagnostics"))
-        .env("VIEWER", target_dir().join("debug/viewer")))
+        .env("VIEWER", target_dir().join("debug/viewer")))?;
+    watch.lap("the paper run and the Python clients (`pytest tests/python`)");
+    watch.finish(before, &target_dir().join("figures/tests.json"))
+}
+
+/// The library's tests from no build artifacts, in a target folder of
+/// their own (removed after), timed: what a newcomer waits for.
+fn time_library() -> Result<(), String> {
+    let cold = target_dir().join("cold-library");
+    let _ = std::fs::remove_dir_all(&cold);
+    let mut watch = figures::Stopwatch::new("cargo xtask time-library");
+    let result = run(cargo()
+        .args(["test", "--package", "diagnostics"])
+        .env("CARGO_TARGET_DIR", &cold)
+        .env("CARGO_INCREMENTAL", "0"));
+    watch.lap("`cargo test -p diagnostics` from no build artifacts, the crates downloaded");
+    let _ = std::fs::remove_dir_all(&cold);
+    result?;
+    watch.finish(None, &target_dir().join("figures/library-tests.json"))
+}
+
+/// `docs/figures.md` from what `target` holds.
+fn write_figures() -> Result<(), String> {
+    let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|info| {
+            let line = info.lines().find(|l| l.starts_with("model name"))?;
+            Some(line.split_once(':')?.1.trim().to_string())
+        })
+        .unwrap_or_else(|| "an unknown CPU".into());
+    let page = figures::page(&target_dir(), &format!("{cores} cores of {cpu}"))?;
+    let path = root().join("docs/figures.md");
+    std::fs::write(&path, page).map_err(|e| format!("{}: {e}", path.display()))?;
+    println!("wrote {}", path.display());
+    Ok(())
 }
 
 fn main() -> ExitCode {
@@ -534,8 +591,10 @@ fn main() -> ExitCode {
         "layout" => layout(std::env::args().nth(2).as_deref() == Some("--edges")),
         "book" => book(),
         "test" => test(),
+        "figures" => write_figures(),
+        "time-library" => time_library(),
         _ => Err(
-            "usage: cargo xtask <book | bundle | field | layout | model-description | paper | screenshot | test | toolchain>"
+            "usage: cargo xtask <book | bundle | field | figures | layout | model-description | paper | screenshot | test | time-library | toolchain>"
                 .into(),
         ),
     };
