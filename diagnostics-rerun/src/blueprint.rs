@@ -31,8 +31,9 @@ pub fn paper_tab(scenario: &Scenario, index: usize) -> Blueprint {
     layout(paper_tabs(scenario).into_iter().skip(index).take(1))
 }
 
-/// The measured signal of four training runs, mildest to most severe: all
-/// of them would bury each other and the legend.
+/// Four training runs, mildest to most severe (all of them would bury each
+/// other and the legend), around the fault: the same trace before it, and
+/// parted by the spring's loss after.
 fn training_traces(scenario: &Scenario) -> ContainerLike {
     let runs = scenario.training_runs();
     let n = runs.len();
@@ -44,17 +45,17 @@ fn training_traces(scenario: &Scenario) -> ContainerLike {
         .iter()
         .map(|r| format!("{:.0}", r.reduction))
         .collect();
+    let channel = &scenario.channel;
     TimeSeriesView::new(format!(
-        "training sweep: measured {} at {} % reduction, m/s2",
-        scenario.channel,
+        "training sweep around the fault at {} s: {channel} at {} % reduction, m/s2",
+        scenario.fault_time,
         reductions.join(", ")
     ))
     .with_origin(e::TRAINING_RUNS)
-    .with_contents(
-        shown
-            .iter()
-            .map(|run| format!("+ {}/{}", e::run(e::TRAINING_RUNS, &run.id), e::MEASURED)),
-    )
+    .with_contents(shown.iter().map(|run| {
+        let base = e::run(e::TRAINING_RUNS, &run.id);
+        format!("+ {base}/{}/{channel}", e::AROUND_FAULT)
+    }))
     .into()
 }
 

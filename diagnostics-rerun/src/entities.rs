@@ -12,6 +12,12 @@ pub fn run(runs: &str, run_id: &str) -> String {
 pub const MEASURED: &str = "measured";
 /// Beside a run's FMU channels: the fault, road steps and analysis windows.
 pub const EVENTS: &str = "events";
+/// Beside a run's FMU channels: the model's channel from
+/// [`BEFORE_FAULT`] s before the fault to [`AFTER_FAULT`] s after it, a
+/// window short enough that the road's cycles are seen one by one.
+pub const AROUND_FAULT: &str = "around_fault";
+pub const BEFORE_FAULT: f64 = 2.0;
+pub const AFTER_FAULT: f64 = 4.0;
 
 /// Holds the annotation context of the clusters' colours.
 pub const PCA: &str = "pca";

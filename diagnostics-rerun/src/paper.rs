@@ -93,6 +93,7 @@ impl Writer {
         for (name, values) in &series.channels {
             self.trace(&format!("{base}/{name}"), &series.time, values)?;
         }
+        self.around_fault(&base, measured, scenario)?;
         let step = scenario.step;
         let start = scenario.fault_time + scenario.settle_samples as f64 * step;
         let time: Vec<f64> = (0..measured.signal.len())
@@ -126,6 +127,27 @@ impl Writer {
         }
         self.rec.reset_time();
         Ok(())
+    }
+
+    /// The model's channel around the fault, where a run's trace parts from
+    /// the others'.
+    fn around_fault(&mut self, base: &str, measured: &Measured, scenario: &Scenario) -> Result<()> {
+        let series = &measured.series;
+        let Some((_, values)) = series.channels.iter().find(|(n, _)| *n == scenario.channel) else {
+            return Ok(());
+        };
+        let (from, to) = (
+            scenario.fault_time - e::BEFORE_FAULT,
+            scenario.fault_time + e::AFTER_FAULT,
+        );
+        let (time, values): (Vec<f64>, Vec<f64>) = series
+            .time
+            .iter()
+            .zip(values)
+            .filter(|(t, _)| (from..=to).contains(*t))
+            .unzip();
+        let path = format!("{base}/{}/{}", e::AROUND_FAULT, scenario.channel);
+        self.trace(&path, &time, &values)
     }
 
     /// The loss and gradient norm by iteration, and the hold-out's

@@ -364,7 +364,8 @@ fn the_exposure_is_what_the_standards_band_method_gives() {
     for (road, reduction) in [("class_c", 0.0), ("class_c", 50.0), ("class_a", 100.0)] {
         let plan = scenario.exposure.roads.iter().find(|r| r.name == road);
         let values = plan.unwrap().start_values.clone();
-        let spec = scenario.run_spec(reduction, values, vec!["acc_seat".into()]);
+        let channels = vec![scenario.channel.clone(), "acc_seat".into()];
+        let spec = scenario.run_spec(reduction, values, channels);
         let series = fmu.simulate(&spec, "band method").unwrap();
         let measurement = FaultRuns::measurement(&scenario);
         let analysed = measurement.range(&series).unwrap();
@@ -375,10 +376,10 @@ fn the_exposure_is_what_the_standards_band_method_gives() {
             .unwrap();
         let bands = band_weighted_rms(seat, measurement.sample_rate);
         // The filter weighs continuously, the bands in steps of a third
-        // of an octave: they agree to a few percent.
+        // of an octave: they agree to within 2 %.
         let ratio = row.exposure.a_w / bands;
         assert!(
-            (ratio - 1.0).abs() < 0.05,
+            (ratio - 1.0).abs() < 0.02,
             "{road} at {reduction} %: a_w {} against the bands' {bands}",
             row.exposure.a_w
         );

@@ -41,6 +41,7 @@ def test_every_named_entity_is_there(paper):
         "/runs/training/usual/r010/acc_corner1",
         "/runs/training/usual/r100/road1",
         "/runs/training/usual/r030/measured",
+        "/runs/training/usual/r030/around_fault/acc_corner1",
         "/runs/training/usual/r030/events",
         "/runs/test/high_sine/r030/measured",
         "/runs/test/step_up/r100/road1",
@@ -125,6 +126,33 @@ def test_each_trace_plot_holds_one_quantity_in_few_enough_series_to_read(paper):
         assert 1 <= len(queries) <= 4, (name, queries)
         for q in queries:
             assert "/" + q.removeprefix("+ ") in paths, (name, q)
+
+
+def test_the_training_traces_open_on_the_fault_where_the_runs_part(paper):
+    """The first plot spans only the seconds around the fault, so that the
+    road's cycles are seen one by one: the four runs one trace before the
+    fault (the same car on the same road), parted by the spring's loss after."""
+    path, _, store = paper
+    ((name, queries),) = [(n, q) for n, q in view_contents(path).items() if n.startswith("training sweep")]
+    assert "around the fault at 20 s" in name, name
+    traces = []
+    for q in queries:
+        entity = "/" + q.removeprefix("+ ")
+        table = store.reader(index="sim_time", contents={entity: ["Scalars:scalars"]}).to_arrow_table()
+        column = next(c for c in table.column_names if c.endswith(":Scalars:scalars"))
+        rows = [(t, v) for t, v in zip(table.column("sim_time").to_pylist(), table.column(column).to_pylist()) if v]
+        traces.append({t.total_seconds(): v[0] for t, v in rows})
+    assert len(traces) == 4
+    for trace in traces:
+        assert min(trace) == pytest.approx(18.0) and max(trace) == pytest.approx(24.0), (min(trace), max(trace))
+        assert len(trace) == 601
+    mildest, severest = traces[0], traces[-1]
+    before = [t for t in mildest if t < 19.99]
+    after = [t for t in mildest if t > 20.5]
+    assert all(mildest[t] == severest[t] for t in before)
+    parted = sum(abs(mildest[t] - severest[t]) for t in after) / len(after)
+    swing = sum(abs(mildest[t]) for t in after) / len(after)
+    assert parted > 0.1 * swing, (parted, swing)
 
 
 def test_a_health_recording_holds_the_signal_its_weighting_and_figures(fmu, tmp_path):

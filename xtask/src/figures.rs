@@ -34,10 +34,11 @@ pub struct Figure {
 }
 
 /// The benchmarks' sources, in the page's order: file stem, heading.
-const BENCHMARKS: [(&str, &str); 5] = [
+const BENCHMARKS: [(&str, &str); 6] = [
     ("realtime", "The FMU against the native model"),
     ("training", "The paper run and its training"),
     ("field-speed", "The field run and one diagnosis"),
+    ("dask", "The field study on a Dask cluster"),
     ("tests", "The test suite"),
     ("library-tests", "The library's tests alone"),
 ];

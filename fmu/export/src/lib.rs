@@ -1,11 +1,12 @@
-//! FMI 2.0 Co-Simulation and Model Exchange, written once for any model
-//! that implements [`Model`]. A model hands over a variable table (declared
+//! FMI 2.0 and FMI 3.0, each Co-Simulation and Model Exchange, written once
+//! for any model that implements [`Model`]. A model hands over a variable table (declared
 //! with [`variables!`], one row per variable) and a way to step; this crate
 //! provides the state machines, the checks, FMU states, the model
 //! description, and (through [`export_fmi2!`]) the C symbols. A table with
 //! derivative rows (continuous states) makes the FMU Model Exchange too: the
-//! importer's solver integrates the states the rows name. The same model,
-//! table and machines make an FMI 3.0 FMU too ([`fmi3`]).
+//! importer's solver integrates the states the rows name. The two versions
+//! ([`fmi2`], [`fmi3`]) share the core: the table, the state machines, the
+//! instance (which keeps the model's time) and the saved state.
 //!
 //! A model crate becomes an FMU in three lines:
 //!
