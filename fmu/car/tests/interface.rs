@@ -457,8 +457,8 @@ fn offset_of(bytes: &[u8], name: &str) -> usize {
         .filter(|v| v.is_settable())
         .collect();
     let position = settable.iter().position(|v| v.name == name).unwrap();
-    // Time, the 14 states, the travel and the regime held.
-    let hidden = 1 + 14 + 3 + 1;
+    // The 14 states, the travel and the regime held.
+    let hidden = 14 + 3 + 1;
     bytes.len() - 8 * (hidden + settable.len() - position) - 4
 }
 
@@ -504,8 +504,9 @@ fn a_deserialized_state_meets_every_check_of_the_setters() {
         },
         "not both",
     );
-    // The hidden state's time, where 0.01 s steps cannot be resolved.
-    refused(&|b| put(b, b.len() - 8 * 19, 1e16), "cannot resolve");
+    // The time (after the start, stop and accepted times), where 0.01 s
+    // steps cannot be resolved.
+    refused(&|b| put(b, start + 24, 1e16), "cannot resolve");
 
     // An instance in the error state has no state to save.
     let (mut broken, fail, _) = diverging();
