@@ -97,22 +97,22 @@ def main():
         estimate = full * full_simulate / cores + 4 * per_shard + fixed
         print(f"  {cores:3d} cores: {estimate:7.1f} s simulating, then the full study's merge")
         estimates.append(figures.figure(
-            f"the full study ({full} simulations of 60 s) on {cores} cores, on paper, its merge apart (s)",
+            f"the full study ({full} simulations of 60 s) on {cores} cores, on paper, its merge apart",
             estimate, f"{estimate:.0f} s"))
     seconds = lambda what, value: figures.figure(what, value, f"{value:.1f} s")
     figures.write("dask", "cargo xtask field && .venv/bin/python tests/python/bench_dask.py", [
-        seconds(f"the small plan ({small} simulations of 30 s), `diagnostics field` on 1 thread (s)", one),
-        seconds("the same on 2 threads (s)", two),
-        *[seconds(f"Dask, {w} worker(s) of one thread, {n} shards (s)", t) for (w, n), t in runs.items()],
+        seconds(f"the small plan ({small} simulations of 30 s), `diagnostics field` on 1 thread", one),
+        seconds("the same on 2 threads", two),
+        *[seconds(f"Dask, {w} worker(s) of one thread, {n} shards", t) for (w, n), t in runs.items()],
         figures.figure("2 workers against 1 (16 shards each)", runs[1, 16] / runs[2, 16],
                        f"{runs[1, 16] / runs[2, 16]:.2f}x"),
         figures.figure("the 2 shards as 2 processes by hand, against 1 shard", alone / by_hand,
                        f"{alone / by_hand:.2f}x"),
-        seconds("one more shard on 1 worker (s)", per_shard),
-        seconds("the merge alone: fit and evaluation on the shards (s)", merge),
-        seconds("Dask's fixed cost: the cluster started, a shard shipped, the driver (s)", fixed),
-        figures.figure("one simulation on one core (ms)", simulate * 1e3, f"{simulate * 1e3:.1f} ms"),
-        figures.figure("one 60 s simulation of the full study on one core (ms)", full_simulate * 1e3,
+        seconds("one more shard on 1 worker", per_shard),
+        seconds("the merge alone: fit and evaluation on the shards", merge),
+        seconds("Dask's fixed cost: the cluster started, a shard shipped, the driver", fixed),
+        figures.figure("one simulation on one core", simulate * 1e3, f"{simulate * 1e3:.1f} ms"),
+        figures.figure("one 60 s simulation of the full study on one core", full_simulate * 1e3,
                        f"{full_simulate * 1e3:.1f} ms"),
         *estimates,
     ])

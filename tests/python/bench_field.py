@@ -61,11 +61,11 @@ def main():
           f"{1e3 * statistics.median(times):.0f} ms as a whole command (target <= 50 ms)")
     command_ms = 1e3 * statistics.median(times)
     figures.write("field-speed", "cargo xtask field && .venv/bin/python tests/python/bench_field.py", [
-        figures.figure("the whole `field` run (s)", whole,
+        figures.figure("the whole `field` run", whole,
                        f"{whole:.0f} s for {cost['runs']} runs on {cost['threads']} threads", at_most=600),
-        figures.figure("one diagnosis of a 60 s recording, in the program (ms)", cost["diagnosis_ms"],
+        figures.figure("one diagnosis of a 60 s recording, in the program", cost["diagnosis_ms"],
                        f"{cost['diagnosis_ms']:.1f} ms"),
-        figures.figure("one `diagnose --csv` command of a 60 s recording (ms)", command_ms,
+        figures.figure("one `diagnose --csv` command of a 60 s recording", command_ms,
                        f"{command_ms:.0f} ms", at_most=50),
     ])
     print(f"verdict on class B at 15 m/s, corner 3 damper -50 %: corner {verdict['corner']} "

@@ -85,7 +85,7 @@ def main():
     print(f"training, scikit-learn, same work:   {theirs:.2f} s")
     print(f"ratio scikit-learn / ours:           {theirs / ours:.2f}")
     figures.write("training", "cargo xtask paper && .venv/bin/python tests/python/bench_training.py", [
-        figures.figure("the whole `paper` run, 2 threads (s)", paper, f"{paper:.2f} s", at_most=2.0),
+        figures.figure("the whole `paper` run, 2 threads", paper, f"{paper:.2f} s", at_most=2.0),
         figures.figure("`paper` on 2 threads against 1", serial / paper,
                        f"{serial / paper:.2f}x ({serial:.2f} s on 1 thread)", at_least=1.7),
         figures.figure("our training against scikit-learn's time", ours / theirs,
