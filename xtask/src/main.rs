@@ -502,7 +502,13 @@ fn before_task() -> Option<f64> {
 
 fn test() -> Result<(), String> {
     let before = before_task();
-    let mut watch = figures::Stopwatch::new("bash .ci/run on a fresh clone");
+    // `.ci/run` is what CI runs on a fresh clone; elsewhere the build
+    // artifacts of earlier runs shorten every step.
+    let command = match before {
+        Some(_) => "bash .ci/run on a fresh clone",
+        None => "cargo xtask test, on the build artifacts there were",
+    };
+    let mut watch = figures::Stopwatch::new(command);
     run(cargo().args(["fmt", "--all", "--check"]))?;
     run(cargo().args([
         "clippy",

@@ -12,6 +12,8 @@ use fmi_sys::fmi3::{fmi3InstanceEnvironment, fmi3LogMessageCallback};
 
 use crate::{Call, Category, Fail, Model, Slave};
 
+pub(crate) mod calls;
+
 /// What an instance pointer of either FMI version points to.
 struct Component<M: Model> {
     slave: Slave<M>,

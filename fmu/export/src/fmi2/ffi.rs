@@ -18,10 +18,10 @@ use fmi_sys::fmi2::*;
 
 use super::description;
 use crate::boundary::{
-    Function, Logger, array, array_mut, category_names, free, instantiate, put, refuse, run,
+    Function, Logger, array, array_mut, calls, category_names, free, instantiate, put, refuse, run,
     status, text,
 };
-use crate::{Call, Fail, Interface, Model, Slave, Snapshot};
+use crate::{Call, Fail, Interface, Model, Slave};
 
 /// Runs `body` on the slave behind `c` as the function of `call` (named as
 /// the instance's FMI version names it). The status is FMI 2's, whose OK
@@ -137,17 +137,15 @@ pub unsafe fn fmi2EnterInitializationMode<M: Model>(c: fmi2Component) -> fmi2Sta
 }
 
 pub unsafe fn fmi2ExitInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, Call::ExitInitializationMode, |s| {
-        s.exit_initialization_mode()
-    })
+    calls::exit_initialization_mode::<M>(c)
 }
 
 pub unsafe fn fmi2Terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, Call::Terminate, |s| s.terminate())
+    calls::terminate::<M>(c)
 }
 
 pub unsafe fn fmi2Reset<M: Model>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, Call::Reset, |s| s.reset())
+    calls::reset::<M>(c)
 }
 
 pub unsafe fn fmi2GetReal<M: Model>(
@@ -259,72 +257,25 @@ pub unsafe fn fmi2SetString<M: Model>(
 
 /// Stores `snapshot` in `*slot`, reusing the state already there if any.
 ///
-/// # Safety
-/// `slot` is valid for writes; a non-null `*slot` came from this module.
-unsafe fn store<M: Model>(slot: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> Result<(), Fail> {
-    if slot.is_null() {
-        return refuse("null FMUstate pointer");
-    }
-    // SAFETY: `slot` is valid by the caller's contract.
-    let existing = unsafe { *slot } as *mut Snapshot<M>;
-    if existing.is_null() {
-        // SAFETY: as above; the box is freed by fmi2FreeFMUstate.
-        unsafe { *slot = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate };
-    } else {
-        // SAFETY: a non-null state came from Box::into_raw here.
-        unsafe { *existing = snapshot };
-    }
-    Ok(())
-}
-
-/// # Safety
-/// A non-null `state` came from this module and is not freed.
-unsafe fn snapshot<'a, M: Model>(state: fmi2FMUstate) -> Result<&'a Snapshot<M>, Fail> {
-    if state.is_null() {
-        return Err(Fail::Refused("null FMUstate".into()));
-    }
-    // SAFETY: by the caller's contract.
-    Ok(unsafe { &*(state as *const Snapshot<M>) })
-}
-
 pub unsafe fn fmi2GetFMUstate<M: Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call::<M>(c, Call::GetFMUstate, |s| {
-        let snap = s.get_state()?;
-        // SAFETY: the importer passes a writable slot holding null or a state of ours.
-        unsafe { store(FMUstate, snap) }
-    })
+    // SAFETY: the same contract.
+    unsafe { calls::get_state::<M>(c, FMUstate) }
 }
 
 pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    // SAFETY: the importer passes a state it got from this FMU.
-    call::<M>(c, Call::SetFMUstate, |s| {
-        s.set_state(unsafe { snapshot(FMUstate) }?)
-    })
+    // SAFETY: the same contract.
+    unsafe { calls::set_state::<M>(c, FMUstate) }
 }
 
 pub unsafe fn fmi2FreeFMUstate<M: Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call::<M>(c, Call::FreeFMUstate, |s| {
-        s.require(Call::FreeFMUstate)?;
-        if FMUstate.is_null() {
-            return refuse("null FMUstate pointer");
-        }
-        // SAFETY: the slot is valid and holds null or a state from Box::into_raw.
-        let state = unsafe { *FMUstate } as *mut Snapshot<M>;
-        if !state.is_null() {
-            // SAFETY: as above; the slot is cleared so it is freed once.
-            unsafe {
-                drop(Box::from_raw(state));
-                *FMUstate = std::ptr::null_mut();
-            }
-        }
-        Ok(())
-    })
+    // SAFETY: the same contract.
+    unsafe { calls::free_state::<M>(c, FMUstate) }
 }
 
 pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
@@ -332,17 +283,8 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    call::<M>(c, Call::SerializedFMUstateSize, |s| {
-        s.require(Call::SerializedFMUstateSize)?;
-        // SAFETY: the importer passes a state it got from this FMU.
-        let n = unsafe { snapshot::<M>(FMUstate) }?.serialize().len();
-        // SAFETY: `size` is writable by the contract (checked for null).
-        match unsafe { size.as_mut() } {
-            Some(size) => *size = n,
-            None => return refuse("null size pointer"),
-        }
-        Ok(())
-    })
+    // SAFETY: the same contract.
+    unsafe { calls::serialized_size::<M>(c, FMUstate, size) }
 }
 
 pub unsafe fn fmi2SerializeFMUstate<M: Model>(
@@ -351,21 +293,8 @@ pub unsafe fn fmi2SerializeFMUstate<M: Model>(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    call::<M>(c, Call::SerializeFMUstate, |s| {
-        s.require(Call::SerializeFMUstate)?;
-        // SAFETY: the importer passes a state it got from this FMU.
-        let bytes = unsafe { snapshot::<M>(FMUstate) }?.serialize();
-        if bytes.len() != size {
-            return Err(Fail::Refused(format!(
-                "buffer of {size} bytes given, the state needs {} (ask fmi2SerializedFMUstateSize)",
-                bytes.len()
-            )));
-        }
-        // SAFETY: the buffer holds `size` bytes by the contract.
-        let out = unsafe { array_mut(serializedState as *mut u8, size) }?;
-        out.copy_from_slice(&bytes);
-        Ok(())
-    })
+    // SAFETY: the same contract; a byte is a byte, signed or not.
+    unsafe { calls::serialize::<M>(c, FMUstate, serializedState as *mut u8, size) }
 }
 
 pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
@@ -374,14 +303,8 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call::<M>(c, Call::DeSerializeFMUstate, |s| {
-        s.require(Call::DeSerializeFMUstate)?;
-        // SAFETY: the buffer holds `size` bytes by the contract.
-        let bytes = unsafe { array(serializedState as *const u8, size) }?;
-        let snap = Snapshot::<M>::deserialize(bytes)?;
-        // SAFETY: the importer passes a writable slot holding null or a state of ours.
-        unsafe { store(FMUstate, snap) }
-    })
+    // SAFETY: the same contract; a byte is a byte, signed or not.
+    unsafe { calls::deserialize::<M>(c, serializedState as *const u8, size, FMUstate) }
 }
 
 pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
@@ -527,7 +450,7 @@ pub unsafe fn fmi2GetStringStatus<M: Model>(
 }
 
 pub unsafe fn fmi2EnterEventMode<M: Model>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, Call::EnterEventMode, |s| s.enter_event_mode())
+    calls::enter_event_mode::<M>(c)
 }
 
 fn boolean(b: bool) -> fmi2Boolean {
@@ -557,9 +480,7 @@ pub unsafe fn fmi2NewDiscreteStates<M: Model>(
 }
 
 pub unsafe fn fmi2EnterContinuousTimeMode<M: Model>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, Call::EnterContinuousTimeMode, |s| {
-        s.enter_continuous_time_mode()
-    })
+    calls::enter_continuous_time_mode::<M>(c)
 }
 
 pub unsafe fn fmi2CompletedIntegratorStep<M: Model>(
@@ -582,7 +503,7 @@ pub unsafe fn fmi2CompletedIntegratorStep<M: Model>(
 }
 
 pub unsafe fn fmi2SetTime<M: Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-    call::<M>(c, Call::SetTime, |s| s.set_time(time))
+    calls::set_time::<M>(c, time)
 }
 
 pub unsafe fn fmi2SetContinuousStates<M: Model>(
@@ -590,10 +511,8 @@ pub unsafe fn fmi2SetContinuousStates<M: Model>(
     x: *const fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    call::<M>(c, Call::SetContinuousStates, |s| {
-        // SAFETY: `x` holds `nx` elements by the contract.
-        s.set_continuous_states(unsafe { array(x, nx) }?)
-    })
+    // SAFETY: the same contract.
+    unsafe { calls::set_continuous_states::<M>(c, x, nx) }
 }
 
 pub unsafe fn fmi2GetDerivatives<M: Model>(
@@ -601,10 +520,8 @@ pub unsafe fn fmi2GetDerivatives<M: Model>(
     derivatives: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    call::<M>(c, Call::GetDerivatives, |s| {
-        // SAFETY: `derivatives` holds `nx` elements by the contract.
-        s.get_derivatives(unsafe { array_mut(derivatives, nx) }?)
-    })
+    // SAFETY: the same contract.
+    unsafe { calls::get_derivatives::<M>(c, derivatives, nx) }
 }
 
 pub unsafe fn fmi2GetEventIndicators<M: Model>(
@@ -612,7 +529,7 @@ pub unsafe fn fmi2GetEventIndicators<M: Model>(
     _eventIndicators: *mut fmi2Real,
     ni: usize,
 ) -> fmi2Status {
-    call::<M>(c, Call::GetEventIndicators, |s| s.get_event_indicators(ni))
+    calls::get_event_indicators::<M>(c, ni)
 }
 
 pub unsafe fn fmi2GetContinuousStates<M: Model>(
@@ -620,10 +537,8 @@ pub unsafe fn fmi2GetContinuousStates<M: Model>(
     x: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    call::<M>(c, Call::GetContinuousStates, |s| {
-        // SAFETY: `x` holds `nx` elements by the contract.
-        s.get_continuous_states(unsafe { array_mut(x, nx) }?)
-    })
+    // SAFETY: the same contract.
+    unsafe { calls::get_continuous_states::<M>(c, x, nx) }
 }
 
 pub unsafe fn fmi2GetNominalsOfContinuousStates<M: Model>(
@@ -631,8 +546,6 @@ pub unsafe fn fmi2GetNominalsOfContinuousStates<M: Model>(
     x_nominal: *mut fmi2Real,
     nx: usize,
 ) -> fmi2Status {
-    call::<M>(c, Call::GetNominalsOfContinuousStates, |s| {
-        // SAFETY: `x_nominal` holds `nx` elements by the contract.
-        s.get_nominals(unsafe { array_mut(x_nominal, nx) }?)
-    })
+    // SAFETY: the same contract.
+    unsafe { calls::get_nominals::<M>(c, x_nominal, nx) }
 }

@@ -1,9 +1,10 @@
 //! The FMI 3.0 Co-Simulation and Model Exchange C functions for any
 //! [`Model`], on the same [`Slave`] as FMI 2.0's: the same state tables,
 //! refusals, FMU states and undo. Where FMI 3 does what FMI 2 did with the
-//! same C types (the instance, Float64 as Real, Int32 as Integer, the FMU
-//! state), the function hands on to its FMI 2 twin, which names the call as
-//! the instance's version does; the rest translate FMI 3's arguments here.
+//! same C types (the instance, Float64 as Real, the FMU state), the function
+//! hands on to the call both versions share (`boundary::calls`), which names
+//! it as the instance's version does; the rest translate FMI 3's arguments
+//! here.
 //! [`export_fmi3!`](crate::export_fmi3) exports them under the standard's
 //! names.
 //!
@@ -19,9 +20,8 @@ use fmi_sys::fmi3::*;
 
 use super::description::instantiation_token;
 use crate::boundary::{
-    self, Function, Logger, array, array_mut, category_names, put, refuse, run, status, text,
+    self, Function, Logger, array, array_mut, calls, category_names, put, refuse, run, status, text,
 };
-use crate::fmi2::ffi as two;
 use crate::{Call, Fail, Interface, Model, Slave, Version};
 
 /// Runs `body` as `function` on the instance `c`.
@@ -261,23 +261,19 @@ pub unsafe fn fmi3EnterInitializationMode<M: Model>(
 }
 
 pub unsafe fn fmi3ExitInitializationMode<M: Model>(instance: fmi3Instance) -> fmi3Status {
-    // SAFETY: the same contract.
-    unsafe { two::fmi2ExitInitializationMode::<M>(instance) }
+    calls::exit_initialization_mode::<M>(instance)
 }
 
 pub unsafe fn fmi3EnterEventMode<M: Model>(instance: fmi3Instance) -> fmi3Status {
-    // SAFETY: the same contract.
-    unsafe { two::fmi2EnterEventMode::<M>(instance) }
+    calls::enter_event_mode::<M>(instance)
 }
 
 pub unsafe fn fmi3Terminate<M: Model>(instance: fmi3Instance) -> fmi3Status {
-    // SAFETY: the same contract.
-    unsafe { two::fmi2Terminate::<M>(instance) }
+    calls::terminate::<M>(instance)
 }
 
 pub unsafe fn fmi3Reset<M: Model>(instance: fmi3Instance) -> fmi3Status {
-    // SAFETY: the same contract.
-    unsafe { two::fmi2Reset::<M>(instance) }
+    calls::reset::<M>(instance)
 }
 
 pub unsafe fn fmi3GetFloat64<M: Model>(
@@ -471,7 +467,7 @@ pub unsafe fn fmi3GetFMUState<M: Model>(
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
     // SAFETY: the same contract; an FMU state is the same pointer.
-    unsafe { two::fmi2GetFMUstate::<M>(instance, FMUState) }
+    unsafe { calls::get_state::<M>(instance, FMUState) }
 }
 
 pub unsafe fn fmi3SetFMUState<M: Model>(
@@ -479,7 +475,7 @@ pub unsafe fn fmi3SetFMUState<M: Model>(
     FMUState: fmi3FMUState,
 ) -> fmi3Status {
     // SAFETY: the same contract.
-    unsafe { two::fmi2SetFMUstate::<M>(instance, FMUState) }
+    unsafe { calls::set_state::<M>(instance, FMUState) }
 }
 
 pub unsafe fn fmi3FreeFMUState<M: Model>(
@@ -487,7 +483,7 @@ pub unsafe fn fmi3FreeFMUState<M: Model>(
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
     // SAFETY: the same contract.
-    unsafe { two::fmi2FreeFMUstate::<M>(instance, FMUState) }
+    unsafe { calls::free_state::<M>(instance, FMUState) }
 }
 
 pub unsafe fn fmi3SerializedFMUStateSize<M: Model>(
@@ -496,7 +492,7 @@ pub unsafe fn fmi3SerializedFMUStateSize<M: Model>(
     size: *mut usize,
 ) -> fmi3Status {
     // SAFETY: the same contract.
-    unsafe { two::fmi2SerializedFMUstateSize::<M>(instance, FMUState, size) }
+    unsafe { calls::serialized_size::<M>(instance, FMUState, size) }
 }
 
 pub unsafe fn fmi3SerializeFMUState<M: Model>(
@@ -506,9 +502,7 @@ pub unsafe fn fmi3SerializeFMUState<M: Model>(
     size: usize,
 ) -> fmi3Status {
     // SAFETY: the same contract; a byte is a byte, signed or not.
-    unsafe {
-        two::fmi2SerializeFMUstate::<M>(instance, FMUState, serializedState as *mut c_char, size)
-    }
+    unsafe { calls::serialize::<M>(instance, FMUState, serializedState, size) }
 }
 
 pub unsafe fn fmi3DeserializeFMUState<M: Model>(
@@ -518,14 +512,7 @@ pub unsafe fn fmi3DeserializeFMUState<M: Model>(
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
     // SAFETY: the same contract; a byte is a byte, signed or not.
-    unsafe {
-        two::fmi2DeSerializeFMUstate::<M>(
-            instance,
-            serializedState as *const c_char,
-            size,
-            FMUState,
-        )
-    }
+    unsafe { calls::deserialize::<M>(instance, serializedState, size, FMUState) }
 }
 
 pub unsafe fn fmi3GetDirectionalDerivative<M: Model>(
@@ -644,8 +631,7 @@ pub unsafe fn fmi3UpdateDiscreteStates<M: Model>(
 }
 
 pub unsafe fn fmi3EnterContinuousTimeMode<M: Model>(instance: fmi3Instance) -> fmi3Status {
-    // SAFETY: the same contract.
-    unsafe { two::fmi2EnterContinuousTimeMode::<M>(instance) }
+    calls::enter_continuous_time_mode::<M>(instance)
 }
 
 pub unsafe fn fmi3CompletedIntegratorStep<M: Model>(
@@ -668,8 +654,7 @@ pub unsafe fn fmi3CompletedIntegratorStep<M: Model>(
 }
 
 pub unsafe fn fmi3SetTime<M: Model>(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
-    // SAFETY: the same contract.
-    unsafe { two::fmi2SetTime::<M>(instance, time) }
+    calls::set_time::<M>(instance, time)
 }
 
 pub unsafe fn fmi3SetContinuousStates<M: Model>(
@@ -678,7 +663,7 @@ pub unsafe fn fmi3SetContinuousStates<M: Model>(
     nContinuousStates: usize,
 ) -> fmi3Status {
     // SAFETY: the same contract.
-    unsafe { two::fmi2SetContinuousStates::<M>(instance, continuousStates, nContinuousStates) }
+    unsafe { calls::set_continuous_states::<M>(instance, continuousStates, nContinuousStates) }
 }
 
 pub unsafe fn fmi3GetContinuousStateDerivatives<M: Model>(
@@ -687,16 +672,15 @@ pub unsafe fn fmi3GetContinuousStateDerivatives<M: Model>(
     nContinuousStates: usize,
 ) -> fmi3Status {
     // SAFETY: the same contract.
-    unsafe { two::fmi2GetDerivatives::<M>(instance, derivatives, nContinuousStates) }
+    unsafe { calls::get_derivatives::<M>(instance, derivatives, nContinuousStates) }
 }
 
 pub unsafe fn fmi3GetEventIndicators<M: Model>(
     instance: fmi3Instance,
-    eventIndicators: *mut fmi3Float64,
+    _eventIndicators: *mut fmi3Float64,
     nEventIndicators: usize,
 ) -> fmi3Status {
-    // SAFETY: the same contract.
-    unsafe { two::fmi2GetEventIndicators::<M>(instance, eventIndicators, nEventIndicators) }
+    calls::get_event_indicators::<M>(instance, nEventIndicators)
 }
 
 pub unsafe fn fmi3GetContinuousStates<M: Model>(
@@ -705,7 +689,7 @@ pub unsafe fn fmi3GetContinuousStates<M: Model>(
     nContinuousStates: usize,
 ) -> fmi3Status {
     // SAFETY: the same contract.
-    unsafe { two::fmi2GetContinuousStates::<M>(instance, continuousStates, nContinuousStates) }
+    unsafe { calls::get_continuous_states::<M>(instance, continuousStates, nContinuousStates) }
 }
 
 pub unsafe fn fmi3GetNominalsOfContinuousStates<M: Model>(
@@ -714,7 +698,7 @@ pub unsafe fn fmi3GetNominalsOfContinuousStates<M: Model>(
     nContinuousStates: usize,
 ) -> fmi3Status {
     // SAFETY: the same contract.
-    unsafe { two::fmi2GetNominalsOfContinuousStates::<M>(instance, nominals, nContinuousStates) }
+    unsafe { calls::get_nominals::<M>(instance, nominals, nContinuousStates) }
 }
 
 pub unsafe fn fmi3GetNumberOfEventIndicators<M: Model>(
