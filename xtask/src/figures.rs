@@ -11,7 +11,7 @@
 //! A source not there is named on the page with the command that makes it.
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
@@ -188,15 +188,11 @@ fn minutes(what: &str, seconds: f64) -> Figure {
     }
 }
 
-/// `source` to `path`, through a partial file renamed into place.
+/// `source` to `path`, as JSON.
 pub fn write(path: &Path, source: &Source) -> Result<(), String> {
-    let fail = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
-    let dir = path.parent().unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir).map_err(|e| fail(&e))?;
-    let partial = PathBuf::from(format!("{}.partial", path.display()));
-    let text = serde_json::to_string_pretty(source).map_err(|e| fail(&e))?;
-    std::fs::write(&partial, text).map_err(|e| fail(&e))?;
-    std::fs::rename(&partial, path).map_err(|e| fail(&e))
+    let text =
+        serde_json::to_string_pretty(source).map_err(|e| format!("{}: {e}", path.display()))?;
+    super::write_file(path, text.as_bytes())
 }
 
 #[cfg(test)]

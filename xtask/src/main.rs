@@ -269,10 +269,9 @@ fn component_sources(ssd: &str) -> Result<Vec<String>, String> {
         .collect()
 }
 
-/// Writes a zip archive of `entries` to `path`: beside it first, then
-/// renamed, so that a failed write never looks complete (the partial file
-/// goes when it drops). An archive already there with the same bytes is
-/// left alone, so that a second bundle touches nothing.
+/// Writes a zip archive of `entries` to `path` (by [`write_file`]). An
+/// archive already there with the same bytes is left alone, so that a
+/// second bundle touches nothing.
 fn write_zip(path: &Path, entries: &[(String, &[u8])]) -> Result<(), String> {
     let mut archive = std::io::Cursor::new(Vec::new());
     let mut zip = zip::ZipWriter::new(&mut archive);
@@ -292,11 +291,17 @@ fn write_zip(path: &Path, entries: &[(String, &[u8])]) -> Result<(), String> {
     if std::fs::read(path).is_ok_and(|old| old == archive) {
         return Ok(());
     }
-    let dir = path.parent().expect("an archive has a folder");
+    write_file(path, &archive)
+}
+
+/// Writes `bytes` to `path`: beside it first, then renamed, so that a
+/// failed write never looks complete (the partial file goes when it drops).
+fn write_file(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    let dir = path.parent().expect("a file has a folder");
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let file_name = path
         .file_name()
-        .expect("an archive has a name")
+        .expect("a file has a name")
         .to_string_lossy();
     let mut partial = tempfile::Builder::new()
         .prefix(&format!(".{file_name}."))
@@ -305,7 +310,7 @@ fn write_zip(path: &Path, entries: &[(String, &[u8])]) -> Result<(), String> {
         .tempfile_in(dir)
         .map_err(|e| format!("{}: {e}", dir.display()))?;
     partial
-        .write_all(&archive)
+        .write_all(bytes)
         .and_then(|()| partial.as_file().sync_all())
         .map_err(|e| format!("writing {}: {e}", partial.path().display()))?;
     partial
@@ -570,7 +575,7 @@ fn write_figures() -> Result<(), String> {
         .unwrap_or_else(|| "an unknown CPU".into());
     let page = figures::page(&target_dir(), &format!("{cores} cores of {cpu}"))?;
     let path = root().join("docs/figures.md");
-    std::fs::write(&path, page).map_err(|e| format!("{}: {e}", path.display()))?;
+    write_file(&path, page.as_bytes())?;
     println!("wrote {}", path.display());
     Ok(())
 }

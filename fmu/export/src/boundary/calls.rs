@@ -12,10 +12,12 @@ use std::ffi::c_void;
 use super::{array, array_mut, refuse, run, status};
 use crate::{Call, Fail, Model, Slave, Snapshot};
 
-/// The status both versions share: OK or Error.
+/// The status: FMI 2's, whose OK and Error are FMI 3's too.
 pub(crate) type Status = fmi_sys::fmi2::fmi2Status;
 
-fn call<M: Model>(
+/// Runs `body` on the slave behind `c` as the function of `call`, named as
+/// the instance's FMI version names it.
+pub(crate) fn call<M: Model>(
     c: *mut c_void,
     call: Call,
     body: impl FnOnce(&mut Slave<M>) -> Result<(), Fail>,

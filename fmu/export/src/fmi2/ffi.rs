@@ -17,22 +17,11 @@ use std::ffi::{CString, c_char};
 use fmi_sys::fmi2::*;
 
 use super::description;
+use crate::boundary::calls::{self, call};
 use crate::boundary::{
-    Function, Logger, array, array_mut, calls, category_names, free, instantiate, put, refuse, run,
-    status, text,
+    Logger, array, array_mut, category_names, free, instantiate, put, refuse, text,
 };
-use crate::{Call, Fail, Interface, Model, Slave};
-
-/// Runs `body` on the slave behind `c` as the function of `call` (named as
-/// the instance's FMI version names it). The status is FMI 2's, whose OK
-/// and Error are FMI 3's too.
-fn call<M: Model>(
-    c: fmi2Component,
-    call: Call,
-    body: impl FnOnce(&mut Slave<M>) -> Result<(), Fail>,
-) -> fmi2Status {
-    status(run::<M>(c, Function::Of(call), body))
-}
+use crate::{Call, Interface, Model, Slave};
 
 pub unsafe fn fmi2GetTypesPlatform<M: Model>() -> *const c_char {
     c"default".as_ptr()
