@@ -444,6 +444,7 @@ fn serialized_state_replays_the_run_bit_for_bit() {
     );
     let mut crafted = bytes.clone();
     crafted[at..at + 8].copy_from_slice(&99.0f64.to_le_bytes());
+    reseal(&mut crafted);
     let Err(err) = Snapshot::<Fmu>::deserialize(&crafted) else {
         panic!("a fault_corner of 99 must be refused");
     };
@@ -462,10 +463,18 @@ fn offset_of(bytes: &[u8], name: &str) -> usize {
     bytes.len() - 8 * (hidden + settable.len() - position) - 4
 }
 
-/// Where the start time lies: after the header, the GUID and the mode.
+/// Where the start time lies: after the magic, the checksum, the GUID and
+/// the mode.
 fn start_offset(bytes: &[u8]) -> usize {
-    let guid = u32::from_le_bytes(bytes[8..12].try_into().unwrap()) as usize;
-    12 + guid + 1
+    let guid = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+    16 + guid + 1
+}
+
+/// The checksum of crafted `bytes` made to hold again, so that the values
+/// in them meet the setters' checks rather than the checksum's.
+fn reseal(bytes: &mut [u8]) {
+    let crc = crc32fast::hash(&bytes[12..]);
+    bytes[8..12].copy_from_slice(&crc.to_le_bytes());
 }
 
 #[test]
@@ -477,6 +486,7 @@ fn a_deserialized_state_meets_every_check_of_the_setters() {
     let refused = |edit: &dyn Fn(&mut Vec<u8>), words: &str| {
         let mut crafted = bytes.clone();
         edit(&mut crafted);
+        reseal(&mut crafted);
         match Snapshot::<Fmu>::deserialize(&crafted) {
             Err(e) => assert!(e.message().contains(words), "{words}: {e:?}"),
             Ok(_) => panic!("{words}: must be refused"),

@@ -16,12 +16,19 @@ pub struct Snapshot<M> {
     pub(crate) accepted: f64,
 }
 
-const SNAPSHOT_MAGIC: &[u8; 8] = b"FMI2SNAP";
+/// The form's name and version. A state saved in the first form, which had
+/// no checksum, starts with [`UNCHECKED_MAGIC`] and is refused by name.
+const SNAPSHOT_MAGIC: &[u8; 8] = b"FMUSNAP2";
+const UNCHECKED_MAGIC: &[u8; 8] = b"FMI2SNAP";
+/// The magic, then the CRC-32 of every byte after it.
+const SEAL: usize = 8 + 4;
 
 impl<M: Model> Snapshot<M> {
-    /// Bytes that restore this state bit for bit: a header naming the model
-    /// (its GUID), the mode and the times, then every settable variable in
-    /// table order, then the model's hidden state, all little-endian.
+    /// Bytes that restore this state bit for bit: the magic and a CRC-32 of
+    /// the rest, a header naming the model (its GUID), the mode and the
+    /// times, then every settable variable in table order, then the model's
+    /// hidden state, all little-endian. The checksum makes a damaged copy
+    /// fail as a whole, before any value in it is believed.
     pub fn serialize(&self) -> Vec<u8> {
         let guid = description::guid::<M>();
         let vars: Vec<f64> = M::variables()
@@ -33,6 +40,7 @@ impl<M: Model> Snapshot<M> {
         self.model.hidden_state(&mut hidden);
         let mut out = Vec::with_capacity(64 + 8 * (vars.len() + hidden.len()));
         out.extend_from_slice(SNAPSHOT_MAGIC);
+        out.extend_from_slice(&[0; 4]);
         out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
         out.extend_from_slice(guid.as_bytes());
         out.push(mode_code(self.mode));
@@ -46,13 +54,20 @@ impl<M: Model> Snapshot<M> {
                 out.extend_from_slice(&v.to_le_bytes());
             }
         }
+        let crc = crc32fast::hash(&out[SEAL..]);
+        out[8..SEAL].copy_from_slice(&crc.to_le_bytes());
         out
     }
 
-    /// The inverse of [`Snapshot::serialize`]; refuses bytes of another
-    /// model, another model version or a truncated buffer.
+    /// The inverse of [`Snapshot::serialize`]; refuses bytes whose checksum
+    /// fails, those of another form, model or model version, and a
+    /// truncated buffer.
     pub fn deserialize(bytes: &[u8]) -> Result<Self, Fail> {
-        let mut r = Reader { bytes, at: 0 };
+        unsealed(bytes)?;
+        let mut r = Reader {
+            bytes,
+            at: SEAL,
+        };
         let mode = header::<M>(&mut r)?;
         let Times {
             start_time,
@@ -90,11 +105,28 @@ fn bad(why: &str) -> Fail {
     Fail::Refused(format!("not a serialized FMU state of this model: {why}"))
 }
 
-/// The magic, model `M`'s GUID and a mode a state can be saved in.
-fn header<M: Model>(r: &mut Reader) -> Result<Mode, Fail> {
-    if r.take(8).ok_or_else(|| bad("too short"))? != SNAPSHOT_MAGIC {
+/// The magic of this form and a checksum that holds.
+fn unsealed(bytes: &[u8]) -> Result<(), Fail> {
+    let crc = bytes.get(8..SEAL).and_then(|c| <[u8; 4]>::try_from(c).ok());
+    let (Some(magic), Some(crc)) = (bytes.get(..8), crc) else {
+        return Err(bad("too short"));
+    };
+    if magic == UNCHECKED_MAGIC {
+        return Err(bad(
+            "it is in the first form of saved states, which had no checksum; save it again with this FMU",
+        ));
+    }
+    if magic != SNAPSHOT_MAGIC {
         return Err(bad("wrong header"));
     }
+    if crc32fast::hash(&bytes[SEAL..]) != u32::from_le_bytes(crc) {
+        return Err(bad("its checksum fails: the bytes were damaged"));
+    }
+    Ok(())
+}
+
+/// Model `M`'s GUID and a mode a state can be saved in.
+fn header<M: Model>(r: &mut Reader) -> Result<Mode, Fail> {
     let guid_len = r.u32().ok_or_else(|| bad("truncated"))? as usize;
     let guid = r.take(guid_len).ok_or_else(|| bad("truncated"))?;
     if guid != description::guid::<M>().as_bytes() {

@@ -289,6 +289,33 @@ fn a_boolean_is_set_read_saved_and_restored() {
     assert!(boolean(&s, HELD));
 }
 
+/// A saved state is checked as a whole before any value in it is read:
+/// every bit flipped anywhere in it is refused, and the unflipped bytes are
+/// taken. A state in the first form, without a checksum, is refused by name.
+#[test]
+fn a_saved_state_with_any_bit_flipped_is_refused() {
+    let mut s = stepping();
+    s.do_step(0.0, 0.1).unwrap();
+    let bytes = s.get_state().unwrap().serialize();
+    assert!(Snapshot::<Spring>::deserialize(&bytes).is_ok());
+    for bit in 0..8 * bytes.len() {
+        let mut flipped = bytes.clone();
+        flipped[bit / 8] ^= 1 << (bit % 8);
+        assert!(
+            Snapshot::<Spring>::deserialize(&flipped).is_err(),
+            "bit {bit} of {} flipped was taken",
+            8 * bytes.len()
+        );
+    }
+    let mut first_form = b"FMI2SNAP".to_vec();
+    first_form.extend_from_slice(&bytes[12..]);
+    let refused = Snapshot::<Spring>::deserialize(&first_form).unwrap_err();
+    assert!(
+        refused.message().contains("first form of saved states"),
+        "{refused:?}"
+    );
+}
+
 #[test]
 fn each_type_is_read_and_written_only_as_itself() {
     let mut s = stepping();
