@@ -1,22 +1,29 @@
 //! Argument groups more than one command takes, each declared once.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use diagnostics::field::model::{DriveSpeed, FieldModel};
+use diagnostics::kernel::recording::ChannelMap;
 use diagnostics::kernel::signal::noise::Noise;
 use diagnostics::kernel::signal::series::TimeSeries;
 use diagnostics::kernel::sim::source::Source;
 use diagnostics::paper::model::TrainParams;
 use diagnostics::paper::plan::Scenario;
 
-/// Where a signal comes from: a CSV file, a fresh run of an FMU, or a run
-/// of a system of FMUs with the car in it.
+/// Where a signal comes from: a logger's file, a fresh run of an FMU, or a
+/// run of a system of FMUs with the car in it.
 #[derive(clap::Args)]
 pub struct SourceArgs {
-    /// A CSV with a `time` column and the model's channel.
-    #[arg(long, conflicts_with_all = ["fmu", "ssp"])]
-    pub csv: Option<PathBuf>,
+    /// A logger's recording, CSV or MDF 4 (.mf4, told by its content),
+    /// with the model's channels (under their own names, or mapped with
+    /// --channel or --channels).
+    #[arg(long, visible_alias = "csv", conflicts_with_all = ["fmu", "ssp"])]
+    pub recording: Option<PathBuf>,
+    /// A TOML map of one car's logger: each model channel's recorded name,
+    /// unit and sign, and the speed's name and unit.
+    #[arg(long = "channels", requires = "recording")]
+    pub channel_map: Option<PathBuf>,
     /// An FMU to run, with the model's step and stop time.
     #[arg(long, group = "run", conflicts_with = "ssp")]
     pub fmu: Option<PathBuf>,
@@ -39,16 +46,35 @@ pub struct SourceArgs {
 
 impl SourceArgs {
     pub fn is_given(&self) -> bool {
-        self.csv.is_some() || self.fmu.is_some() || self.ssp.is_some()
+        self.recording.is_some() || self.fmu.is_some() || self.ssp.is_some()
     }
 
-    pub fn is_csv(&self) -> bool {
-        self.csv.is_some()
+    pub fn is_recording(&self) -> bool {
+        self.recording.is_some()
     }
 
+    /// The source, with no channel renamed and no speed logged.
     pub fn source(&self) -> Result<Source> {
-        Ok(match (&self.csv, &self.fmu, &self.ssp) {
-            (Some(csv), None, None) => Source::Csv(csv.clone()),
+        self.source_mapped(&ChannelPairs::default(), None)
+    }
+
+    /// The source, a recording's channels found through the map file,
+    /// `pairs` over it, and the speed in `speed_channel` if given.
+    pub fn source_mapped(
+        &self,
+        pairs: &ChannelPairs,
+        speed_channel: Option<&str>,
+    ) -> Result<Source> {
+        if !self.is_recording() && (!pairs.channel.is_empty() || speed_channel.is_some()) {
+            bail!(
+                "--channel and --speed-channel name a recording's channels; give --recording FILE"
+            );
+        }
+        Ok(match (&self.recording, &self.fmu, &self.ssp) {
+            (Some(path), None, None) => Source::Recording {
+                path: path.clone(),
+                map: channel_map(self.channel_map.as_deref(), pairs, speed_channel)?,
+            },
             (None, Some(fmu), None) => Source::Fmu {
                 path: fmu.clone(),
                 set: self.set.clone(),
@@ -59,55 +85,99 @@ impl SourceArgs {
                 car: self.car.clone(),
                 exchanges: self.exchanges,
             },
-            _ => bail!("give --csv FILE, --fmu FILE or --ssp FILE"),
+            _ => bail!("give --recording FILE, --fmu FILE or --ssp FILE"),
         })
     }
 }
 
-/// The model's sensor noise, added to a signal before it is read: a
-/// simulation, from the FMU or from a CSV that `simulate` wrote, is clean,
-/// and a model trained on noisy signals finds a clean one unknown.
+/// The map file at `file` if any, `pairs` over it, and the speed in
+/// `speed_channel` if given.
+pub fn channel_map(
+    file: Option<&Path>,
+    pairs: &ChannelPairs,
+    speed_channel: Option<&str>,
+) -> Result<ChannelMap> {
+    let map = match file {
+        Some(path) => ChannelMap::read(path)?,
+        None => ChannelMap::default(),
+    };
+    map.with(&pairs.channel, speed_channel)
+}
+
+/// The model's channels renamed to a recording's, one at a time.
+#[derive(clap::Args, Default)]
+pub struct ChannelPairs {
+    /// MODEL=RECORDED: the model's channel is the recording's channel of
+    /// that name (repeatable; over the --channels map).
+    #[arg(long = "channel", value_parser = parse_pair)]
+    pub channel: Vec<(String, String)>,
+}
+
+fn parse_pair(text: &str) -> Result<(String, String), String> {
+    match text.split_once('=') {
+        Some((model, recorded)) if !model.trim().is_empty() && !recorded.trim().is_empty() => {
+            Ok((model.trim().to_string(), recorded.trim().to_string()))
+        }
+        _ => Err(format!("'{text}' is not MODEL=RECORDED")),
+    }
+}
+
+/// The model's sensor noise, added to a simulated signal before it is
+/// read: a run of the FMU is clean, and a model trained on noisy signals
+/// finds a clean one unknown. A logger's recording has its own noise and
+/// is read as it is, unless asked.
 #[derive(clap::Args)]
 pub struct SensorNoise {
     /// Seed of the sensor noise added to the signal, of the model's r.m.s.:
     /// a paper model's training noise, a field model's `sensors.noise_rms`
-    /// on each channel.
-    #[arg(long, default_value_t = 0, conflicts_with = "no_noise")]
-    pub noise_seed: u64,
-    /// Read the signal as it is, without the model's sensor noise (a
-    /// measured one has its own).
+    /// on each channel (0 when not given).
+    #[arg(long, conflicts_with = "no_noise")]
+    pub noise_seed: Option<u64>,
+    /// Read a run's signal as it is, without the model's sensor noise.
     #[arg(long)]
     pub no_noise: bool,
+    /// Add the model's sensor noise to a recording too (a CSV that
+    /// `simulate` wrote is a clean run).
+    #[arg(long, conflicts_with = "no_noise")]
+    pub add_noise: bool,
 }
 
 impl SensorNoise {
-    /// The noise of r.m.s. `rms` (the model's) to add to a signal, if any.
-    pub fn of(&self, rms: f64) -> Option<Noise> {
-        (!self.no_noise).then_some(Noise {
+    /// The noise of r.m.s. `rms` (the model's) to add to a signal from
+    /// `source`, if any.
+    pub fn of(&self, rms: f64, source: &Source) -> Result<Option<Noise>> {
+        let wanted = match source.is_recording() {
+            true if self.noise_seed.is_some() && !self.add_noise => bail!(
+                "--noise-seed seeds the noise --add-noise adds to a recording; a recording is read as it is unless asked"
+            ),
+            true => self.add_noise,
+            false => !self.no_noise,
+        };
+        Ok(wanted.then_some(Noise {
             rms,
-            seed: self.noise_seed,
-        })
+            seed: self.noise_seed.unwrap_or(0),
+        }))
     }
 }
 
-/// A field model's speed for a CSV recording.
+/// A field model's speed for a recording.
 #[derive(clap::Args)]
 pub struct SpeedArgs {
-    /// The car's forward speed during a CSV recording, m/s, which a field
+    /// The car's forward speed during a recording, m/s, which a field
     /// model needs (a run's speed is its `V`).
     #[arg(long, allow_negative_numbers = true)]
     pub speed: Option<f64>,
-    /// The CSV's column that logs the forward speed, m/s, as a car's bus
-    /// does (for a field model, in place of --speed). The model reads its
-    /// mean over the recording; a drive beyond the trained speeds at any
-    /// time is unknown.
-    #[arg(long, conflicts_with = "speed")]
-    pub speed_column: Option<String>,
+    /// The recording's channel that logs the forward speed, as a car's bus
+    /// does, in its own unit (m/s, km/h or mph; for a field model, in place
+    /// of --speed). The model reads its mean over the recording; a drive
+    /// beyond the trained speeds at any time is unknown.
+    #[arg(long, visible_alias = "speed-column", conflicts_with = "speed")]
+    pub speed_channel: Option<String>,
 }
 
 impl SpeedArgs {
     pub fn is_given(&self) -> bool {
-        self.speed.is_some() || self.speed_column.is_some()
+        self.speed.is_some() || self.speed_channel.is_some()
     }
 
     /// A paper model takes none.
@@ -125,42 +195,44 @@ impl SpeedArgs {
         &self,
         model: &FieldModel,
         source: &SourceArgs,
+        pairs: &ChannelPairs,
     ) -> Result<(Source, TimeSeries, DriveSpeed)> {
-        self.check(source)?;
+        if !source.is_recording() && self.is_given() {
+            bail!(
+                "--speed and --speed-channel are for a recording; a run's speed is its V (--set V=...)"
+            );
+        }
         let s = &model.sensors;
-        let source = source.source()?;
+        let mut source = source.source_mapped(pairs, self.speed_channel.as_deref())?;
+        if let (Some(_), Source::Recording { map, .. }) = (self.speed, &mut source) {
+            // A speed given is the drive's, whatever the map logs.
+            *map = std::mem::take(map).without_speed();
+        }
+
         let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels(), true)?;
-        let speed = self.of(model, &source, &series)?;
+        let speed = drive_speed(model, &source, &series, self.speed)?;
         Ok((source, series, speed))
     }
+}
 
-    /// A speed is given for a CSV; a run's is its `V`.
-    fn check(&self, source: &SourceArgs) -> Result<()> {
-        if !source.is_csv() && self.is_given() {
-            bail!("--speed and --speed-column are for a CSV; a run's speed is its V (--set V=...)");
-        }
-        Ok(())
-    }
-
-    /// The speed of a field model's recording `series` from `source`:
-    /// given, logged in its column, or a run's `V`.
-    pub fn of(
-        &self,
-        model: &FieldModel,
-        source: &Source,
-        series: &TimeSeries,
-    ) -> Result<DriveSpeed> {
-        Ok(match (self.speed, &self.speed_column) {
-            (Some(v), _) => v.into(),
-            (None, Some(column)) => model
-                .recorded_speed(series, column)
-                .with_context(|| source.name())?,
-            (None, None) if source.is_csv() => bail!(
-                "give --speed V (m/s) or --speed-column NAME: a field model needs the car's forward speed"
-            ),
-            (None, None) => source.run_speed()?.into(),
-        })
-    }
+/// The speed of a field model's recording `series` from `source`: `given`,
+/// logged in its speed channel, or a run's `V`.
+pub fn drive_speed(
+    model: &FieldModel,
+    source: &Source,
+    series: &TimeSeries,
+    given: Option<f64>,
+) -> Result<DriveSpeed> {
+    Ok(match (given, source.speed_channel()) {
+        (Some(v), _) => v.into(),
+        (None, Some(channel)) => model
+            .recorded_speed(series, channel)
+            .with_context(|| source.name())?,
+        (None, None) if source.is_recording() => bail!(
+            "give --speed V (m/s) or --speed-channel NAME: a field model needs the car's forward speed"
+        ),
+        (None, None) => source.run_speed()?.into(),
+    })
 }
 
 /// How a verdict or a figure is given besides the text.

@@ -2,14 +2,16 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Context, Result};
+use anyhow::{Result, bail};
 use diagnostics::field::baseline;
 use diagnostics::field::model::FieldModel;
-use diagnostics::kernel::signal::series::TimeSeries;
+use diagnostics::kernel::sim::source::Source;
 
-/// Learn one car's healthy signature from its first drives (CSV
-/// recordings), for `diagnose --baseline`. Writes nothing when any
-/// drive is refused.
+use crate::args::{ChannelPairs, channel_map, drive_speed};
+
+/// Learn one car's healthy signature from its first drives (a logger's
+/// recordings, CSV or MDF 4), for `diagnose --baseline`. Writes nothing
+/// when any drive is refused.
 #[derive(clap::Args)]
 pub struct Args {
     /// A field model (`field`'s model.json).
@@ -17,18 +19,21 @@ pub struct Args {
     model: PathBuf,
     /// A healthy drive's recording (repeatable; as many as the model's
     /// baseline needs, five by default).
-    #[arg(long = "csv", required = true)]
-    csvs: Vec<PathBuf>,
-    /// The drives' steady speed, m/s.
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        required_unless_present = "speed_column"
-    )]
-    speed: Option<f64>,
-    /// The CSVs' column that logs the speed, m/s.
-    #[arg(long, conflicts_with = "speed")]
-    speed_column: Option<String>,
+    #[arg(long = "recording", visible_alias = "csv", required = true)]
+    recordings: Vec<PathBuf>,
+    /// A TOML map of the car's logger: each model channel's recorded name,
+    /// unit and sign, and the speed's name and unit.
+    #[arg(long = "channels")]
+    channel_map: Option<PathBuf>,
+    #[command(flatten)]
+    pairs: ChannelPairs,
+    /// Each drive's steady speed, m/s: once per --recording, in their
+    /// order (or the speed channel of each).
+    #[arg(long, allow_negative_numbers = true)]
+    speed: Vec<f64>,
+    /// The recordings' channel that logs the speed, in its own unit.
+    #[arg(long, visible_alias = "speed-column", conflicts_with = "speed")]
+    speed_channel: Option<String>,
     /// The car's baseline file (JSON).
     #[arg(long)]
     out: PathBuf,
@@ -36,20 +41,29 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<()> {
     let model = FieldModel::load(&args.model)?;
+    let speeds = speeds(&args)?;
+    let s = &model.sensors;
     let drives = args
-        .csvs
+        .recordings
         .iter()
-        .map(|path| {
-            let name = path.display().to_string();
-            let series = TimeSeries::read_csv_with_gaps(path)?;
-            let speed = match (&args.speed_column, args.speed) {
-                (Some(column), _) => model
-                    .recorded_speed(&series, column)
-                    .with_context(|| name.clone())?,
-                (None, Some(v)) => v.into(),
-                (None, None) => unreachable!("clap requires --speed or --speed-column"),
+        .zip(speeds)
+        .map(|(path, given)| {
+            let map = channel_map(
+                args.channel_map.as_deref(),
+                &args.pairs,
+                args.speed_channel.as_deref(),
+            )?;
+            let source = Source::Recording {
+                path: path.clone(),
+                // A speed given is the drive's, whatever the map logs.
+                map: match given {
+                    Some(_) => map.without_speed(),
+                    None => map,
+                },
             };
-            Ok((name, series, speed))
+            let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels(), true)?;
+            let speed = drive_speed(&model, &source, &series, given)?;
+            Ok((source.name(), series, speed))
         })
         .collect::<Result<Vec<_>>>()?;
     let (car, notes) = baseline::learn_car(&model, &drives)?;
@@ -65,4 +79,16 @@ pub fn run(args: Args) -> Result<()> {
         car.speed_range[1]
     );
     Ok(())
+}
+
+/// Each drive's given speed, none where its speed channel tells it.
+fn speeds(args: &Args) -> Result<Vec<Option<f64>>> {
+    let n = args.recordings.len();
+    match args.speed.len() {
+        0 => Ok(vec![None; n]),
+        k if k == n => Ok(args.speed.iter().copied().map(Some).collect()),
+        k => bail!(
+            "{k} --speed given for {n} recordings: give each drive its own, in order, or --speed-channel NAME"
+        ),
+    }
 }

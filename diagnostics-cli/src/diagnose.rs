@@ -11,11 +11,11 @@ use diagnostics::paper::model::PaperModel;
 use diagnostics_rerun as recording;
 use serde::Serialize;
 
-use crate::args::{Outputs, SensorNoise, SourceArgs, SpeedArgs};
+use crate::args::{ChannelPairs, Outputs, SensorNoise, SourceArgs, SpeedArgs};
 use crate::model::Model;
 
-/// Diagnose a run from a CSV file or a fresh FMU run, by a paper model
-/// or a field model (`field`'s model.json).
+/// Diagnose a logger's recording (CSV or MDF 4) or a fresh FMU run, by a
+/// paper model or a field model (`field`'s model.json).
 #[derive(clap::Args)]
 pub struct Args {
     /// The model file: `paper`'s or `field`'s model.json.
@@ -29,6 +29,8 @@ pub struct Args {
     baseline: Option<PathBuf>,
     #[command(flatten)]
     source: SourceArgs,
+    #[command(flatten)]
+    pairs: ChannelPairs,
     #[command(flatten)]
     noise: SensorNoise,
     #[command(flatten)]
@@ -47,8 +49,8 @@ fn paper(model: &PaperModel, args: &Args) -> Result<()> {
         bail!("--baseline is for a field model; a paper model has no car baselines");
     }
     args.speed.refuse_for_paper()?;
-    let source = args.source.source()?;
-    let noise = args.noise.of(model.measurement.noise_rms);
+    let source = args.source.source_mapped(&args.pairs, None)?;
+    let noise = args.noise.of(model.measurement.noise_rms, &source)?;
     let signal = source.analysed(&model.measurement, noise.as_ref())?;
     let mut verdict = model.diagnose(&signal).with_context(|| source.name())?;
     if let Some(fault) = source.fault()? {
@@ -76,8 +78,8 @@ fn field(model: &FieldModel, args: &Args) -> Result<()> {
         .as_deref()
         .map(CarBaseline::load)
         .transpose()?;
-    let (source, series, speed) = args.speed.recording(model, &args.source)?;
-    let noise = args.noise.of(model.sensors.noise_rms);
+    let (source, series, speed) = args.speed.recording(model, &args.source, &args.pairs)?;
+    let noise = args.noise.of(model.sensors.noise_rms, &source)?;
     let (mut verdict, curves) = model
         .diagnose_traced(&series, speed, noise.as_ref())
         .with_context(|| source.name())?;
@@ -113,7 +115,7 @@ fn print_verdict<V: Serialize>(
         print!("{text}");
         match noise {
             Some(n) => println!(
-                "sensor noise added: {} r.m.s.{where_}, seed {} (--no-noise for none)",
+                "sensor noise added: {} r.m.s.{where_}, seed {}",
                 n.rms, n.seed
             ),
             None => println!("no sensor noise added"),

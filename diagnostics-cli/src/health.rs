@@ -3,12 +3,14 @@
 use anyhow::Result;
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use diagnostics::exposure::iso2631::{Exposure, HealthParams, Weighting};
+use diagnostics::kernel::recording::Recording;
+use diagnostics::kernel::sim::source::Source;
 use diagnostics_rerun as recording;
 
 use crate::args::{Outputs, SourceArgs};
 
 /// ISO 2631-1 whole-body vibration of a channel (the driver's seat by
-/// default), from a CSV file or a fresh FMU run.
+/// default), from a logger's recording at its own rate, or a fresh FMU run.
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
@@ -29,7 +31,8 @@ pub struct Args {
         allow_negative_numbers = true
     )]
     step: f64,
-    /// The channel judged, an acceleration in m/s2.
+    /// The channel judged, an acceleration (in a recording, under its
+    /// recorded name, or a model name the --channels map gives).
     #[arg(long, default_value = "acc_seat")]
     channel: String,
     /// Judge from this time on, s; the weighting runs from the start.
@@ -54,12 +57,13 @@ pub struct Args {
 pub fn run(args: Args) -> Result<()> {
     let channel = &args.channel;
     let source = args.source.source()?;
-    let series = source.series(
-        args.stop_time,
-        args.step,
-        std::slice::from_ref(channel),
-        false,
-    )?;
+    let channels = std::slice::from_ref(channel);
+    let series = match &source {
+        Source::Recording { path, map } => {
+            Recording::read(path)?.series(map, channels, None, false)?
+        }
+        run => run.series(args.stop_time, args.step, channels, false)?,
+    };
     let params = HealthParams {
         weighting: args.weighting,
         daily_hours: args.daily_hours,

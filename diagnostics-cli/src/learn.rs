@@ -10,7 +10,7 @@ use diagnostics::paper::dataset::Dataset;
 use diagnostics::paper::feedback as learned;
 use diagnostics::paper::model::{PaperModel, write_dataset};
 
-use crate::args::{SensorNoise, SourceArgs, SpeedArgs};
+use crate::args::{ChannelPairs, SensorNoise, SourceArgs, SpeedArgs};
 use crate::model::Model;
 
 /// Feed labelled windows back into a model's training and refit every
@@ -27,10 +27,12 @@ pub struct Args {
     /// beside a field model.
     #[arg(long)]
     dataset: Option<PathBuf>,
-    /// The run to feed back: a CSV with a `time` column and the model's
+    /// The run to feed back: a logger's recording with the model's
     /// channels, or a fresh FMU run.
     #[command(flatten)]
     source: SourceArgs,
+    #[command(flatten)]
+    pairs: ChannelPairs,
     #[command(flatten)]
     noise: SensorNoise,
     #[command(flatten)]
@@ -44,7 +46,7 @@ pub struct Args {
     reduction: Option<f64>,
     /// The batch form: a dataset CSV (as `sweep` writes it) whose
     /// labelled windows are all fed back with their labels, as they are.
-    #[arg(long, conflicts_with_all = ["csv", "fmu", "label", "reduction"])]
+    #[arg(long, conflicts_with_all = ["recording", "fmu", "ssp", "label", "reduction"])]
     windows: Option<PathBuf>,
     /// The model file to write.
     #[arg(long)]
@@ -72,15 +74,15 @@ fn paper(model: &PaperModel, args: &Args) -> Result<()> {
             learned::labelled_windows(model, Dataset::read_csv(windows)?, &name)?
         }
         (None, true, Some(label)) => {
-            let source = args.source.source()?;
-            let noise = args.noise.of(model.measurement.noise_rms);
+            let source = args.source.source_mapped(&args.pairs, None)?;
+            let noise = args.noise.of(model.measurement.noise_rms, &source)?;
             let signal = source.analysed(&model.measurement, noise.as_ref())?;
             let from = (source.describe(), noise);
             learned::run_windows(model, &signal, from, label, args.reduction)?
         }
         (None, true, None) => bail!("--label CLASS names the run's true class"),
         (None, false, _) => {
-            bail!("give --csv FILE or --fmu FILE with --label CLASS, or --windows DATASET")
+            bail!("give --recording FILE or --fmu FILE with --label CLASS, or --windows DATASET")
         }
     };
     let (learned_model, holdout, all) = model
@@ -109,8 +111,8 @@ fn field(model: &FieldModel, args: &Args) -> Result<()> {
     let label = (args.label.as_deref()).context("--label CLASS names the run's true condition")?;
     let condition = feedback::condition(label, args.reduction)?;
     let training = feedback::read_training(&beside(args, "features.csv"), model)?;
-    let (source, series, speed) = args.speed.recording(model, &args.source)?;
-    let noise = args.noise.of(model.sensors.noise_rms);
+    let (source, series, speed) = args.speed.recording(model, &args.source, &args.pairs)?;
+    let noise = args.noise.of(model.sensors.noise_rms, &source)?;
     let (sample, verdict) = feedback::sample_of(model, &series, speed, noise.as_ref(), condition)
         .with_context(|| source.name())?;
     let provenance = serde_json::json!({

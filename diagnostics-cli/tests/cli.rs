@@ -207,7 +207,15 @@ fn a_fresh_fmu_run_gets_the_models_sensor_noise_by_default() {
 #[test]
 fn a_csv_of_a_usual_run_is_read_right_and_trusted() {
     let csv = simulated("cli-csv", "0.01");
-    let v = verdict(&["diagnose", "--model", &model(), "--csv", &csv, "--json"]);
+    let v = verdict(&[
+        "diagnose",
+        "--model",
+        &model(),
+        "--recording",
+        &csv,
+        "--add-noise",
+        "--json",
+    ]);
     assert_eq!(v["class"], "Fail high");
     assert_eq!(v["unknown_pattern"], false);
 }
@@ -216,7 +224,17 @@ fn a_csv_of_a_usual_run_is_read_right_and_trusted() {
 fn a_csv_sampled_faster_is_resampled_to_the_models_rate() {
     let fast = simulated("cli-200hz", "0.005");
     let slow = simulated("cli-100hz", "0.01");
-    let at = |csv: &str| verdict(&["diagnose", "--model", &model(), "--csv", csv, "--json"]);
+    let at = |csv: &str| {
+        verdict(&[
+            "diagnose",
+            "--model",
+            &model(),
+            "--recording",
+            csv,
+            "--add-noise",
+            "--json",
+        ])
+    };
     let (fast, slow) = (at(&fast), at(&slow));
     assert_eq!(fast["class"], "Fail high", "{fast}");
     assert_eq!(fast["unknown_pattern"], false, "{fast}");
@@ -536,7 +554,7 @@ fn csv_text(t0: f64, seconds: f64, rate: f64, edit: impl Fn(&mut Vec<(f64, f64)>
 #[test]
 fn diagnose_refuses_a_csv_with_a_nan_sample() {
     let text = csv_text(0.0, 40.0, 100.0, |_| {}).replacen("\n25,0\n", "\n25,nan\n", 1);
-    diagnose_refuses_csv("cli-nan", &text, "'nan' is not a finite number");
+    diagnose_refuses_csv("cli-nan", &text, "'acc_corner1' has no sample at t = 25 s");
 }
 
 #[test]
@@ -564,7 +582,9 @@ fn diagnose_refuses_reversed_or_repeated_time() {
     let reversed = csv_text(0.0, 40.0, 100.0, |rows| rows.reverse());
     diagnose_refuses_csv("cli-reversed", &reversed, "constant interval");
     let repeated = csv_text(0.0, 40.0, 100.0, |rows| rows[10].0 = rows[9].0);
-    diagnose_refuses_csv("cli-repeated", &repeated, "constant interval");
+    // The row after a repeated instant is kept, as a Model Exchange
+    // importer writes an event: the instant before it goes missing.
+    diagnose_refuses_csv("cli-repeated", &repeated, "has no sample at t = 0.1 s");
 }
 
 #[test]
@@ -682,8 +702,9 @@ fn learn_feeds_a_road_back_in_batch_and_then_one_run() {
         &path("model2.json"),
         "--dataset",
         &path("dataset2.csv"),
-        "--csv",
+        "--recording",
         &csv,
+        "--add-noise",
         "--label",
         "Good",
         "--reduction",
@@ -705,8 +726,9 @@ fn learn_feeds_a_road_back_in_batch_and_then_one_run() {
         "--json",
         "--model",
         &path("model3.json"),
-        "--csv",
+        "--recording",
         &csv,
+        "--add-noise",
         "--noise-seed",
         "7",
     ]);
@@ -751,7 +773,7 @@ fn learn_refuses_nothing_to_learn() {
     learn_refuses(
         "cli-learn-none",
         &[],
-        "give --csv FILE or --fmu FILE with --label CLASS, or --windows DATASET",
+        "give --recording FILE or --fmu FILE with --label CLASS, or --windows DATASET",
     );
 }
 

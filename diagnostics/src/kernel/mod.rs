@@ -7,5 +7,6 @@ pub mod ml;
 pub mod model_file;
 pub mod output;
 pub mod progress;
+pub mod recording;
 pub mod signal;
 pub mod sim;

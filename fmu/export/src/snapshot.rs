@@ -64,10 +64,7 @@ impl<M: Model> Snapshot<M> {
     /// truncated buffer.
     pub fn deserialize(bytes: &[u8]) -> Result<Self, Fail> {
         unsealed(bytes)?;
-        let mut r = Reader {
-            bytes,
-            at: SEAL,
-        };
+        let mut r = Reader { bytes, at: SEAL };
         let mode = header::<M>(&mut r)?;
         let Times {
             start_time,

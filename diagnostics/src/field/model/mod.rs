@@ -186,14 +186,7 @@ impl FieldModel {
         if let Some(v) = speed.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
             bail!("the speed column '{column}' holds {v}; every sample must be a speed > 0 m/s");
         }
-        let (low, high) = speed
-            .iter()
-            .fold((f64::INFINITY, 0.0_f64), |(a, b), v| (a.min(*v), b.max(*v)));
-        Ok(DriveSpeed {
-            mean: speed.iter().sum::<f64>() / speed.len() as f64,
-            low,
-            high,
-        })
+        Ok(DriveSpeed::of_samples(speed))
     }
 
     /// The scaled inputs of `features` at `speed`.

@@ -26,6 +26,25 @@ impl From<f64> for DriveSpeed {
     }
 }
 
+impl DriveSpeed {
+    /// The speed of logged `samples`, all finite. The mean is held within
+    /// the samples' range: summed, a constant column's mean can round below
+    /// its own value, and a steady drive is that speed.
+    pub fn of_samples(samples: &[f64]) -> DriveSpeed {
+        let (low, high) = samples
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(*v), b.max(*v))
+            });
+        let mean = samples.iter().sum::<f64>() / samples.len() as f64;
+        DriveSpeed {
+            mean: mean.clamp(low, high),
+            low,
+            high,
+        }
+    }
+}
+
 pub(super) fn check_speed(s: DriveSpeed) -> Result<()> {
     if !([s.mean, s.low, s.high]
         .iter()
@@ -44,4 +63,23 @@ pub(super) fn check_speed(s: DriveSpeed) -> Result<()> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_steady_column_is_its_own_speed() {
+        for v in [11.99, 12.0, 0.1, 33.3] {
+            let steady = DriveSpeed::of_samples(&vec![v; 3000]);
+            assert_eq!(steady, DriveSpeed::from(v));
+            check_speed(steady).unwrap();
+        }
+        let changing = DriveSpeed::of_samples(&[10.0, 12.0, 14.0]);
+        assert_eq!(
+            (changing.mean, changing.low, changing.high),
+            (12.0, 10.0, 14.0)
+        );
+    }
 }

@@ -1,5 +1,6 @@
-//! Time series as FMUs produce them and as `fmpy simulate --output-file`
-//! writes them: a `time` column plus named channels.
+//! Time series on one time base, a `time` column and named channels: as an
+//! FMU run gives them, and as a recording is read onto
+//! ([`crate::kernel::recording`]).
 
 use std::borrow::Cow;
 use std::ops::Range;
@@ -226,118 +227,6 @@ impl TimeSeries {
         })
     }
 
-    pub fn read_csv(path: &Path) -> Result<Self> {
-        Self::read(path, false)
-    }
-
-    /// [`TimeSeries::read_csv`], with empty or non-numeric cells of the
-    /// channels read as NaN: samples a logger missed, for a check of the
-    /// sensors to name. The time column must still be whole.
-    pub fn read_csv_with_gaps(path: &Path) -> Result<Self> {
-        Self::read(path, true)
-    }
-
-    fn read(path: &Path, gaps: bool) -> Result<Self> {
-        let mut reader = csv::Reader::from_path(path)
-            .with_context(|| format!("cannot read {}", path.display()))?;
-        let headers: Vec<String> = reader
-            .headers()
-            .with_context(|| format!("{}: no header", path.display()))?
-            .iter()
-            .map(|h| h.trim().to_string())
-            .collect();
-        let time_col = headers
-            .iter()
-            .position(|h| h == "time")
-            .with_context(|| format!("{}: no 'time' column", path.display()))?;
-        let mut series = TimeSeries {
-            time: Vec::new(),
-            channels: headers
-                .iter()
-                .enumerate()
-                .filter(|(i, _)| *i != time_col)
-                .map(|(_, h)| (h.clone(), Vec::new()))
-                .collect(),
-        };
-        for (line, record) in reader.records().enumerate() {
-            let record = record.with_context(|| format!("{}: row {}", path.display(), line + 2))?;
-            let mut k = 0;
-            for (i, field) in record.iter().enumerate() {
-                let parsed = field.trim().parse::<f64>().ok().filter(|v| v.is_finite());
-                let value = parsed
-                    .or((gaps && i != time_col).then_some(f64::NAN))
-                    .with_context(|| {
-                        format!(
-                            "{}: row {}, column '{}': '{field}' is not a finite number",
-                            path.display(),
-                            line + 2,
-                            headers[i]
-                        )
-                    })?;
-                if i == time_col {
-                    series.time.push(value);
-                } else {
-                    series.channels[k].1.push(value);
-                    k += 1;
-                }
-            }
-        }
-        if series.time.is_empty() {
-            bail!("{}: no samples", path.display());
-        }
-        Ok(series.without_event_rows())
-    }
-
-    /// A Model Exchange importer writes an event's instant twice, the
-    /// values just before the event and just after it, and writes an event
-    /// between two output points at its own instant (fmpy and fmusim both
-    /// do). This keeps the row after each event where the output grid has
-    /// a point, and drops an event's instant that lies off the grid. Rows
-    /// at an instant written once are all kept: any other uneven time
-    /// axis is left for [`TimeSeries::sample_rate`] to refuse.
-    fn without_event_rows(self) -> Self {
-        let t = &self.time;
-        let repeated = |i: usize| (i > 0 && t[i - 1] == t[i]) || t.get(i + 1) == Some(&t[i]);
-        let once: Vec<f64> = (0..t.len())
-            .filter(|&i| !repeated(i))
-            .map(|i| t[i])
-            .collect();
-        let step = once
-            .windows(2)
-            .map(|w| w[1] - w[0])
-            .filter(|d| *d > 0.0)
-            .fold(f64::INFINITY, f64::min);
-        // Fewer than two rows written once: no grid, so no event is on it.
-        let on_grid = |x: f64| {
-            step.is_finite() && {
-                let k = (x - once[0]) / step;
-                (k - k.round()).abs() < 1e-6
-            }
-        };
-        let keep: Vec<bool> = (0..t.len())
-            .map(|i| !repeated(i) || (t.get(i + 1) != Some(&t[i]) && on_grid(t[i])))
-            .collect();
-        if keep.iter().all(|&k| k) {
-            return self;
-        }
-        let kept = |values: &[f64]| -> Vec<f64> {
-            values
-                .iter()
-                .zip(&keep)
-                .filter(|(_, k)| **k)
-                .map(|(v, _)| *v)
-                .collect()
-        };
-        TimeSeries {
-            time: kept(&self.time),
-            channels: self
-                .channels
-                .iter()
-                .map(|(name, values)| (name.clone(), kept(values)))
-                .collect(),
-        }
-    }
-
     /// Writes beside `path` and renames, so a failed write never looks complete.
     pub fn write_csv(&self, path: &Path) -> Result<()> {
         crate::kernel::atomic::write_atomically(path, |file| {
@@ -369,26 +258,6 @@ mod tests {
             time,
             channels: vec![("x".into(), values)],
         }
-    }
-
-    #[test]
-    fn an_event_keeps_the_row_after_it_on_the_grid_and_none_off_it() {
-        // An event at 0.02 s, on the grid, and one at 0.035 s, between
-        // two output points, each written before and after.
-        let csv = "time,x\n0,0\n0.01,1\n0.02,2\n0.02,20\n0.03,30\n0.035,31\n0.035,32\n0.04,40\n";
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("me.csv");
-        std::fs::write(&path, csv).unwrap();
-        let series = TimeSeries::read_csv(&path).unwrap();
-        assert_eq!(series.time, [0.0, 0.01, 0.02, 0.03, 0.04]);
-        assert_eq!(series.channel("x").unwrap(), [0.0, 1.0, 20.0, 30.0, 40.0]);
-        assert_eq!(series.sample_rate().unwrap().round(), 100.0);
-        // An instant written once and off the grid is not an event's: the
-        // axis stays uneven and is refused.
-        std::fs::write(&path, "time,x\n0,0\n0.01,1\n0.015,2\n0.02,3\n").unwrap();
-        let uneven = TimeSeries::read_csv(&path).unwrap();
-        assert_eq!(uneven.time.len(), 4);
-        assert!(uneven.sample_rate().is_err());
     }
 
     #[test]

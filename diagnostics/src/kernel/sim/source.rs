@@ -1,4 +1,4 @@
-//! Where a recording to judge comes from: a CSV file, a fresh run of an FMU,
+//! Where a recording to judge comes from: a logger's file, a fresh run of an FMU,
 //! or a run of a system of FMUs with the car in it; and what the run's start
 //! values say of it (its speed, the fault it carries).
 
@@ -6,6 +6,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 
+use crate::kernel::recording::{ChannelMap, Recording};
 use crate::kernel::signal::noise::{Noise, add_noise};
 use crate::kernel::signal::series::{Measurement, TimeSeries};
 use crate::kernel::sim::cosim::{Fmu, RunSpec};
@@ -22,7 +23,8 @@ pub struct RunFault {
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Source {
-    Csv(PathBuf),
+    /// A logger's CSV or MDF 4 file, its channels found through `map`.
+    Recording { path: PathBuf, map: ChannelMap },
     /// An FMU run with these start values over its own.
     Fmu {
         path: PathBuf,
@@ -41,8 +43,9 @@ pub enum Source {
 }
 
 impl Source {
-    /// The recording's `channels`: a CSV's (whose missing samples are NaN
-    /// if `gaps`, else an error), or a run's to `stop_time` at `step`.
+    /// The recording's `channels`: a logger's file's, read onto a time base
+    /// at `step` (its missed samples NaN if `gaps`, else an error), with the
+    /// speed if the map names it; or a run's to `stop_time` at `step`.
     pub fn series(
         &self,
         stop_time: f64,
@@ -51,8 +54,9 @@ impl Source {
         gaps: bool,
     ) -> Result<TimeSeries> {
         match self {
-            Source::Csv(csv) if gaps => TimeSeries::read_csv_with_gaps(csv),
-            Source::Csv(csv) => TimeSeries::read_csv(csv),
+            Source::Recording { path, map } => {
+                Recording::read(path)?.series(map, channels, Some(1.0 / step), gaps)
+            }
             Source::Fmu { path, set } => {
                 let spec = RunSpec {
                     start_values: set.clone(),
@@ -97,13 +101,22 @@ impl Source {
         })
     }
 
-    pub fn is_csv(&self) -> bool {
-        matches!(self, Source::Csv(_))
+    /// The recorded channel that logs the speed, if the map names one.
+    pub fn speed_channel(&self) -> Option<&str> {
+        match self {
+            Source::Recording { map, .. } => map.speed().map(|s| s.name.as_str()),
+            _ => None,
+        }
+    }
+
+    /// A logger's file, rather than a run.
+    pub fn is_recording(&self) -> bool {
+        matches!(self, Source::Recording { .. })
     }
 
     fn set(&self) -> &[(String, f64)] {
         match self {
-            Source::Csv(_) => &[],
+            Source::Recording { .. } => &[],
             Source::Fmu { set, .. } | Source::Ssp { set, .. } => set,
         }
     }
@@ -111,9 +124,9 @@ impl Source {
     /// The file, for error messages.
     pub fn name(&self) -> String {
         match self {
-            Source::Csv(path) | Source::Fmu { path, .. } | Source::Ssp { path, .. } => {
-                path.display().to_string()
-            }
+            Source::Recording { path, .. }
+            | Source::Fmu { path, .. }
+            | Source::Ssp { path, .. } => path.display().to_string(),
         }
     }
 
@@ -124,7 +137,7 @@ impl Source {
     }
 
     /// The run's start value `name`: as set (`NAME=` or `COMPONENT.NAME=`,
-    /// the last one given), else the FMU's own; none for a CSV, or for a
+    /// the last one given), else the FMU's own; none for a recording, or for a
     /// system where it was not set (its car keeps what its FMU has inside
     /// the archive, unread here).
     pub fn start_value(&self, name: &str) -> Result<Option<f64>> {
@@ -173,7 +186,7 @@ impl Source {
     /// The fault a run carries, where its start values tell: always for an
     /// FMU, for a system where all three were set.
     pub fn fault(&self) -> Result<Option<RunFault>> {
-        if self.is_csv() {
+        if self.is_recording() {
             return Ok(None);
         }
         let values = self.start_values(&["fault_corner", "fault_component", "fault_reduction"])?;
@@ -229,7 +242,11 @@ mod tests {
                 reduction: 0.7
             })
         );
-        assert_eq!(Source::Csv("r.csv".into()).fault().unwrap(), None);
+        let recording = Source::Recording {
+            path: "r.csv".into(),
+            map: ChannelMap::default(),
+        };
+        assert_eq!(recording.fault().unwrap(), None);
         let no_speed = system(&[]).run_speed().unwrap_err();
         assert!(
             format!("{no_speed}").contains("give --set V="),
