@@ -35,9 +35,21 @@ def _arguments():
     diagnose = commands.add_parser("diagnose", help="A verdict on every recording of a folder.")
     diagnose.add_argument("--model", required=True, help="A field model (field's model.json), shipped to the workers.")
     diagnose.add_argument(
-        "--csv-dir", required=True, help="A folder of CSV recordings, at the same path on every worker."
+        "--recordings",
+        "--csv-dir",
+        dest="recordings",
+        required=True,
+        help="A folder of loggers' recordings (*.csv, *.mf4), at the same path on every worker.",
     )
-    diagnose.add_argument("--speed-column", help="The CSV column that logs the car's speed, m/s.")
+    diagnose.add_argument(
+        "--channels", help="A TOML map of the loggers' channels to the model's, shipped with each task."
+    )
+    diagnose.add_argument(
+        "--speed-channel",
+        "--speed-column",
+        dest="speed_channel",
+        help="The recordings' channel that logs the car's speed, in its own unit (m/s, km/h, mph).",
+    )
     diagnose.add_argument("--batch", type=int, default=16, help="Recordings per task.")
     diagnose.add_argument("--out", required=True, help="The verdicts' CSV, one row per recording.")
     return p.parse_args()
@@ -81,9 +93,7 @@ def main():
             else:
                 if args.batch < 1:
                     raise ValueError(f"--batch {args.batch} must be at least 1")
-                n, refused = fleet.run(
-                    client, args.binary, args.model, args.csv_dir, args.speed_column, args.out, args.batch
-                )
+                n, refused = fleet.run(client, args.binary, args.model, args, args.out, args.batch)
                 print(f"verdicts: {n} recordings, {refused} refused: {args.out}")
     except Exception as e:  # one clear line, whatever failed
         print(f"suspension_dask: error: {e}", file=sys.stderr)

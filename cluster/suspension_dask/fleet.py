@@ -24,17 +24,27 @@ COLUMNS = [
 ]
 
 
-def run(client, binary, model, csv_dir, speed_column, out, batch):
-    """Judges every `*.csv` in `csv_dir` by `model` (shipped to the workers
-    once) and writes `out`: a row per recording, `error` naming why one
-    was refused. Returns the number of recordings and of refusals."""
-    recordings = sorted(str(p.resolve()) for p in pathlib.Path(csv_dir).glob("*.csv"))
+#: The files of a folder that are recordings, CSV or MDF 4.
+SUFFIXES = {".csv", ".mf4"}
+
+
+def run(client, binary, model, inputs, out, batch):
+    """Judges every recording in the folder `inputs.recordings` (CSV or
+    MDF 4, its channels mapped by the TOML map `inputs.channels` if given,
+    its speed in `inputs.speed_channel`) by `model`, which is shipped to the
+    workers once with the map, and writes `out`: a row per recording,
+    `error` naming why one was refused. Returns the number of recordings
+    and of refusals."""
+    folder = pathlib.Path(inputs.recordings)
+    recordings = sorted(str(p.resolve()) for p in folder.iterdir() if p.suffix.lower() in SUFFIXES)
     if not recordings:
-        raise FileNotFoundError(f"{csv_dir} holds no .csv recording")
+        raise FileNotFoundError(f"{folder} holds no recording (*.csv, *.mf4)")
+    channels = pathlib.Path(inputs.channels).read_text() if inputs.channels else None
     shipped = client.scatter(pathlib.Path(model).read_bytes(), broadcast=True)
     batches = [recordings[i : i + batch] for i in range(0, len(recordings), batch)]
+    reading = {"speed_channel": inputs.speed_channel, "channels_text": channels}
     futures = [
-        client.submit(tasks.diagnose, binary, shipped, b, speed_column, pure=False, retries=2) for b in batches
+        client.submit(tasks.diagnose, binary, shipped, b, **reading, pure=False, retries=2) for b in batches
     ]
     progress(futures)
     print()

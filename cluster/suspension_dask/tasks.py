@@ -53,22 +53,28 @@ def field_shard(binary, fmu, plan_text, index, count):
         return (pathlib.Path(tmp) / f"shard-{index}-of-{count}.json").read_bytes()
 
 
-def diagnose(binary, model_bytes, recordings, speed_column):
+def diagnose(binary, model_bytes, recordings, speed_channel=None, channels_text=None):
     """Each recording's verdict (the binary's JSON), or the one line it was
-    refused with: a list of (recording, verdict or None, error or None)."""
+    refused with: a list of (recording, verdict or None, error or None).
+    The recordings are read as they are, their channels found through the
+    map `channels_text` (TOML) if given."""
     _require("diagnostics binary", binary)
     with tempfile.TemporaryDirectory() as tmp:
         model = pathlib.Path(tmp) / "model.json"
         model.write_bytes(model_bytes)
+        reading = []
+        if channels_text is not None:
+            channels = pathlib.Path(tmp) / "channels.toml"
+            channels.write_text(channels_text)
+            reading += ["--channels", str(channels)]
+        if speed_channel is not None:
+            reading += ["--speed-channel", speed_channel]
         verdicts = []
-        for csv in recordings:
-            # A fleet's recordings are measured: no simulated noise is added.
-            args = ["diagnose", "--model", str(model), "--csv", csv, "--json", "--no-noise"]
-            if speed_column is not None:
-                args += ["--speed-column", speed_column]
+        for recording in recordings:
+            args = ["diagnose", "--model", str(model), "--recording", recording, "--json", *reading]
             try:
-                _require("recording", csv)
-                verdicts.append((csv, json.loads(_run(binary, args, 1)), None))
+                _require("recording", recording)
+                verdicts.append((recording, json.loads(_run(binary, args, 1)), None))
             except (OSError, RuntimeError) as e:
-                verdicts.append((csv, None, str(e)))
+                verdicts.append((recording, None, str(e)))
         return verdicts

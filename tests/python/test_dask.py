@@ -174,20 +174,57 @@ def test_a_fleet_is_judged_recording_by_recording_on_a_local_cluster(field, fmu,
     model = field / "model.json"
     out = tmp_path / "verdicts.csv"
     # No --scheduler: a LocalCluster of two workers.
-    code, stdout, err = Driver("--workers", 2, "diagnose", "--model", model, "--csv-dir", fleet,
-                               "--speed-column", "V", "--batch", 2, "--out", out).finished()
+    code, stdout, err = Driver("--workers", 2, "diagnose", "--model", model, "--recordings", fleet,
+                               "--speed-channel", "V", "--batch", 2, "--out", out).finished()
     assert code == 0, err
     assert "verdicts: 6 recordings, 1 refused" in stdout
     rows = list(csv.DictReader(open(out)))
     assert [r["recording"] for r in rows] == [f"car-{c}.csv" for c in "abcdef"]
     for row in rows[:5]:
         direct = subprocess.run(
-            [BINARY, "diagnose", "--model", model, "--csv", fleet / row["recording"], "--speed-column", "V",
-             "--json", "--no-noise"], capture_output=True, text=True)
+            [BINARY, "diagnose", "--model", model, "--recording", fleet / row["recording"], "--speed-channel", "V",
+             "--json"], capture_output=True, text=True)
         v = json.loads(direct.stdout)
         assert row["error"] == ""
         assert (row["class"], row["unknown"], float(row["confidence"])) == (v["class"], str(v["unknown"]),
                                                                              v["confidence"]), row["recording"]
     assert [r["class"] for r in rows[:4]] == ["healthy", "corner 2 damper", "corner 3 tyre", "corner 1 spring"]
-    # Too short, refused by the binary with the line it prints.
-    assert rows[5]["class"] == "" and "car-f.csv: the series ends before t = 2 s" in rows[5]["error"], rows[5]
+    # No accelerations, refused by the binary with the line it prints.
+    assert rows[5]["class"] == "" and "car-f.csv: no channel 'acc_corner1'" in rows[5]["error"], rows[5]
+
+
+def test_a_fleet_of_mdf4_recordings_is_read_through_its_channel_map(field, fmu, tmp_path):
+    """The loggers' MDF 4 files (asammdf), under their own channel names,
+    the speed in km/h, are judged on the cluster as the same drives in the
+    FMU's names are."""
+    import numpy as np
+    from asammdf import MDF, Signal
+
+    logged = {c: f"Logger_{c}" for c in CHANNELS}
+    fleet = tmp_path / "fleet"
+    fleet.mkdir()
+    drives = {"car-a": ["road_seed=3"], "car-b": ["road_seed=4", "fault_corner=2", "fault_component=2",
+                                                  "fault_reduction=0.8"]}
+    for name, start in drives.items():
+        path = recording(fmu, tmp_path / f"{name}.csv", *start)
+        data = np.genfromtxt(path, delimiter=",", names=True)
+        mdf = MDF(version="4.10")
+        mdf.append([Signal(data[c], data["time"], name=logged[c], unit="m/s^2") for c in CHANNELS])
+        mdf.append([Signal(data["V"] * 3.6, data["time"], name="Speed_CAN", unit="km/h")])
+        mdf.save(fleet / f"{name}.mf4")
+    channels = tmp_path / "logger.toml"
+    channels.write_text('speed = "Speed_CAN"\n[channels]\n' + "".join(f'{m} = "{n}"\n' for m, n in logged.items()))
+    out = tmp_path / "verdicts.csv"
+    code, stdout, err = Driver("--workers", 2, "diagnose", "--model", field / "model.json", "--recordings", fleet,
+                               "--channels", channels, "--out", out).finished()
+    assert code == 0, err
+    assert "verdicts: 2 recordings, 0 refused" in stdout, stdout
+    rows = {r["recording"]: r for r in csv.DictReader(open(out))}
+    for name in drives:
+        direct = subprocess.run([BINARY, "diagnose", "--model", field / "model.json", "--recording",
+                                 tmp_path / f"{name}.csv", "--speed-channel", "V", "--json"],
+                                capture_output=True, text=True)
+        v, row = json.loads(direct.stdout), rows[f"{name}.mf4"]
+        assert (row["class"], row["error"]) == (v["class"], ""), row
+        assert abs(float(row["reduction"]) - v["reduction"]) <= 2 and abs(float(row["speed"]) - 14) < 1e-9, row
+    assert rows["car-b.mf4"]["class"] == "corner 2 damper", rows
