@@ -371,6 +371,43 @@ fn health_of_a_csv_equals_that_of_the_same_fmu_run() {
     assert_eq!(from_csv["valid_up_to_hz"].as_f64(), Some(50.0));
 }
 
+/// The seat's channel as a logger writes it, in g under its own name,
+/// found through a car's map, is judged as the run it holds.
+#[test]
+fn health_of_a_loggers_csv_in_g_reads_it_through_the_map() {
+    let dir = tempdir("cli-health-logger");
+    let text = std::fs::read_to_string(rough_csv()).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("time,acc_seat"));
+    let mut logged = String::from("time [s],Seat_Z [g]\n");
+    for line in lines {
+        let (t, a) = line.split_once(',').unwrap();
+        let a: f64 = a.parse().unwrap();
+        logged += &format!("{t},{}\n", a / 9.80665);
+    }
+    let (csv, map) = (dir.join("logger.csv"), dir.join("car.toml"));
+    std::fs::write(&csv, logged).unwrap();
+    std::fs::write(&map, "[channels]\nacc_seat = \"Seat_Z\"\n").unwrap();
+    let (csv, map) = (csv.to_str().unwrap(), map.to_str().unwrap());
+    let logger = verdict(&["health", "--recording", csv, "--channels", map, "--json"]);
+    let run = verdict(&["health", "--recording", rough_csv(), "--json"]);
+    let a_w = |v: &serde_json::Value| v["a_w"].as_f64().unwrap();
+    assert!(
+        (a_w(&logger) / a_w(&run) - 1.0).abs() < 1e-12,
+        "{logger} {run}"
+    );
+    // Under its own name, without the map.
+    let named = verdict(&[
+        "health",
+        "--recording",
+        csv,
+        "--channel",
+        "Seat_Z",
+        "--json",
+    ]);
+    assert_eq!(named["a_w"], logger["a_w"]);
+}
+
 #[test]
 fn health_prints_its_figures_and_writes_a_recording() {
     let dir = tempdir("cli-health-rrd");

@@ -5,7 +5,7 @@ prints them beside their targets (10 min, 50 ms), measured in this one run.
 
 The diagnosis is timed twice: inside the program (features and verdict from
 the recording's channels, the median over 50 held-out runs, as
-`report.json` gives it), and as a whole `diagnostics diagnose --csv`
+`report.json` gives it), and as a whole `diagnostics diagnose --recording`
 command (reading the model and the CSV, the median of 20 runs)."""
 
 import json
@@ -45,7 +45,7 @@ def main():
             output=CHANNELS,
         )
         write_csv(str(tmp / "run.csv"), result)
-        command = [BIN, "diagnose", "--model", tmp / "field/model.json", "--csv", tmp / "run.csv",
+        command = [BIN, "diagnose", "--model", tmp / "field/model.json", "--recording", tmp / "run.csv",
                    "--speed", "15", "--json"]
         times = []
         for _ in range(20):
@@ -65,7 +65,7 @@ def main():
                        f"{whole:.0f} s for {cost['runs']} runs on {cost['threads']} threads", at_most=600),
         figures.figure("one diagnosis of a 60 s recording, in the program", cost["diagnosis_ms"],
                        f"{cost['diagnosis_ms']:.1f} ms"),
-        figures.figure("one `diagnose --csv` command of a 60 s recording", command_ms,
+        figures.figure("one `diagnose --recording` command of a 60 s recording", command_ms,
                        f"{command_ms:.0f} ms", at_most=50),
     ])
     print(f"verdict on class B at 15 m/s, corner 3 damper -50 %: corner {verdict['corner']} "

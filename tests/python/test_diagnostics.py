@@ -15,7 +15,8 @@ from conftest import ROOT
 def diagnose(csv_path, model):
     binary = os.environ.get("DIAGNOSTICS", str(ROOT / "target/debug/diagnostics"))
     out = subprocess.run(
-        [binary, "diagnose", "--model", str(model), "--csv", str(csv_path), "--noise-seed", "9", "--json"],
+        [binary, "diagnose", "--model", str(model), "--recording", str(csv_path), "--add-noise", "--noise-seed", "9",
+         "--json"],
         capture_output=True,
         text=True,
     )

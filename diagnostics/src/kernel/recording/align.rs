@@ -87,10 +87,9 @@ fn even(taken: &Taken) -> Result<Even> {
     if t.len() < 2 {
         bail!("'{name}' has fewer than two samples");
     }
-    if let Some(w) = t.windows(2).find(|w| !(w[1] > w[0])) {
+    if let Some(at) = not_increasing(t) {
         bail!(
-            "'{name}' is not sampled at a constant interval: its time goes back or repeats at t = {} s",
-            w[0]
+            "'{name}' is not sampled at a constant interval: its time goes back or repeats at t = {at} s"
         );
     }
     let step = typical_interval(t);
@@ -112,6 +111,13 @@ fn even(taken: &Taken) -> Result<Even> {
         step,
         values,
     })
+}
+
+/// Where times `t` first fail to increase (or are not numbers).
+fn not_increasing(t: &[f64]) -> Option<f64> {
+    t.windows(2)
+        .find(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
+        .map(|w| w[0])
 }
 
 /// The median interval of increasing times `t`.
@@ -203,11 +209,8 @@ fn filled(values: &[f64]) -> Vec<f64> {
 fn interpolated(speed: &Taken, time: &[f64]) -> Result<(std::ops::Range<usize>, Vec<f64>)> {
     let name = &speed.name;
     let (t, v) = (&speed.time, &speed.values);
-    if let Some(w) = t.windows(2).find(|w| !(w[1] > w[0])) {
-        bail!(
-            "the speed '{name}' has a time that goes back or repeats at t = {} s",
-            w[0]
-        );
+    if let Some(at) = not_increasing(t) {
+        bail!("the speed '{name}' has a time that goes back or repeats at t = {at} s");
     }
     let step = if t.len() > 1 {
         typical_interval(t)
