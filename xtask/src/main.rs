@@ -1,7 +1,8 @@
 //! Project tasks, run as `cargo xtask <task>`:
 //!
-//! - `bundle`: build the release libraries and write the FMUs to
-//!   `target/fmu`: `suspension.fmu` (the car), `road.fmu`, `controller.fmu`;
+//! - `bundle`: build the release libraries for every platform that can be
+//!   built here (see `platforms.rs`) and write the FMUs to `target/fmu`:
+//!   `suspension.fmu` (the car), `road.fmu`, `controller.fmu`;
 //!   then the systems of `systems/` with them as SSP archives to
 //!   `target/systems`;
 //! - `model-description`: rewrite the car's `modelDescription.xml` from its
@@ -30,6 +31,7 @@
 
 mod figures;
 mod layout;
+mod platforms;
 
 use std::io::Write;
 use std::os::unix::fs::PermissionsExt;
@@ -46,16 +48,19 @@ type Car = suspension::suspension::Suspension;
 /// makes.
 struct Package {
     name: &'static str,
-    /// The library's file name in the target directory.
-    library: &'static str,
+    /// The crate's library name (`suspension` builds `libsuspension.so`
+    /// and `suspension.dll`).
+    lib: &'static str,
     identifier: &'static str,
     /// The archive's file name in `target/fmu`.
     file: String,
     feature: &'static str,
-    /// The folder of `binaries/` for this platform, as the version names it.
-    platform: &'static str,
+    /// The FMI version, 2 or 3, which names the `binaries/` folders.
+    version: u8,
     description: fn() -> Result<String, String>,
-    documentation: fn() -> String,
+    /// The documentation, given the folders of `binaries/` and what each
+    /// holds.
+    documentation: fn(&[(&str, &str)]) -> String,
     /// The environment variable that writes the description's token into
     /// the library, and the token.
     token: (&'static str, fn() -> &'static str),
@@ -63,14 +68,14 @@ struct Package {
 
 impl Package {
     /// The FMI 2.0 FMU of model `M`.
-    fn of<M: Model>(name: &'static str, library: &'static str) -> Package {
+    fn of<M: Model>(name: &'static str, lib: &'static str) -> Package {
         Package {
             name,
-            library,
+            lib,
             identifier: M::INFO.model_identifier,
             file: format!("{}.fmu", M::INFO.model_identifier),
             feature: "export",
-            platform: "linux64",
+            version: 2,
             description: description::model_description::<M>,
             documentation: description::documentation_html::<M>,
             token: ("FMU_GUID", description::guid::<M>),
@@ -78,28 +83,28 @@ impl Package {
     }
 
     /// The FMI 3.0 FMU of model `M`, `<identifier>-fmi3.fmu`.
-    fn fmi3<M: Model>(name: &'static str, library: &'static str) -> Package {
+    fn fmi3<M: Model>(name: &'static str, lib: &'static str) -> Package {
         Package {
             file: format!("{}-fmi3.fmu", M::INFO.model_identifier),
             feature: "export-fmi3",
-            platform: "x86_64-linux",
+            version: 3,
             description: fmi3::description::model_description::<M>,
             documentation: fmi3::description::documentation_html::<M>,
             token: (
                 "FMU_INSTANTIATION_TOKEN",
                 fmi3::description::instantiation_token::<M>,
             ),
-            ..Package::of::<M>(name, library)
+            ..Package::of::<M>(name, lib)
         }
     }
 }
 
 fn packages() -> [Package; 4] {
     [
-        Package::of::<Car>("suspension-fmu", "libsuspension.so"),
-        Package::fmi3::<Car>("suspension-fmu", "libsuspension.so"),
-        Package::of::<road::fmu::RoadFmu>("road-fmu", "libroad.so"),
-        Package::of::<controller::fmu::Controller>("controller-fmu", "libcontroller.so"),
+        Package::of::<Car>("suspension-fmu", "suspension"),
+        Package::fmi3::<Car>("suspension-fmu", "suspension"),
+        Package::of::<road::fmu::RoadFmu>("road-fmu", "road"),
+        Package::of::<controller::fmu::Controller>("controller-fmu", "controller"),
     ]
 }
 
@@ -173,8 +178,11 @@ fn bundle() -> Result<PathBuf, String> {
     Ok(car)
 }
 
-/// Builds one FMU's release library, with its C symbols, and zips it with
-/// its model description and documentation into `target/fmu/<id>.fmu`.
+/// Builds one FMU's release library for every platform that can be built
+/// here, with its C symbols, and zips them with its model description and
+/// documentation into `target/fmu/<id>.fmu`. A platform whose toolchain is
+/// missing is skipped with a line naming what to install, except in CI
+/// (`CI` set), where every platform is built.
 ///
 /// Each FMU builds in a target directory of its own: a cdylib's file name
 /// carries no hash of its features, so the car's build (which links the
@@ -185,33 +193,55 @@ fn bundle_one(package: &Package) -> Result<PathBuf, String> {
     let build_dir = target_dir()
         .join("fmu-build")
         .join(package.file.trim_end_matches(".fmu"));
-    run(cargo()
-        .args([
-            "build",
-            "--release",
-            "--package",
-            package.name,
-            "--lib",
-            "--features",
-            package.feature,
-            "--target-dir",
-        ])
-        .arg(&build_dir)
-        .env(package.token.0, (package.token.1)()))?;
     let id = package.identifier;
-    let library = build_dir.join("release").join(package.library);
-    let binary = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
-    let html = (package.documentation)();
+    let mut binaries = Vec::new();
+    let mut carried = Vec::new();
+    for platform in &platforms::all() {
+        if let Some(missing) = platform.missing() {
+            if std::env::var_os("CI").is_some() {
+                return Err(format!("{}: {missing}", package.file));
+            }
+            println!("xtask: {}: {missing}", package.file);
+            continue;
+        }
+        let library = build_library(package, platform, &build_dir)?;
+        let folder = platform.folder(package.version);
+        binaries.push((
+            format!("binaries/{folder}/{id}.{}", platform.extension),
+            library,
+        ));
+        carried.push((folder, platform.name));
+    }
+    let html = (package.documentation)(&carried);
+    let mut entries: Vec<(String, &[u8])> = vec![("modelDescription.xml".into(), xml.as_bytes())];
+    entries.extend(
+        binaries
+            .iter()
+            .map(|(name, bytes)| (name.clone(), bytes.as_slice())),
+    );
+    entries.push(("documentation/index.html".into(), html.as_bytes()));
     let fmu = target_dir().join("fmu").join(&package.file);
-    write_zip(
-        &fmu,
-        &[
-            ("modelDescription.xml".into(), xml.as_bytes()),
-            (format!("binaries/{}/{id}.so", package.platform), &binary),
-            ("documentation/index.html".into(), html.as_bytes()),
-        ],
-    )?;
+    write_zip(&fmu, &entries)?;
     Ok(fmu)
+}
+
+/// The release library of `package` for `platform`, built in `build_dir`.
+fn build_library(
+    package: &Package,
+    platform: &platforms::Platform,
+    build_dir: &Path,
+) -> Result<Vec<u8>, String> {
+    let mut build = cargo();
+    build.args(["build", "--release", "--package", package.name, "--lib"]);
+    build.args(["--features", package.feature, "--target-dir"]);
+    build.arg(build_dir);
+    if let Some(triple) = platform.triple {
+        build.args(["--target", triple]);
+    }
+    build.envs(platform.build_env()?);
+    run(build.env(package.token.0, (package.token.1)()))?;
+    let library = platform.built(build_dir, package.lib);
+    std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))
 }
 
 /// The SSP archives of `systems/`: each `SystemStructure.ssd` with the FMUs
@@ -526,8 +556,9 @@ fn test() -> Result<(), String> {
     ]))?;
     watch.lap("the format check and clippy, every target built");
     book()?;
+    watch.lap("the book");
     let fmu = bundle()?;
-    watch.lap("the book and the FMUs' bundle");
+    watch.lap("the FMUs' bundle, every platform it can build");
     run(cargo()
         .args(["test", "--workspace"])
         .env("SUSPENSION_FMU", &fmu))?;

@@ -429,7 +429,11 @@ impl<M: Model> Slave<M> {
         if !allowed.contains(&self.mode) {
             return Err(Fail::Refused(match var.causality {
                 Causality::Parameter => format!(
-                    "{name} is a fixed parameter: set it before fmi2ExitInitializationMode (now in {})",
+                    "{name} is a fixed parameter: set it before {}ExitInitializationMode (now in {})",
+                    match self.version {
+                        Version::Fmi2 => "fmi2",
+                        Version::Fmi3 => "fmi3",
+                    },
                     mode_name(self.mode)
                 ),
                 _ => format!("{name} cannot be set in {}", mode_name(self.mode)),

@@ -7,9 +7,24 @@ use super::{escape, start_value};
 use crate::{Category, Causality, Model, Table, Variable, Version};
 
 /// The documentation of `version`'s FMU, whose description carries `token`
-/// (the attribute's name and value).
-pub(crate) fn documentation<M: Model>(version: Version, token: (&str, &str)) -> String {
+/// (the attribute's name and value), for an archive that carries
+/// `platforms` (each `binaries/` folder and what it holds).
+pub(crate) fn documentation<M: Model>(
+    version: Version,
+    token: (&str, &str),
+    platforms: &[(&str, &str)],
+) -> String {
     let mut h = head::<M>(version, token);
+    let _ = writeln!(h, "<h2>Platforms</h2>\n<ul>");
+    for (folder, name) in platforms {
+        let _ = writeln!(
+            h,
+            "<li><code>binaries/{}</code>: {}</li>",
+            escape(folder),
+            escape(name)
+        );
+    }
+    let _ = writeln!(h, "</ul>");
     for (title, causality) in [
         ("Parameters", Causality::Parameter),
         ("Inputs", Causality::Input),

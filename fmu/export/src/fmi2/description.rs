@@ -53,9 +53,11 @@ pub fn has_model_exchange<M: Model>() -> bool {
     Table::<M>::new().is_ok_and(|t| !t.states().is_empty())
 }
 
-/// `documentation/index.html`: every variable with its unit and meaning.
-pub fn documentation_html<M: Model>() -> String {
-    documentation::<M>(Version::Fmi2, ("GUID", guid::<M>()))
+/// `documentation/index.html`: every variable with its unit and meaning,
+/// and the `platforms` the archive carries (each `binaries/` folder and
+/// what it holds).
+pub fn documentation_html<M: Model>(platforms: &[(&str, &str)]) -> String {
+    documentation::<M>(Version::Fmi2, ("GUID", guid::<M>()), platforms)
 }
 
 fn xml_with_guid<M: Model>(guid: &str) -> String {

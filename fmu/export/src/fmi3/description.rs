@@ -54,11 +54,13 @@ pub fn model_description<M: Model>() -> Result<String, String> {
     Ok(xml_with_token(&table, instantiation_token::<M>()))
 }
 
-/// `documentation/index.html` of the FMI 3.0 FMU.
-pub fn documentation_html<M: Model>() -> String {
+/// `documentation/index.html` of the FMI 3.0 FMU, with the `platforms`
+/// the archive carries (each `binaries/` folder and what it holds).
+pub fn documentation_html<M: Model>(platforms: &[(&str, &str)]) -> String {
     documentation::<M>(
         Version::Fmi3,
         ("instantiation token", instantiation_token::<M>()),
+        platforms,
     )
 }
 
