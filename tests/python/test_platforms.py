@@ -7,6 +7,7 @@ deserializes a state, and sees a bad call refused. Each platform's outputs
 equal Linux x86-64's within the tolerance below. The documentation's and
 the book's platform lists match the archive's folders."""
 
+import io
 import json
 import os
 import pathlib
@@ -178,3 +179,20 @@ def test_the_documented_platforms_are_the_archives_folders(name, unzipped):
     book = (ROOT / "docs/fmu.md").read_text()
     rows = re.findall(r"^\| (Linux x86-64|Windows x86-64|Linux ARM64) \| `([^`]+)` \| `([^`]+)` \|", book, re.M)
     assert sorted(r[version - 1] for r in rows) == every
+
+
+def test_the_systems_carry_the_same_platforms(unzipped):
+    systems = fmu_path("suspension.fmu").parent.parent / "systems"
+    archives = sorted(systems.glob("*.ssp"))
+    assert archives, f"no SSP archive in {systems}: run `cargo xtask bundle` first"
+    for archive in archives:
+        with zipfile.ZipFile(archive) as ssp:
+            inner = [n for n in ssp.namelist() if n.endswith(".fmu")]
+            assert inner, archive
+            for name in inner:
+                with zipfile.ZipFile(io.BytesIO(ssp.read(name))) as fmu:
+                    folders = {n.split("/")[1] for n in fmu.namelist() if n.startswith("binaries/")}
+                alone = {p.name for p in (unzipped[pathlib.PurePath(name).name] / "binaries").iterdir()}
+                assert folders == alone, (archive, name, folders, alone)
+                if os.environ.get("CI"):
+                    assert len(folders) == len(PLATFORMS), (archive, name, folders)
