@@ -208,7 +208,6 @@ impl SpeedArgs {
             // A speed given is the drive's, whatever the map logs.
             *map = std::mem::take(map).without_speed();
         }
-
         let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels(), true)?;
         let speed = drive_speed(model, &source, &series, self.speed)?;
         Ok((source, series, speed))

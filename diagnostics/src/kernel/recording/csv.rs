@@ -11,12 +11,11 @@ use anyhow::{Context, Result, bail};
 use super::Recorded;
 use super::units::Quantity;
 
-/// Every channel of the CSV at `path`, each on the rows where it holds a
-/// number, with its unit if its header gives one.
-pub fn read(path: &Path) -> Result<Vec<Recorded>> {
+/// Every channel of the CSV `bytes` read from `path`, each on the rows
+/// where it holds a number, with its unit if its header gives one.
+pub fn read(path: &Path, bytes: &[u8]) -> Result<Vec<Recorded>> {
     let at = || path.display().to_string();
-    let mut reader =
-        csv::Reader::from_path(path).with_context(|| format!("cannot read {}", at()))?;
+    let mut reader = csv::Reader::from_reader(bytes);
     let headers: Vec<String> = reader
         .headers()
         .with_context(|| format!("{}: no header", at()))?
@@ -128,10 +127,7 @@ mod tests {
     use super::*;
 
     fn read_text(text: &str) -> Vec<Recorded> {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("r.csv");
-        std::fs::write(&path, text).unwrap();
-        read(&path).unwrap()
+        read(Path::new("r.csv"), text.as_bytes()).unwrap()
     }
 
     #[test]

@@ -61,8 +61,7 @@ impl Recording {
             mdf::check_version(path, &bytes)?;
             mdf::read(path, bytes)?
         } else {
-            drop(bytes);
-            csv::read(path)?
+            csv::read(path, &bytes)?
         };
         Ok(Recording {
             path: path.to_path_buf(),
