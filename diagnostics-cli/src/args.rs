@@ -55,15 +55,15 @@ impl SourceArgs {
 
     /// The source, with no channel renamed and no speed logged.
     pub fn source(&self) -> Result<Source> {
-        self.source_mapped(&ChannelPairs::default(), None)
+        self.source_mapped(&ChannelPairs::default(), None, false)
     }
 
-    /// The source, a recording's channels found through the map file,
-    /// `pairs` over it, and the speed in `speed_channel` if given.
+    /// The source, a recording's channels found as [`channel_map`] says.
     pub fn source_mapped(
         &self,
         pairs: &ChannelPairs,
         speed_channel: Option<&str>,
+        speed_given: bool,
     ) -> Result<Source> {
         if !self.is_recording() && (!pairs.channel.is_empty() || speed_channel.is_some()) {
             bail!(
@@ -73,7 +73,12 @@ impl SourceArgs {
         Ok(match (&self.recording, &self.fmu, &self.ssp) {
             (Some(path), None, None) => Source::Recording {
                 path: path.clone(),
-                map: channel_map(self.channel_map.as_deref(), pairs, speed_channel)?,
+                map: channel_map(
+                    self.channel_map.as_deref(),
+                    pairs,
+                    speed_channel,
+                    speed_given,
+                )?,
             },
             (None, Some(fmu), None) => Source::Fmu {
                 path: fmu.clone(),
@@ -91,17 +96,25 @@ impl SourceArgs {
 }
 
 /// The map file at `file` if any, `pairs` over it, and the speed in
-/// `speed_channel` if given.
+/// `speed_channel` if given. When the drive's speed is given on the command
+/// line (`speed_given`), it is the drive's whatever the map logs, so the
+/// map logs none.
 pub fn channel_map(
     file: Option<&Path>,
     pairs: &ChannelPairs,
     speed_channel: Option<&str>,
+    speed_given: bool,
 ) -> Result<ChannelMap> {
     let map = match file {
         Some(path) => ChannelMap::read(path)?,
         None => ChannelMap::default(),
     };
-    map.with(&pairs.channel, speed_channel)
+    let map = map.with(&pairs.channel, speed_channel)?;
+    Ok(if speed_given {
+        map.without_speed()
+    } else {
+        map
+    })
 }
 
 /// The model's channels renamed to a recording's, one at a time.
@@ -203,11 +216,8 @@ impl SpeedArgs {
             );
         }
         let s = &model.sensors;
-        let mut source = source.source_mapped(pairs, self.speed_channel.as_deref())?;
-        if let (Some(_), Source::Recording { map, .. }) = (self.speed, &mut source) {
-            // A speed given is the drive's, whatever the map logs.
-            *map = std::mem::take(map).without_speed();
-        }
+        let source =
+            source.source_mapped(pairs, self.speed_channel.as_deref(), self.speed.is_some())?;
         let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels(), true)?;
         let speed = drive_speed(model, &source, &series, self.speed)?;
         Ok((source, series, speed))

@@ -43,23 +43,20 @@ pub fn run(args: Args) -> Result<()> {
     let model = FieldModel::load(&args.model)?;
     let speeds = speeds(&args)?;
     let s = &model.sensors;
+    let map = channel_map(
+        args.channel_map.as_deref(),
+        &args.pairs,
+        args.speed_channel.as_deref(),
+        !args.speed.is_empty(),
+    )?;
     let drives = args
         .recordings
         .iter()
         .zip(speeds)
         .map(|(path, given)| {
-            let map = channel_map(
-                args.channel_map.as_deref(),
-                &args.pairs,
-                args.speed_channel.as_deref(),
-            )?;
             let source = Source::Recording {
                 path: path.clone(),
-                // A speed given is the drive's, whatever the map logs.
-                map: match given {
-                    Some(_) => map.without_speed(),
-                    None => map,
-                },
+                map: map.clone(),
             };
             let series = source.series(model.seconds, 1.0 / s.sample_rate, &s.channels(), true)?;
             let speed = drive_speed(&model, &source, &series, given)?;

@@ -49,7 +49,7 @@ fn paper(model: &PaperModel, args: &Args) -> Result<()> {
         bail!("--baseline is for a field model; a paper model has no car baselines");
     }
     args.speed.refuse_for_paper()?;
-    let source = args.source.source_mapped(&args.pairs, None)?;
+    let source = args.source.source_mapped(&args.pairs, None, false)?;
     let noise = args.noise.of(model.measurement.noise_rms, &source)?;
     let signal = source.analysed(&model.measurement, noise.as_ref())?;
     let mut verdict = model.diagnose(&signal).with_context(|| source.name())?;

@@ -74,7 +74,7 @@ fn paper(model: &PaperModel, args: &Args) -> Result<()> {
             learned::labelled_windows(model, Dataset::read_csv(windows)?, &name)?
         }
         (None, true, Some(label)) => {
-            let source = args.source.source_mapped(&args.pairs, None)?;
+            let source = args.source.source_mapped(&args.pairs, None, false)?;
             let noise = args.noise.of(model.measurement.noise_rms, &source)?;
             let signal = source.analysed(&model.measurement, noise.as_ref())?;
             let from = (source.describe(), noise);
