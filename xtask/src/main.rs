@@ -168,9 +168,10 @@ fn check_model_description() -> Result<String, String> {
 /// path.
 fn bundle() -> Result<PathBuf, String> {
     check_model_description()?;
+    let platforms = platforms::buildable()?;
     let mut car = None;
     for package in packages() {
-        let fmu = bundle_one(&package)?;
+        let fmu = bundle_one(&package, &platforms)?;
         car.get_or_insert(fmu);
     }
     let car = car.expect("the car is the first package");
@@ -178,17 +179,16 @@ fn bundle() -> Result<PathBuf, String> {
     Ok(car)
 }
 
-/// Builds one FMU's release library for every platform that can be built
-/// here, with its C symbols, and zips them with its model description and
-/// documentation into `target/fmu/<id>.fmu`. A platform whose toolchain is
-/// missing is skipped with a line naming what to install, except in CI
-/// (`CI` set), where every platform is built.
+/// Builds one FMU's release library for each of `platforms` (those this
+/// machine can build, with their build environments), with its C symbols,
+/// and zips them with its model description and documentation into
+/// `target/fmu/<id>.fmu`.
 ///
 /// Each FMU builds in a target directory of its own: a cdylib's file name
 /// carries no hash of its features, so the car's build (which links the
 /// road without its symbols) and the road's would overwrite each other's
 /// library and rebuild it on every bundle.
-fn bundle_one(package: &Package) -> Result<PathBuf, String> {
+fn bundle_one(package: &Package, platforms: &[platforms::Buildable]) -> Result<PathBuf, String> {
     let xml = (package.description)().map_err(|e| format!("{}: {e}", package.file))?;
     let build_dir = target_dir()
         .join("fmu-build")
@@ -196,15 +196,8 @@ fn bundle_one(package: &Package) -> Result<PathBuf, String> {
     let id = package.identifier;
     let mut binaries = Vec::new();
     let mut carried = Vec::new();
-    for platform in &platforms::all() {
-        if let Some(missing) = platform.missing() {
-            if std::env::var_os("CI").is_some() {
-                return Err(format!("{}: {missing}", package.file));
-            }
-            println!("xtask: {}: {missing}", package.file);
-            continue;
-        }
-        let library = build_library(package, platform, &build_dir)?;
+    for platforms::Buildable { platform, env } in platforms {
+        let library = build_library(package, platform, env, &build_dir)?;
         let folder = platform.folder(package.version);
         binaries.push((
             format!("binaries/{folder}/{id}.{}", platform.extension),
@@ -225,10 +218,12 @@ fn bundle_one(package: &Package) -> Result<PathBuf, String> {
     Ok(fmu)
 }
 
-/// The release library of `package` for `platform`, built in `build_dir`.
+/// The release library of `package` for `platform`, built in `build_dir`
+/// with the platform's build environment `env`.
 fn build_library(
     package: &Package,
     platform: &platforms::Platform,
+    env: &[(String, String)],
     build_dir: &Path,
 ) -> Result<Vec<u8>, String> {
     let mut build = cargo();
@@ -238,7 +233,7 @@ fn build_library(
     if let Some(triple) = platform.triple {
         build.args(["--target", triple]);
     }
-    build.envs(platform.build_env()?);
+    build.envs(env.iter().cloned());
     run(build.env(package.token.0, (package.token.1)()))?;
     let library = platform.built(build_dir, package.lib);
     std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))

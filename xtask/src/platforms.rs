@@ -98,6 +98,32 @@ pub fn all() -> Vec<Platform> {
     std::iter::once(HOST).chain(cross).collect()
 }
 
+/// A platform this machine can build, with the environment of its cargo
+/// build.
+pub struct Buildable {
+    pub platform: Platform,
+    pub env: Vec<(String, String)>,
+}
+
+/// The platforms this machine can build, each with its build environment,
+/// probed once for a whole bundle. A platform whose toolchain is missing is
+/// skipped with one line naming what to install; in CI (`CI` set) that is
+/// an error, since there every platform is built.
+pub fn buildable() -> Result<Vec<Buildable>, String> {
+    let mut found = Vec::new();
+    for platform in all() {
+        match platform.missing() {
+            Some(missing) if std::env::var_os("CI").is_some() => return Err(missing),
+            Some(missing) => println!("xtask: {missing}"),
+            None => {
+                let env = platform.build_env()?;
+                found.push(Buildable { platform, env });
+            }
+        }
+    }
+    Ok(found)
+}
+
 /// The ARM64 sysroot of Debian's libc6-dev-arm64-cross.
 const ARM64_SYSROOT: &str = "/usr/aarch64-linux-gnu";
 
@@ -130,7 +156,7 @@ impl Platform {
 
     /// What is missing to build for this platform, as one line naming what
     /// to install; none when it can be built.
-    pub fn missing(&self) -> Option<String> {
+    fn missing(&self) -> Option<String> {
         let triple = self.triple?;
         let sysroot = Command::new("rustc")
             .args(["--print", "sysroot"])
@@ -151,7 +177,7 @@ impl Platform {
 
     /// The environment of a cargo build for this platform: its linker, and
     /// the headers fmi-sys's bindgen needs to parse for it.
-    pub fn build_env(&self) -> Result<Vec<(String, String)>, String> {
+    fn build_env(&self) -> Result<Vec<(String, String)>, String> {
         let Some(triple) = self.triple else {
             return Ok(Vec::new());
         };
