@@ -39,6 +39,7 @@ static void *symbol(void *lib, const char *name) { return dlsym(lib, name); }
 #define MAX_STATES 64
 
 static void *lib;
+static void *instance;
 static unsigned set_vr[MAX_VARS], out_vr[MAX_VARS];
 static double set_value[MAX_VARS], end_first[MAX_VARS], end_again[MAX_VARS];
 static int n_set, n_out, exchange, states;
@@ -111,6 +112,24 @@ static void refused(int status) {
     fprintf(stderr, "fmu_host: refused with an error: %s\n", last_error);
 }
 
+/* The calls a run makes, each FMI version's own. The run, the Model
+ * Exchange steps and the state check are written once, over them. */
+typedef struct {
+    void (*start)(const char *token);
+    void (*do_step)(double t);                 /* Co-Simulation: 0.01 s from t */
+    void (*set_time)(double t);
+    void (*get_states)(double *x);
+    void (*get_derivatives)(double *dx);
+    void (*set_states)(const double *x);
+    int (*completed)(void);                    /* 1 if the FMU asks for event mode */
+    void (*event_mode)(void);                  /* enter it and iterate */
+    void (*outputs)(double *values);
+    void *(*save)(size_t *size);               /* the serialized state */
+    void (*restore)(const void *bytes, size_t size);
+    int (*set_again)(void);                    /* the first --set once more */
+    void (*free_instance)(void);
+} Api;
+
 /* ---------------------------------------------------------------- FMI 2.0 */
 
 static void fmi2_log(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category,
@@ -126,101 +145,86 @@ static void fmi2_log(fmi2ComponentEnvironment env, fmi2String name, fmi2Status s
 
 static fmi2CallbackFunctions fmi2_callbacks = {fmi2_log, calloc, free, NULL, NULL};
 
-static void fmi2_events(fmi2Component c);
-
-/* One communication step of 0.01 s from step i. */
-static void fmi2_advance(fmi2Component c, int i) {
-    double t = i * 0.01;
-    if (!exchange) {
-        CHECK(FN(fmi2, DoStep)(c, t, 0.01, fmi2True), "fmi2DoStep failed");
-        return;
-    }
-    double x[MAX_STATES], dx[MAX_STATES];
-    for (int k = 0; k < SUBSTEPS; k++) {
-        double tk = t + k * 0.001;
-        CHECK(FN(fmi2, SetTime)(c, tk), "fmi2SetTime failed");
-        CHECK(FN(fmi2, GetContinuousStates)(c, x, (size_t)states), "fmi2GetContinuousStates failed");
-        CHECK(FN(fmi2, GetDerivatives)(c, dx, (size_t)states), "fmi2GetDerivatives failed");
-        for (int j = 0; j < states; j++) x[j] += 0.001 * dx[j];
-        CHECK(FN(fmi2, SetTime)(c, t + (k + 1) * 0.001), "fmi2SetTime failed");
-        CHECK(FN(fmi2, SetContinuousStates)(c, x, (size_t)states), "fmi2SetContinuousStates failed");
-        fmi2Boolean event = fmi2False, stop = fmi2False;
-        CHECK(FN(fmi2, CompletedIntegratorStep)(c, fmi2True, &event, &stop), "fmi2CompletedIntegratorStep failed");
-        if (event || (timed && t + (k + 1) * 0.001 >= next_event - 1e-12)) {
-            CHECK(FN(fmi2, EnterEventMode)(c), "fmi2EnterEventMode failed");
-            fmi2_events(c);
-        }
-    }
+static void fmi2_do_step(double t) {
+    CHECK(FN(fmi2, DoStep)(instance, t, 0.01, fmi2True), "fmi2DoStep failed");
 }
 
-static void fmi2_outputs(fmi2Component c, double *values) {
-    CHECK(FN(fmi2, GetReal)(c, out_vr, (size_t)n_out, values), "fmi2GetReal failed");
+static void fmi2_set_time(double t) { CHECK(FN(fmi2, SetTime)(instance, t), "fmi2SetTime failed"); }
+
+static void fmi2_get_states(double *x) {
+    CHECK(FN(fmi2, GetContinuousStates)(instance, x, (size_t)states), "fmi2GetContinuousStates failed");
+}
+
+static void fmi2_get_derivatives(double *dx) {
+    CHECK(FN(fmi2, GetDerivatives)(instance, dx, (size_t)states), "fmi2GetDerivatives failed");
+}
+
+static void fmi2_set_states(const double *x) {
+    CHECK(FN(fmi2, SetContinuousStates)(instance, x, (size_t)states), "fmi2SetContinuousStates failed");
+}
+
+static int fmi2_completed(void) {
+    fmi2Boolean event = fmi2False, stop = fmi2False;
+    CHECK(FN(fmi2, CompletedIntegratorStep)(instance, fmi2True, &event, &stop), "fmi2CompletedIntegratorStep failed");
+    return event;
 }
 
 /* The event iteration, then back to continuous time. */
-static void fmi2_events(fmi2Component c) {
+static void fmi2_iterate(void) {
     fmi2EventInfo info;
     memset(&info, 0, sizeof info);
     info.newDiscreteStatesNeeded = fmi2True;
     while (info.newDiscreteStatesNeeded)
-        CHECK(FN(fmi2, NewDiscreteStates)(c, &info), "fmi2NewDiscreteStates failed");
+        CHECK(FN(fmi2, NewDiscreteStates)(instance, &info), "fmi2NewDiscreteStates failed");
     timed = info.nextEventTimeDefined;
     next_event = info.nextEventTime;
-    CHECK(FN(fmi2, EnterContinuousTimeMode)(c), "fmi2EnterContinuousTimeMode failed");
+    CHECK(FN(fmi2, EnterContinuousTimeMode)(instance), "fmi2EnterContinuousTimeMode failed");
 }
 
-static fmi2Component fmi2_start(const char *token) {
+static void fmi2_event_mode(void) {
+    CHECK(FN(fmi2, EnterEventMode)(instance), "fmi2EnterEventMode failed");
+    fmi2_iterate();
+}
+
+static void fmi2_outputs(double *values) {
+    CHECK(FN(fmi2, GetReal)(instance, out_vr, (size_t)n_out, values), "fmi2GetReal failed");
+}
+
+static void fmi2_start(const char *token) {
     fmi2Type type = exchange ? fmi2ModelExchange : fmi2CoSimulation;
-    fmi2Component c = FN(fmi2, Instantiate)("host", type, token, "file:///", &fmi2_callbacks, fmi2False, fmi2False);
-    if (!c) fail("fmi2Instantiate failed");
-    CHECK(FN(fmi2, SetReal)(c, set_vr, (size_t)n_set, set_value), "fmi2SetReal failed");
-    CHECK(FN(fmi2, SetupExperiment)(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), "fmi2SetupExperiment failed");
-    CHECK(FN(fmi2, EnterInitializationMode)(c), "fmi2EnterInitializationMode failed");
-    CHECK(FN(fmi2, ExitInitializationMode)(c), "fmi2ExitInitializationMode failed");
-    if (exchange) fmi2_events(c);
-    return c;
+    instance = FN(fmi2, Instantiate)("host", type, token, "file:///", &fmi2_callbacks, fmi2False, fmi2False);
+    if (!instance) fail("fmi2Instantiate failed");
+    CHECK(FN(fmi2, SetReal)(instance, set_vr, (size_t)n_set, set_value), "fmi2SetReal failed");
+    CHECK(FN(fmi2, SetupExperiment)(instance, fmi2False, 0.0, 0.0, fmi2False, 0.0), "fmi2SetupExperiment failed");
+    CHECK(FN(fmi2, EnterInitializationMode)(instance), "fmi2EnterInitializationMode failed");
+    CHECK(FN(fmi2, ExitInitializationMode)(instance), "fmi2ExitInitializationMode failed");
+    if (exchange) fmi2_iterate();
 }
 
-/* The serialized state at 20 s, and its size. */
-static fmi2Byte *fmi2_save(fmi2Component c, size_t *size) {
+static void *fmi2_save(size_t *size) {
     fmi2FMUstate state = NULL;
-    CHECK(FN(fmi2, GetFMUstate)(c, &state), "fmi2GetFMUstate failed");
-    CHECK(FN(fmi2, SerializedFMUstateSize)(c, state, size), "fmi2SerializedFMUstateSize failed");
+    CHECK(FN(fmi2, GetFMUstate)(instance, &state), "fmi2GetFMUstate failed");
+    CHECK(FN(fmi2, SerializedFMUstateSize)(instance, state, size), "fmi2SerializedFMUstateSize failed");
     fmi2Byte *bytes = malloc(*size);
-    CHECK(FN(fmi2, SerializeFMUstate)(c, state, bytes, *size), "fmi2SerializeFMUstate failed");
-    CHECK(FN(fmi2, FreeFMUstate)(c, &state), "fmi2FreeFMUstate failed");
+    CHECK(FN(fmi2, SerializeFMUstate)(instance, state, bytes, *size), "fmi2SerializeFMUstate failed");
+    CHECK(FN(fmi2, FreeFMUstate)(instance, &state), "fmi2FreeFMUstate failed");
     return bytes;
 }
 
-static void fmi2_restore(fmi2Component c, const fmi2Byte *bytes, size_t size) {
+static void fmi2_restore(const void *bytes, size_t size) {
     fmi2FMUstate state = NULL;
-    CHECK(FN(fmi2, DeSerializeFMUstate)(c, bytes, size, &state), "fmi2DeSerializeFMUstate failed");
-    CHECK(FN(fmi2, SetFMUstate)(c, state), "fmi2SetFMUstate failed");
-    CHECK(FN(fmi2, FreeFMUstate)(c, &state), "fmi2FreeFMUstate failed");
+    CHECK(FN(fmi2, DeSerializeFMUstate)(instance, bytes, size, &state), "fmi2DeSerializeFMUstate failed");
+    CHECK(FN(fmi2, SetFMUstate)(instance, state), "fmi2SetFMUstate failed");
+    CHECK(FN(fmi2, FreeFMUstate)(instance, &state), "fmi2FreeFMUstate failed");
 }
 
-static void run_fmi2(const char *token) {
-    fmi2Component c = fmi2_start(token);
-    double values[MAX_VARS];
-    fmi2Byte *saved = NULL;
-    size_t size = 0;
-    header();
-    for (int i = 0; i < STEPS; i++) {
-        if (i == SAVE_AT) saved = fmi2_save(c, &size);
-        fmi2_outputs(c, values);
-        print_row(i * 0.01, values);
-        fmi2_advance(c, i);
-    }
-    fmi2_outputs(c, end_first);
-    print_row(STEPS * 0.01, end_first);
-    fmi2_restore(c, saved, size);
-    for (int i = SAVE_AT; i < STEPS; i++) fmi2_advance(c, i);
-    fmi2_outputs(c, end_again);
-    same_end();
-    refused(FN(fmi2, SetReal)(c, set_vr, 1, set_value));
-    FN(fmi2, FreeInstance)(c);
-    free(saved);
-}
+static int fmi2_set_again(void) { return FN(fmi2, SetReal)(instance, set_vr, 1, set_value); }
+
+static void fmi2_free(void) { FN(fmi2, FreeInstance)(instance); }
+
+static const Api FMI2 = {fmi2_start,     fmi2_do_step, fmi2_set_time,   fmi2_get_states, fmi2_get_derivatives,
+                         fmi2_set_states, fmi2_completed, fmi2_event_mode, fmi2_outputs,   fmi2_save,
+                         fmi2_restore,    fmi2_set_again, fmi2_free};
 
 /* ---------------------------------------------------------------- FMI 3.0 */
 
@@ -229,99 +233,136 @@ static void fmi3_log(fmi3InstanceEnvironment env, fmi3Status status, fmi3String 
     note_error((int)status, message);
 }
 
-static void fmi3_events(fmi3Instance s);
-
-static void fmi3_advance(fmi3Instance s, int i) {
-    double t = i * 0.01;
+static void fmi3_do_step(double t) {
     fmi3Boolean event = fmi3False, stop = fmi3False, early = fmi3False;
+    double last = 0.0;
+    CHECK(FN(fmi3, DoStep)(instance, t, 0.01, fmi3True, &event, &stop, &early, &last), "fmi3DoStep failed");
+}
+
+static void fmi3_set_time(double t) { CHECK(FN(fmi3, SetTime)(instance, t), "fmi3SetTime failed"); }
+
+static void fmi3_get_states(double *x) {
+    CHECK(FN(fmi3, GetContinuousStates)(instance, x, (size_t)states), "fmi3GetContinuousStates failed");
+}
+
+static void fmi3_get_derivatives(double *dx) {
+    CHECK(FN(fmi3, GetContinuousStateDerivatives)(instance, dx, (size_t)states),
+          "fmi3GetContinuousStateDerivatives failed");
+}
+
+static void fmi3_set_states(const double *x) {
+    CHECK(FN(fmi3, SetContinuousStates)(instance, x, (size_t)states), "fmi3SetContinuousStates failed");
+}
+
+static int fmi3_completed(void) {
+    fmi3Boolean event = fmi3False, stop = fmi3False;
+    CHECK(FN(fmi3, CompletedIntegratorStep)(instance, fmi3True, &event, &stop), "fmi3CompletedIntegratorStep failed");
+    return event;
+}
+
+/* The event iteration, then back to continuous time. */
+static void fmi3_iterate(void) {
+    fmi3Boolean again = fmi3True, stop, nominals, values, defined = fmi3False;
+    double next = 0.0;
+    while (again)
+        CHECK(FN(fmi3, UpdateDiscreteStates)(instance, &again, &stop, &nominals, &values, &defined, &next),
+              "fmi3UpdateDiscreteStates failed");
+    timed = defined;
+    next_event = next;
+    CHECK(FN(fmi3, EnterContinuousTimeMode)(instance), "fmi3EnterContinuousTimeMode failed");
+}
+
+static void fmi3_event_mode(void) {
+    CHECK(FN(fmi3, EnterEventMode)(instance), "fmi3EnterEventMode failed");
+    fmi3_iterate();
+}
+
+static void fmi3_outputs(double *values) {
+    CHECK(FN(fmi3, GetFloat64)(instance, out_vr, (size_t)n_out, values, (size_t)n_out), "fmi3GetFloat64 failed");
+}
+
+static void fmi3_start(const char *token) {
+    instance = exchange
+        ? FN(fmi3, InstantiateModelExchange)("host", token, NULL, fmi3False, fmi3False, NULL, fmi3_log)
+        : FN(fmi3, InstantiateCoSimulation)("host", token, NULL, fmi3False, fmi3False, fmi3False, fmi3False,
+                                             NULL, 0, NULL, fmi3_log, NULL);
+    if (!instance) fail("fmi3Instantiate failed");
+    CHECK(FN(fmi3, SetFloat64)(instance, set_vr, (size_t)n_set, set_value, (size_t)n_set), "fmi3SetFloat64 failed");
+    CHECK(FN(fmi3, EnterInitializationMode)(instance, fmi3False, 0.0, 0.0, fmi3False, 0.0),
+          "fmi3EnterInitializationMode failed");
+    CHECK(FN(fmi3, ExitInitializationMode)(instance), "fmi3ExitInitializationMode failed");
+    if (exchange) fmi3_iterate();
+}
+
+static void *fmi3_save(size_t *size) {
+    fmi3FMUState state = NULL;
+    CHECK(FN(fmi3, GetFMUState)(instance, &state), "fmi3GetFMUState failed");
+    CHECK(FN(fmi3, SerializedFMUStateSize)(instance, state, size), "fmi3SerializedFMUStateSize failed");
+    fmi3Byte *bytes = malloc(*size);
+    CHECK(FN(fmi3, SerializeFMUState)(instance, state, bytes, *size), "fmi3SerializeFMUState failed");
+    CHECK(FN(fmi3, FreeFMUState)(instance, &state), "fmi3FreeFMUState failed");
+    return bytes;
+}
+
+static void fmi3_restore(const void *bytes, size_t size) {
+    fmi3FMUState state = NULL;
+    CHECK(FN(fmi3, DeserializeFMUState)(instance, bytes, size, &state), "fmi3DeserializeFMUState failed");
+    CHECK(FN(fmi3, SetFMUState)(instance, state), "fmi3SetFMUState failed");
+    CHECK(FN(fmi3, FreeFMUState)(instance, &state), "fmi3FreeFMUState failed");
+}
+
+static int fmi3_set_again(void) { return FN(fmi3, SetFloat64)(instance, set_vr, 1, set_value, 1); }
+
+static void fmi3_free(void) { FN(fmi3, FreeInstance)(instance); }
+
+static const Api FMI3 = {fmi3_start,     fmi3_do_step, fmi3_set_time,   fmi3_get_states, fmi3_get_derivatives,
+                         fmi3_set_states, fmi3_completed, fmi3_event_mode, fmi3_outputs,   fmi3_save,
+                         fmi3_restore,    fmi3_set_again, fmi3_free};
+
+/* ------------------------------------------------------- the run, once */
+
+/* One communication step of 0.01 s from step i: the FMU's own, or
+ * explicit Euler steps of 1 ms with the events the FMU asks for and its
+ * time events. */
+static void advance(const Api *api, int i) {
+    double t = i * 0.01;
     if (!exchange) {
-        double last = 0.0;
-        CHECK(FN(fmi3, DoStep)(s, t, 0.01, fmi3True, &event, &stop, &early, &last), "fmi3DoStep failed");
+        api->do_step(t);
         return;
     }
     double x[MAX_STATES], dx[MAX_STATES];
     for (int k = 0; k < SUBSTEPS; k++) {
-        CHECK(FN(fmi3, SetTime)(s, t + k * 0.001), "fmi3SetTime failed");
-        CHECK(FN(fmi3, GetContinuousStates)(s, x, (size_t)states), "fmi3GetContinuousStates failed");
-        CHECK(FN(fmi3, GetContinuousStateDerivatives)(s, dx, (size_t)states), "fmi3GetContinuousStateDerivatives failed");
+        double next = t + (k + 1) * 0.001;
+        api->set_time(t + k * 0.001);
+        api->get_states(x);
+        api->get_derivatives(dx);
         for (int j = 0; j < states; j++) x[j] += 0.001 * dx[j];
-        CHECK(FN(fmi3, SetTime)(s, t + (k + 1) * 0.001), "fmi3SetTime failed");
-        CHECK(FN(fmi3, SetContinuousStates)(s, x, (size_t)states), "fmi3SetContinuousStates failed");
-        CHECK(FN(fmi3, CompletedIntegratorStep)(s, fmi3True, &event, &stop), "fmi3CompletedIntegratorStep failed");
-        if (event || (timed && t + (k + 1) * 0.001 >= next_event - 1e-12)) {
-            CHECK(FN(fmi3, EnterEventMode)(s), "fmi3EnterEventMode failed");
-            fmi3_events(s);
-        }
+        api->set_time(next);
+        api->set_states(x);
+        if (api->completed() || (timed && next >= next_event - 1e-12)) api->event_mode();
     }
 }
 
-static void fmi3_outputs(fmi3Instance s, double *values) {
-    CHECK(FN(fmi3, GetFloat64)(s, out_vr, (size_t)n_out, values, (size_t)n_out), "fmi3GetFloat64 failed");
-}
-
-/* The event iteration, then back to continuous time. */
-static void fmi3_events(fmi3Instance s) {
-    fmi3Boolean again = fmi3True, stop, nominals, values, defined = fmi3False;
-    double next = 0.0;
-    while (again)
-        CHECK(FN(fmi3, UpdateDiscreteStates)(s, &again, &stop, &nominals, &values, &defined, &next),
-              "fmi3UpdateDiscreteStates failed");
-    timed = defined;
-    next_event = next;
-    CHECK(FN(fmi3, EnterContinuousTimeMode)(s), "fmi3EnterContinuousTimeMode failed");
-}
-
-static fmi3Instance fmi3_start(const char *token) {
-    fmi3Instance s = exchange
-        ? FN(fmi3, InstantiateModelExchange)("host", token, NULL, fmi3False, fmi3False, NULL, fmi3_log)
-        : FN(fmi3, InstantiateCoSimulation)("host", token, NULL, fmi3False, fmi3False, fmi3False, fmi3False,
-                                             NULL, 0, NULL, fmi3_log, NULL);
-    if (!s) fail("fmi3Instantiate failed");
-    CHECK(FN(fmi3, SetFloat64)(s, set_vr, (size_t)n_set, set_value, (size_t)n_set), "fmi3SetFloat64 failed");
-    CHECK(FN(fmi3, EnterInitializationMode)(s, fmi3False, 0.0, 0.0, fmi3False, 0.0),
-          "fmi3EnterInitializationMode failed");
-    CHECK(FN(fmi3, ExitInitializationMode)(s), "fmi3ExitInitializationMode failed");
-    if (exchange) fmi3_events(s);
-    return s;
-}
-
-static fmi3Byte *fmi3_save(fmi3Instance s, size_t *size) {
-    fmi3FMUState state = NULL;
-    CHECK(FN(fmi3, GetFMUState)(s, &state), "fmi3GetFMUState failed");
-    CHECK(FN(fmi3, SerializedFMUStateSize)(s, state, size), "fmi3SerializedFMUStateSize failed");
-    fmi3Byte *bytes = malloc(*size);
-    CHECK(FN(fmi3, SerializeFMUState)(s, state, bytes, *size), "fmi3SerializeFMUState failed");
-    CHECK(FN(fmi3, FreeFMUState)(s, &state), "fmi3FreeFMUState failed");
-    return bytes;
-}
-
-static void fmi3_restore(fmi3Instance s, const fmi3Byte *bytes, size_t size) {
-    fmi3FMUState state = NULL;
-    CHECK(FN(fmi3, DeserializeFMUState)(s, bytes, size, &state), "fmi3DeserializeFMUState failed");
-    CHECK(FN(fmi3, SetFMUState)(s, state), "fmi3SetFMUState failed");
-    CHECK(FN(fmi3, FreeFMUState)(s, &state), "fmi3FreeFMUState failed");
-}
-
-static void run_fmi3(const char *token) {
-    fmi3Instance s = fmi3_start(token);
+static void run(const Api *api, const char *token) {
     double values[MAX_VARS];
-    fmi3Byte *saved = NULL;
+    void *saved = NULL;
     size_t size = 0;
+    api->start(token);
     header();
     for (int i = 0; i < STEPS; i++) {
-        if (i == SAVE_AT) saved = fmi3_save(s, &size);
-        fmi3_outputs(s, values);
+        if (i == SAVE_AT) saved = api->save(&size);
+        api->outputs(values);
         print_row(i * 0.01, values);
-        fmi3_advance(s, i);
+        advance(api, i);
     }
-    fmi3_outputs(s, end_first);
+    api->outputs(end_first);
     print_row(STEPS * 0.01, end_first);
-    fmi3_restore(s, saved, size);
-    for (int i = SAVE_AT; i < STEPS; i++) fmi3_advance(s, i);
-    fmi3_outputs(s, end_again);
+    api->restore(saved, size);
+    for (int i = SAVE_AT; i < STEPS; i++) advance(api, i);
+    api->outputs(end_again);
     same_end();
-    refused(FN(fmi3, SetFloat64)(s, set_vr, 1, set_value, 1));
-    FN(fmi3, FreeInstance)(s);
+    refused(api->set_again());
+    api->free_instance();
     free(saved);
 }
 
@@ -333,7 +374,6 @@ int main(int argc, char **argv) {
     states = atoi(argv[5]);
     if (states < 0 || states > MAX_STATES) fail("STATES must be 0-64");
     parse(argc, argv);
-    if (!strcmp(argv[2], "2")) run_fmi2(argv[4]);
-    else run_fmi3(argv[4]);
+    run(!strcmp(argv[2], "2") ? &FMI2 : &FMI3, argv[4]);
     return 0;
 }
