@@ -218,34 +218,25 @@ mod tests {
 
     #[test]
     fn a_unit_the_file_and_the_map_disagree_on_or_one_channel_read_twice_is_refused() {
-        let text = "time,FL [g],acc_corner2\n0,1,1\n0.01,1,1\n0.02,1,1\n";
-        let wanted = names(&["acc_corner1", "acc_corner2"]);
-        let (r, map) = recording(
-            text,
+        let refused = |map: &str, words: &str| {
+            let text = "time,FL [g],acc_corner2\n0,1,1\n0.01,1,1\n0.02,1,1\n";
+            let (r, map) = recording(text, map);
+            let wanted = names(&["acc_corner1", "acc_corner2"]);
+            let e = r.series(&map, &wanted, Some(100.0), false).unwrap_err();
+            assert!(format!("{e:#}").contains(words), "{e:#}");
+        };
+        refused(
             "[channels]\nacc_corner1 = { name = \"FL\", unit = \"m/s^2\" }\n",
-        );
-        let e = r.series(&map, &wanted, Some(100.0), false).unwrap_err();
-        assert!(
-            format!("{e:#}").contains("is in 'g' in the file, but the map says 'm/s^2'"),
-            "{e:#}"
+            "is in 'g' in the file, but the map says 'm/s^2'",
         );
         // acc_corner2 keeps its own name, which acc_corner1 is mapped to.
-        let (r, map) = recording(text, "[channels]\nacc_corner1 = \"acc_corner2\"\n");
-        let e = r.series(&map, &wanted, Some(100.0), false).unwrap_err();
-        assert!(
-            format!("{e:#}").contains(
-                "acc_corner1 and acc_corner2 are both read from the recorded channel 'acc_corner2'"
-            ),
-            "{e:#}"
+        refused(
+            "[channels]\nacc_corner1 = \"acc_corner2\"\n",
+            "acc_corner1 and acc_corner2 are both read from the recorded channel 'acc_corner2'",
         );
-        let (r, map) = recording(
-            text,
+        refused(
             "speed = \"acc_corner2\"\n[channels]\nacc_corner1 = \"FL\"\n",
-        );
-        let e = r.series(&map, &wanted, Some(100.0), false).unwrap_err();
-        assert!(
-            format!("{e:#}").contains("has the name of one of the model's channels"),
-            "{e:#}"
+            "has the name of one of the model's channels",
         );
     }
 }
