@@ -260,19 +260,26 @@ fn sensors(s: &mut String, r: &SensorStudy) {
     );
     let _ = writeln!(
         s,
-        "| injected | runs | named | reported as a sensor fault | read as a confident suspension fault |\n|---|---|---|---|---|"
+        "| injected | runs | named | reported as a sensor fault | read as a confident suspension fault | past the check: a fault, a confident one |\n|---|---|---|---|---|---|"
     );
     for i in &r.injections {
         let name = serde_json::to_value(i.injection)
             .ok()
             .and_then(|v| v.as_str().map(String::from))
             .unwrap_or_default();
+        let unchecked = i
+            .unchecked
+            .map_or("".into(), |u| format!("{}, {}", u.fault, u.confident_fault));
         let _ = writeln!(
             s,
-            "| {name} | {} | {} | {} | {} |",
+            "| {name} | {} | {} | {} | {} | {unchecked} |",
             i.runs, i.named, i.reported, i.confident_suspension_fault
         );
     }
+    let _ = writeln!(
+        s,
+        "\nPast the check: a gain's recordings judged as if the sensor check had let them through. A verdict that undoing a gain on one of its corner's sensors explains better is unknown: that is the features' own defence, measured alone."
+    );
     s.push('\n');
 }
 

@@ -7,7 +7,7 @@
 use anyhow::Result;
 use serde::{Deserialize, Serialize};
 
-use crate::field::model::{DriveSpeed, FieldModel};
+use crate::field::model::{DriveSpeed, FieldModel, FieldVerdict};
 use crate::kernel::signal::noise::add_noise;
 use crate::kernel::signal::sensor_check::{Kind, SensorFault};
 use crate::kernel::signal::series::TimeSeries;
@@ -91,6 +91,18 @@ pub struct InjectionResult {
     pub reported: usize,
     /// Judged a suspension fault and not flagged unknown.
     pub confident_suspension_fault: usize,
+    /// For a gain: the suspension judged from the faulty channel as if the
+    /// sensor check had let it through, called a fault, and called one and
+    /// not flagged unknown. The features' own defence, measured alone.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub unchecked: Option<Unchecked>,
+}
+
+/// A gain's recordings judged past the sensor check.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Unchecked {
+    pub fault: usize,
+    pub confident_fault: usize,
 }
 
 /// The sensor check on recordings as recorded and with faults injected.
@@ -120,6 +132,7 @@ impl SensorStudy {
                 named: 0,
                 reported: 0,
                 confident_suspension_fault: 0,
+                unchecked: (injection.kind() == Kind::Gain).then(Unchecked::default),
             })
             .collect();
         for (r, (series, &speed)) in recordings.iter().zip(speeds).enumerate() {
@@ -146,6 +159,11 @@ impl SensorStudy {
                 if !v.healthy && v.sensor_fault.is_none() && !v.unknown {
                     result.confident_suspension_fault += 1;
                 }
+                if let Some(unchecked) = &mut result.unchecked {
+                    let v = past_the_check(model, &faulty, speed)?;
+                    unchecked.fault += usize::from(!v.healthy);
+                    unchecked.confident_fault += usize::from(!v.healthy && !v.unknown);
+                }
             }
         }
         Ok(SensorStudy {
@@ -170,4 +188,17 @@ impl SensorStudy {
             .map(|i| i.confident_suspension_fault)
             .sum()
     }
+}
+
+/// The verdict on a recording's features, its sensors unchecked.
+fn past_the_check(
+    model: &FieldModel,
+    series: &TimeSeries,
+    speed: DriveSpeed,
+) -> Result<FieldVerdict> {
+    let channels = model.sensors.measured(series, None)?;
+    let features = model
+        .features
+        .extract(&channels, model.sensors.sample_rate)?;
+    model.judge(&features, speed)
 }

@@ -21,6 +21,7 @@
 pub mod baseline;
 mod calibration;
 mod condition;
+mod doubt;
 mod features;
 mod sensors;
 mod speed;
@@ -252,7 +253,7 @@ impl FieldModel {
                 self.novelty_radius
             ))
         } else {
-            None
+            self.doubt(features, speed, class)
         };
         Ok(FieldVerdict {
             healthy: class == 0,
@@ -539,6 +540,59 @@ mod tests {
         assert!(v.unknown_reason.unwrap().contains("nearest training run"));
         assert!(model.judge(&t.features, f64::NAN).is_err());
         assert!(model.judge(&t.features[1..], t.speed).is_err());
+    }
+
+    #[test]
+    fn a_sensor_read_at_another_gain_is_unknown_not_a_suspension_fault() {
+        let model = fitted();
+        let healthy = samples(&[], 12, 3);
+        let (mut named, mut explained) = (0, 0);
+        for (i, t) in healthy.iter().enumerate() {
+            let channel = i % (2 * CORNERS);
+            let gain = [1.2, 1.0 / 1.2, 1.4, 1.0 / 1.4][i % 4];
+            // What the features read with the sensor at `gain`.
+            let read = model
+                .features
+                .without_gain(&t.features, channel, 1.0 / gain);
+            let v = model.judge(&read, t.speed).unwrap();
+            if v.healthy {
+                continue;
+            }
+            named += 1;
+            let why = v.unknown_reason.unwrap_or_default();
+            assert!(
+                v.unknown,
+                "{} at {gain}: {} trusted",
+                model.sensors.channels()[channel],
+                v.class
+            );
+            if !why.contains("times the truth") {
+                continue;
+            }
+            explained += 1;
+            // Without the wheels' spectra a wheel's gain is its body
+            // sensor's inverse: either of the corner's sensors explains it.
+            let corner = 1 + channel % CORNERS;
+            let body = if channel < CORNERS { gain } else { 1.0 / gain };
+            assert!(
+                why.contains(&format!("acc_corner{corner} reading {body:.2} times"))
+                    || why.contains(&format!(
+                        "acc_wheel{corner} reading {:.2} times",
+                        1.0 / body
+                    )),
+                "{} at {gain}: {why}",
+                model.sensors.channels()[channel]
+            );
+        }
+        assert!(
+            named >= healthy.len() / 4,
+            "{named} of {} named",
+            healthy.len()
+        );
+        assert!(
+            explained >= named / 4,
+            "{explained} of {named} explained by the gain"
+        );
     }
 
     #[test]
