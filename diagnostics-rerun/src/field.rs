@@ -9,7 +9,9 @@ use nalgebra::DMatrix;
 use rerun::blueprint::Blueprint;
 
 use crate::{Writer, chart, entities as e, save};
-use diagnostics::field::model::{CORNERS, FieldModel, FieldVerdict, class_names};
+use diagnostics::field::model::{
+    ALL_DAMPERS, COMPONENTS, CORNERS, FieldModel, FieldVerdict, class_names,
+};
 use diagnostics::field::study::FieldRunOutput;
 use diagnostics::kernel::ml::PcaParams;
 use diagnostics::kernel::output::RecordingSummary;
@@ -17,9 +19,10 @@ use diagnostics::kernel::signal::series::TimeSeries;
 use diagnostics::kernel::signal::transmissibility::Curve;
 
 /// One colour per class: grey for healthy, then a hue per corner, light
-/// for the spring, mid for the damper and dark for the tyre.
+/// for the spring, mid for the damper and dark for the tyre, and red for
+/// all four dampers worn.
 fn class_color(class: usize) -> rerun::Rgba32 {
-    const CORNERS: [[[u8; 3]; 3]; 4] = [
+    const HUES: [[[u8; 3]; COMPONENTS]; CORNERS] = [
         [[150, 190, 255], [40, 100, 230], [10, 30, 120]],
         [[255, 190, 130], [230, 110, 10], [130, 50, 0]],
         [[160, 230, 160], [40, 160, 60], [0, 80, 20]],
@@ -27,7 +30,8 @@ fn class_color(class: usize) -> rerun::Rgba32 {
     ];
     let [r, g, b] = match class {
         0 => [150, 150, 150],
-        c => CORNERS[((c - 1) / 3) % 4][(c - 1) % 3],
+        ALL_DAMPERS => [220, 30, 40],
+        c => HUES[(c - 1) / COMPONENTS][(c - 1) % COMPONENTS],
     };
     rerun::Rgba32::from_rgb(r, g, b)
 }

@@ -32,9 +32,11 @@ def test_the_field_run_writes_everything_and_its_figures_are_sane(field):
     names = {p.name for p in field.iterdir()}
     assert {"model.json", "features.csv", "drives.csv", "report.md", "recording.rrd", "report.json"} <= names
     report = json.load(open(field / "report.json"))
-    assert report["classes"][0] == "healthy" and len(report["classes"]) == 13
-    # 25 healthy + 4 corners x 3 components x 5 severities, on 2 roads at 2 speeds.
-    assert report["training_runs"] == 2 * 2 * 85
+    assert report["classes"][0] == "healthy" and report["classes"][-1] == "all dampers"
+    assert len(report["classes"]) == 14
+    # 25 healthy + (4 corners x 3 components + all dampers) x 5 severities,
+    # on 2 roads at 2 speeds.
+    assert report["training_runs"] == 2 * 2 * 90
     sets = {s["name"]: s for s in report["sets"]}
     assert set(sets) == {"road seeds", "speed changing", "class between", "speeds beyond", "paper roads", "designs held out"}
     for group in report["sets"] + report["by_road"] + report["by_speed"] + [report["target"]]:
@@ -79,7 +81,7 @@ def test_the_field_run_writes_everything_and_its_figures_are_sane(field):
     # Feedback: every run at 30 m/s is unknown, all are fed back, and the
     # model that learned judges other runs there.
     feedback = report["feedback"]
-    assert feedback["runs"] == feedback["fed_back"] == 85
+    assert feedback["runs"] == feedback["fed_back"] == 90
     assert feedback["before"]["unknown"] == 1.0 and feedback["after"]["unknown"] < 0.1, feedback["after"]
     assert feedback["after"]["located_30"] > 0.8 and feedback["target_after"]["runs"] == target["runs"]
     drives = list(csv.DictReader(open(field / "drives.csv")))
@@ -101,14 +103,19 @@ def test_the_field_run_writes_everything_and_its_figures_are_sane(field):
         sum(b["runs"] * abs(b["right"] - b["mean_confidence"]) for b in reliability["bins"]) / target["runs"]
     )
     # The sensor check: each kind injected into as many recordings, most
-    # named on their channel. This small model, trained on cars of many
-    # designs, reads at most one halved sensor of 48 as a confident
-    # suspension fault (the full study's target, none, is on its report).
+    # named on their channel, and at most one read as a confident
+    # suspension fault the car does not have: a halved rear wheel sensor
+    # beside a partner whose tyre is gone (100 %), which the check cannot
+    # tell from that partner's fault. A gain is judged past the check too.
     sensors = report["sensors"]
     assert {i["injection"] for i in sensors["injections"]} == {
         "missing", "zero", "noise", "stuck", "clipped", "doubled", "halved"}
     assert all(i["runs"] == sensors["sound_runs"] > 0 for i in sensors["injections"])
-    assert sum(i["confident_suspension_fault"] for i in sensors["injections"]) <= 1
+    assert sum(i["misread"] for i in sensors["injections"]) <= 1
+    for i in sensors["injections"]:
+        assert ("unchecked" in i) == (i["injection"] in ("doubled", "halved"))
+        if "unchecked" in i:
+            assert 0 <= i["unchecked"]["misread"] <= i["unchecked"]["wrong"] <= i["runs"]
     assert sum(i["named"] for i in sensors["injections"]) >= 0.9 * 7 * sensors["sound_runs"]
     assert len(sensors["sound_flagged"]) <= 1
     # Every run drove a car of its own, which the feature table records.
@@ -124,12 +131,17 @@ def test_the_field_run_writes_everything_and_its_figures_are_sane(field):
     assert min(float(r["digression"]) for r in training) < 0.5 and max(float(r["bar_front"]) for r in training) > 12000
     # The held-out designs' own group, confidence, targets and baseline study.
     held = report["held_out_designs"]
-    assert held["group"]["runs"] == sets["designs held out"]["runs"] == 2 * 85
+    assert held["group"]["runs"] == sets["designs held out"]["runs"] == 2 * 90
     assert sum(b["runs"] for b in held["reliability"]["bins"]) == held["group"]["runs"]
     names = [t["name"] for t in held["targets"]]
     assert "false alarms on healthy cars" in names and "faults >= 50 % called healthy, not flagged unknown" in names
     assert any(n.endswith("later drives on a rougher class") for n in names)
     assert held["baseline"]["cars"] == 10 and held["baseline"]["healthy_drives"] == 20
+    # All four dampers worn alike is a condition of its own: 6 drives of the
+    # target region at 5 reductions, its confusion's last row.
+    assert target["all_dampers_runs"] == 6 * 5
+    assert target["confusion"][-1][-1] == round(target["all_dampers_named"] * 30)
+    assert any(t["name"].startswith("all four dampers worn alike") for t in report["targets"])
     assert report["cost"]["diagnosis_ms"] > 0
     md = (field / "report.md").read_text()
     assert "## Designs held out of training" in md and "held out of training: bars of 16000 N m/rad" in md
@@ -163,7 +175,12 @@ def test_the_field_recording_holds_feature_space_curves_and_confusion(field):
     )
     report = json.load(open(field / "report.json"))
     held_out = sum(s["runs"] for s in report["sets"])
-    assert points == summary["pca_points"] == report["training_runs"] + held_out
+    # The training runs drawn are those learnt: worn dampers short of 80 %
+    # are simulated and counted, not learnt (3 reductions on 2 roads at 2
+    # speeds).
+    learnt = len(json.load(open(field / "model.json"))["references"])
+    assert learnt == report["training_runs"] - 3 * 2 * 2
+    assert points == summary["pca_points"] == learnt + held_out
 
 
 def test_the_field_recordings_classes_are_named_with_a_colour_each_and_its_axes_too(field):
@@ -307,10 +324,12 @@ def test_a_csv_written_by_fmpy_is_diagnosed_with_the_verdicts_keys(field, fmu, t
 
 def test_a_faster_csv_is_resampled_and_a_slower_one_refused(field, fmu, tmp_path):
     model = field / "model.json"
-    start = dict(fault_corner=3, fault_component=1, fault_reduction=0.8)
+    # A fault named far from the alarm threshold, so that the two rates'
+    # verdicts are compared, not the threshold's edge.
+    start = dict(fault_corner=3, fault_component=2, fault_reduction=0.8)
     at_100 = diagnose_json(model, simulated_csv(fmu, tmp_path / "100.csv", **start))
     at_200 = diagnose_json(model, simulated_csv(fmu, tmp_path / "200.csv", interval=0.005, **start))
-    assert (at_200["corner"], at_200["component"]) == (at_100["corner"], at_100["component"]) == (3, "spring")
+    assert (at_200["corner"], at_200["component"]) == (at_100["corner"], at_100["component"]) == (3, "damper")
     assert abs(at_200["reduction"] - at_100["reduction"]) <= 20
     slow = simulated_csv(fmu, tmp_path / "50.csv", interval=0.02, **start)
     run = diagnostics("diagnose", "--model", model, "--csv", slow, "--speed", 14)
@@ -555,7 +574,7 @@ def test_a_run_called_unknown_is_fed_back_with_its_label_and_the_model_fitted_ag
         "--out", learned, "--dataset-out", table,
     )
     assert run.returncode == 0, run.stderr
-    assert f"1 run fed back as corner 2 damper (the model had called it {before['class']}, unknown); 341 training runs" in run.stdout, run.stdout
+    assert f"1 run fed back as corner 2 damper (the model had called it {before['class']}, unknown); {2 * 2 * 90 + 1} training runs" in run.stdout, run.stdout
     old, new = json.load(open(model)), json.load(open(learned))
     assert (old["speed_max"], new["speed_max"]) == (20.0, 30.0)
     assert len(new["references"]) == len(old["references"]) + 1
@@ -563,7 +582,7 @@ def test_a_run_called_unknown_is_fed_back_with_its_label_and_the_model_fitted_ag
     assert new["provenance"]["fed_back"][0]["label"] == "corner 2 damper" and "baseline" not in new
     # The feature table holds the training runs and the one fed back, for the next learn.
     rows = list(csv.DictReader(open(table)))
-    assert len(rows) == 341 and all(r["set"] == "training" for r in rows)
+    assert len(rows) == 2 * 2 * 90 + 1 and all(r["set"] == "training" for r in rows)
     assert (rows[-1]["class"], rows[-1]["speed"]) == ("5", "30")
     after = diagnose_json(learned, fast, "--speed", 30)
     assert not after["unknown"] and (after["corner"], after["component"]) == (2, "damper"), after

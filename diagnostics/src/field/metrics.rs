@@ -3,7 +3,9 @@
 use anyhow::Result;
 use serde::{Deserialize, Serialize};
 
-use crate::field::model::{CLASSES, Component, Condition, FieldModel, FieldVerdict, Sample};
+use crate::field::model::{
+    ALL_DAMPERS, CLASSES, Component, Condition, FieldModel, FieldVerdict, Sample,
+};
 use crate::field::runs::FieldRun;
 
 /// A held-out run and what the model said of it.
@@ -39,7 +41,8 @@ pub struct Metrics {
     pub unknown: f64,
     /// Share of runs wrong and not flagged unknown: confidently wrong.
     pub wrong_trusted: f64,
-    /// Corner and component right, among faults of 30 % or more.
+    /// Corner and component right, among faults of one corner of 30 % or
+    /// more.
     pub located_30: Option<f64>,
     pub faults_30: usize,
     /// Healthy cars called faulty and not flagged unknown.
@@ -48,12 +51,25 @@ pub struct Metrics {
     pub healthy_unknown: Option<f64>,
     pub healthy_runs: usize,
     /// Mean absolute error of the reduction, percentage points, among
-    /// faults of 30 % or more whose corner and component are right.
+    /// faults of one corner of 30 % or more whose corner and component are
+    /// right.
     pub severity_mae_30: Option<f64>,
     /// Faults of 50 % or more called healthy without being flagged unknown.
     pub missed_50: usize,
-    /// Share of faults detected (called faulty), by component and reduction.
+    /// Share of faults of one corner detected (called faulty), by
+    /// component and reduction.
     pub detection: Vec<Detection>,
+    /// Cars with all four dampers worn alike: how many, the share named
+    /// so, and how many were called one corner's fault and trusted.
+    #[serde(default)]
+    pub all_dampers_runs: usize,
+    #[serde(default)]
+    pub all_dampers_named: Option<f64>,
+    #[serde(default)]
+    pub all_dampers_one_corner: usize,
+    /// Of `missed_50`, the cars with all four dampers worn.
+    #[serde(default)]
+    pub all_dampers_missed_50: usize,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -64,6 +80,14 @@ pub struct Detection {
     pub detected: f64,
     /// The corner and component named right.
     pub located: f64,
+}
+
+/// A fault of 50 % or more called healthy, and not flagged unknown.
+fn missed_50(j: &Judged) -> bool {
+    j.run.condition.reduction >= 50.0 - 1e-9
+        && !j.run.condition.is_healthy()
+        && j.predicted.is_healthy()
+        && !j.unknown
 }
 
 fn share(n: usize, of: usize) -> Option<f64> {
@@ -80,7 +104,9 @@ impl Metrics {
         let count = |f: &dyn Fn(&Judged) -> bool| judged.iter().filter(|j| f(j)).count();
         let faults_30: Vec<&&Judged> = judged
             .iter()
-            .filter(|j| !j.run.condition.is_healthy() && j.run.condition.reduction >= 30.0 - 1e-9)
+            .filter(|j| {
+                j.run.condition.corner.is_some() && j.run.condition.reduction >= 30.0 - 1e-9
+            })
             .collect();
         let located: Vec<&&&Judged> = faults_30.iter().filter(|j| j.right()).collect();
         let healthy = count(&|j| j.run.condition.is_healthy());
@@ -88,11 +114,13 @@ impl Metrics {
             .iter()
             .map(|j| (j.predicted.reduction - j.run.condition.reduction).abs())
             .collect();
+        let worn: Vec<&&Judged> = judged.iter().filter(|j| j.truth() == ALL_DAMPERS).collect();
         let mut detection = Vec::new();
         for component in Component::ALL {
             let mut reductions: Vec<f64> = judged
                 .iter()
                 .filter(|j| j.run.condition.component == Some(component))
+                .filter(|j| j.run.condition.corner.is_some())
                 .map(|j| j.run.condition.reduction)
                 .collect();
             reductions.sort_by(f64::total_cmp);
@@ -102,6 +130,7 @@ impl Metrics {
                     .iter()
                     .filter(|j| {
                         j.run.condition.component == Some(component)
+                            && j.run.condition.corner.is_some()
                             && j.run.condition.reduction == reduction
                     })
                     .collect();
@@ -135,13 +164,15 @@ impl Metrics {
             healthy_runs: healthy,
             severity_mae_30: (!errors.is_empty())
                 .then(|| errors.iter().sum::<f64>() / errors.len() as f64),
-            missed_50: count(&|j| {
-                j.run.condition.reduction >= 50.0 - 1e-9
-                    && !j.run.condition.is_healthy()
-                    && j.predicted.is_healthy()
-                    && !j.unknown
-            }),
+            missed_50: count(&missed_50),
             detection,
+            all_dampers_runs: worn.len(),
+            all_dampers_named: share(worn.iter().filter(|j| j.right()).count(), worn.len()),
+            all_dampers_one_corner: worn
+                .iter()
+                .filter(|j| j.predicted.corner.is_some() && !j.unknown)
+                .count(),
+            all_dampers_missed_50: worn.iter().filter(|j| missed_50(j)).count(),
         }
     }
 }

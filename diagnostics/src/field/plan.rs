@@ -421,7 +421,8 @@ impl FieldPlan {
         Ok(())
     }
 
-    /// Every condition a set runs, healthy ones first.
+    /// Every condition a set runs, healthy ones first, all the dampers
+    /// worn last.
     pub(crate) fn conditions(&self) -> Vec<Condition> {
         let mut all = vec![Condition::HEALTHY; self.healthy_runs];
         for corner in 1..=4 {
@@ -431,6 +432,12 @@ impl FieldPlan {
                 }
             }
         }
+        all.extend(
+            self.reductions
+                .values()
+                .into_iter()
+                .map(Condition::all_dampers),
+        );
         all
     }
 
@@ -474,6 +481,9 @@ pub struct Goals {
     /// Faults of at least 50 % anywhere called healthy and not unknown, at
     /// most.
     pub max_missed_50: usize,
+    /// Cars anywhere with all four dampers worn alike called one corner's
+    /// fault and not unknown, at most.
+    pub max_all_dampers_one_corner: usize,
     /// Injected sensor faults of the kind found least often that are
     /// reported as sensor faults, at least, %.
     pub min_sensor_faults_reported: f64,
@@ -501,6 +511,7 @@ impl Default for Goals {
             held_out_min_located_30: 90.0,
             held_out_max_severity_error_30: 10.0,
             max_missed_50: 0,
+            max_all_dampers_one_corner: 0,
             min_sensor_faults_reported: 95.0,
             max_sound_flagged: 0,
             max_sensor_faults_misread: 0,

@@ -54,7 +54,7 @@ fn introduction(s: &mut String, r: &FieldReport) {
     let _ = writeln!(s, "# Diagnosis in the field\n");
     let _ = writeln!(
         s,
-        "The field model reads the four body accelerometers above the wheels, the four wheel accelerometers and the speed, never the road. It was trained on {} runs of {} s ({}) and is tested on {} runs it never saw. A run is *unknown* when its speed is outside the trained {}-{} m/s or it lies farther than {:.2} (scaled inputs) from every training run. A fault is named only when the network gives the car a probability of being healthy below {:.3e}, which {} of the healthy training runs fall below when held out of training (5 folds).\n",
+        "The field model reads the four body accelerometers above the wheels, the four wheel accelerometers and the speed, never the road. It was trained on {} runs of {} s ({}) and is tested on {} runs it never saw. A run is *unknown* when its speed is outside the trained {}-{} m/s or it lies farther than {:.2} (scaled inputs) from every training run. A fault is named only when the network gives the car a probability of being healthy below {:.3e}, which {} of the healthy training runs fall below when held out of training (5 folds). The faults it names are one part of one corner, or all four dampers worn alike (an ageing car), each at the trained reductions.\n",
         r.training_runs,
         p.seconds,
         p.training.description,
@@ -260,7 +260,7 @@ fn sensors(s: &mut String, r: &SensorStudy) {
     );
     let _ = writeln!(
         s,
-        "| injected | runs | named | reported as a sensor fault | read as a confident suspension fault | past the check: a fault, a confident one |\n|---|---|---|---|---|---|"
+        "| injected | runs | named | reported as a sensor fault | read as a confident suspension fault the car does not have | past the check: a wrong fault, a trusted one |\n|---|---|---|---|---|---|"
     );
     for i in &r.injections {
         let name = serde_json::to_value(i.injection)
@@ -269,16 +269,16 @@ fn sensors(s: &mut String, r: &SensorStudy) {
             .unwrap_or_default();
         let unchecked = i
             .unchecked
-            .map_or("".into(), |u| format!("{}, {}", u.fault, u.confident_fault));
+            .map_or("".into(), |u| format!("{}, {}", u.wrong, u.misread));
         let _ = writeln!(
             s,
             "| {name} | {} | {} | {} | {} | {unchecked} |",
-            i.runs, i.named, i.reported, i.confident_suspension_fault
+            i.runs, i.named, i.reported, i.misread
         );
     }
     let _ = writeln!(
         s,
-        "\nPast the check: a gain's recordings judged as if the sensor check had let them through. A verdict that undoing a gain on one of its corner's sensors explains better is unknown: that is the features' own defence, measured alone."
+        "\nPast the check: a gain's recordings judged as if the sensor check had let them through, which shows how much the suspension's verdict rests on the check."
     );
     s.push('\n');
 }

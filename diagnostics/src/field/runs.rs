@@ -4,7 +4,7 @@
 use anyhow::{Context, Result};
 use serde::{Deserialize, Serialize};
 
-use crate::field::model::{Condition, DriveSpeed, Sample};
+use crate::field::model::{ALL_DAMPERS, Condition, DriveSpeed, Sample};
 use crate::field::plan::{FieldPlan, FieldRoad, RunSet, TargetRegion};
 use crate::field::population::{CarDraw, Nominal};
 use crate::kernel::signal::noise::{Noise, seeds};
@@ -87,7 +87,7 @@ impl FieldRun {
     /// start.
     pub fn spec(&self, plan: &FieldPlan, nominal: &Nominal) -> RunSpec {
         let mut start_values = vec![(DROPPED.0.to_string(), DROPPED.1)];
-        start_values.extend(self.car.start_values(nominal));
+        start_values.extend(self.worn_car().start_values(nominal));
         start_values.extend(self.road.start_values(self.road_seed, plan.seconds));
         let [from, to] = self.ramp.unwrap_or([self.speed; 2]);
         start_values.push(("V".into(), from));
@@ -113,6 +113,19 @@ impl FieldRun {
             step: 1.0 / plan.sensors.sample_rate,
             channels: plan.sensors.channels(),
         }
+    }
+
+    /// The car, its four dampers worn when its condition says so: the
+    /// FMU's fault weakens one corner, so worn dampers are the car's own.
+    /// Scaling `be` and `bc` scales the paper's law and the digressive one,
+    /// as the FMU's damper fault does.
+    fn worn_car(&self) -> CarDraw {
+        let mut car = self.car;
+        if self.condition.class() == ALL_DAMPERS {
+            let keep = 1.0 - self.condition.reduction / 100.0;
+            car.damper = car.damper.map(|d| (1.0 + d) * keep - 1.0);
+        }
+        car
     }
 
     /// The recording as simulated, before sensor noise.
@@ -246,6 +259,29 @@ mod tests {
         for run in [&plan.runs(&plan.training, 0)[0], &drawn] {
             let start = run.spec(&plan, &nominal).start_value("start_on_road");
             assert_eq!(start, Some(0.0), "{:?}", run.car);
+        }
+    }
+
+    #[test]
+    fn worn_dampers_are_the_cars_own_and_no_fault_of_the_fmu() {
+        let plan = FieldPlan::default();
+        let values: Vec<_> = Nominal::names().into_iter().map(|n| (n, 2.0)).collect();
+        let nominal = Nominal::from_start_values(&values).unwrap();
+        let runs = plan.runs(&plan.training, 0);
+        let worn = runs
+            .iter()
+            .find(|r| r.condition == Condition::all_dampers(40.0))
+            .expect("the plan trains worn dampers");
+        let spec = worn.spec(&plan, &nominal);
+        assert_eq!(spec.start_value("fault_corner"), None);
+        for i in 0..4 {
+            let kept = 2.0 * (1.0 + worn.car.damper[i]) * 0.6;
+            for name in [format!("be{}", i + 1), format!("bc{}", i + 1)] {
+                let value = spec.start_value(&name).unwrap();
+                assert!((value - kept).abs() < 1e-12, "{name}: {value} vs {kept}");
+            }
+            let spring = spec.start_value(&format!("k{}", i + 1)).unwrap();
+            assert!((spring - 2.0 * (1.0 + worn.car.spring[i])).abs() < 1e-12);
         }
     }
 }

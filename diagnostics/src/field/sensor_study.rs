@@ -2,12 +2,13 @@
 //! target region, each once as recorded and once with a sensor fault of
 //! each kind injected into one channel (the channel turning with the run),
 //! then diagnosed whole. A fault must be named on its channel, and the
-//! suspension must never be judged confidently from a faulty channel.
+//! suspension must never be judged confidently wrong from a faulty channel
+//! (a car's own fault may still be named right).
 
 use anyhow::Result;
 use serde::{Deserialize, Serialize};
 
-use crate::field::model::{DriveSpeed, FieldModel, FieldVerdict};
+use crate::field::model::{Condition, DriveSpeed, FieldModel, FieldVerdict};
 use crate::kernel::signal::noise::add_noise;
 use crate::kernel::signal::sensor_check::{Kind, SensorFault};
 use crate::kernel::signal::series::TimeSeries;
@@ -89,20 +90,28 @@ pub struct InjectionResult {
     pub named: usize,
     /// Reported as a sensor fault at all.
     pub reported: usize,
-    /// Judged a suspension fault and not flagged unknown.
-    pub confident_suspension_fault: usize,
-    /// For a gain: the suspension judged from the faulty channel as if the
-    /// sensor check had let it through, called a fault, and called one and
-    /// not flagged unknown. The features' own defence, measured alone.
+    /// Judged a suspension fault the car does not have, and not flagged
+    /// unknown: read from the faulty channel and trusted.
+    pub misread: usize,
+    /// For a gain, the suspension judged as if the sensor check had let
+    /// the channel through: how much the verdict rests on the check.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub unchecked: Option<Unchecked>,
 }
 
-/// A gain's recordings judged past the sensor check.
+/// A gain's recordings judged past the sensor check: how many were called
+/// a fault the car does not have, and how many of those were trusted.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Unchecked {
-    pub fault: usize,
-    pub confident_fault: usize,
+    pub wrong: usize,
+    pub misread: usize,
+}
+
+/// A recording of the study and what its car has.
+pub struct Recording {
+    pub series: TimeSeries,
+    pub speed: DriveSpeed,
+    pub truth: Condition,
 }
 
 /// The sensor check on recordings as recorded and with faults injected.
@@ -115,13 +124,9 @@ pub struct SensorStudy {
 }
 
 impl SensorStudy {
-    /// Over `recordings` (each a run's series), the injection turning
-    /// through the model's channels with the run.
-    pub fn of(
-        model: &FieldModel,
-        recordings: &[TimeSeries],
-        speeds: &[DriveSpeed],
-    ) -> Result<Self> {
+    /// Over `recordings`, the injection turning through the model's
+    /// channels with the run.
+    pub fn of(model: &FieldModel, recordings: &[Recording]) -> Result<Self> {
         let channels = model.sensors.channels();
         let mut sound_flagged = Vec::new();
         let mut injections: Vec<InjectionResult> = Injection::ALL
@@ -131,39 +136,20 @@ impl SensorStudy {
                 runs: 0,
                 named: 0,
                 reported: 0,
-                confident_suspension_fault: 0,
+                misread: 0,
                 unchecked: (injection.kind() == Kind::Gain).then(Unchecked::default),
             })
             .collect();
-        for (r, (series, &speed)) in recordings.iter().zip(speeds).enumerate() {
-            if let Some(f) = model.diagnose(series, speed, None)?.sensor_fault {
+        for (r, recording) in recordings.iter().enumerate() {
+            if let Some(f) = model
+                .diagnose(&recording.series, recording.speed, None)?
+                .sensor_fault
+            {
                 sound_flagged.push(f);
             }
             for (k, result) in injections.iter_mut().enumerate() {
                 let channel = &channels[(r + k) % channels.len()];
-                let mut faulty = series.clone();
-                let (_, x) = faulty
-                    .channels
-                    .iter_mut()
-                    .find(|(n, _)| n == channel)
-                    .expect("the model's channel was simulated");
-                result.injection.apply(x, r as u64);
-                let v = model.diagnose(&faulty, speed, None)?;
-                result.runs += 1;
-                if let Some(f) = &v.sensor_fault {
-                    result.reported += 1;
-                    if f.channel == *channel && f.kind == result.injection.kind() {
-                        result.named += 1;
-                    }
-                }
-                if !v.healthy && v.sensor_fault.is_none() && !v.unknown {
-                    result.confident_suspension_fault += 1;
-                }
-                if let Some(unchecked) = &mut result.unchecked {
-                    let v = past_the_check(model, &faulty, speed)?;
-                    unchecked.fault += usize::from(!v.healthy);
-                    unchecked.confident_fault += usize::from(!v.healthy && !v.unknown);
-                }
+                result.add(model, recording, channel, r as u64)?;
             }
         }
         Ok(SensorStudy {
@@ -182,11 +168,45 @@ impl SensorStudy {
         named as f64 / runs.max(1) as f64
     }
 
-    pub fn confident_suspension_faults(&self) -> usize {
-        self.injections
-            .iter()
-            .map(|i| i.confident_suspension_fault)
-            .sum()
+    pub fn misread(&self) -> usize {
+        self.injections.iter().map(|i| i.misread).sum()
+    }
+}
+
+impl InjectionResult {
+    /// `recording` with this injection into `channel`, noise drawn from
+    /// `seed`, diagnosed and counted.
+    fn add(
+        &mut self,
+        model: &FieldModel,
+        recording: &Recording,
+        channel: &str,
+        seed: u64,
+    ) -> Result<()> {
+        let mut faulty = recording.series.clone();
+        let (_, x) = faulty
+            .channels
+            .iter_mut()
+            .find(|(n, _)| n == channel)
+            .expect("the model's channel was simulated");
+        self.injection.apply(x, seed);
+        let v = model.diagnose(&faulty, recording.speed, None)?;
+        self.runs += 1;
+        if let Some(f) = &v.sensor_fault {
+            self.reported += 1;
+            if f.channel == channel && f.kind == self.injection.kind() {
+                self.named += 1;
+            }
+        }
+        let wrong =
+            |v: &FieldVerdict| !v.healthy && v.condition().class() != recording.truth.class();
+        self.misread += usize::from(wrong(&v) && v.sensor_fault.is_none() && !v.unknown);
+        if let Some(unchecked) = &mut self.unchecked {
+            let v = past_the_check(model, &faulty, recording.speed)?;
+            unchecked.wrong += usize::from(wrong(&v));
+            unchecked.misread += usize::from(wrong(&v) && !v.unknown);
+        }
+        Ok(())
     }
 }
 

@@ -18,10 +18,10 @@ use crate::field::design::DesignDraw;
 use crate::field::feedback_study::{self, FeedbackStudy};
 use crate::field::jobs::{ExampleRun, evaluation_runs, example_runs, sensor_runs, timed_runs};
 use crate::field::metrics::{Group, Judged, Metrics, Reliability, judge_all};
-use crate::field::model::{Condition, DriveSpeed, FieldModel, Sample, class_names, inputs};
+use crate::field::model::{Condition, FieldModel, Sample, class_names, inputs};
 use crate::field::plan::{FieldPlan, FieldRoad, Goals, iso_letter};
 use crate::field::runs::FieldRun;
-use crate::field::sensor_study::SensorStudy;
+use crate::field::sensor_study::{Recording, SensorStudy};
 use crate::field::simulator::{Simulated, Simulator};
 use crate::field::targets::{self, Target};
 use crate::kernel::signal::transmissibility::Curve;
@@ -471,8 +471,7 @@ fn sensor_study(
     model: &FieldModel,
     held_out: &[FieldRun],
 ) -> Result<SensorStudy> {
-    let chosen = sensor_runs(plan, held_out);
-    let recordings = chosen
+    let recordings = sensor_runs(plan, held_out)
         .par_iter()
         .map(|run| {
             let mut series = simulator.series(run)?;
@@ -482,11 +481,14 @@ fn sensor_study(
             for ((_, x), noisy) in series.channels.iter_mut().zip(noisy) {
                 *x = noisy;
             }
-            Ok(series)
+            Ok(Recording {
+                series,
+                speed: run.drive(),
+                truth: run.condition,
+            })
         })
         .collect::<Result<Vec<_>>>()?;
-    let speeds: Vec<DriveSpeed> = chosen.iter().map(|r| r.drive()).collect();
-    SensorStudy::of(model, &recordings, &speeds)
+    SensorStudy::of(model, &recordings)
 }
 
 /// The median time of one diagnosis (features and verdict from the

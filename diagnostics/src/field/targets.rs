@@ -50,7 +50,7 @@ pub(super) fn of(
     let right = at_least(goals.min_right_at_090);
     vec![
         Target {
-            name: "corner and component right, faults >= 30 %".into(),
+            name: "corner and component right, faults of one corner >= 30 %".into(),
             measured: format!("{} of {}", percent(region.located_30), region.faults_30),
             met: region.located_30.is_some_and(&located.1),
             goal: located.0,
@@ -92,7 +92,7 @@ pub(super) fn of(
             goal: right.0,
         },
         Target {
-            name: "severity error (mean absolute), faults >= 30 %".into(),
+            name: "severity error (mean absolute), faults of one corner >= 30 %".into(),
             goal: format!("<= {} points", goals.max_severity_error_30),
             measured: region
                 .severity_mae_30
@@ -104,8 +104,23 @@ pub(super) fn of(
         Target {
             name: "faults >= 50 % called healthy, not flagged unknown, anywhere".into(),
             goal: at_most_count(goals.max_missed_50),
-            measured: format!("{} of {} runs", all.missed_50, all.runs),
+            measured: format!(
+                "{} of {} runs ({} of them all four dampers worn)",
+                all.missed_50, all.runs, all.all_dampers_missed_50
+            ),
             met: all.missed_50 <= goals.max_missed_50,
+        },
+        Target {
+            name: "all four dampers worn alike, called one corner's fault and trusted, anywhere"
+                .into(),
+            goal: at_most_count(goals.max_all_dampers_one_corner),
+            measured: format!(
+                "{} of {} runs ({} named all dampers)",
+                all.all_dampers_one_corner,
+                all.all_dampers_runs,
+                percent(all.all_dampers_named)
+            ),
+            met: all.all_dampers_one_corner <= goals.max_all_dampers_one_corner,
         },
     ]
 }
@@ -142,10 +157,11 @@ pub(super) fn of_sensors(s: &SensorStudy, goals: &Goals) -> Vec<Target> {
             met: s.sound_flagged.len() <= goals.max_sound_flagged,
         },
         Target {
-            name: "a faulty sensor read as a confident suspension fault".into(),
+            name: "a faulty sensor read as a confident suspension fault the car does not have"
+                .into(),
             goal: at_most_count(goals.max_sensor_faults_misread),
-            measured: format!("{} of {runs}", s.confident_suspension_faults()),
-            met: s.confident_suspension_faults() <= goals.max_sensor_faults_misread,
+            measured: format!("{} of {runs}", s.misread()),
+            met: s.misread() <= goals.max_sensor_faults_misread,
         },
     ]
 }
@@ -177,6 +193,8 @@ mod tests {
         let all = Metrics {
             runs: 100,
             missed_50: 1,
+            all_dampers_runs: 10,
+            all_dampers_one_corner: 1,
             ..Metrics::default()
         };
         (region, reliability, all)
@@ -187,6 +205,7 @@ mod tests {
         let (region, reliability, all) = at_the_goals();
         let loose = Goals {
             max_missed_50: 1,
+            max_all_dampers_one_corner: 1,
             ..Goals::default()
         };
         let targets = of(&region, &reliability, &all, &loose);
@@ -201,6 +220,7 @@ mod tests {
                 "<= 0.05",
                 ">= 90 %",
                 "<= 8 points",
+                "<= 1",
                 "<= 1"
             ]
         );
@@ -212,6 +232,7 @@ mod tests {
             min_right_at_090: 91.0,
             max_severity_error_30: 7.0,
             max_missed_50: 0,
+            max_all_dampers_one_corner: 0,
             ..Goals::default()
         };
         let targets = of(&region, &reliability, &all, &strict);

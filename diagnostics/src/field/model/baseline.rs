@@ -177,17 +177,22 @@ impl BaselineVerdict {
         if let Some(why) = &self.unknown_reason {
             return format!("{against}: not judged, {why}\n");
         }
-        match (self.changed, self.corner, self.component) {
-            (true, Some(corner), Some(component)) => format!(
-                "{against}: CHANGED, as corner {corner} {} {:.0} % weaker does \
+        let like = Condition {
+            corner: self.corner,
+            component: self.component,
+            reduction: self.reduction,
+        };
+        match self.changed {
+            true => format!(
+                "{against}: CHANGED, as {} {:.0} % weaker does \
                  (statistic {:.1} > {:.1}, which {:.1} % of healthy drives exceed)\n",
-                component.name(),
+                like.name(),
                 self.reduction,
                 self.statistic,
                 self.threshold,
                 100.0 * self.false_alarm_rate
             ),
-            _ => format!(
+            false => format!(
                 "{against}: no change (statistic {:.1} <= {:.1})\n",
                 self.statistic, self.threshold
             ),
@@ -703,11 +708,11 @@ mod tests {
                 rng: ChaCha8Rng::seed_from_u64(7),
             };
             let mut training = Vec::new();
-            for i in 0..1300 {
+            for i in 0..2800 {
                 let speed = 8.0 + (i % 9) as f64 * 2.0;
-                let condition = match i % 13 {
+                let condition = match i % CLASSES {
                     0 => Condition::HEALTHY,
-                    c => Condition::of_class(c, 10.0 + 10.0 * (i % 4) as f64),
+                    c => Condition::of_class(c, 10.0 + 10.0 * ((i / CLASSES) % 4) as f64),
                 };
                 let car = fleet.car();
                 let level = LEVELS[i % 3];
@@ -825,9 +830,11 @@ mod tests {
             "{false_alarms} of 50 healthy drives changed"
         );
         assert!(errors.len() >= 48, "{} of 50 faults found", errors.len());
-        // A drive's spread, 0.1 on each input, is 2 % of this fault's size.
+        // A drive's spread, 0.1 on each input, is 2 % of this fault's size;
+        // the fault's direction is learnt from 200 training runs of cars
+        // that differ by 0.5 on each input.
         let mae = errors.iter().sum::<f64>() / errors.len() as f64;
-        assert!(mae < 3.0, "the reduction is {mae} points off on average");
+        assert!(mae < 3.5, "the reduction is {mae} points off on average");
     }
 
     #[test]

@@ -32,17 +32,19 @@ impl Calibration {
             let named = decide(&row, threshold);
             verdict.0.push(row[named]);
             verdict.1.push(hit(named == truth));
-            let (Some(raw_corner), Some(raw_component)) = shares(&row, named) else {
-                continue;
-            };
             let (said, is) = (
                 Condition::of_class(named, 1.0),
                 Condition::of_class(truth, 1.0),
             );
-            corner.0.push(raw_corner);
-            corner.1.push(hit(said.corner == is.corner));
-            component.0.push(raw_component);
-            component.1.push(hit(said.component == is.component));
+            let (raw_corner, raw_component) = shares(&row, named);
+            if let Some(raw) = raw_corner {
+                corner.0.push(raw);
+                corner.1.push(hit(said.corner == is.corner));
+            }
+            if let Some(raw) = raw_component {
+                component.0.push(raw);
+                component.1.push(hit(said.component == is.component));
+            }
         }
         if corner.0.is_empty() {
             bail!(

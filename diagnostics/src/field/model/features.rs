@@ -116,30 +116,6 @@ impl FeatureParams {
         Ok(sum / curves.len() as f64)
     }
 
-    /// `features` as they would be had channel `channel` (body channels
-    /// first, then the wheels') read `gain` times less: a body sensor's
-    /// gain multiplies its corner's transmissibility in every band, a
-    /// wheel's divides it and multiplies the wheel's power by its square.
-    pub fn without_gain(&self, features: &[f64], channel: usize, gain: f64) -> Vec<f64> {
-        let bands = self.bands.len();
-        let corner = channel % CORNERS;
-        let body = channel < CORNERS;
-        let log = gain.log10();
-        let mut x = features.to_vec();
-        for t in &mut x[corner * bands..(corner + 1) * bands] {
-            *t += if body { -log } else { log };
-        }
-        if !body && self.wheel_spectra {
-            // Each wheel's power is compared with the four wheels' mean.
-            let wheels = &mut x[CORNERS * bands..2 * CORNERS * bands];
-            for (i, w) in wheels.iter_mut().enumerate() {
-                let own = if i / bands == corner { 2.0 * log } else { 0.0 };
-                *w += 2.0 * log / CORNERS as f64 - own;
-            }
-        }
-        x
-    }
-
     /// log10 of each band's mean transmissibility, corner by corner.
     pub fn extract(&self, channels: &[Vec<f64>], rate: f64) -> Result<Vec<f64>> {
         self.of_curves(&self.curves(channels, rate)?)
@@ -230,26 +206,6 @@ pub(super) mod tests {
                     features[i]
                 );
             }
-        }
-        // Read at twice its gain, wheel 2 is the wheel of scale 4, and
-        // undoing the gain gives back the features of scale 2.
-        let mut doubled = channels.clone();
-        doubled[CORNERS + 1].iter_mut().for_each(|x| *x *= 2.0);
-        let read = p.extract(&doubled, sensors.sample_rate).unwrap();
-        for (i, (a, b)) in p
-            .without_gain(&read, CORNERS + 1, 2.0)
-            .iter()
-            .zip(&features)
-            .enumerate()
-        {
-            assert!((a - b).abs() < 1e-9, "{}: {a} vs {b}", names[i]);
-        }
-        assert!((read[8] - features[8] + 2.0_f64.log10()).abs() < 1e-9);
-        let mut halved = channels.clone();
-        halved[2].iter_mut().for_each(|x| *x *= 0.5);
-        let read = p.extract(&halved, sensors.sample_rate).unwrap();
-        for (a, b) in p.without_gain(&read, 2, 0.5).iter().zip(&features) {
-            assert!((a - b).abs() < 1e-9, "{a} vs {b}");
         }
         assert_eq!(
             p.of_corner(2),

@@ -48,6 +48,12 @@ pub struct TrainParams {
     /// move the features less than the road does, and learnt as faults they
     /// teach the network to call healthy cars faulty.
     pub min_reduction: f64,
+    /// All four dampers worn alike are learnt from this reduction, percent,
+    /// on: the fleet's own dampers differ by their tolerances and designs
+    /// (a digressive damper is a softer one on a rough road) by more than a
+    /// milder wear, which learnt teaches the network to call healthy cars
+    /// worn.
+    pub min_all_dampers_reduction: f64,
 }
 
 impl Default for TrainParams {
@@ -63,11 +69,22 @@ impl Default for TrainParams {
             false_alarm_rate: 0.01,
             folds: 5,
             min_reduction: 20.0,
+            min_all_dampers_reduction: 80.0,
         }
     }
 }
 
 impl TrainParams {
+    /// Whether a run of `condition` is learnt, not only counted by the
+    /// calibration.
+    fn learns(&self, condition: &Condition) -> bool {
+        let from = match condition.class() {
+            ALL_DAMPERS => self.min_all_dampers_reduction,
+            _ => self.min_reduction,
+        };
+        condition.is_healthy() || condition.reduction >= from
+    }
+
     pub fn check(&self) -> Result<()> {
         if self.neighbours == 0 {
             bail!("train.neighbours must be at least 1");
@@ -90,11 +107,13 @@ impl TrainParams {
                 self.false_alarm_rate
             );
         }
-        if !(0.0..=100.0).contains(&self.min_reduction) {
-            bail!(
-                "train.min_reduction = {} must be a percentage 0-100",
-                self.min_reduction
-            );
+        for (name, v) in [
+            ("min_reduction", self.min_reduction),
+            ("min_all_dampers_reduction", self.min_all_dampers_reduction),
+        ] {
+            if !(0.0..=100.0).contains(&v) {
+                bail!("train.{name} = {v} must be a percentage 0-100");
+            }
         }
         if self.folds < 2 {
             bail!("train.folds = {} must be at least 2", self.folds);
@@ -125,9 +144,8 @@ impl FieldModel {
         }
         // Mild faults are not learnt, but a car in the field may have one:
         // the calibration counts what the model says of them.
-        let (samples, mild): (Vec<&Sample>, Vec<&Sample>) = samples.iter().partition(|s| {
-            s.condition.is_healthy() || s.condition.reduction >= params.min_reduction
-        });
+        let (samples, mild): (Vec<&Sample>, Vec<&Sample>) =
+            samples.iter().partition(|s| params.learns(&s.condition));
         let classes: Vec<usize> = samples.iter().map(|s| s.condition.class()).collect();
         for c in 0..CLASSES {
             if !classes.contains(&c) {

@@ -78,17 +78,24 @@ impl FieldVerdict {
                 f.why
             );
         }
-        let what = match (self.corner, self.component) {
-            (Some(corner), Some(component)) => format!(
-                "corner {corner} {}: {:.0} % weaker (+/- {:.0} %); corner {:.0} %, \
-                 component {:.0} % sure",
-                component.name(),
-                self.reduction,
-                self.reduction_spread,
-                100.0 * self.corner_confidence.unwrap_or(0.0),
-                100.0 * self.component_confidence.unwrap_or(0.0),
-            ),
-            _ => "healthy".to_string(),
+        let what = match self.healthy {
+            true => "healthy".to_string(),
+            false => {
+                let sure: Vec<String> = [
+                    ("corner", self.corner_confidence),
+                    ("component", self.component_confidence),
+                ]
+                .iter()
+                .filter_map(|(what, share)| share.map(|s| format!("{what} {:.0} %", 100.0 * s)))
+                .collect();
+                format!(
+                    "{}: {:.0} % weaker (+/- {:.0} %); {} sure",
+                    self.condition().name(),
+                    self.reduction,
+                    self.reduction_spread,
+                    sure.join(", ")
+                )
+            }
         };
         let trust = match &self.unknown_reason {
             Some(why) => format!("UNKNOWN: {why}; do not trust the verdict"),

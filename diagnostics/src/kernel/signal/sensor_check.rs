@@ -53,6 +53,14 @@ const LOW_BAND: (f64, f64) = (0.6, 4.0);
 /// Bands from the body modes to above wheel hop, Hz: a gain scales them
 /// all alike, a tyre that no longer holds the wheel to the road does not.
 const BANDS: [f64; 9] = [0.6, 1.0, 1.6, 2.5, 4.0, 6.3, 10.0, 16.0, 25.0];
+/// Bands in which a wheel with a gain may not stand apart from its axle
+/// partner: the tracks' longest waves differ between left and right, and a
+/// tyre fault at the partner moves the partner's wheel hop.
+const BANDS_APART: usize = 2;
+/// How far apart a gain's band ratios below wheel hop may lie, in power:
+/// the tracks' own differences. A wheel whose tyre no longer holds it to
+/// the road falls by decades from band to band there.
+const SPREAD_POWER: f64 = 4.0;
 
 /// The first fault found among `body` (corners 1-4) and `wheel` (corners
 /// 1-4) channels sampled at `rate` Hz, or none. `names` are the channels'
@@ -146,25 +154,30 @@ fn wheel_gain(wheels: &[transmissibility::Curve]) -> Result<Option<(usize, Strin
 }
 
 /// Whether `wheel`'s spectrum is its axle partner's scaled by a factor of
-/// power beyond [`GAIN_POWER`] (`up`: above it, else below), in every band:
-/// the mark of a gain, where a tyre fault moves power between bands.
+/// power beyond [`GAIN_POWER`] (`up`: above it, else below), in all bands
+/// but [`BANDS_APART`], and by one factor within [`SPREAD_POWER`] below
+/// wheel hop: the mark of a gain, where a tyre fault moves power between
+/// bands. Around and above wheel hop a fault at either corner may move
+/// the ratio; below it both wheels follow their road.
 fn scaled_alike(
     wheel: &transmissibility::Curve,
     partner: &transmissibility::Curve,
     up: bool,
 ) -> Result<bool> {
+    let (mut beyond, mut below_hop) = (0, Vec::new());
     for w in BANDS.windows(2) {
         let ratio = wheel.input_band_mean(w[0], w[1])? / partner.input_band_mean(w[0], w[1])?;
-        let beyond = if up {
-            ratio > GAIN_POWER
-        } else {
-            ratio < 1.0 / GAIN_POWER
-        };
-        if !beyond {
-            return Ok(false);
+        if (up && ratio > GAIN_POWER) || (!up && ratio < 1.0 / GAIN_POWER) {
+            beyond += 1;
+        }
+        if w[1] <= LOW_BAND.1 {
+            below_hop.push(ratio);
         }
     }
-    Ok(true)
+    let (low, high) = below_hop
+        .iter()
+        .fold((f64::INFINITY, 0.0_f64), |(a, b), r| (a.min(*r), b.max(*r)));
+    Ok(beyond + BANDS_APART >= BANDS.len() - 1 && high <= SPREAD_POWER * low)
 }
 
 /// The longest run of one value, samples.
@@ -333,6 +346,52 @@ mod tests {
             let (names, channels) = car(seed);
             assert_eq!(check(&names, &channels, RATE).unwrap(), None, "seed {seed}");
         }
+    }
+
+    /// `x` with its motion in `band` (Hz) scaled by `gain`.
+    fn scale_band(x: &mut [f64], band: (f64, f64), gain: f64) {
+        let part = band_pass(x, RATE, band).unwrap();
+        x.iter_mut()
+            .zip(part)
+            .for_each(|(v, p)| *v += (gain - 1.0) * p);
+    }
+
+    #[test]
+    fn a_wheel_with_a_gain_is_found_though_a_fault_moves_a_hop_band() {
+        // The channel whose hop a fault moves, the band (Hz) and how; the
+        // wheel with the gain, and the gain.
+        let cases = [
+            // The partner's tyre fault: its wheel hop a tenth as strong,
+            // where the halved wheel then moves more than it.
+            (5, (10.0, 50.0), 0.1, 4, 0.5),
+            // A weak damper of its own lets the wheel hop more.
+            (5, (6.0, 16.0), 3.0, 5, 2.0),
+        ];
+        for (hop, band, scale, wheel, gain) in cases {
+            let (names, mut channels) = car(3);
+            scale_band(&mut channels[hop], band, scale);
+            channels[wheel].iter_mut().for_each(|v| *v *= gain);
+            let fault = check(&names, &channels, RATE).unwrap().expect("found");
+            assert_eq!(
+                (fault.kind, fault.channel.as_str()),
+                (Kind::Gain, names[wheel].as_str())
+            );
+        }
+    }
+
+    #[test]
+    fn a_wheel_off_its_road_is_not_a_gain() {
+        // A tyre that no longer holds the wheel to the road: it moves less
+        // than its peers below wheel hop, and ever less above.
+        let (names, mut channels) = car(3);
+        scale_band(&mut channels[6], (0.0, 2.5), 0.6);
+        scale_band(&mut channels[6], (2.5, 6.3), 0.2);
+        scale_band(&mut channels[6], (6.3, 50.0), 0.03);
+        let fault = check(&names, &channels, RATE).unwrap();
+        assert!(
+            fault.as_ref().is_none_or(|f| f.kind != Kind::Gain),
+            "{fault:?}"
+        );
     }
 
     #[test]
