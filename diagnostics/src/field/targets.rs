@@ -101,6 +101,16 @@ pub(super) fn of(
                 .severity_mae_30
                 .is_some_and(|v| v <= goals.max_severity_error_30),
         },
+    ]
+    .into_iter()
+    .chain(misses(all, goals))
+    .collect()
+}
+
+/// What must never be called healthy, or one corner's fault, anywhere.
+fn misses(all: &Metrics, goals: &Goals) -> Vec<Target> {
+    let percent = |v: Option<f64>| v.map_or("no runs".into(), |v| format!("{:.1} %", 100.0 * v));
+    vec![
         Target {
             name: "faults >= 50 % called healthy, not flagged unknown, anywhere".into(),
             goal: at_most_count(goals.max_missed_50),
