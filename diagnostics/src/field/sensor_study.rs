@@ -190,7 +190,7 @@ impl InjectionResult {
             .find(|(n, _)| n == channel)
             .expect("the model's channel was simulated");
         self.injection.apply(x, seed);
-        let v = model.diagnose(&faulty, recording.speed, None)?;
+        let (v, curves) = model.diagnose_traced(&faulty, recording.speed, None)?;
         self.runs += 1;
         if let Some(f) = &v.sensor_fault {
             self.reported += 1;
@@ -202,23 +202,11 @@ impl InjectionResult {
             |v: &FieldVerdict| !v.healthy && v.condition().class() != recording.truth.class();
         self.misread += usize::from(wrong(&v) && v.sensor_fault.is_none() && !v.unknown);
         if let Some(unchecked) = &mut self.unchecked {
-            let v = past_the_check(model, &faulty, recording.speed)?;
+            // The same curves, judged as if the check had passed them.
+            let v = model.judge(&model.features.of_curves(&curves)?, recording.speed)?;
             unchecked.wrong += usize::from(wrong(&v));
             unchecked.misread += usize::from(wrong(&v) && !v.unknown);
         }
         Ok(())
     }
-}
-
-/// The verdict on a recording's features, its sensors unchecked.
-fn past_the_check(
-    model: &FieldModel,
-    series: &TimeSeries,
-    speed: DriveSpeed,
-) -> Result<FieldVerdict> {
-    let channels = model.sensors.measured(series, None)?;
-    let features = model
-        .features
-        .extract(&channels, model.sensors.sample_rate)?;
-    model.judge(&features, speed)
 }

@@ -27,6 +27,11 @@ pub(crate) fn at_most(percent: f64) -> (String, impl Fn(f64) -> bool) {
     (format!("<= {percent} %"), move |v| v <= percent / 100.0)
 }
 
+/// A share as a percentage, or "no runs".
+fn percent(v: Option<f64>) -> String {
+    v.map_or("no runs".into(), |v| format!("{:.1} %", 100.0 * v))
+}
+
 /// `0`, or `<= 3`, for a count.
 fn at_most_count(n: usize) -> String {
     match n {
@@ -43,7 +48,6 @@ pub(super) fn of(
     all: &Metrics,
     goals: &Goals,
 ) -> Vec<Target> {
-    let percent = |v: Option<f64>| v.map_or("no runs".into(), |v| format!("{:.1} %", 100.0 * v));
     let located = at_least(goals.min_located_30);
     let false_alarms = at_most(goals.max_false_alarms);
     let healthy_unknown = at_most(goals.max_healthy_unknown);
@@ -109,7 +113,6 @@ pub(super) fn of(
 
 /// What must never be called healthy, or one corner's fault, anywhere.
 fn misses(all: &Metrics, goals: &Goals) -> Vec<Target> {
-    let percent = |v: Option<f64>| v.map_or("no runs".into(), |v| format!("{:.1} %", 100.0 * v));
     vec![
         Target {
             name: "faults >= 50 % called healthy, not flagged unknown, anywhere".into(),
