@@ -40,7 +40,9 @@ pub struct CarDrive {
 const BASELINE_STREAM: u64 = 0xB5AD_4ECE_DA1C_E2F6;
 
 /// Every drive of the baseline study, car by car: the baseline drives, then
-/// the healthy tests, then (for a judged car) its fault at each reduction.
+/// the healthy tests, then (for a judged car) its fault at each reduction,
+/// then its four dampers worn alike at each reduction, as an ageing car's
+/// are.
 /// Each car keeps its build and tyres from drive to drive; its payload,
 /// road, speed and noise change with every drive.
 pub fn drives(plan: &FieldPlan) -> Vec<CarDrive> {
@@ -72,6 +74,9 @@ pub fn drives(plan: &FieldPlan) -> Vec<CarDrive> {
         if !calibration {
             for &r in &b.reductions {
                 conditions.push((Role::Test, Condition::fault(corner, component, r)));
+            }
+            for &r in &b.reductions {
+                conditions.push((Role::Test, Condition::all_dampers(r)));
             }
         }
         for (i, (role, condition)) in conditions.into_iter().enumerate() {
@@ -111,6 +116,7 @@ pub fn drives(plan: &FieldPlan) -> Vec<CarDrive> {
                     road_seed: (rng.random::<u64>() >> 33) as i32,
                     condition,
                     car: draw,
+                    check_sensors: true,
                 },
             });
         }
@@ -126,11 +132,11 @@ fn by_car<'a>(
     model: &FieldModel,
     drives: &'a [CarDrive],
     samples: &'a [Sample],
-    keep: impl Fn(&CarDrive) -> bool,
+    keep: impl Fn(&CarDrive, &Sample) -> bool,
 ) -> Result<Vec<Vec<CarDriven<'a>>>> {
     let mut cars: Vec<Vec<CarDriven>> = Vec::new();
     for (d, s) in drives.iter().zip(samples) {
-        if !keep(d) {
+        if !keep(d, s) {
             continue;
         }
         let inputs = DriveInputs::of(model, &s.features, d.run.drive(), level(s)?);
@@ -151,7 +157,9 @@ pub fn calibrate(
     samples: &[Sample],
     plan: &BaselinePlan,
 ) -> Result<FleetBaseline> {
-    let cars: Vec<Vec<DriveInputs>> = by_car(model, drives, samples, |d| d.calibration)?
+    let trained = [model.speed_min, model.speed_max];
+    let sound = |d: &CarDrive, s: &Sample| d.calibration && refusal(trained, d, s).is_none();
+    let cars: Vec<Vec<DriveInputs>> = by_car(model, drives, samples, sound)?
         .into_iter()
         .map(|car| car.into_iter().map(|(_, inputs, _)| inputs).collect())
         .collect();
@@ -170,6 +178,10 @@ pub fn calibrate(
 pub struct BaselineStudy {
     pub calibration_cars: usize,
     pub cars: usize,
+    /// The share of cars whose baseline was learned from their baseline
+    /// drives: a car with a drive the CLI refuses has none, and its later
+    /// drives are judged by the fleet model alone.
+    pub learned: f64,
     /// Healthy drives each car's baseline learned from.
     pub drives: usize,
     pub threshold: f64,
@@ -185,7 +197,12 @@ pub struct BaselineStudy {
     /// flagged unknown) or by the baseline (changed).
     pub false_alarms: f64,
     pub false_alarms_fleet: f64,
+    /// Faults of one corner, reduction by reduction.
     pub by_reduction: Vec<BaselineDetection>,
+    /// All four dampers worn alike, reduction by reduction: the fleet model
+    /// learns them only from far worn, where a healthy digressive design no
+    /// longer looks like them.
+    pub worn_dampers: Vec<BaselineDetection>,
 }
 
 /// How the judged cars' faults of one reduction were found.
@@ -200,7 +217,7 @@ pub struct BaselineDetection {
     /// Corner and component right: the baseline's when it changed, else the
     /// fleet model's.
     pub located: f64,
-    /// Detected, component by component (spring, damper, tyre).
+    /// Detected, component by component, of those among the faults.
     pub by_component: Vec<(Component, f64)>,
     /// Mean absolute error of the baseline's reduction where it changed
     /// and named the fault right, percentage points.
@@ -233,11 +250,12 @@ fn share(of: &[&Judgement], f: &dyn Fn(&Judgement) -> bool) -> f64 {
     of.iter().filter(|j| f(j)).count() as f64 / of.len().max(1) as f64
 }
 
-/// How the `judged` drives' faults of `reduction` were found.
-fn detection(judged: &[Judgement], reduction: f64) -> BaselineDetection {
-    let faults: Vec<&Judgement> = judged
-        .iter()
+/// How the `judged` drives' faults of `reduction` were found: those of one
+/// corner, or (`worn`) all four dampers worn alike.
+fn detection(judged: &[Judgement], reduction: f64, worn: bool) -> BaselineDetection {
+    let faults: Vec<&Judgement> = (judged.iter())
         .filter(|j| !j.truth.is_healthy() && j.truth.reduction == reduction)
+        .filter(|j| j.truth.corner.is_none() == worn)
         .collect();
     let right = |j: &Judgement| j.named() == (j.truth.corner, j.truth.component);
     let errors: Vec<f64> = faults
@@ -249,7 +267,7 @@ fn detection(judged: &[Judgement], reduction: f64) -> BaselineDetection {
         let of: Vec<&Judgement> = (faults.iter().copied())
             .filter(|j| j.truth.component == Some(c))
             .collect();
-        (c, share(&of, &|j| j.faulty()))
+        (!of.is_empty()).then(|| (c, share(&of, &|j| j.faulty())))
     };
     BaselineDetection {
         reduction,
@@ -258,7 +276,10 @@ fn detection(judged: &[Judgement], reduction: f64) -> BaselineDetection {
         fleet: share(&faults, &|j| j.fleet_faulty),
         baseline: share(&faults, &|j| j.baseline.changed),
         located: share(&faults, &|j| j.faulty() && right(j)),
-        by_component: Component::ALL.into_iter().map(of_component).collect(),
+        by_component: Component::ALL
+            .into_iter()
+            .filter_map(of_component)
+            .collect(),
         severity_mae: (!errors.is_empty())
             .then(|| errors.iter().sum::<f64>() / errors.len() as f64),
     }
@@ -276,31 +297,47 @@ pub fn evaluate(
     held_out: bool,
 ) -> Result<BaselineStudy> {
     let mut judged = Vec::new();
-    let judged_car = |d: &CarDrive| !d.calibration && d.run.car.design.held_out == held_out;
+    let judged_car =
+        |d: &CarDrive, _: &Sample| !d.calibration && d.run.car.design.held_out == held_out;
     let cars = by_car(model, drives, samples, judged_car)?;
+    let mut learned = 0;
+    let trained = [model.speed_min, model.speed_max];
     for car in &cars {
         let (baseline, tests): (Vec<_>, Vec<_>) =
             car.iter().partition(|(d, _, _)| d.role == Role::Baseline);
+        let refused = baseline.iter().find_map(|(d, _, s)| refusal(trained, d, s));
         let inputs: Vec<DriveInputs> = baseline.iter().map(|(_, i, _)| i.clone()).collect();
-        let own = fleet.learn(&inputs, serde_json::Value::Null)?;
+        // The baseline, or why the CLI would have refused one.
+        let own = match refused {
+            None => Ok(fleet.learn(&inputs, serde_json::Value::Null)?),
+            Some(why) => Err(why),
+        };
+        learned += usize::from(own.is_ok());
         for (d, inputs, s) in tests {
             let v = model.judge(&s.features, d.run.drive())?;
+            let baseline = match &own {
+                Ok(own) => fleet.judge(own, inputs)?,
+                Err(why) => BaselineVerdict::not_learned(why.clone()),
+            };
             judged.push(Judgement {
                 truth: d.run.condition,
                 fleet_faulty: !v.healthy && !v.unknown,
                 fleet: v.condition(),
-                baseline: fleet.judge(&own, inputs)?,
+                baseline,
             });
         }
     }
     let all: Vec<&Judgement> = judged.iter().collect();
     let healthy: Vec<&Judgement> = judged.iter().filter(|j| j.truth.is_healthy()).collect();
-    let by_reduction = (plan.reductions.iter())
-        .map(|&reduction| detection(&judged, reduction))
-        .collect();
+    let by_reduction = |worn| {
+        (plan.reductions.iter())
+            .map(|&reduction| detection(&judged, reduction, worn))
+            .collect()
+    };
     Ok(BaselineStudy {
         calibration_cars: plan.calibration_cars,
         cars: cars.len(),
+        learned: learned as f64 / cars.len().max(1) as f64,
         drives: plan.fit.drives,
         threshold: fleet.threshold,
         calibration_drives: fleet.calibration_drives,
@@ -309,36 +346,52 @@ pub fn evaluate(
         healthy_drives: healthy.len(),
         false_alarms: share(&healthy, &|j| j.faulty()),
         false_alarms_fleet: share(&healthy, &|j| j.fleet_faulty),
-        by_reduction,
+        by_reduction: by_reduction(false),
+        worn_dampers: by_reduction(true),
     })
 }
 
 impl BaselineStudy {
-    /// What a car's own baseline must reach: most faults of 20 % and half
-    /// of 10 % found, and few false alarms, fleet model and baseline
-    /// together.
+    /// What a car's own baseline must reach: learned by nearly every car,
+    /// most faults of 20 % and half of 10 % found (of one corner, and all
+    /// four dampers worn alike), and few false alarms, fleet model and
+    /// baseline together.
     pub fn targets(&self, goals: &Goals) -> Vec<Target> {
         let pct = |v: f64| format!("{:.1} %", 100.0 * v);
-        let mut targets: Vec<Target> = goals
-            .baseline_detected
-            .iter()
-            .filter_map(|&[reduction, goal]| {
-                let d = self
-                    .by_reduction
+        let (goal, met) = at_least(goals.min_baseline_learned);
+        let mut targets = vec![Target {
+            name: format!(
+                "cars whose baseline is learned from their first {} healthy drives",
+                self.drives
+            ),
+            goal,
+            measured: format!("{} of {}", pct(self.learned), self.cars),
+            met: met(self.learned),
+        }];
+        let kinds = [
+            ("faults of one corner", &self.by_reduction),
+            ("all four dampers worn alike", &self.worn_dampers),
+        ];
+        for (what, rows) in kinds {
+            targets.extend(
+                goals
+                    .baseline_detected
                     .iter()
-                    .find(|d| d.reduction == reduction)?;
-                let (goal, met) = at_least(goal);
-                Some(Target {
-                    name: format!(
-                        "{reduction} % faults detected with a baseline of {} drives",
-                        self.drives
-                    ),
-                    goal,
-                    measured: format!("{} of {}", pct(d.detected), d.drives),
-                    met: met(d.detected),
-                })
-            })
-            .collect();
+                    .filter_map(|&[reduction, goal]| {
+                        let d = rows.iter().find(|d| d.reduction == reduction)?;
+                        let (goal, met) = at_least(goal);
+                        Some(Target {
+                            name: format!(
+                                "{reduction} % {what} detected with a baseline of {} drives",
+                                self.drives
+                            ),
+                            goal,
+                            measured: format!("{} of {}", pct(d.detected), d.drives),
+                            met: met(d.detected),
+                        })
+                    }),
+            );
+        }
         let (goal, met) = at_most(goals.max_baseline_false_alarms);
         targets.push(Target {
             name: format!(
@@ -353,10 +406,51 @@ impl BaselineStudy {
     }
 }
 
+/// Why the CLI would refuse to learn a baseline from drive `d` of sample
+/// `s`, if it would: a sensor fault in its recording as logged, or speeds
+/// beyond the `trained` ones, m/s.
+fn refusal(trained: [f64; 2], d: &CarDrive, s: &Sample) -> Option<String> {
+    let speed = d.run.drive();
+    if let Some(f) = &s.sensor_fault {
+        return Some(format!("{}: {} ({})", d.run.id, f.channel, f.why));
+    }
+    (speed.low < trained[0] || speed.high > trained[1]).then(|| {
+        format!(
+            "{}: its speeds {:.1}-{:.1} m/s are beyond the trained ones",
+            d.run.id, speed.low, speed.high
+        )
+    })
+}
+
 /// A sample's road level, which a fleet baseline needs: a sample read
 /// from a feature table has none.
 fn level(sample: &Sample) -> Result<f64> {
     sample.level.context(
         "a fleet baseline needs each run's road level, which a feature table does not keep",
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::signal::sensor_check::{Kind, SensorFault};
+
+    #[test]
+    fn a_drive_with_a_sensor_fault_or_beyond_the_speeds_teaches_no_baseline() {
+        let plan = FieldPlan::default();
+        let d = &drives(&plan)[0];
+        let speed = d.run.drive();
+        let trained = [speed.low, speed.high];
+        let mut s = d.run.sample_of(vec![0.0; 64], Some(0.0));
+        assert_eq!(refusal(trained, d, &s), None);
+        let faster = refusal([speed.low, 0.9 * speed.high], d, &s).expect("refused");
+        assert!(faster.contains("beyond the trained"), "{faster}");
+        s.sensor_fault = Some(SensorFault {
+            channel: "acc_wheel2".into(),
+            kind: Kind::Gain,
+            why: "its gain is off".into(),
+        });
+        let faulty = refusal(trained, d, &s).expect("refused");
+        assert!(faulty.contains("acc_wheel2 (its gain is off)"), "{faulty}");
+    }
 }

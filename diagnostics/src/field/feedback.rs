@@ -79,6 +79,7 @@ pub fn read_training(path: &Path, model: &FieldModel) -> Result<Vec<Sample>> {
             speed,
             condition: Condition::of_class(c as usize, number(reduction)?),
             level: None,
+            sensor_fault: None,
         });
     }
     if samples.is_empty() {
@@ -153,6 +154,7 @@ pub fn sample_of(
         speed: speed.mean,
         condition,
         level: Some(model.features.level(&curves)?),
+        sensor_fault: None,
     };
     Ok((sample, verdict))
 }

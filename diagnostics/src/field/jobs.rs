@@ -94,6 +94,7 @@ pub fn example_runs(plan: &FieldPlan) -> Vec<ExampleRun> {
                 road_seed: 1,
                 condition,
                 car: CarDraw::default(),
+                check_sensors: false,
             },
             name,
             label,

@@ -491,6 +491,10 @@ pub struct Goals {
     pub max_sound_flagged: usize,
     /// Faulty sensors read as a confident suspension fault, at most.
     pub max_sensor_faults_misread: usize,
+    /// Cars whose baseline is learned from their first healthy drives, at
+    /// least, %: a drive the sensor check or the speeds refuse is not
+    /// learned from.
+    pub min_baseline_learned: f64,
     /// `[reduction, detected]`: faults of this reduction, %, a car's own
     /// baseline must detect, at least, %.
     pub baseline_detected: Vec<[f64; 2]>,
@@ -515,6 +519,7 @@ impl Default for Goals {
             min_sensor_faults_reported: 95.0,
             max_sound_flagged: 0,
             max_sensor_faults_misread: 0,
+            min_baseline_learned: 95.0,
             baseline_detected: vec![[20.0, 80.0], [10.0, 50.0]],
             max_baseline_false_alarms: 2.0,
         }
@@ -534,6 +539,7 @@ impl Goals {
                 self.min_sensor_faults_reported,
             ),
             ("max_baseline_false_alarms", self.max_baseline_false_alarms),
+            ("min_baseline_learned", self.min_baseline_learned),
         ];
         let detected = self.baseline_detected.iter().flat_map(|[r, d]| {
             [

@@ -4,7 +4,7 @@
 
 use std::fmt::Write;
 
-use crate::field::baseline_study::BaselineStudy;
+use crate::field::baseline_study::{BaselineDetection, BaselineStudy};
 use crate::field::feedback_study::FeedbackStudy;
 use crate::field::metrics::{Group, Metrics, Reliability};
 use crate::field::model::Component;
@@ -177,7 +177,7 @@ fn detection(s: &mut String, m: &Metrics) {
 fn baseline(s: &mut String, b: &BaselineStudy) {
     let _ = writeln!(
         s,
-        "Cars of the population on the target region's roads, speeds (a quarter of the drives a ramp) and noise, each keeping its build and tyres while its payload changes from drive to drive. Each learned its baseline from {} healthy drives; {} calibration cars set how far a healthy drive strays from its car's baseline, and the threshold of a change ({:.1}), which {} of their {} healthy drives exceed. {} other cars were then driven healthy ({} drives) and with a fault of their own, one corner and component each. {} of their later drives lay within a fifth of their baseline's speeds and were judged against it; the others by the fleet model alone. False alarms, fleet model and baseline together: {} (the fleet model alone: {}).\n",
+        "Cars of the population on the target region's roads, speeds (a quarter of the drives a ramp) and noise, each keeping its build and tyres while its payload changes from drive to drive. Each learned its baseline from {} healthy drives; {} calibration cars set how far a healthy drive strays from its car's baseline, and the threshold of a change ({:.1}), which {} of their {} healthy drives exceed. {} other cars were then driven healthy ({} drives) and with a fault of their own, one corner and component each. {} of them learned a baseline: a car with a baseline drive that the sensor check or the speeds refuse has none. {} of their later drives lay within a fifth of their baseline's speeds and were judged against it; the others by the fleet model alone. False alarms, fleet model and baseline together: {} (the fleet model alone: {}).\n",
         b.drives,
         b.calibration_cars,
         b.threshold,
@@ -185,6 +185,7 @@ fn baseline(s: &mut String, b: &BaselineStudy) {
         b.calibration_drives,
         b.cars,
         b.healthy_drives,
+        pct(b.learned),
         pct(b.judged),
         pct(b.false_alarms),
         pct(b.false_alarms_fleet),
@@ -197,23 +198,41 @@ fn baseline(s: &mut String, b: &BaselineStudy) {
         let _ = write!(head, " {} detected |", component.name());
         rule.push_str("---|");
     }
-    let _ = writeln!(s, "{head} severity error |\n{rule}---|");
+    let _ = writeln!(
+        s,
+        "Faults of one corner:\n\n{head} severity error |\n{rule}---|"
+    );
     for d in &b.by_reduction {
-        let components: Vec<String> = d.by_component.iter().map(|(_, v)| pct(*v)).collect();
-        let _ = writeln!(
-            s,
-            "| {} % | {} | {} | {} | {} | {} | {} | {} |",
-            d.reduction,
-            d.drives,
-            pct(d.detected),
-            pct(d.fleet),
-            pct(d.baseline),
-            pct(d.located),
-            components.join(" | "),
-            d.severity_mae.map_or("-".into(), |v| format!("{v:.1} pts"))
-        );
+        let of = |c: Component| d.by_component.iter().find(|(of, _)| *of == c);
+        let components: Vec<String> = (Component::ALL.into_iter())
+            .map(|c| of(c).map_or("-".into(), |(_, v)| pct(*v)))
+            .collect();
+        let _ = writeln!(s, "{}", detection_row(d, components));
+    }
+    let _ = writeln!(
+        s,
+        "\nAll four dampers worn alike:\n\n| reduction | drives | detected | by the fleet model | by the baseline | named all dampers | severity error |\n|---|---|---|---|---|---|---|"
+    );
+    for d in &b.worn_dampers {
+        let _ = writeln!(s, "{}", detection_row(d, Vec::new()));
     }
     s.push('\n');
+}
+
+/// A row of a baseline's detection table: the cells of every such table,
+/// the `own` cells of this one, and the severity error.
+fn detection_row(d: &BaselineDetection, own: Vec<String>) -> String {
+    let mut cells = vec![
+        format!("{} %", d.reduction),
+        d.drives.to_string(),
+        pct(d.detected),
+        pct(d.fleet),
+        pct(d.baseline),
+        pct(d.located),
+    ];
+    cells.extend(own);
+    cells.push(d.severity_mae.map_or("-".into(), |v| format!("{v:.1} pts")));
+    format!("| {} |", cells.join(" | "))
 }
 
 fn feedback(s: &mut String, f: &FeedbackStudy, target: &Metrics) {

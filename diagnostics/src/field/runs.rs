@@ -8,6 +8,7 @@ use crate::field::model::{ALL_DAMPERS, Condition, DriveSpeed, Sample};
 use crate::field::plan::{FieldPlan, FieldRoad, RunSet, TargetRegion};
 use crate::field::population::{CarDraw, Nominal};
 use crate::kernel::signal::noise::{Noise, seeds};
+use crate::kernel::signal::sensor_check;
 use crate::kernel::signal::series::TimeSeries;
 use crate::kernel::sim::cosim::{DROPPED, Fmu, RunSpec, Schedule};
 
@@ -28,6 +29,11 @@ pub struct FieldRun {
     pub condition: Condition,
     /// The car, as fractions off the nominal one.
     pub car: CarDraw,
+    /// Whether its sample keeps the sensor check's finding on the recording
+    /// as logged: a car's baseline drives need it, and it costs a spectrum
+    /// of every channel.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub check_sensors: bool,
 }
 
 /// How a run is driven, m/s: what the study groups runs by, named as its
@@ -151,7 +157,15 @@ impl FieldRun {
             ))
         };
         let (features, level) = measured().with_context(|| format!("run {}", self.id))?;
-        Ok(self.sample_of(features, Some(level)))
+        let rate = plan.sensors.sample_rate;
+        let sensor_fault = match self.check_sensors {
+            true => sensor_check::check(&plan.sensors.channels(), &channels, rate)?,
+            false => None,
+        };
+        Ok(Sample {
+            sensor_fault,
+            ..self.sample_of(features, Some(level))
+        })
     }
 
     /// The sample of this run with `features` on a road of `level`.
@@ -161,6 +175,7 @@ impl FieldRun {
             speed: self.speed,
             condition: self.condition,
             level,
+            sensor_fault: None,
         }
     }
 }
@@ -211,6 +226,7 @@ impl FieldPlan {
                             },
                             condition,
                             car: population.draw_in(cars.next().expect("endless"), set.designs),
+                            check_sensors: false,
                         });
                     }
                 }

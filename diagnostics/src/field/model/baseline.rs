@@ -17,7 +17,11 @@
 //! - how each fault moves the inputs per percent (its direction), from the
 //!   fleet's training runs of small and moderate faults;
 //! - how a healthy car's residuals spread from drive to drive (payload,
-//!   road, speed, noise), from half the calibration cars;
+//!   road, speed, noise), from half the calibration cars, and how the
+//!   spread grows with the square of how far a drive's road level lies
+//!   from its baseline drives': a slope from a few drives says less the
+//!   further it reaches, and a design unlike the fleet's bends away from
+//!   it;
 //! - the statistic: the largest, over the faults, squared projection of
 //!   the residual on a fault's direction, whitened by that spread (the
 //!   generalized likelihood ratio of a fault of unknown size), and its
@@ -114,9 +118,11 @@ pub struct FleetBaseline {
     /// Fault class by fault class (1, 2, ...), how one percent moves the
     /// inputs.
     pub directions: Vec<Vec<f64>>,
-    /// The inverse of the covariance of a healthy drive's residual, row by
-    /// row.
-    pub precision: Vec<f64>,
+    /// The covariance of a healthy drive's residual on its baseline drives'
+    /// mean road level, and its growth per squared unit of level away from
+    /// it, each row by row.
+    pub spread: Vec<f64>,
+    pub spread_per_level: Vec<f64>,
     /// Beyond this statistic a drive has changed.
     pub threshold: f64,
     /// The healthy calibration drives, and the share beyond the threshold.
@@ -172,6 +178,21 @@ pub struct BaselineVerdict {
 }
 
 impl BaselineVerdict {
+    /// The verdict on a drive of a car that has no baseline, and why.
+    pub fn not_learned(why: String) -> Self {
+        BaselineVerdict {
+            changed: false,
+            corner: None,
+            component: None,
+            reduction: 0.0,
+            statistic: 0.0,
+            threshold: 0.0,
+            false_alarm_rate: 0.0,
+            unknown_reason: Some(format!("no baseline was learned ({why})")),
+            drives: 0,
+        }
+    }
+
     pub fn text(&self) -> String {
         let against = format!("against this car's baseline of {} drives", self.drives);
         if let Some(why) = &self.unknown_reason {
@@ -277,7 +298,8 @@ impl FleetBaseline {
             healthy: healthy_mean(training)?,
             slope_ridge: RIDGES[0],
             directions: Vec::new(),
-            precision: Vec::new(),
+            spread: Vec::new(),
+            spread_per_level: Vec::new(),
             threshold: 0.0,
             calibration_drives: 0,
             calibration_false_alarms: 0.0,
@@ -309,7 +331,7 @@ impl FleetBaseline {
                 ..self.clone()
             };
             let residuals = fleet.calibration_residuals(cars);
-            let total: f64 = residuals.iter().flatten().map(|r| r * r).sum();
+            let total: f64 = residuals.iter().flat_map(|(r, _)| r).map(|r| r * r).sum();
             total / residuals.len().max(1) as f64
         };
         RIDGES
@@ -344,8 +366,9 @@ impl FleetBaseline {
     }
 
     /// Each calibration drive's residual against the baseline of its car's
-    /// first `drives` others, where their speeds cover it.
-    fn calibration_residuals(&self, calibration: &[Vec<DriveInputs>]) -> Vec<Vec<f64>> {
+    /// first `drives` others, where their speeds cover it, and how far its
+    /// road level lies from theirs.
+    fn calibration_residuals(&self, calibration: &[Vec<DriveInputs>]) -> Vec<(Vec<f64>, f64)> {
         let params = &self.params;
         calibration
             .iter()
@@ -359,7 +382,8 @@ impl FleetBaseline {
                         .collect();
                     let baseline = self.learn_from(&others);
                     let covered = baseline.covers(car[i].speed, params.speed_margin);
-                    (self.residual(&baseline, &car[i]), covered)
+                    let moved = car[i].level - baseline.level;
+                    ((self.residual(&baseline, &car[i]), moved), covered)
                 })
             })
             .filter(|(_, covered)| *covered)
@@ -367,9 +391,11 @@ impl FleetBaseline {
             .collect()
     }
 
-    /// The spread of healthy drives' `residuals`: its precision, shrunk
-    /// towards the diagonal.
-    fn fit_spread(&mut self, residuals: &[Vec<f64>]) -> Result<()> {
+    /// The spread of healthy drives' `residuals` (each with how far its road
+    /// level moved from its baseline's): by moments, each element of the
+    /// covariance a line in the squared move, and each part cut to what a
+    /// covariance can be.
+    fn fit_spread(&mut self, residuals: &[(Vec<f64>, f64)]) -> Result<()> {
         let n = self.healthy.len();
         if residuals.len() < 2 * n {
             bail!(
@@ -379,9 +405,31 @@ impl FleetBaseline {
                 2 * n
             );
         }
-        let m = residuals.len();
-        let r = DMatrix::from_fn(m, n, |i, j| residuals[i][j]);
-        let mut covariance = (r.transpose() * &r) / (m - 1) as f64;
+        let m = residuals.len() as f64;
+        let r = DMatrix::from_fn(residuals.len(), n, |i, j| residuals[i].0[j]);
+        let x = DVector::from_iterator(residuals.len(), residuals.iter().map(|(_, d)| d * d));
+        let centred = x.add_scalar(-x.mean());
+        let var = centred.norm_squared() / m;
+        let mean = r.transpose() * &r / m;
+        let weighted = r.transpose() * DMatrix::from_diagonal(&centred) * &r / m;
+        let per_level = match var > 0.0 {
+            true => weighted / var,
+            false => DMatrix::zeros(n, n),
+        };
+        let on_level = mean - &per_level * x.mean();
+        self.spread = as_covariance(on_level).iter().copied().collect();
+        self.spread_per_level = as_covariance(per_level).iter().copied().collect();
+        self.precision(0.0)?;
+        Ok(())
+    }
+
+    /// The inverse of a healthy drive's spread at a road level `moved` from
+    /// its baseline's, shrunk towards the diagonal.
+    fn precision(&self, moved: f64) -> Result<DMatrix<f64>> {
+        let n = self.healthy.len();
+        let on_level = DMatrix::from_column_slice(n, n, &self.spread);
+        let per_level = DMatrix::from_column_slice(n, n, &self.spread_per_level);
+        let mut covariance = on_level + per_level * (moved * moved);
         for i in 0..n {
             for j in 0..n {
                 if i != j {
@@ -389,23 +437,22 @@ impl FleetBaseline {
                 }
             }
         }
-        let precision = covariance
+        Ok(covariance
             .cholesky()
             .context("the calibration drives' spread is singular")?
-            .inverse();
-        // Column-major and symmetric: row by row is the same.
-        self.precision = precision.iter().copied().collect();
-        Ok(())
+            .inverse())
     }
 
     /// The threshold that the given share of healthy drives' `residuals`
     /// exceed.
-    fn set_threshold(&mut self, residuals: &[Vec<f64>]) -> Result<()> {
+    fn set_threshold(&mut self, residuals: &[(Vec<f64>, f64)]) -> Result<()> {
         let m = residuals.len();
         if m == 0 {
             bail!("no calibration drive of the threshold's cars lies within its baseline's speeds");
         }
-        let mut statistics: Vec<f64> = residuals.iter().map(|r| self.best_fault(r).0).collect();
+        let mut statistics: Vec<f64> = (residuals.iter())
+            .map(|(r, moved)| Ok(self.best_fault(r, *moved)?.0))
+            .collect::<Result<_>>()?;
         statistics.sort_by(f64::total_cmp);
         // The largest value that no more than the given share exceed.
         let exceed = (self.params.false_alarm_rate * m as f64).floor() as usize;
@@ -486,11 +533,11 @@ impl FleetBaseline {
         .collect()
     }
 
-    /// The statistic of `residual`, the fault class (1, ...) that gives it
-    /// and that fault's size, percent.
-    fn best_fault(&self, residual: &[f64]) -> (f64, usize, f64) {
-        let n = residual.len();
-        let w = DMatrix::from_column_slice(n, n, &self.precision);
+    /// The statistic of `residual`, on a road level `moved` from its
+    /// baseline's, the fault class (1, ...) that gives it and that fault's
+    /// size, percent.
+    fn best_fault(&self, residual: &[f64], moved: f64) -> Result<(f64, usize, f64)> {
+        let w = self.precision(moved)?;
         let r = DVector::from_column_slice(residual);
         let wr = &w * &r;
         let mut best = (0.0, 0, 0.0);
@@ -507,7 +554,7 @@ impl FleetBaseline {
                 best = (statistic, k + 1, along / norm);
             }
         }
-        best
+        Ok(best)
     }
 
     /// The hash a car's baseline names its fleet baseline by.
@@ -547,7 +594,8 @@ impl FleetBaseline {
                 self.id()
             );
         }
-        let (statistic, class, size) = self.best_fault(&self.residual(car, drive));
+        let moved = drive.level - car.level;
+        let (statistic, class, size) = self.best_fault(&self.residual(car, drive), moved)?;
         let unknown_reason = (!car.covers(drive.speed, self.params.speed_margin)).then(|| {
             format!(
                 "its speeds {:.1}-{:.1} m/s are beyond the baseline's {:.1}-{:.1} m/s by more \
@@ -580,11 +628,12 @@ impl FleetBaseline {
             || !(self.slope_ridge > 0.0 && self.slope_ridge.is_finite())
             || self.directions.len() != CLASSES - 1
             || self.directions.iter().any(|d| d.len() != inputs)
-            || self.precision.len() != inputs * inputs
+            || self.spread.len() != inputs * inputs
+            || self.spread_per_level.len() != inputs * inputs
         {
             bail!(
                 "baseline: {inputs} inputs need a healthy mean of {inputs}, {} directions of \
-                 {inputs} and a precision of {inputs} x {inputs}",
+                 {inputs} and spreads of {inputs} x {inputs}",
                 CLASSES - 1
             );
         }
@@ -593,13 +642,23 @@ impl FleetBaseline {
             .iter()
             .flatten()
             .chain(self.directions.iter().flatten())
-            .chain(&self.precision)
+            .chain(&self.spread)
+            .chain(&self.spread_per_level)
             .chain([&self.threshold]);
         if numbers.into_iter().any(|x| !x.is_finite()) || self.threshold <= 0.0 {
             bail!("baseline: a number is not finite, or the threshold is not above 0");
         }
         Ok(())
     }
+}
+
+/// The nearest covariance to a symmetric `matrix`: its negative
+/// eigenvalues, which a moment fit of few drives can give, set to zero.
+fn as_covariance(matrix: DMatrix<f64>) -> DMatrix<f64> {
+    let symmetric = (&matrix + matrix.transpose()) * 0.5;
+    let eigen = symmetric.symmetric_eigen();
+    let kept = eigen.eigenvalues.map(|v| v.max(0.0));
+    &eigen.eigenvectors * DMatrix::from_diagonal(&kept) * eigen.eigenvectors.transpose()
 }
 
 impl CarBaseline {
@@ -657,14 +716,19 @@ mod tests {
     /// another by 0.5 on every input (a 10 % fault's move), a car's drives
     /// by 0.1. Half the cars, drawn at random, are digressive: their
     /// inputs move with the road's level, each by its own slope (0.8 per
-    /// unit of level, about 0.5 from one road class to the next).
+    /// unit of level, about 0.5 from one road class to the next), and, if
+    /// the fleet bends, by its own share of the level's square.
     struct Fleet {
         rng: ChaCha8Rng,
+        /// The spread of a digressive car's inputs' moves with the level's
+        /// square.
+        bend: f64,
     }
 
     struct Car {
         offset: Vec<f64>,
         slope: Vec<f64>,
+        bend: Vec<f64>,
     }
 
     const N: usize = CLASSES - 1;
@@ -675,22 +739,29 @@ mod tests {
         fn car(&mut self) -> Car {
             let between = Normal::new(0.0, 0.5).unwrap();
             let slopes = Normal::new(0.0, 0.8).unwrap();
+            let bends = Normal::new(0.0, self.bend.max(1e-12)).unwrap();
             let digressive = rand::RngExt::random::<bool>(&mut self.rng);
-            Car {
-                offset: (0..N).map(|_| between.sample(&mut self.rng)).collect(),
-                slope: (0..N)
+            let mut own = |spread: &Normal<f64>| -> Vec<f64> {
+                (0..N)
                     .map(|_| match digressive {
-                        true => slopes.sample(&mut self.rng),
+                        true => spread.sample(&mut self.rng),
                         false => 0.0,
                     })
-                    .collect(),
+                    .collect()
+            };
+            let (slope, bend) = (own(&slopes), own(&bends));
+            Car {
+                offset: (0..N).map(|_| between.sample(&mut self.rng)).collect(),
+                slope,
+                bend,
             }
         }
 
         fn drive(&mut self, car: &Car, speed: f64, level: f64, fault: Condition) -> DriveInputs {
             let within = Normal::new(0.0, 0.1).unwrap();
-            let mut inputs: Vec<f64> = (car.offset.iter().zip(&car.slope))
-                .map(|(o, s)| o + s * level + within.sample(&mut self.rng))
+            let mut inputs: Vec<f64> = (car.offset.iter().zip(&car.slope).zip(&car.bend))
+                .map(|((o, s), b)| o + s * level + b * level * level)
+                .map(|x| x + within.sample(&mut self.rng))
                 .collect();
             inputs[0] += 0.3 * speed.ln();
             if !fault.is_healthy() {
@@ -704,8 +775,13 @@ mod tests {
         }
 
         fn fitted() -> (Self, FleetBaseline) {
+            Fleet::bending(0.0)
+        }
+
+        fn bending(bend: f64) -> (Self, FleetBaseline) {
             let mut fleet = Fleet {
                 rng: ChaCha8Rng::seed_from_u64(7),
+                bend,
             };
             let mut training = Vec::new();
             for i in 0..2800 {
@@ -790,6 +866,26 @@ mod tests {
         };
         let (false_alarms, _) = on_a_rougher_road(&mut fleet, &constant);
         assert!(false_alarms >= 20, "{false_alarms} of 50 without a slope");
+    }
+
+    #[test]
+    fn a_car_that_bends_away_from_its_slope_on_a_rougher_road_widens_its_spread_there() {
+        let (mut fleet, baseline) = Fleet::bending(0.3);
+        assert!(baseline.spread_per_level.iter().any(|v| *v != 0.0));
+        let (false_alarms, found) = on_a_rougher_road(&mut fleet, &baseline);
+        assert!(
+            false_alarms <= 4,
+            "{false_alarms} of 50 healthy drives changed"
+        );
+        assert!(found >= 30, "{found} of 50 faults found");
+        // The spread of the baseline drives' own road levels alone calls
+        // the bend a change.
+        let flat = FleetBaseline {
+            spread_per_level: vec![0.0; N * N],
+            ..baseline.clone()
+        };
+        let (false_alarms, _) = on_a_rougher_road(&mut fleet, &flat);
+        assert!(false_alarms >= 9, "{false_alarms} of 50 without the growth");
     }
 
     #[test]

@@ -52,7 +52,7 @@ use crate::kernel::signal::transmissibility;
 use baseline::FleetBaseline;
 
 /// Version of the field model file; a file of another version is refused.
-pub const SCHEMA_VERSION: u32 = 5;
+pub const SCHEMA_VERSION: u32 = 6;
 /// The `kind` of a field model file, which tells it from a paper model's.
 pub const KIND: &str = "field";
 /// The car's corners: front left, front right, rear left, rear right.
@@ -485,6 +485,7 @@ mod tests {
                     speed,
                     condition,
                     level: None,
+                    sensor_fault: None,
                 }
             })
             .collect()

@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::field::model::*;
 use crate::kernel::ml::evaluate::stratified_folds;
 use crate::kernel::ml::{MlpParams, Scaler, sq_dist};
+use crate::kernel::signal::sensor_check::SensorFault;
 
 /// One labelled recording: its features, its speed and the car's state.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -21,6 +22,11 @@ pub struct Sample {
     /// feature table does not keep it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub level: Option<f64>,
+    /// What the sensor check found on the recording as logged, noise and
+    /// all, where its run asks for the check: a car's baseline refuses such
+    /// a drive. A feature table does not keep it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sensor_fault: Option<SensorFault>,
 }
 
 /// How the model is fitted.
