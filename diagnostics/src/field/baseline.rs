@@ -6,6 +6,7 @@ use anyhow::{Context, Result, bail};
 
 use crate::field::model::baseline::{BaselineVerdict, CarBaseline, DriveInputs};
 use crate::field::model::{DriveSpeed, FieldModel, FieldVerdict};
+use crate::kernel::signal::sensor_check::SensorFault;
 use crate::kernel::signal::series::TimeSeries;
 use crate::kernel::signal::transmissibility::Curve;
 
@@ -29,21 +30,9 @@ pub fn learn_car(
         let (verdict, curves) = model
             .diagnose_traced(series, *speed, None)
             .with_context(|| name.clone())?;
-        if let Some(f) = &verdict.sensor_fault {
-            bail!(
-                "{name}: {} ({}); a baseline learns from sound drives",
-                f.channel,
-                f.why
-            );
-        }
-        if speed.low < model.speed_min || speed.high > model.speed_max {
-            bail!(
-                "{name}: its speeds {:.1}-{:.1} m/s are beyond the trained {}-{} m/s",
-                speed.low,
-                speed.high,
-                model.speed_min,
-                model.speed_max
-            );
+        let trained = [model.speed_min, model.speed_max];
+        if let Some(why) = refusal(trained, *speed, verdict.sensor_fault.as_ref()) {
+            bail!("{name}: {why}");
         }
         if !verdict.healthy && !verdict.unknown {
             warnings.push(format!(
@@ -66,6 +55,30 @@ pub fn learn_car(
         }),
     )?;
     Ok((car, warnings))
+}
+
+/// Why a drive at `speed` whose recording the sensor check found `fault`
+/// in is no drive to learn a baseline from, if it is not: a baseline learns
+/// from what the sensors truly saw, at the `trained` speeds (m/s), where
+/// the fleet's statistics hold.
+pub fn refusal(
+    trained: [f64; 2],
+    speed: DriveSpeed,
+    fault: Option<&SensorFault>,
+) -> Option<String> {
+    if let Some(f) = fault {
+        return Some(format!(
+            "{} ({}); a baseline learns from sound drives",
+            f.channel, f.why
+        ));
+    }
+    let [min, max] = trained;
+    (speed.low < min || speed.high > max).then(|| {
+        format!(
+            "its speeds {:.1}-{:.1} m/s are beyond the trained {min}-{max} m/s",
+            speed.low, speed.high
+        )
+    })
 }
 
 /// What a drive whose field verdict is `verdict` (its spectra `curves`)

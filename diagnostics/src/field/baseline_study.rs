@@ -8,12 +8,14 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+use crate::field::baseline;
 use crate::field::design::DesignPart;
 use crate::field::model::baseline::{BaselineVerdict, DriveInputs, FleetBaseline};
 use crate::field::model::{COMPONENTS, Component, Condition, FieldModel, Sample};
 use crate::field::plan::{BaselinePlan, FieldPlan, FieldRoad, Goals};
 use crate::field::runs::FieldRun;
 use crate::field::targets::{Target, at_least, at_most};
+use crate::kernel::markdown::pct;
 use crate::kernel::signal::noise::{Noise, seeds};
 
 /// What a drive is for.
@@ -357,7 +359,6 @@ impl BaselineStudy {
     /// four dampers worn alike), and few false alarms, fleet model and
     /// baseline together.
     pub fn targets(&self, goals: &Goals) -> Vec<Target> {
-        let pct = |v: f64| format!("{:.1} %", 100.0 * v);
         let (goal, met) = at_least(goals.min_baseline_learned);
         let mut targets = vec![Target {
             name: format!(
@@ -406,20 +407,12 @@ impl BaselineStudy {
     }
 }
 
-/// Why the CLI would refuse to learn a baseline from drive `d` of sample
-/// `s`, if it would: a sensor fault in its recording as logged, or speeds
-/// beyond the `trained` ones, m/s.
+/// Why `baseline` would refuse drive `d` of sample `s`, if it would: a
+/// sensor fault in its recording as logged, or speeds beyond the `trained`
+/// ones.
 fn refusal(trained: [f64; 2], d: &CarDrive, s: &Sample) -> Option<String> {
-    let speed = d.run.drive();
-    if let Some(f) = &s.sensor_fault {
-        return Some(format!("{}: {} ({})", d.run.id, f.channel, f.why));
-    }
-    (speed.low < trained[0] || speed.high > trained[1]).then(|| {
-        format!(
-            "{}: its speeds {:.1}-{:.1} m/s are beyond the trained ones",
-            d.run.id, speed.low, speed.high
-        )
-    })
+    baseline::refusal(trained, d.run.drive(), s.sensor_fault.as_ref())
+        .map(|why| format!("{}: {why}", d.run.id))
 }
 
 /// A sample's road level, which a fleet baseline needs: a sample read

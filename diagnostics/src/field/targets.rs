@@ -7,6 +7,7 @@ use crate::field::sensor_study::SensorStudy;
 
 use crate::field::metrics::{Metrics, Reliability};
 use crate::field::plan::Goals;
+use crate::kernel::markdown::pct;
 
 /// A target of the field diagnosis and what was measured.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -29,7 +30,7 @@ pub(crate) fn at_most(percent: f64) -> (String, impl Fn(f64) -> bool) {
 
 /// A share as a percentage, or "no runs".
 fn percent(v: Option<f64>) -> String {
-    v.map_or("no runs".into(), |v| format!("{:.1} %", 100.0 * v))
+    v.map_or("no runs".into(), pct)
 }
 
 /// `0`, or `<= 3`, for a count.
